@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+
+# The exact-polycube generator: voxel unions with ground truth from their quad mesh.
+add_subdirectory(Generator)
+# Unit tests of the VTK-free core.
+add_subdirectory(Core)
+
+if(NOT POLYCUBE_CORE_ONLY)
+  add_subdirectory(Cxx)
+  add_subdirectory(Python)
+endif()

@@ -1,0 +1,99 @@
+#include "TriangleMesh.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using polycube::TriangleMesh;
+using polycube::Vec3;
+
+namespace
+{
+// Unit tetrahedron oriented outward.
+TriangleMesh MakeTetrahedron()
+{
+  std::vector<Vec3> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  std::vector<polycube::Triangle> tris = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
+  TriangleMesh mesh(points, tris);
+  mesh.BuildAdjacency();
+  return mesh;
+}
+} // namespace
+
+TEST(TriangleMesh, TetrahedronAdjacency)
+{
+  TriangleMesh mesh = MakeTetrahedron();
+  EXPECT_EQ(mesh.NumberOfEdges(), 6);
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    EXPECT_EQ(mesh.EdgeValence(e), 2);
+  }
+  for (int t = 0; t < 4; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int n = mesh.TriangleNeighbor(t, k);
+      ASSERT_GE(n, 0);
+      EXPECT_NE(n, t);
+      // The neighbour shares the edge's two vertices.
+      const int a = mesh.Tri(t)[k], b = mesh.Tri(t)[(k + 1) % 3];
+      EXPECT_GE(mesh.LocalIndex(n, a), 0);
+      EXPECT_GE(mesh.LocalIndex(n, b), 0);
+    }
+  }
+  for (int v = 0; v < 4; ++v)
+  {
+    EXPECT_EQ(mesh.VertexValence(v), 3);
+  }
+  EXPECT_NEAR(mesh.SignedVolume(), 1.0 / 6.0, 1e-15);
+}
+
+TEST(TriangleMesh, FlipKeepsAdjacencyConsistent)
+{
+  TriangleMesh mesh = MakeTetrahedron();
+  mesh.FlipOrientation();
+  EXPECT_NEAR(mesh.SignedVolume(), -1.0 / 6.0, 1e-15);
+  TriangleMesh rebuilt(mesh.Points(), mesh.Triangles());
+  rebuilt.BuildAdjacency();
+  for (int t = 0; t < 4; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(mesh.TriangleNeighbor(t, k), rebuilt.TriangleNeighbor(t, k));
+      EXPECT_EQ(mesh.TriangleEdge(t, k) >= 0, true);
+      const auto& ev = mesh.EdgeVertices(mesh.TriangleEdge(t, k));
+      const int a = mesh.Tri(t)[k], b = mesh.Tri(t)[(k + 1) % 3];
+      EXPECT_EQ(std::min(a, b), ev[0]);
+      EXPECT_EQ(std::max(a, b), ev[1]);
+    }
+  }
+}
+
+TEST(TriangleMesh, GeometryHelpers)
+{
+  TriangleMesh mesh = MakeTetrahedron();
+  EXPECT_NEAR(mesh.TriangleArea(0), 0.5, 1e-15);
+  EXPECT_NEAR(mesh.TriangleNormal(0).z(), -1.0, 1e-15);
+  double angleSum = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    angleSum += mesh.CornerAngle(3, k);
+  }
+  EXPECT_NEAR(angleSum, M_PI, 1e-12);
+  EXPECT_NEAR(mesh.BoundingBoxDiagonal(), std::sqrt(3.0), 1e-15);
+}
+
+TEST(TriangleMesh, NonManifoldEdgeHasNoNeighbour)
+{
+  // Three triangles on one edge (0,1).
+  std::vector<Vec3> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 } };
+  TriangleMesh mesh(points, { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 } });
+  mesh.BuildAdjacency();
+  int valence3 = 0;
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    valence3 += mesh.EdgeValence(e) == 3;
+  }
+  EXPECT_EQ(valence3, 1);
+  EXPECT_EQ(mesh.TriangleNeighbor(0, 0), -1);
+}

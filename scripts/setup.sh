@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Polycube needs, only those missing. Idempotent, non-interactive.
+# The list is the one verified to configure, build and load a ParaView 5.11 plugin on a minimal
+# Debian 12 system. Do not add libvtk9-dev: it pulls python3-vtk9, which conflicts with
+# python3-paraview.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake git pkg-config
+  paraview-dev python3-paraview
+  qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev qtxmlpatterns5-dev-tools
+  libhdf5-dev libeigen3-dev libtet1.5-dev libmaxflow-dev libgtest-dev xvfb xauth
+  libxml2-dev zlib1g-dev libtiff-dev libtheora-dev libpng-dev libgl-dev libglu1-mesa-dev
+  libnetcdf-dev libopenmpi-dev liblzma-dev liblz4-dev libjpeg-dev libglew-dev libgl2ps-dev
+  libgdal-dev libfreetype-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  libexpat1-dev libboost-dev libdouble-conversion-dev libutfcpp-dev libx11-dev libxt-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${#missing[@]} missing packages: ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
