@@ -97,3 +97,30 @@ TEST(TriangleMesh, NonManifoldEdgeHasNoNeighbour)
   EXPECT_EQ(valence3, 1);
   EXPECT_EQ(mesh.TriangleNeighbor(0, 0), -1);
 }
+
+#include "Charts.h"
+#include "TestMeshIO.h"
+
+TEST(TriangleMesh, ReadsSharedModelsClosed)
+{
+  for (const char* name : { "fandisk.obj", "spot.obj", "coarse_bracket.stl" })
+  {
+    TriangleMesh mesh;
+    ASSERT_TRUE(polycube::testing::ReadMesh(std::string(POLYCUBE_DATA_DIR) + "/" + name, mesh)) << name;
+    int open = 0;
+    for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+    {
+      open += mesh.EdgeValence(e) != 2;
+    }
+    EXPECT_EQ(open, 0) << name;
+  }
+}
+
+TEST(Charts, TetrahedronWithTwoLabels)
+{
+  TriangleMesh mesh = MakeTetrahedron();
+  polycube::ChartSet charts = polycube::ComputeCharts(mesh, { 0, 0, 1, 0 });
+  EXPECT_EQ(charts.NumberOfCharts(), 2);
+  EXPECT_EQ(charts.triangleChart[0], charts.triangleChart[1]);
+  EXPECT_EQ(charts.chartSize[charts.triangleChart[0]], 3);
+}
