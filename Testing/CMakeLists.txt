@@ -4,6 +4,8 @@ find_package(GTest REQUIRED)
 add_subdirectory(Generator)
 # Unit tests of the VTK-free core.
 add_subdirectory(Core)
+# Benchmarks (built, not run by ctest; see scripts/bench).
+add_subdirectory(Benchmarks)
 
 if(NOT POLYCUBE_CORE_ONLY)
   add_subdirectory(Cxx)
