@@ -1,0 +1,280 @@
+#include "Tetrahedralizer.h"
+
+#include <tetgen.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <unordered_map>
+
+namespace polycube
+{
+
+namespace
+{
+// Key of an unordered vertex triple; 21 bits per index (checked by the caller).
+uint64_t FaceKey(int a, int b, int c)
+{
+  if (a > b) std::swap(a, b);
+  if (b > c) std::swap(b, c);
+  if (a > b) std::swap(a, b);
+  return (static_cast<uint64_t>(a) << 42) | (static_cast<uint64_t>(b) << 21) | static_cast<uint64_t>(c);
+}
+
+const char* TetGenErrorText(int code)
+{
+  switch (code)
+  {
+    case 1: return "out of memory";
+    case 2: return "internal error";
+    case 3: return "a self-intersection of the input surface";
+    case 4: return "a very small input feature size";
+    case 5: return "two very close input facets";
+    case 10: return "an input error";
+    default: return "unknown error";
+  }
+}
+} // namespace
+
+bool Tetrahedralizer::Fail(TetMesh& out, const std::string& why)
+{
+  out = TetMesh();
+  this->message = why;
+  return false;
+}
+
+bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out)
+{
+  this->message.clear();
+  TriangleMesh copy;
+  const TriangleMesh* surface = &surfaceIn;
+  if (!surfaceIn.HasAdjacency())
+  {
+    copy = surfaceIn;
+    copy.BuildAdjacency();
+    surface = &copy;
+  }
+  const int nv = surface->NumberOfPoints();
+  const int nt = surface->NumberOfTriangles();
+  if (nv < 4 || nt < 4)
+  {
+    return this->Fail(out, "Tetrahedralizer: the surface has fewer than 4 points or triangles.");
+  }
+  if (nv >= (1 << 21))
+  {
+    return this->Fail(out, "Tetrahedralizer: more than 2^21 surface points are not supported.");
+  }
+  for (const Triangle& tri : surface->Triangles())
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (tri[k] < 0 || tri[k] >= nv)
+      {
+        return this->Fail(out, "Tetrahedralizer: a triangle has an out-of-range vertex index.");
+      }
+    }
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+    {
+      return this->Fail(out, "Tetrahedralizer: the surface has a triangle with a repeated vertex.");
+    }
+  }
+  for (int e = 0; e < surface->NumberOfEdges(); ++e)
+  {
+    if (surface->EdgeValence(e) != 2)
+    {
+      return this->Fail(out, "Tetrahedralizer: the surface is not a closed 2-manifold (edge " +
+          std::to_string(e) + " has " + std::to_string(surface->EdgeValence(e)) + " triangles).");
+    }
+  }
+  const double enclosed = surface->SignedVolume();
+  if (!(enclosed > 0.0))
+  {
+    return this->Fail(out, "Tetrahedralizer: the surface encloses no positive volume (inward or degenerate).");
+  }
+
+  double volume = this->maxVolume;
+  if (volume <= 0.0)
+  {
+    const double h = surface->MeanEdgeLength() * this->edgeLengthFactor;
+    volume = h * h * h / (6.0 * std::sqrt(2.0));
+  }
+  char buffer[128];
+  std::snprintf(buffer, sizeof(buffer), "pzq%.6ga%.9gYQ", this->qualityRatio, volume);
+  this->switches = buffer;
+
+  tetgenio in, result;
+  in.firstnumber = 0;
+  in.numberofpoints = nv;
+  in.pointlist = new REAL[3 * nv];
+  for (int v = 0; v < nv; ++v)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      in.pointlist[3 * v + d] = surface->Point(v)[d];
+    }
+  }
+  in.numberoffacets = nt;
+  in.facetlist = new tetgenio::facet[nt];
+  in.facetmarkerlist = new int[nt];
+  for (int t = 0; t < nt; ++t)
+  {
+    tetgenio::facet& f = in.facetlist[t];
+    f.numberofpolygons = 1;
+    f.polygonlist = new tetgenio::polygon[1];
+    f.numberofholes = 0;
+    f.holelist = nullptr;
+    tetgenio::polygon& p = f.polygonlist[0];
+    p.numberofvertices = 3;
+    p.vertexlist = new int[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      p.vertexlist[k] = surface->Tri(t)[k];
+    }
+    in.facetmarkerlist[t] = t + 1;
+  }
+
+  try
+  {
+    // Debian's TetGen 1.5 frees its memory twice when it throws (terminatetetgen frees, then
+    // the unwinding destructor frees again), so a self-intersection would crash the process
+    // instead of throwing. The "d" pass only detects intersecting facets and returns normally.
+    {
+      tetgenio check;
+      char detect[] = "pdzQ";
+      tetrahedralize(detect, &in, &check);
+      if (check.numberoftrifaces > 0)
+      {
+        return this->Fail(out, "Tetrahedralizer: the surface intersects itself (" +
+            std::to_string(check.numberoftrifaces) + " intersecting triangles).");
+      }
+    }
+    tetrahedralize(this->switches.data(), &in, &result);
+  }
+  catch (int code)
+  {
+    return this->Fail(out, std::string("Tetrahedralizer: TetGen stopped with ") + TetGenErrorText(code) +
+        " (code " + std::to_string(code) + ").");
+  }
+  catch (const std::exception& e)
+  {
+    return this->Fail(out, std::string("Tetrahedralizer: TetGen threw: ") + e.what());
+  }
+  catch (...)
+  {
+    return this->Fail(out, "Tetrahedralizer: TetGen threw an unknown exception.");
+  }
+
+  if (result.numberoftetrahedra <= 0 || result.numberofcorners < 4 || result.numberofpoints < nv)
+  {
+    return this->Fail(out, "Tetrahedralizer: TetGen returned no tetrahedra.");
+  }
+  out = TetMesh();
+  out.numberOfSurfacePoints = nv;
+  out.points.resize(result.numberofpoints);
+  for (int v = 0; v < result.numberofpoints; ++v)
+  {
+    out.points[v] = Eigen::Vector3d(result.pointlist[3 * v], result.pointlist[3 * v + 1], result.pointlist[3 * v + 2]);
+  }
+  // Y must keep the input vertices first, bit for bit; anything else breaks the label transfer.
+  for (int v = 0; v < nv; ++v)
+  {
+    if (out.points[v] != surface->Point(v))
+    {
+      return this->Fail(out, "Tetrahedralizer: TetGen moved or merged input vertex " + std::to_string(v) +
+          " (duplicate points in the input?).");
+    }
+  }
+  out.tets.resize(result.numberoftetrahedra);
+  const int corners = result.numberofcorners;
+  for (int t = 0; t < result.numberoftetrahedra; ++t)
+  {
+    Tet tet;
+    for (int k = 0; k < 4; ++k)
+    {
+      tet[k] = result.tetrahedronlist[corners * t + k];
+      if (tet[k] < 0 || tet[k] >= result.numberofpoints)
+      {
+        return this->Fail(out, "Tetrahedralizer: TetGen returned an out-of-range tet corner.");
+      }
+    }
+    const double vol = TetMesh::SignedVolume(out.points, tet);
+    if (vol < 0.0)
+    {
+      std::swap(tet[2], tet[3]);
+    }
+    if (vol == 0.0)
+    {
+      return this->Fail(out, "Tetrahedralizer: TetGen returned a flat tetrahedron.");
+    }
+    out.tets[t] = tet;
+  }
+
+  // Boundary faces are the tet faces used once; each must be one input triangle.
+  static const int faceCorners[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+  std::unordered_map<uint64_t, int> triangleOfFace;
+  triangleOfFace.reserve(2 * nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    const Triangle& tri = surface->Tri(t);
+    triangleOfFace.emplace(FaceKey(tri[0], tri[1], tri[2]), t);
+  }
+  std::unordered_map<uint64_t, int> faceUse;
+  faceUse.reserve(4 * out.tets.size());
+  for (const Tet& tet : out.tets)
+  {
+    for (const auto& fc : faceCorners)
+    {
+      ++faceUse[FaceKey(tet[fc[0]], tet[fc[1]], tet[fc[2]])];
+    }
+  }
+  out.boundaryFaces = surface->Triangles();
+  out.boundaryFaceTriangle.resize(nt);
+  out.boundaryFaceTet.assign(nt, -1);
+  for (int t = 0; t < nt; ++t)
+  {
+    out.boundaryFaceTriangle[t] = t;
+  }
+  int boundaryCount = 0;
+  for (int t = 0; t < static_cast<int>(out.tets.size()); ++t)
+  {
+    const Tet& tet = out.tets[t];
+    for (const auto& fc : faceCorners)
+    {
+      const uint64_t key = FaceKey(tet[fc[0]], tet[fc[1]], tet[fc[2]]);
+      if (faceUse[key] != 1)
+      {
+        continue;
+      }
+      ++boundaryCount;
+      const auto it = triangleOfFace.find(key);
+      if (it == triangleOfFace.end())
+      {
+        return this->Fail(out, "Tetrahedralizer: a boundary face of the tet mesh is not an input triangle.");
+      }
+      out.boundaryFaceTet[it->second] = t;
+      // The input triangle is outward, so the tet's remaining corner must lie behind it.
+      const Triangle& tri = surface->Tri(it->second);
+      const int opposite = tet[0] + tet[1] + tet[2] + tet[3] - tri[0] - tri[1] - tri[2];
+      if (TetMesh::SignedVolume(out.points, { tri[0], tri[1], tri[2], opposite }) >= 0.0)
+      {
+        return this->Fail(out, "Tetrahedralizer: input triangle " + std::to_string(it->second) +
+            " faces into the volume (inconsistent orientation).");
+      }
+    }
+  }
+  if (boundaryCount != nt)
+  {
+    return this->Fail(out, "Tetrahedralizer: the tet mesh has " + std::to_string(boundaryCount) +
+        " boundary faces for " + std::to_string(nt) + " input triangles.");
+  }
+  for (int t = 0; t < nt; ++t)
+  {
+    if (out.boundaryFaceTet[t] < 0)
+    {
+      return this->Fail(out, "Tetrahedralizer: input triangle " + std::to_string(t) + " is not on the tet mesh boundary.");
+    }
+  }
+  return true;
+}
+
+} // namespace polycube
