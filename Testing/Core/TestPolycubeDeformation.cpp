@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <map>
 
 using namespace polycube;
@@ -56,9 +57,16 @@ double SimilarityResidual(const std::vector<Vec3>& from, const std::vector<Vec3>
 
 // Independent check of a polycube map: every chart's vertices share their axis coordinate,
 // every tet keeps a positive volume.
-void CheckMap(const LabeledSurface& shape, const TetMesh& tets, const PolycubeMapResult& r)
+void CheckMap(const LabeledSurface& shape, const TetMesh& input, const PolycubeMapResult& r)
 {
+  const TetMesh& tets = r.mesh;
   ASSERT_EQ(r.points.size(), tets.points.size());
+  ASSERT_GE(tets.NumberOfTets(), input.NumberOfTets());
+  for (int v = 0; v < input.NumberOfPoints(); ++v)
+  {
+    ASSERT_EQ(tets.points[v], input.points[v]);
+  }
+  EXPECT_NEAR(tets.TotalVolume(), input.TotalVolume(), 1e-9 * input.TotalVolume());
   const double diagonal = shape.mesh.BoundingBoxDiagonal();
   const ChartSet charts = ComputeCharts(shape.mesh, shape.labels);
   double spread = 0.0;
@@ -203,4 +211,153 @@ TEST(Tetrahedralizer, RejectsBadInput)
   crossing.BuildAdjacency();
   EXPECT_FALSE(tetrahedralizer.Tetrahedralize(crossing, tets));
   EXPECT_NE(tetrahedralizer.GetMessage().find("intersects itself"), std::string::npos) << tetrahedralizer.GetMessage();
+}
+
+namespace
+{
+// Exact polycube labeled by its normals: the map must be the identity up to a similarity.
+void CheckSimilarity(const LabeledSurface& shape)
+{
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  PolycubeDeformation deformation;
+  PolycubeMapResult r;
+  ASSERT_TRUE(deformation.Map(shape.mesh, shape.labels, tets, r)) << r.message;
+  CheckMap(shape, tets, r);
+  double scale = 0.0;
+  Vec3 shift;
+  const double diagonal = shape.mesh.BoundingBoxDiagonal();
+  EXPECT_LT(SimilarityResidual(r.mesh.points, r.points, scale, shift), 1e-6 * diagonal);
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(r.maxConformal - 1.0, 1e-6);
+  EXPECT_LT(r.maxStretch - 1.0, 1e-6);
+  EXPECT_LT(r.maxDeterminant / r.minDeterminant - 1.0, 1e-6);
+  EXPECT_EQ(r.invertedTets, 0);
+  EXPECT_LT(r.planarityError, 1e-12);
+  // Every chart plane is the input's plane under the same similarity.
+  for (int c = 0; c < r.charts.NumberOfCharts(); ++c)
+  {
+    int t = 0;
+    while (r.charts.triangleChart[t] != c) ++t;
+    const int axis = LabelAxis(r.charts.chartLabel[c]);
+    const double input = shape.mesh.Point(shape.mesh.Tri(t)[0])[axis];
+    EXPECT_NEAR(r.chartPlane[c], scale * input + shift[axis], 1e-6 * diagonal);
+  }
+}
+
+// Deformed shape: must come out valid and planar; returns the result for extra checks.
+PolycubeMapResult MapDeformed(const LabeledSurface& shape, const TetMesh& tets)
+{
+  PolycubeDeformation deformation;
+  PolycubeMapResult r;
+  EXPECT_TRUE(deformation.Map(shape.mesh, shape.labels, tets, r)) << r.message;
+  CheckMap(shape, tets, r);
+  EXPECT_LT(r.planarityError, 1e-9);
+  EXPECT_EQ(r.invertedTets, 0);
+  EXPECT_EQ(r.flippedBoundaryTriangles, 0);
+  std::cout << "  " << tets.NumberOfTets() << " tets: stretch mean " << r.meanStretch << " max " << r.maxStretch
+            << ", conformal mean " << r.meanConformal << " max " << r.maxConformal << ", min det " << r.minDeterminant
+            << ", ARAP " << r.arapIterations << ", untangle " << r.untangleIterations << "/" << r.lbfgsIterations
+            << ", " << r.seconds << " s" << std::endl;
+  return r;
+}
+} // namespace
+
+TEST(PolycubeDeformation, ExactCubeIsSimilarity)
+{
+  CheckSimilarity(testshapes::VoxelSurface(testshapes::CubeVoxels(), 5));
+}
+
+TEST(PolycubeDeformation, ExactLShapeIsSimilarity)
+{
+  CheckSimilarity(testshapes::VoxelSurface(testshapes::LVoxels(), 4));
+}
+
+TEST(PolycubeDeformation, DeformedCube)
+{
+  LabeledSurface shape = testshapes::VoxelSurface(testshapes::CubeVoxels(), 8);
+  for (Vec3& p : shape.mesh.MutablePoints()) p *= 2.0;
+  testshapes::Displace(shape.mesh, 1.0);
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  const PolycubeMapResult r = MapDeformed(shape, tets);
+  EXPECT_EQ(r.charts.NumberOfCharts(), 6);
+  EXPECT_LT(r.meanStretch, 2.0);
+}
+
+TEST(PolycubeDeformation, DeformedLShape)
+{
+  LabeledSurface shape = testshapes::VoxelSurface(testshapes::LVoxels(), 6);
+  testshapes::Displace(shape.mesh, 1.0);
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  const PolycubeMapResult r = MapDeformed(shape, tets);
+  EXPECT_EQ(r.charts.NumberOfCharts(), 8);
+  EXPECT_LT(r.meanStretch, 2.0);
+}
+
+TEST(PolycubeDeformation, RoundedBoxClosestAxis)
+{
+  const LabeledSurface box = testshapes::RoundedBox(16);
+  const TetMesh tets = Tetrahedralize(box.mesh);
+  const PolycubeMapResult r = MapDeformed(box, tets);
+  EXPECT_EQ(r.charts.NumberOfCharts(), 6);
+  EXPECT_LT(r.meanStretch, 3.0);
+}
+
+TEST(PolycubeDeformation, InvalidLabelings)
+{
+  const LabeledSurface cube = testshapes::VoxelSurface(testshapes::CubeVoxels(), 3);
+  const TetMesh tets = Tetrahedralize(cube.mesh);
+  PolycubeDeformation deformation;
+  PolycubeMapResult r;
+  // All +X.
+  std::vector<int> labels(cube.labels.size(), 0);
+  EXPECT_FALSE(deformation.Map(cube.mesh, labels, tets, r));
+  EXPECT_NE(r.message.find("-X"), std::string::npos) << r.message;
+  // Out of range.
+  labels = cube.labels;
+  labels[5] = 7;
+  EXPECT_FALSE(deformation.Map(cube.mesh, labels, tets, r));
+  EXPECT_NE(r.message.find("outside"), std::string::npos) << r.message;
+  // Wrong count.
+  labels.pop_back();
+  EXPECT_FALSE(deformation.Map(cube.mesh, labels, tets, r));
+  // Half of the +X face relabeled -X: +X then meets -X across an edge.
+  labels = cube.labels;
+  for (int t = 0; t < cube.mesh.NumberOfTriangles(); ++t)
+  {
+    if (labels[t] == 0 && cube.mesh.TriangleCentroid(t).y() < 0.5) labels[t] = 1;
+  }
+  EXPECT_FALSE(deformation.Map(cube.mesh, labels, tets, r));
+  EXPECT_NE(r.message.find("opposite"), std::string::npos) << r.message;
+  EXPECT_EQ(r.collapsedCharts.size(), 2u);
+  // A +X patch inside the +Z face: bordered by +Z only, its polygon would collapse.
+  labels = cube.labels;
+  int patch = -1;
+  for (int t = 0; t < cube.mesh.NumberOfTriangles(); ++t)
+  {
+    const Vec3 c = cube.mesh.TriangleCentroid(t);
+    if (labels[t] == 4 && std::abs(c.x() - 0.5) < 0.17 && std::abs(c.y() - 0.5) < 0.17)
+    {
+      labels[t] = 0;
+      patch = t;
+    }
+  }
+  ASSERT_GE(patch, 0);
+  EXPECT_FALSE(deformation.Map(cube.mesh, labels, tets, r));
+  ASSERT_EQ(r.collapsedCharts.size(), 1u);
+  EXPECT_EQ(r.collapsedCharts[0], r.charts.triangleChart[patch]);
+}
+
+TEST(PolycubeDeformation, AbortStopsEarly)
+{
+  LabeledSurface shape = testshapes::VoxelSurface(testshapes::CubeVoxels(), 6);
+  testshapes::Displace(shape.mesh, 1.0);
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  PolycubeDeformation deformation;
+  int calls = 0;
+  deformation.SetProgressCallback([&](double) { return ++calls < 3; });
+  PolycubeMapResult r;
+  EXPECT_FALSE(deformation.Map(shape.mesh, shape.labels, tets, r));
+  EXPECT_TRUE(r.aborted);
+  EXPECT_EQ(calls, 3);
+  EXPECT_LE(r.arapIterations, 2);
 }

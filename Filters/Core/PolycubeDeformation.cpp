@@ -1,0 +1,1027 @@
+#include "PolycubeDeformation.h"
+
+#include "Labels.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <initializer_list>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <thread>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace polycube
+{
+
+namespace
+{
+using Mat3 = Eigen::Matrix3d;
+using Mat34 = Eigen::Matrix<double, 3, 4>;
+using VecX = Eigen::VectorXd;
+
+int FindRoot(std::vector<int>& parent, int v)
+{
+  while (parent[v] != v)
+  {
+    parent[v] = parent[parent[v]];
+    v = parent[v];
+  }
+  return v;
+}
+
+// Runs work(begin, end, thread) on `threads` contiguous slices of [0, n).
+template <typename Work>
+void ParallelFor(int n, int threads, Work&& work)
+{
+  if (threads <= 1 || n < 2000)
+  {
+    work(0, n, 0);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i)
+  {
+    pool.emplace_back([&, i]() { work(static_cast<long long>(n) * i / threads, static_cast<long long>(n) * (i + 1) / threads, i); });
+  }
+  work(0, n / threads, 0);
+  for (std::thread& t : pool)
+  {
+    t.join();
+  }
+}
+
+double Chi(double d, double eps) { return 0.5 * (d + std::sqrt(eps * eps + d * d)); }
+double ChiDerivative(double d, double eps) { return 0.5 * (1.0 + d / std::sqrt(eps * eps + d * d)); }
+
+// Everything the solver needs about the tet mesh and the variable sharing, flat.
+struct Problem
+{
+  int numberOfTets = 0;
+  int numberOfPoints = 0;
+  std::vector<Tet> tets;
+  std::vector<Mat34> gradients;          // columns: gradient of each barycentric coordinate
+  std::vector<double> weights;           // tet volume / total volume
+  std::vector<std::array<int, 3>> index; // per vertex, index of its coordinate d in X
+  std::array<int, 3> offset{};           // start of axis d in X
+  std::array<int, 3> count{};            // variables of axis d
+  std::array<int, 3> pinned{};           // index in X of the pinned variable of each axis
+  int threads = 1;
+
+  Mat34 Corners(const VecX& x, const Tet& t) const
+  {
+    Mat34 u;
+    for (int k = 0; k < 4; ++k)
+    {
+      const auto& id = this->index[t[k]];
+      u.col(k) = Eigen::Vector3d(x[id[0]], x[id[1]], x[id[2]]);
+    }
+    return u;
+  }
+
+  Mat3 Jacobian(const VecX& x, int t) const { return this->Corners(x, this->tets[t]) * this->gradients[t].transpose(); }
+
+  // Foldover-free energy and its gradient (when grad != nullptr). Returns +inf on NaN.
+  double Energy(const VecX& x, double eps, double theta, VecX* grad, std::vector<VecX>& scratch) const
+  {
+    const int nt = this->numberOfTets;
+    std::vector<double> partial(this->threads, 0.0);
+    if (grad)
+    {
+      scratch.resize(this->threads);
+      for (VecX& s : scratch)
+      {
+        s.setZero(x.size());
+      }
+    }
+    ParallelFor(nt, this->threads, [&](int begin, int end, int thread) {
+      double e = 0.0;
+      VecX* g = grad ? &scratch[thread] : nullptr;
+      for (int t = begin; t < end; ++t)
+      {
+        const Mat3 J = this->Jacobian(x, t);
+        Mat3 C;
+        C.row(0) = J.row(1).cross(J.row(2));
+        C.row(1) = J.row(2).cross(J.row(0));
+        C.row(2) = J.row(0).cross(J.row(1));
+        const double det = J.row(0).dot(C.row(0));
+        const double c = Chi(det, eps);
+        const double cp = ChiDerivative(det, eps);
+        const double tr = J.squaredNorm();
+        const double c23 = std::cbrt(c * c);
+        const double f = tr / c23;
+        const double gv = (det * det + 1.0) / c;
+        const double w = this->weights[t];
+        e += w * ((1.0 - theta) * f + theta * gv);
+        if (g)
+        {
+          const Mat3 P = w * ((1.0 - theta) * (2.0 / c23 * J - (2.0 / 3.0) * f / c * cp * C) +
+                                 theta * (2.0 * det / c - gv / c * cp) * C);
+          const Mat34 dU = P * this->gradients[t];
+          const Tet& tet = this->tets[t];
+          for (int k = 0; k < 4; ++k)
+          {
+            const auto& id = this->index[tet[k]];
+            (*g)[id[0]] += dU(0, k);
+            (*g)[id[1]] += dU(1, k);
+            (*g)[id[2]] += dU(2, k);
+          }
+        }
+      }
+      partial[thread] = e;
+    });
+    double e = 0.0;
+    for (double p : partial)
+    {
+      e += p;
+    }
+    if (grad)
+    {
+      *grad = scratch[0];
+      for (int i = 1; i < this->threads; ++i)
+      {
+        *grad += scratch[i];
+      }
+      for (int d = 0; d < 3; ++d)
+      {
+        (*grad)[this->pinned[d]] = 0.0;
+      }
+    }
+    return std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
+  }
+
+  double MinDeterminant(const VecX& x, int* inverted) const
+  {
+    std::vector<double> mins(this->threads, std::numeric_limits<double>::infinity());
+    std::vector<int> counts(this->threads, 0);
+    ParallelFor(this->numberOfTets, this->threads, [&](int begin, int end, int thread) {
+      for (int t = begin; t < end; ++t)
+      {
+        const double det = this->Jacobian(x, t).determinant();
+        mins[thread] = std::min(mins[thread], det);
+        counts[thread] += det <= 0.0 ? 1 : 0;
+      }
+    });
+    if (inverted)
+    {
+      *inverted = std::accumulate(counts.begin(), counts.end(), 0);
+    }
+    return *std::min_element(mins.begin(), mins.end());
+  }
+};
+
+// L-BFGS on a fixed eps with Armijo backtracking; returns the iterations used.
+int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int maxIterations,
+  const std::function<bool()>& keepGoing)
+{
+  const int memory = 8;
+  std::deque<VecX> sList, yList;
+  std::deque<double> rhoList;
+  std::vector<VecX> scratch;
+  VecX g;
+  double e = problem.Energy(x, eps, theta, &g, scratch);
+  VecX xNew, gNew, dir;
+  int iteration = 0;
+  for (; iteration < maxIterations; ++iteration)
+  {
+    if (!keepGoing())
+    {
+      break;
+    }
+    const double gNorm = g.lpNorm<Eigen::Infinity>();
+    if (gNorm < 1e-12)
+    {
+      break;
+    }
+    // Two-loop recursion.
+    dir = -g;
+    std::vector<double> alpha(sList.size());
+    for (int i = static_cast<int>(sList.size()) - 1; i >= 0; --i)
+    {
+      alpha[i] = rhoList[i] * sList[i].dot(dir);
+      dir -= alpha[i] * yList[i];
+    }
+    if (!sList.empty())
+    {
+      dir *= sList.back().dot(yList.back()) / yList.back().squaredNorm();
+    }
+    else
+    {
+      dir *= 1e-2 / std::max(gNorm, 1e-30);
+    }
+    for (size_t i = 0; i < sList.size(); ++i)
+    {
+      const double beta = rhoList[i] * yList[i].dot(dir);
+      dir += (alpha[i] - beta) * sList[i];
+    }
+    double slope = g.dot(dir);
+    if (!(slope < 0.0))
+    {
+      // Not a descent direction (bad curvature pairs): restart with steepest descent.
+      sList.clear();
+      yList.clear();
+      rhoList.clear();
+      dir = -g * (1e-2 / std::max(gNorm, 1e-30));
+      slope = g.dot(dir);
+    }
+    double step = 1.0;
+    double eNew = 0.0;
+    bool accepted = false;
+    for (int trial = 0; trial < 40; ++trial)
+    {
+      xNew = x + step * dir;
+      eNew = problem.Energy(xNew, eps, theta, &gNew, scratch);
+      if (eNew <= e + 1e-4 * step * slope)
+      {
+        accepted = true;
+        break;
+      }
+      step *= 0.5;
+    }
+    if (!accepted)
+    {
+      break;
+    }
+    VecX s = xNew - x;
+    VecX y = gNew - g;
+    const double sy = s.dot(y);
+    if (sy > 1e-16 * y.squaredNorm() && sy > 0.0)
+    {
+      sList.push_back(std::move(s));
+      yList.push_back(std::move(y));
+      rhoList.push_back(1.0 / sy);
+      if (static_cast<int>(sList.size()) > memory)
+      {
+        sList.pop_front();
+        yList.pop_front();
+        rhoList.pop_front();
+      }
+    }
+    const double decrease = e - eNew;
+    x.swap(xNew);
+    g.swap(gNew);
+    e = eNew;
+    if (decrease <= 1e-13 * std::abs(e))
+    {
+      ++iteration;
+      break;
+    }
+  }
+  return iteration;
+}
+
+uint64_t EdgeKey(int a, int b)
+{
+  if (a > b) std::swap(a, b);
+  return (static_cast<uint64_t>(a) << 32) | static_cast<uint64_t>(b);
+}
+
+// Vertices must be < 2^21 (only surface vertices get face keys).
+uint64_t FaceKey(int a, int b, int c)
+{
+  if (a > b) std::swap(a, b);
+  if (b > c) std::swap(b, c);
+  if (a > b) std::swap(a, b);
+  return (static_cast<uint64_t>(a) << 42) | (static_cast<uint64_t>(b) << 21) | static_cast<uint64_t>(c);
+}
+
+// Splits every interior edge, interior face and tet whose vertices all share one plane variable
+// (they would be flattened onto a chart plane or folded across it) by inserting midpoints,
+// face centroids and tet centroids; new points are interior and free. Within a tet the bad edge
+// with the smallest key is split first, so both tets of a shared face triangulate it alike and
+// the mesh stays conforming. Returns the number of inserted points.
+int SplitConstrainedSimplices(TetMesh& mesh, const std::array<std::vector<int>, 3>& setOf,
+  const std::unordered_set<uint64_t>& surfaceEdges, const std::unordered_set<uint64_t>& surfaceFaces)
+{
+  const int nsv = mesh.numberOfSurfacePoints;
+  auto shareSet = [&](std::initializer_list<int> vertices) {
+    for (int v : vertices)
+    {
+      if (v >= nsv)
+      {
+        return false;
+      }
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+      const int first = setOf[d][*vertices.begin()];
+      bool all = first >= 0;
+      for (int v : vertices)
+      {
+        all = all && setOf[d][v] == first;
+      }
+      if (all)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  static const int edges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+  static const int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+  std::unordered_map<uint64_t, int> inserted;
+  std::unordered_map<uint64_t, int> insertedFace;
+  const int before = mesh.NumberOfPoints();
+  std::vector<Tet> work = mesh.tets, next;
+  bool changed = true;
+  while (changed)
+  {
+    changed = false;
+    next.clear();
+    for (const Tet& tet : work)
+    {
+      int bestEdge = -1;
+      uint64_t bestKey = 0;
+      for (int e = 0; e < 6; ++e)
+      {
+        const int a = tet[edges[e][0]], b = tet[edges[e][1]];
+        const uint64_t key = EdgeKey(a, b);
+        if ((bestEdge < 0 || key < bestKey) && shareSet({ a, b }) && !surfaceEdges.count(key))
+        {
+          bestEdge = e;
+          bestKey = key;
+        }
+      }
+      if (bestEdge >= 0)
+      {
+        const int a = tet[edges[bestEdge][0]], b = tet[edges[bestEdge][1]];
+        auto it = inserted.find(bestKey);
+        if (it == inserted.end())
+        {
+          mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[b]));
+          it = inserted.emplace(bestKey, mesh.NumberOfPoints() - 1).first;
+        }
+        Tet t0 = tet, t1 = tet;
+        t0[edges[bestEdge][0]] = it->second;
+        t1[edges[bestEdge][1]] = it->second;
+        next.push_back(t0);
+        next.push_back(t1);
+        changed = true;
+        continue;
+      }
+      int badFace = -1;
+      for (int f = 0; f < 4 && badFace < 0; ++f)
+      {
+        const int a = tet[faces[f][0]], b = tet[faces[f][1]], c = tet[faces[f][2]];
+        if (shareSet({ a, b, c }) && !surfaceFaces.count(FaceKey(a, b, c)))
+        {
+          badFace = f;
+        }
+      }
+      if (badFace >= 0)
+      {
+        const int a = tet[faces[badFace][0]], b = tet[faces[badFace][1]], c = tet[faces[badFace][2]];
+        const uint64_t key = FaceKey(a, b, c);
+        auto it = insertedFace.find(key);
+        if (it == insertedFace.end())
+        {
+          mesh.points.push_back((mesh.points[a] + mesh.points[b] + mesh.points[c]) / 3.0);
+          it = insertedFace.emplace(key, mesh.NumberOfPoints() - 1).first;
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          Tet child = tet;
+          child[faces[badFace][k]] = it->second;
+          next.push_back(child);
+        }
+        changed = true;
+        continue;
+      }
+      if (shareSet({ tet[0], tet[1], tet[2], tet[3] }))
+      {
+        mesh.points.push_back(0.25 * (mesh.points[tet[0]] + mesh.points[tet[1]] + mesh.points[tet[2]] + mesh.points[tet[3]]));
+        for (int k = 0; k < 4; ++k)
+        {
+          Tet child = tet;
+          child[k] = mesh.NumberOfPoints() - 1;
+          next.push_back(child);
+        }
+        changed = true;
+        continue;
+      }
+      next.push_back(tet);
+    }
+    work.swap(next);
+  }
+  mesh.tets = work;
+  // Boundary faces keep their vertices; find their new owners.
+  std::unordered_map<uint64_t, int> owner;
+  owner.reserve(mesh.boundaryFaces.size());
+  for (size_t i = 0; i < mesh.boundaryFaces.size(); ++i)
+  {
+    const auto& f = mesh.boundaryFaces[i];
+    owner.emplace(FaceKey(f[0], f[1], f[2]), static_cast<int>(i));
+  }
+  for (int t = 0; t < mesh.NumberOfTets(); ++t)
+  {
+    const Tet& tet = mesh.tets[t];
+    for (const auto& f : faces)
+    {
+      if (tet[f[0]] < nsv && tet[f[1]] < nsv && tet[f[2]] < nsv)
+      {
+        const auto it = owner.find(FaceKey(tet[f[0]], tet[f[1]], tet[f[2]]));
+        if (it != owner.end())
+        {
+          mesh.boundaryFaceTet[it->second] = t;
+        }
+      }
+    }
+  }
+  return mesh.NumberOfPoints() - before;
+}
+
+std::string JoinIds(const std::vector<int>& ids, size_t limit = 12)
+{
+  std::ostringstream s;
+  for (size_t i = 0; i < ids.size() && i < limit; ++i)
+  {
+    s << (i ? ", " : "") << ids[i];
+  }
+  if (ids.size() > limit)
+  {
+    s << ", ...";
+  }
+  return s.str();
+}
+} // namespace
+
+bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int>& labels, const TetMesh& inputMesh,
+  PolycubeMapResult& result) const
+{
+  const auto start = std::chrono::steady_clock::now();
+  result = PolycubeMapResult();
+  auto finish = [&](bool ok, const std::string& message) {
+    result.ok = ok;
+    result.message = message;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return ok;
+  };
+  bool aborted = false;
+  auto report = [&](double fraction) {
+    if (!aborted && this->progress && !this->progress(std::min(1.0, std::max(0.0, fraction))))
+    {
+      aborted = true;
+    }
+    return !aborted;
+  };
+
+  // --- Input checks -------------------------------------------------------------------------
+  const int nt = surface.NumberOfTriangles();
+  const int nsv = surface.NumberOfPoints();
+  if (!surface.HasAdjacency())
+  {
+    return finish(false, "PolycubeDeformation: the surface adjacency is not built.");
+  }
+  if (static_cast<int>(labels.size()) != nt)
+  {
+    return finish(false, "PolycubeDeformation: " + std::to_string(labels.size()) + " labels for " +
+        std::to_string(nt) + " triangles.");
+  }
+  if (inputMesh.numberOfSurfacePoints != nsv || static_cast<int>(inputMesh.boundaryFaces.size()) != nt ||
+    inputMesh.NumberOfTets() == 0 || inputMesh.NumberOfPoints() < nsv)
+  {
+    return finish(false, "PolycubeDeformation: the tet mesh does not match the surface.");
+  }
+  for (int t = 0; t < nt; ++t)
+  {
+    if (!IsValidLabel(labels[t]))
+    {
+      return finish(false, "PolycubeDeformation: triangle " + std::to_string(t) + " has label " +
+          std::to_string(labels[t]) + " outside 0..5.");
+    }
+  }
+  for (const Tet& tet : inputMesh.tets)
+  {
+    for (int v : tet)
+    {
+      if (v < 0 || v >= inputMesh.NumberOfPoints())
+      {
+        return finish(false, "PolycubeDeformation: a tet has an out-of-range vertex.");
+      }
+    }
+  }
+  ComputeCharts(surface, labels, result.charts);
+  const ChartSet& charts = result.charts;
+  const int nc = charts.NumberOfCharts();
+  {
+    std::array<bool, 6> present{};
+    for (int c = 0; c < nc; ++c)
+    {
+      present[charts.chartLabel[c]] = true;
+    }
+    std::string missing;
+    for (int l = 0; l < 6; ++l)
+    {
+      if (!present[l])
+      {
+        missing += std::string(missing.empty() ? "" : " ") + LabelName(l);
+      }
+    }
+    if (!missing.empty())
+    {
+      return finish(false, "PolycubeDeformation: invalid labeling, no chart has label " + missing +
+          " (a polycube needs all six).");
+    }
+  }
+  // Opposite labels across an edge would fold the surface flat there; every chart must border
+  // charts of both other axes, or its polygon has edges in one direction only and collapses.
+  std::vector<std::array<bool, 3>> neighbourAxes(nc, std::array<bool, 3>{ false, false, false });
+  for (int t = 0; t < nt; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int n = surface.TriangleNeighbor(t, k);
+      if (n < 0)
+      {
+        return finish(false, "PolycubeDeformation: the surface is not closed and manifold (triangle " +
+            std::to_string(t) + ").");
+      }
+      if (labels[n] == OppositeLabel(labels[t]))
+      {
+        result.collapsedCharts = { charts.triangleChart[t], charts.triangleChart[n] };
+        return finish(false, "PolycubeDeformation: invalid labeling, charts " + std::to_string(result.collapsedCharts[0]) +
+            " (" + LabelName(labels[t]) + ") and " + std::to_string(result.collapsedCharts[1]) + " (" +
+            LabelName(labels[n]) + ") have opposite labels across an edge.");
+      }
+      neighbourAxes[charts.triangleChart[t]][LabelAxis(labels[n])] = true;
+    }
+  }
+  for (int c = 0; c < nc; ++c)
+  {
+    const int axis = LabelAxis(charts.chartLabel[c]);
+    if (!neighbourAxes[c][(axis + 1) % 3] || !neighbourAxes[c][(axis + 2) % 3])
+    {
+      result.collapsedCharts = { c };
+      return finish(false, "PolycubeDeformation: invalid labeling, chart " + std::to_string(c) + " (" +
+          LabelName(charts.chartLabel[c]) + ") does not border charts of both other axes, so it would collapse.");
+    }
+  }
+
+  // --- Plane sets: per axis, a disjoint-set over the surface vertices of that axis' charts ----
+  if (nsv >= (1 << 21))
+  {
+    return finish(false, "PolycubeDeformation: more than 2^21 surface points are not supported.");
+  }
+  std::array<std::vector<int>, 3> setOf;
+  for (int d = 0; d < 3; ++d)
+  {
+    std::vector<int> parent(nsv);
+    std::iota(parent.begin(), parent.end(), 0);
+    std::vector<char> used(nsv, 0);
+    for (int t = 0; t < nt; ++t)
+    {
+      if (LabelAxis(labels[t]) == d)
+      {
+        const Triangle& tri = surface.Tri(t);
+        const int r0 = FindRoot(parent, tri[0]);
+        const int r1 = FindRoot(parent, tri[1]);
+        const int r2 = FindRoot(parent, tri[2]);
+        parent[r1] = r0;
+        parent[r2] = r0;
+        used[tri[0]] = used[tri[1]] = used[tri[2]] = 1;
+      }
+    }
+    setOf[d].assign(nsv, -1);
+    for (int v = 0; v < nsv; ++v)
+    {
+      if (used[v])
+      {
+        setOf[d][v] = FindRoot(parent, v);
+      }
+    }
+  }
+  // A triangle whose three vertices share a plane of another axis than its own becomes a
+  // segment: the surface is too coarse along that chart boundary for this labeling.
+  {
+    std::vector<int> degenerate;
+    for (int t = 0; t < nt; ++t)
+    {
+      const Triangle& tri = surface.Tri(t);
+      for (int d = 0; d < 3; ++d)
+      {
+        if (setOf[d][tri[0]] >= 0 && setOf[d][tri[0]] == setOf[d][tri[1]] && setOf[d][tri[0]] == setOf[d][tri[2]] &&
+          d != LabelAxis(labels[t]))
+        {
+          degenerate.push_back(t);
+          break;
+        }
+      }
+    }
+    if (!degenerate.empty())
+    {
+      for (int t : degenerate)
+      {
+        result.collapsedCharts.push_back(charts.triangleChart[t]);
+      }
+      std::sort(result.collapsedCharts.begin(), result.collapsedCharts.end());
+      result.collapsedCharts.erase(std::unique(result.collapsedCharts.begin(), result.collapsedCharts.end()), result.collapsedCharts.end());
+      return finish(false, "PolycubeDeformation: " + std::to_string(degenerate.size()) +
+          " triangles (first " + std::to_string(degenerate[0]) + ") have all three vertices on one plane of another axis "
+          "and would degenerate; refine the surface along the chart boundaries. Charts: " + JoinIds(result.collapsedCharts) + ".");
+    }
+  }
+
+  // --- Refined tet mesh: no interior simplex may lie in one chart plane ------------------------
+  result.mesh = inputMesh;
+  {
+    std::unordered_set<uint64_t> surfaceEdges, surfaceFaces;
+    surfaceEdges.reserve(3 * nt);
+    surfaceFaces.reserve(2 * nt);
+    for (const Triangle& tri : surface.Triangles())
+    {
+      surfaceFaces.insert(FaceKey(tri[0], tri[1], tri[2]));
+      for (int k = 0; k < 3; ++k)
+      {
+        surfaceEdges.insert(EdgeKey(tri[k], tri[(k + 1) % 3]));
+      }
+    }
+    result.insertedPoints = SplitConstrainedSimplices(result.mesh, setOf, surfaceEdges, surfaceFaces);
+  }
+  const TetMesh& mesh = result.mesh;
+
+  // --- Variables: one per plane set and axis, one per free vertex and axis --------------------
+  Problem problem;
+  problem.threads = this->numberOfThreads;
+  problem.numberOfTets = mesh.NumberOfTets();
+  problem.numberOfPoints = mesh.NumberOfPoints();
+  problem.tets = mesh.tets;
+  const int np = problem.numberOfPoints;
+  problem.index.resize(np);
+  for (int d = 0, offset = 0; d < 3; ++d)
+  {
+    std::vector<int> rootVariable(nsv, -1);
+    int count = 0;
+    for (int v = 0; v < np; ++v)
+    {
+      if (v < nsv && setOf[d][v] >= 0)
+      {
+        const int r = setOf[d][v];
+        if (rootVariable[r] < 0)
+        {
+          rootVariable[r] = count++;
+        }
+        problem.index[v][d] = offset + rootVariable[r];
+      }
+      else
+      {
+        problem.index[v][d] = offset + count++;
+      }
+    }
+    problem.offset[d] = offset;
+    problem.count[d] = count;
+    problem.pinned[d] = problem.index[0][d];
+    offset += count;
+  }
+  const int nx = problem.offset[2] + problem.count[2];
+
+  // Reference geometry.
+  problem.gradients.resize(problem.numberOfTets);
+  problem.weights.resize(problem.numberOfTets);
+  double totalVolume = 0.0;
+  for (int t = 0; t < problem.numberOfTets; ++t)
+  {
+    const Tet& tet = mesh.tets[t];
+    Mat3 Dm;
+    for (int k = 0; k < 3; ++k)
+    {
+      Dm.col(k) = mesh.points[tet[k + 1]] - mesh.points[tet[0]];
+    }
+    const double vol = Dm.determinant() / 6.0;
+    if (!(vol > 0.0))
+    {
+      return finish(false, "PolycubeDeformation: tet " + std::to_string(t) + " of the input mesh is not positively oriented.");
+    }
+    const Mat3 inv = Dm.inverse();
+    Mat34 g;
+    for (int k = 0; k < 3; ++k)
+    {
+      g.col(k + 1) = inv.row(k).transpose();
+    }
+    g.col(0) = -(g.col(1) + g.col(2) + g.col(3));
+    problem.gradients[t] = g;
+    problem.weights[t] = vol;
+    totalVolume += vol;
+  }
+  for (double& w : problem.weights)
+  {
+    w /= totalVolume;
+  }
+
+  // Start: the mean original coordinate of every merged set.
+  VecX x = VecX::Zero(nx);
+  {
+    VecX members = VecX::Zero(nx);
+    for (int v = 0; v < np; ++v)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        x[problem.index[v][d]] += mesh.points[v][d];
+        members[problem.index[v][d]] += 1.0;
+      }
+    }
+    x = x.cwiseQuotient(members);
+  }
+
+  // --- ARAP ---------------------------------------------------------------------------------
+  // Per axis, the Laplacian on the non-pinned variables; reduced index = X index - offset,
+  // minus one above the pinned one.
+  std::array<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>, 3> solvers;
+  std::array<VecX, 3> pinnedColumn;
+  auto reduced = [&](int d, int xi) {
+    const int local = xi - problem.offset[d];
+    const int pin = problem.pinned[d] - problem.offset[d];
+    return local == pin ? -1 : (local > pin ? local - 1 : local);
+  };
+  for (int d = 0; d < 3; ++d)
+  {
+    const int n = problem.count[d] - 1;
+    pinnedColumn[d] = VecX::Zero(n);
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(16 * problem.numberOfTets);
+    for (int t = 0; t < problem.numberOfTets; ++t)
+    {
+      const Mat34& g = problem.gradients[t];
+      const Eigen::Matrix4d local = problem.weights[t] * (g.transpose() * g);
+      const Tet& tet = mesh.tets[t];
+      for (int a = 0; a < 4; ++a)
+      {
+        const int ra = reduced(d, problem.index[tet[a]][d]);
+        if (ra < 0)
+        {
+          continue;
+        }
+        for (int b = 0; b < 4; ++b)
+        {
+          const int rb = reduced(d, problem.index[tet[b]][d]);
+          if (rb < 0)
+          {
+            pinnedColumn[d][ra] += local(a, b);
+          }
+          else
+          {
+            triplets.emplace_back(ra, rb, local(a, b));
+          }
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> L(n, n);
+    L.setFromTriplets(triplets.begin(), triplets.end());
+    solvers[d].compute(L);
+    if (solvers[d].info() != Eigen::Success)
+    {
+      return finish(false, "PolycubeDeformation: the Laplacian of axis " + std::to_string(d) +
+          " could not be factorised (disconnected tet mesh?).");
+    }
+  }
+  if (!report(0.05))
+  {
+    result.aborted = true;
+    return finish(false, "PolycubeDeformation: aborted.");
+  }
+
+  std::vector<Mat3> rotations(problem.numberOfTets);
+  double previousEnergy = std::numeric_limits<double>::infinity();
+  for (int iteration = 0; iteration < this->maxArapIterations; ++iteration)
+  {
+    // Local step: the closest rotation to every tet's Jacobian.
+    std::vector<double> partial(problem.threads, 0.0);
+    ParallelFor(problem.numberOfTets, problem.threads, [&](int begin, int end, int thread) {
+      for (int t = begin; t < end; ++t)
+      {
+        const Mat3 J = problem.Jacobian(x, t);
+        Eigen::JacobiSVD<Mat3> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Mat3 U = svd.matrixU();
+        const Mat3 V = svd.matrixV();
+        if ((U * V.transpose()).determinant() < 0.0)
+        {
+          U.col(2) *= -1.0;
+        }
+        rotations[t] = U * V.transpose();
+        partial[thread] += problem.weights[t] * (J - rotations[t]).squaredNorm();
+      }
+    });
+    const double energy = std::accumulate(partial.begin(), partial.end(), 0.0);
+    result.arapIterations = iteration;
+    if (energy < 1e-24 || previousEnergy - energy < this->arapTolerance * previousEnergy)
+    {
+      break;
+    }
+    previousEnergy = energy;
+    // Global step: one solve per axis with the rotations as targets.
+    for (int d = 0; d < 3; ++d)
+    {
+      VecX rhs = -x[problem.pinned[d]] * pinnedColumn[d];
+      for (int t = 0; t < problem.numberOfTets; ++t)
+      {
+        const Eigen::Matrix<double, 1, 4> row = problem.weights[t] * rotations[t].row(d) * problem.gradients[t];
+        const Tet& tet = mesh.tets[t];
+        for (int k = 0; k < 4; ++k)
+        {
+          const int r = reduced(d, problem.index[tet[k]][d]);
+          if (r >= 0)
+          {
+            rhs[r] += row[k];
+          }
+        }
+      }
+      const VecX solution = solvers[d].solve(rhs);
+      for (int i = 0; i < problem.count[d]; ++i)
+      {
+        const int xi = problem.offset[d] + i;
+        const int r = reduced(d, xi);
+        if (r >= 0)
+        {
+          x[xi] = solution[r];
+        }
+      }
+    }
+    result.arapIterations = iteration + 1;
+    if (!report(0.05 + 0.25 * (iteration + 1) / std::max(1, this->maxArapIterations)))
+    {
+      break;
+    }
+  }
+
+  // --- Foldover-free refinement -----------------------------------------------------------
+  int inverted = 0;
+  double minDet = problem.MinDeterminant(x, &inverted);
+  if (!aborted && (inverted > 0 || minDet < this->minDeterminantTarget))
+  {
+    const double theta = this->volumeWeight;
+    double eps = std::sqrt(1e-10 + 0.04 * std::pow(std::min(minDet, 0.0), 2));
+    std::vector<VecX> scratch;
+    for (int outer = 0; outer < this->maxUntangleIterations && !aborted; ++outer)
+    {
+      const double before = problem.Energy(x, eps, theta, nullptr, scratch);
+      result.lbfgsIterations += MinimizeLbfgs(problem, x, eps, theta, this->maxLbfgsIterations, [&]() { return !aborted; });
+      const double after = problem.Energy(x, eps, theta, nullptr, scratch);
+      minDet = problem.MinDeterminant(x, &inverted);
+      result.untangleIterations = outer + 1;
+      report(0.3 + 0.7 * (outer + 1) / this->maxUntangleIterations);
+      const double sigma = std::max(1.0 - after / before, 0.1);
+      const double mu = (1.0 - sigma) * Chi(minDet, eps);
+      const bool stalled = std::abs(before - after) <= 1e-5 * std::abs(after);
+      if (minDet > std::max(0.0, this->minDeterminantTarget) && stalled)
+      {
+        break;
+      }
+      eps = minDet < mu ? 2.0 * std::sqrt(mu * (mu - minDet)) : 1e-10;
+    }
+  }
+  if (aborted)
+  {
+    result.aborted = true;
+  }
+
+  // --- Result -----------------------------------------------------------------------------
+  result.points.resize(np);
+  for (int v = 0; v < np; ++v)
+  {
+    const auto& id = problem.index[v];
+    result.points[v] = Eigen::Vector3d(x[id[0]], x[id[1]], x[id[2]]);
+  }
+  const int ntet = problem.numberOfTets;
+  result.tetDeterminant.resize(ntet);
+  result.tetConformal.resize(ntet);
+  result.tetStretch.resize(ntet);
+  const double inf = std::numeric_limits<double>::infinity();
+  ParallelFor(ntet, problem.threads, [&](int begin, int end, int) {
+    for (int t = begin; t < end; ++t)
+    {
+      const Mat3 J = problem.Jacobian(x, t);
+      const double det = J.determinant();
+      result.tetDeterminant[t] = det;
+      if (det > 0.0)
+      {
+        result.tetConformal[t] = J.squaredNorm() / (3.0 * std::cbrt(det * det));
+        const Eigen::Vector3d s = Eigen::JacobiSVD<Mat3>(J).singularValues();
+        result.tetStretch[t] = s[0] / s[2];
+      }
+      else
+      {
+        result.tetConformal[t] = inf;
+        result.tetStretch[t] = inf;
+      }
+    }
+  });
+  result.invertedTets = 0;
+  result.minDeterminant = inf;
+  result.maxDeterminant = -inf;
+  for (int t = 0; t < ntet; ++t)
+  {
+    const double det = result.tetDeterminant[t];
+    result.invertedTets += det <= 0.0 ? 1 : 0;
+    result.minDeterminant = std::min(result.minDeterminant, det);
+    result.maxDeterminant = std::max(result.maxDeterminant, det);
+    result.meanConformal += problem.weights[t] * result.tetConformal[t];
+    result.meanStretch += problem.weights[t] * result.tetStretch[t];
+    result.maxConformal = std::max(result.maxConformal, result.tetConformal[t]);
+    result.maxStretch = std::max(result.maxStretch, result.tetStretch[t]);
+  }
+
+  // Charts: plane values, planarity, areas, orientation of the boundary.
+  const double diagonal = surface.BoundingBoxDiagonal();
+  result.chartPlane.assign(nc, 0.0);
+  std::vector<double> low(nc, inf), high(nc, -inf), area(nc, 0.0), mappedArea(nc, 0.0);
+  result.flippedBoundaryTriangles = 0;
+  for (int t = 0; t < nt; ++t)
+  {
+    const int c = charts.triangleChart[t];
+    const int axis = LabelAxis(labels[t]);
+    const Triangle& tri = surface.Tri(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      low[c] = std::min(low[c], result.points[tri[k]][axis]);
+      high[c] = std::max(high[c], result.points[tri[k]][axis]);
+    }
+    const Eigen::Vector3d n = 0.5 * (result.points[tri[1]] - result.points[tri[0]]).cross(result.points[tri[2]] - result.points[tri[0]]);
+    area[c] += surface.TriangleArea(t);
+    mappedArea[c] += n.norm();
+    if (n[axis] * LabelSign(labels[t]) <= 0.0)
+    {
+      ++result.flippedBoundaryTriangles;
+    }
+  }
+  result.chartAreaRatio.assign(nc, 0.0);
+  result.planarityError = 0.0;
+  std::vector<int> collapsed;
+  for (int c = 0; c < nc; ++c)
+  {
+    result.chartPlane[c] = 0.5 * (low[c] + high[c]);
+    result.planarityError = std::max(result.planarityError, (high[c] - low[c]) / diagonal);
+    result.chartAreaRatio[c] = area[c] > 0.0 ? mappedArea[c] / area[c] : 0.0;
+    if (result.chartAreaRatio[c] < 1e-4)
+    {
+      collapsed.push_back(c);
+    }
+  }
+  if (result.invertedTets > 0)
+  {
+    // Charts touching an inverted or flat tet, most affected first.
+    std::vector<int> touches(nc, 0);
+    std::vector<int> lastTet(nc, -1);
+    for (int t = 0; t < ntet; ++t)
+    {
+      if (result.tetDeterminant[t] > 0.0)
+      {
+        continue;
+      }
+      for (int v : mesh.tets[t])
+      {
+        if (v >= nsv)
+        {
+          continue;
+        }
+        for (const int* f = surface.VertexTrianglesBegin(v); f != surface.VertexTrianglesEnd(v); ++f)
+        {
+          const int c = charts.triangleChart[*f];
+          if (lastTet[c] != t)
+          {
+            lastTet[c] = t;
+            ++touches[c];
+          }
+        }
+      }
+    }
+    std::vector<int> near;
+    for (int c = 0; c < nc; ++c)
+    {
+      if (touches[c] > 0 && std::find(collapsed.begin(), collapsed.end(), c) == collapsed.end())
+      {
+        near.push_back(c);
+      }
+    }
+    std::sort(near.begin(), near.end(), [&](int a, int b) { return touches[a] > touches[b]; });
+    collapsed.insert(collapsed.end(), near.begin(), near.end());
+  }
+  result.collapsedCharts = collapsed;
+
+  std::ostringstream summary;
+  if (result.aborted)
+  {
+    return finish(false, "PolycubeDeformation: aborted.");
+  }
+  if (result.invertedTets > 0 || result.flippedBoundaryTriangles > 0 || !collapsed.empty())
+  {
+    summary << "PolycubeDeformation: no valid map found: " << result.invertedTets << " inverted or flat tets, "
+            << result.flippedBoundaryTriangles << " boundary triangles facing against their label";
+    if (!collapsed.empty())
+    {
+      summary << "; collapsed or affected charts: " << JoinIds(collapsed);
+    }
+    summary << ".";
+    return finish(false, summary.str());
+  }
+  summary << "PolycubeDeformation: valid map, " << ntet << " tets, min det J " << result.minDeterminant
+          << ", mean/max stretch " << result.meanStretch << "/" << result.maxStretch << ".";
+  return finish(true, summary.str());
+}
+
+} // namespace polycube

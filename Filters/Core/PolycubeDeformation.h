@@ -1,0 +1,129 @@
+// PolycubeDeformation: volumetric polycube map of a labeled, tetrahedralised solid.
+//
+// Unknowns are the polycube positions u_i of every tet vertex. The planarity of every chart is
+// a hard constraint by variable sharing: per axis d, a disjoint-set merges the vertices of all
+// charts of axis d, so each chart's d-coordinate is one unknown (its plane value). The map is
+// computed in two phases:
+//  1. As-rigid-as-possible local/global iterations (per-tet best rotation by SVD; per axis one
+//     sparse solve with the cotangent tet Laplacian on the merged variables, factorised once).
+//  2. If any tet is inverted or flat: foldover-free refinement (Garanzha, Kaporin, Kudryavtseva,
+//     Protais, Ray, Sokolov 2021) minimising sum_t w_t ((1-theta) tr(J^T J)/chi(det J)^(2/3)
+//     + theta (det J^2 + 1)/chi(det J)), chi(D) = (D + sqrt(eps^2 + D^2))/2, by L-BFGS with a
+//     decreasing eps, until every det J > 0 and the energy stalls.
+// Every stage is bounded by iteration limits; the result reports what was reached.
+#pragma once
+
+#include "Charts.h"
+#include "TetMesh.h"
+#include "TriangleMesh.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+
+struct PolycubeMapResult
+{
+  /// True when the map is valid: no inverted or flat tet, no flipped boundary triangle, no
+  /// collapsed chart, not aborted.
+  bool ok = false;
+  /// Why ok is false (or a short summary when ok).
+  std::string message;
+  /// True when the progress callback asked to stop.
+  bool aborted = false;
+
+  /// The tet mesh the map is defined on: the input mesh with every interior edge, interior face
+  /// and tet whose vertices all lie on one chart plane split (such simplices would be flattened
+  /// onto the plane). Points 0 .. n-1 and tets' boundary faces are the input's; new points follow.
+  TetMesh mesh;
+  /// Number of points inserted by those splits.
+  int insertedPoints = 0;
+  /// Polycube position of every vertex of `mesh`.
+  std::vector<Eigen::Vector3d> points;
+  /// Per tet: det J of the map (polycube volume / original volume).
+  std::vector<double> tetDeterminant;
+  /// Per tet: conformal distortion tr(J^T J) / (3 det J^(2/3)) (1 for a similarity, +inf when
+  /// det J <= 0).
+  std::vector<double> tetConformal;
+  /// Per tet: sigma_max / sigma_min of J (1 for a similarity, +inf when det J <= 0).
+  std::vector<double> tetStretch;
+
+  int invertedTets = 0;              ///< tets with det J <= 0
+  int flippedBoundaryTriangles = 0;  ///< boundary triangles whose polycube normal opposes the label
+  double minDeterminant = 0.0;
+  double maxDeterminant = 0.0;
+  double meanConformal = 0.0, maxConformal = 0.0;
+  double meanStretch = 0.0, maxStretch = 0.0;
+  /// Max over charts of the spread of the chart's fixed coordinate, over the input bbox diagonal.
+  double planarityError = 0.0;
+
+  /// The charts of the labeling (ids used below and in messages).
+  ChartSet charts;
+  /// Plane value (coordinate along its label's axis) of every chart.
+  std::vector<double> chartPlane;
+  /// Polycube area / original area of every chart.
+  std::vector<double> chartAreaRatio;
+  /// Charts found collapsed or next to inverted tets when ok is false.
+  std::vector<int> collapsedCharts;
+
+  int arapIterations = 0;
+  int untangleIterations = 0;  ///< outer (eps) iterations of the refinement
+  int lbfgsIterations = 0;     ///< total L-BFGS iterations of the refinement
+  double seconds = 0.0;
+};
+
+class PolycubeDeformation
+{
+public:
+  /// Maximum ARAP local/global iterations.
+  void SetMaxArapIterations(int n) { this->maxArapIterations = n; }
+  int GetMaxArapIterations() const { return this->maxArapIterations; }
+
+  /// ARAP stops when the relative energy decrease is below this.
+  void SetArapTolerance(double tol) { this->arapTolerance = tol; }
+  double GetArapTolerance() const { return this->arapTolerance; }
+
+  /// Maximum outer (eps update) iterations of the foldover-free refinement.
+  void SetMaxUntangleIterations(int n) { this->maxUntangleIterations = n; }
+  int GetMaxUntangleIterations() const { return this->maxUntangleIterations; }
+
+  /// Maximum L-BFGS iterations per outer refinement iteration.
+  void SetMaxLbfgsIterations(int n) { this->maxLbfgsIterations = n; }
+  int GetMaxLbfgsIterations() const { return this->maxLbfgsIterations; }
+
+  /// Weight theta of the volume term of the refinement energy (0..1).
+  void SetVolumeWeight(double theta) { this->volumeWeight = theta; }
+  double GetVolumeWeight() const { return this->volumeWeight; }
+
+  /// Also refine when ARAP already gives det J > 0 everywhere, but some det J is below this
+  /// (0: refine only when something is inverted or flat).
+  void SetMinDeterminantTarget(double d) { this->minDeterminantTarget = d; }
+  double GetMinDeterminantTarget() const { return this->minDeterminantTarget; }
+
+  /// Worker threads for the per-tet loops (1 or more).
+  void SetNumberOfThreads(int n) { this->numberOfThreads = n < 1 ? 1 : n; }
+  int GetNumberOfThreads() const { return this->numberOfThreads; }
+
+  /// Called with the progress in [0,1]; returning false aborts (result.aborted, ok = false).
+  void SetProgressCallback(std::function<bool(double)> callback) { this->progress = std::move(callback); }
+
+  /// Maps the solid (see PolycubeMapResult::mesh for the refined tet mesh). `surface` is the closed, outward triangle surface (adjacency built) that
+  /// `tets` was made from (TetMesh::numberOfSurfacePoints == surface points, one boundary face per
+  /// triangle); `labels` has one label 0..5 per triangle. Returns result.ok.
+  bool Map(const TriangleMesh& surface, const std::vector<int>& labels, const TetMesh& tets,
+    PolycubeMapResult& result) const;
+
+private:
+  int maxArapIterations = 50;
+  double arapTolerance = 1e-5;
+  int maxUntangleIterations = 40;
+  int maxLbfgsIterations = 300;
+  double volumeWeight = 0.5;
+  double minDeterminantTarget = 0.0;
+  int numberOfThreads = 2;
+  std::function<bool(double)> progress;
+};
+
+} // namespace polycube
