@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry> // cross products are used with Vec3 throughout
 
 #include <array>
 #include <cstdint>

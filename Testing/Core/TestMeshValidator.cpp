@@ -1,0 +1,179 @@
+#include "MeshValidator.h"
+#include "TestMeshIO.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace polycube;
+
+namespace
+{
+TriangleMesh Load(const std::string& name)
+{
+  TriangleMesh mesh;
+  EXPECT_TRUE(polycube::testing::ReadMesh(std::string(POLYCUBE_DATA_DIR) + "/" + name, mesh)) << name;
+  return mesh;
+}
+
+// Octahedron, outward.
+TriangleMesh Octahedron(double scale = 1.0)
+{
+  std::vector<Vec3> p = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+  for (Vec3& x : p)
+  {
+    x *= scale;
+  }
+  std::vector<Triangle> t = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 }, { 1, 2, 5 },
+    { 3, 1, 5 }, { 0, 3, 5 } };
+  return TriangleMesh(p, t);
+}
+
+bool Mentions(const ValidationReport& r, const std::string& text)
+{
+  return r.ErrorSummary().find(text) != std::string::npos;
+}
+} // namespace
+
+TEST(MeshValidator, RealModelsAreValidWithTheirGenus)
+{
+  const std::pair<const char*, int> models[] = { { "fandisk.obj", 0 }, { "rocker-arm.obj", 1 }, { "spot.obj", 0 },
+    { "mambo_B0.obj", 0 }, { "coarse_bracket.stl", 0 } };
+  for (const auto& [name, genus] : models)
+  {
+    TriangleMesh mesh = Load(name);
+    ValidationReport r = MeshValidator().CheckAndOrient(mesh);
+    EXPECT_TRUE(r.IsValid()) << name << ": " << r.ErrorSummary();
+    EXPECT_EQ(r.genus, genus) << name;
+    EXPECT_GT(mesh.SignedVolume(), 0) << name;
+  }
+}
+
+TEST(MeshValidator, SharedDefectiveModels)
+{
+  {
+    ValidationReport r = MeshValidator().Check(Load("bad/woody_open.obj"));
+    EXPECT_EQ(r.boundaryEdges, 119);
+    EXPECT_TRUE(Mentions(r, "open surface: 119 boundary edges")) << r.ErrorSummary();
+  }
+  {
+    ValidationReport r = MeshValidator().Check(Load("bad/suzanne_nonmanifold_open.obj"));
+    EXPECT_EQ(r.boundaryEdges, 42);
+    EXPECT_EQ(r.nonManifoldEdges, 1);
+    EXPECT_EQ(r.components, 3);
+    EXPECT_TRUE(Mentions(r, "1 non-manifold edge")) << r.ErrorSummary();
+    EXPECT_TRUE(Mentions(r, "3 connected components")) << r.ErrorSummary();
+  }
+  {
+    ValidationReport r = MeshValidator().Check(Load("bad/cow_pinched_vertex.obj"));
+    EXPECT_EQ(r.boundaryEdges, 0);
+    EXPECT_EQ(r.nonManifoldVertices, 1);
+    EXPECT_TRUE(Mentions(r, "1 non-manifold (pinched) vertex")) << r.ErrorSummary();
+  }
+}
+
+TEST(MeshValidator, EmptyAndBadIndices)
+{
+  EXPECT_TRUE(Mentions(MeshValidator().Check(TriangleMesh()), "empty mesh"));
+  TriangleMesh bad({ { 0, 0, 0 } }, { { 0, 1, 2 } });
+  ValidationReport r = MeshValidator().Check(bad);
+  EXPECT_EQ(r.invalidIndices, 2);
+  EXPECT_FALSE(r.IsValid());
+}
+
+TEST(MeshValidator, NonFiniteDegenerateDuplicate)
+{
+  {
+    TriangleMesh mesh = Octahedron();
+    std::vector<Vec3> p = mesh.Points();
+    p[4].x() = std::numeric_limits<double>::quiet_NaN();
+    p[5].y() = std::numeric_limits<double>::infinity();
+    ValidationReport r = MeshValidator().Check(TriangleMesh(p, mesh.Triangles()));
+    EXPECT_EQ(r.nonFinitePoints, 2);
+    EXPECT_TRUE(Mentions(r, "2 points have a NaN or infinite coordinate"));
+  }
+  {
+    TriangleMesh mesh = Octahedron();
+    std::vector<Vec3> p = mesh.Points();
+    p[4] = Vec3(0.5, 0.5, 0); // triangle (0,2,4) collapses onto a segment
+    ValidationReport r = MeshValidator().Check(TriangleMesh(p, mesh.Triangles()));
+    EXPECT_GE(r.degenerateTriangles, 1);
+    EXPECT_TRUE(Mentions(r, "degenerate triangle"));
+  }
+  {
+    TriangleMesh mesh = Octahedron();
+    std::vector<Triangle> t = mesh.Triangles();
+    t.push_back(t[0]);
+    ValidationReport r = MeshValidator().Check(TriangleMesh(mesh.Points(), t));
+    EXPECT_EQ(r.duplicateTriangles, 1);
+    EXPECT_TRUE(Mentions(r, "1 duplicate triangle"));
+  }
+}
+
+TEST(MeshValidator, ScaleFree)
+{
+  for (double scale : { 1e-12, 1.0, 1e12 })
+  {
+    TriangleMesh mesh = Octahedron(scale);
+    ValidationReport r = MeshValidator().CheckAndOrient(mesh);
+    EXPECT_TRUE(r.IsValid()) << scale << ": " << r.ErrorSummary();
+    EXPECT_EQ(r.genus, 0);
+  }
+}
+
+TEST(MeshValidator, InwardSurfaceIsFlippedWithWarning)
+{
+  TriangleMesh mesh = Octahedron();
+  mesh.FlipOrientation();
+  EXPECT_FALSE(MeshValidator().Check(mesh).IsValid());
+  ValidationReport r = MeshValidator().CheckAndOrient(mesh);
+  EXPECT_TRUE(r.IsValid());
+  EXPECT_TRUE(r.flippedInward);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_GT(mesh.SignedVolume(), 0);
+}
+
+TEST(MeshValidator, InconsistentOrientationIsRepaired)
+{
+  TriangleMesh mesh = Octahedron();
+  std::vector<Triangle> t = mesh.Triangles();
+  std::swap(t[3][1], t[3][2]);
+  std::swap(t[6][1], t[6][2]);
+  TriangleMesh broken(mesh.Points(), t);
+  ValidationReport check = MeshValidator().Check(broken);
+  EXPECT_EQ(check.inconsistentEdges, 6);
+  EXPECT_FALSE(check.IsValid());
+  ValidationReport r = MeshValidator().CheckAndOrient(broken);
+  EXPECT_TRUE(r.IsValid()) << r.ErrorSummary();
+  EXPECT_TRUE(r.reorientedConsistently);
+  EXPECT_NEAR(broken.SignedVolume(), Octahedron().SignedVolume(), 1e-12);
+  EXPECT_EQ(MeshValidator().Check(broken).inconsistentEdges, 0);
+}
+
+TEST(MeshValidator, TwoComponents)
+{
+  TriangleMesh a = Octahedron();
+  std::vector<Vec3> p = a.Points();
+  std::vector<Triangle> t = a.Triangles();
+  for (const Vec3& x : a.Points())
+  {
+    p.push_back(x + Vec3(5, 0, 0));
+  }
+  for (const Triangle& tri : a.Triangles())
+  {
+    t.push_back({ tri[0] + 6, tri[1] + 6, tri[2] + 6 });
+  }
+  ValidationReport r = MeshValidator().Check(TriangleMesh(p, t));
+  EXPECT_EQ(r.components, 2);
+  EXPECT_TRUE(Mentions(r, "2 connected components"));
+}
+
+TEST(MeshValidator, CheckLeavesInputUntouched)
+{
+  TriangleMesh mesh = Octahedron();
+  mesh.FlipOrientation();
+  const std::vector<Triangle> before = mesh.Triangles();
+  MeshValidator().Check(mesh);
+  EXPECT_EQ(mesh.Triangles(), before);
+}
