@@ -1,0 +1,46 @@
+// Helpers of the `polycube` tool: argument parsing and surface/volume file input and output
+// with VTK's readers and writers.
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkDataObject;
+class vtkPolyData;
+
+namespace polycube_cli
+{
+
+/// Positional arguments and --key value / --flag options of one subcommand.
+struct Arguments
+{
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> options; // "--seed" -> "3"; flags map to "1"
+
+  bool Has(const std::string& key) const { return this->options.count(key) > 0; }
+  std::string Get(const std::string& key, const std::string& fallback = "") const;
+  /// Parses a number; on a malformed value prints an error and sets `ok` to false.
+  double GetNumber(const std::string& key, double fallback, bool& ok) const;
+};
+
+/// Splits argv[first..] into positional arguments and options. `flags` lists the options that
+/// take no value. Returns false (after printing why) on an unknown option or a missing value.
+bool Parse(int argc, char** argv, int first, const std::vector<std::string>& valueOptions,
+  const std::vector<std::string>& flags, Arguments& out);
+
+/// Reads OBJ, STL, PLY, VTP or legacy VTK by extension. Returns null after printing an error.
+vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path);
+
+/// Writes .vtp, .vtu, .vtk (legacy), .stl, .obj or .ply by extension. Returns false after
+/// printing an error.
+bool WriteData(vtkDataObject* data, const std::string& path);
+
+/// Runs `algorithm`, capturing its VTK error and warning messages; errors are printed to stderr
+/// prefixed by "polycube: error: ". Returns false when the algorithm failed.
+bool RunFilter(vtkAlgorithm* algorithm, int port = 0);
+
+} // namespace polycube_cli

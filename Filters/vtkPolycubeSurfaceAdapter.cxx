@@ -1,0 +1,186 @@
+#include "vtkPolycubeSurfaceAdapter.h"
+
+#include "Labels.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <cmath>
+
+void vtkPolycubeSurfaceAdapter::Convert(vtkPolyData* input, polycube::TriangleMesh& mesh, int& nonTriangleCells)
+{
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  std::vector<polycube::Vec3> points(static_cast<size_t>(numberOfPoints));
+  for (vtkIdType i = 0; i < numberOfPoints; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    points[i] = polycube::Vec3(p[0], p[1], p[2]);
+  }
+  nonTriangleCells = static_cast<int>(input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips());
+  std::vector<polycube::Triangle> triangles;
+  if (vtkCellArray* polys = input->GetPolys())
+  {
+    triangles.reserve(static_cast<size_t>(polys->GetNumberOfCells()));
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+    {
+      // Polygons are fan-split so that the validator can still report the other defects of
+      // the surface; the caller rejects them anyway.
+      for (vtkIdType k = 1; k + 1 < npts; ++k)
+      {
+        triangles.push_back({ static_cast<int>(pts[0]), static_cast<int>(pts[k]), static_cast<int>(pts[k + 1]) });
+      }
+      nonTriangleCells += npts != 3;
+    }
+  }
+  mesh.SetGeometry(std::move(points), std::move(triangles));
+}
+
+bool vtkPolycubeSurfaceAdapter::PrepareSurface(vtkPolyData* input, polycube::TriangleMesh& mesh,
+  polycube::ValidationReport& report, std::string& error)
+{
+  if (!input)
+  {
+    error = "no input surface";
+    return false;
+  }
+  int nonTriangleCells = 0;
+  Convert(input, mesh, nonTriangleCells);
+  report = polycube::MeshValidator().CheckAndOrient(mesh);
+  if (nonTriangleCells > 0)
+  {
+    report.nonTriangleCells = nonTriangleCells;
+    report.errors.insert(report.errors.begin(),
+      std::to_string(nonTriangleCells) + " non-triangle cell" + (nonTriangleCells == 1 ? "" : "s") +
+        " (vertices, lines, strips, quads or polygons): triangulate the surface first");
+  }
+  if (!report.IsValid())
+  {
+    error = "invalid surface: " + report.ErrorSummary();
+    return false;
+  }
+  return true;
+}
+
+bool vtkPolycubeSurfaceAdapter::ReadLabels(vtkPolyData* input, const char* arrayName, std::vector<int>& labels,
+  std::string& error)
+{
+  vtkDataArray* array = input->GetCellData()->GetArray(arrayName);
+  if (!array)
+  {
+    error = std::string("no cell array '") + arrayName + "': label the surface first (Polycube Initial Labeling)";
+    return false;
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    error = std::string("cell array '") + arrayName + "' has " + std::to_string(array->GetNumberOfComponents()) +
+      " components (expected 1)";
+    return false;
+  }
+  const vtkIdType n = array->GetNumberOfTuples();
+  if (n != input->GetNumberOfCells())
+  {
+    error = std::string("cell array '") + arrayName + "' has " + std::to_string(n) + " values for " +
+      std::to_string(input->GetNumberOfCells()) + " cells";
+    return false;
+  }
+  labels.resize(static_cast<size_t>(n));
+  int fractional = 0, outOfRange = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double value = array->GetTuple1(i);
+    if (!(value == std::floor(value)))
+    {
+      ++fractional;
+      labels[i] = -1;
+    }
+    else if (!polycube::IsValidLabel(static_cast<int>(value)) || std::abs(value) > 1e9)
+    {
+      ++outOfRange;
+      labels[i] = -1;
+    }
+    else
+    {
+      labels[i] = static_cast<int>(value);
+    }
+  }
+  if (fractional + outOfRange > 0)
+  {
+    error = std::string("invalid labeling in '") + arrayName + "': ";
+    if (fractional > 0)
+    {
+      error += std::to_string(fractional) + " non-integer value" + (fractional == 1 ? "" : "s");
+    }
+    if (outOfRange > 0)
+    {
+      error += std::string(fractional > 0 ? ", " : "") + std::to_string(outOfRange) + " value" +
+        (outOfRange == 1 ? "" : "s") + " outside 0..5";
+    }
+    return false;
+  }
+  return true;
+}
+
+void vtkPolycubeSurfaceAdapter::CopySurface(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented,
+  vtkPolyData* output)
+{
+  output->ShallowCopy(input);
+  if (!reoriented)
+  {
+    return;
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(mesh.NumberOfTriangles(), 3 * mesh.NumberOfTriangles());
+  for (const polycube::Triangle& t : mesh.Triangles())
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  output->SetPolys(polys);
+}
+
+vtkSmartPointer<vtkIntArray> vtkPolycubeSurfaceAdapter::MakeIntArray(const char* name, const std::vector<int>& values)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
+}
+
+void vtkPolycubeSurfaceAdapter::SetField(vtkFieldData* fields, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fields->RemoveArray(name);
+  fields->AddArray(array);
+}
+
+void vtkPolycubeSurfaceAdapter::SetField(vtkFieldData* fields, const char* name, int value)
+{
+  vtkNew<vtkIntArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fields->RemoveArray(name);
+  fields->AddArray(array);
+}
+
+void vtkPolycubeSurfaceAdapter::SetField(vtkFieldData* fields, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fields->RemoveArray(name);
+  fields->AddArray(array);
+}

@@ -1,0 +1,53 @@
+// vtkPolycubeSurfaceAdapter: conversions between vtkPolyData and the VTK-free core, shared by
+// every Polycube filter so that all of them check their input and name its defects alike.
+// Private to the module (not installed).
+#ifndef vtkPolycubeSurfaceAdapter_h
+#define vtkPolycubeSurfaceAdapter_h
+
+#include "MeshValidator.h"
+#include "TriangleMesh.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkFieldData;
+class vtkIntArray;
+class vtkPolyData;
+
+class vtkPolycubeSurfaceAdapter
+{
+public:
+  /// Copies the triangles of `input` into `mesh`. Vertices, lines, strips and polygons that are
+  /// not triangles are counted in `nonTriangleCells`; polygons are fan-split into the mesh so
+  /// that the rest of the surface can still be checked.
+  static void Convert(vtkPolyData* input, polycube::TriangleMesh& mesh, int& nonTriangleCells);
+
+  /// Converts and validates `input` as a closed, connected, manifold, finite triangle surface,
+  /// and orients it consistently outward (reported as warnings in `report`). Returns false with
+  /// a message naming every defect and its count.
+  static bool PrepareSurface(vtkPolyData* input, polycube::TriangleMesh& mesh,
+    polycube::ValidationReport& report, std::string& error);
+
+  /// Reads one integer label per triangle from cell array `arrayName` and checks that it exists,
+  /// has one component, holds whole numbers, and that every value is a label 0..5.
+  static bool ReadLabels(vtkPolyData* input, const char* arrayName, std::vector<int>& labels,
+    std::string& error);
+
+  /// Makes `output` a copy of `input` sharing its arrays; when the core reoriented triangles, the
+  /// polygons are replaced by the mesh's (same cell order, so cell data stays aligned).
+  static void CopySurface(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented,
+    vtkPolyData* output);
+
+  /// A named int array with one value per element.
+  static vtkSmartPointer<vtkIntArray> MakeIntArray(const char* name, const std::vector<int>& values);
+
+  /// Adds (or replaces) a one-value field array.
+  static void SetField(vtkFieldData* fields, const char* name, double value);
+  static void SetField(vtkFieldData* fields, const char* name, int value);
+  static void SetField(vtkFieldData* fields, const char* name, const std::string& value);
+};
+
+#endif

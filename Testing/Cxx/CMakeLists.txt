@@ -1,0 +1,42 @@
+# C++ tests of the VTK filters (GoogleTest; each test case becomes a ctest test).
+include(GoogleTest)
+file(GLOB POLYCUBE_FILTER_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Test*.cxx")
+foreach(test_source IN LISTS POLYCUBE_FILTER_TESTS)
+  get_filename_component(test_name "${test_source}" NAME_WE)
+  add_executable(Filters${test_name} "${test_source}" FilterTestUtilities.h)
+  target_link_libraries(Filters${test_name} PRIVATE
+    Polycube::PolycubeFilters PolycubeCore PolycubeTestGenerator
+    VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOXML VTK::FiltersCore
+    GTest::gtest GTest::gtest_main)
+  target_include_directories(Filters${test_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(Filters${test_name} PRIVATE POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}")
+  vtk_module_autoinit(TARGETS Filters${test_name} MODULES Polycube::PolycubeFilters VTK::IOGeometry VTK::IOXML)
+  gtest_discover_tests(Filters${test_name} TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS filters)
+endforeach()
+
+# The command-line tool on good and bad input: exit status and message.
+set(cli "$<TARGET_FILE:polycube>")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/cli")
+file(MAKE_DIRECTORY "${out}")
+add_test(NAME CLI.LabelFandisk
+  COMMAND ${cli} label "${POLYCUBE_DATA_DIR}/fandisk.obj" -o "${out}/fandisk_labeled.vtp")
+set_tests_properties(CLI.LabelFandisk PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "labeled 12946 triangles")
+foreach(case IN ITEMS
+    "woody_open|open surface: 119 boundary edges"
+    "suzanne_nonmanifold_open|1 non-manifold edge"
+    "cow_pinched_vertex|1 non-manifold \\(pinched\\) vertex")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 model)
+  list(GET parts 1 message)
+  add_test(NAME CLI.Rejects.${model}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=label;${POLYCUBE_DATA_DIR}/bad/${model}.obj;-o;${out}/${model}.vtp"
+      "-DEXPECT=${message}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+  set_tests_properties(CLI.Rejects.${model} PROPERTIES LABELS cli)
+endforeach()
+add_test(NAME CLI.RejectsMissingFile
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=label;${out}/no_such_file.obj;-o;${out}/x.vtp"
+    "-DEXPECT=cannot open" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+add_test(NAME CLI.RejectsBadOption
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=label;${POLYCUBE_DATA_DIR}/fandisk.obj;-o;${out}/x.vtp;--fidelity;abc"
+    "-DEXPECT=--fidelity expects a number" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+set_tests_properties(CLI.RejectsMissingFile CLI.RejectsBadOption PROPERTIES LABELS cli)
