@@ -158,7 +158,33 @@ ValidationReport MeshValidator::Run(TriangleMesh& mesh, bool repair) const
   }
   if (r.boundaryEdges > 0)
   {
-    r.errors.push_back("open surface: " + Count(r.boundaryEdges, "boundary edge", "boundary edges"));
+    // Readers that split vertices along texture seams (OBJ) leave coincident points behind:
+    // say so, since merging them is the fix.
+    std::vector<int> order;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (used[v])
+      {
+        order.push_back(v);
+      }
+    }
+    auto less = [&mesh](int a, int b) {
+      const Vec3& p = mesh.Point(a);
+      const Vec3& q = mesh.Point(b);
+      return p.x() != q.x() ? p.x() < q.x() : (p.y() != q.y() ? p.y() < q.y() : p.z() < q.z());
+    };
+    std::sort(order.begin(), order.end(), less);
+    for (size_t i = 1; i < order.size(); ++i)
+    {
+      r.coincidentPoints += mesh.Point(order[i]) == mesh.Point(order[i - 1]);
+    }
+    std::string message = "open surface: " + Count(r.boundaryEdges, "boundary edge", "boundary edges");
+    if (r.coincidentPoints > 0)
+    {
+      message += " (" + Count(r.coincidentPoints, "point coincides", "points coincide") +
+        " with another: merge coincident points, e.g. with ParaView's Clean filter, if the surface is closed)";
+    }
+    r.errors.push_back(message);
   }
   if (r.nonManifoldEdges > 0)
   {

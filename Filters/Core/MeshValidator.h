@@ -23,6 +23,7 @@ struct ValidationReport
   int degenerateTriangles = 0;   // repeated vertex or (near) zero area relative to its edges
   int duplicateTriangles = 0;    // the same three vertices more than once
   int boundaryEdges = 0;         // edges of one triangle: the surface is open
+  int coincidentPoints = 0;      // used points at exactly the position of another used point
   int nonManifoldEdges = 0;      // edges of three or more triangles
   int nonManifoldVertices = 0;   // pinched vertices: their triangles form several fans
   int components = 0;            // edge-connected components

@@ -177,3 +177,18 @@ TEST(MeshValidator, CheckLeavesInputUntouched)
   MeshValidator().Check(mesh);
   EXPECT_EQ(mesh.Triangles(), before);
 }
+
+TEST(MeshValidator, SplitSeamIsExplained)
+{
+  // Two triangles of the octahedron use a copy of the apex: the surface opens along a seam.
+  TriangleMesh mesh = Octahedron();
+  std::vector<Vec3> p = mesh.Points();
+  p.push_back(p[4]);
+  std::vector<Triangle> t = mesh.Triangles();
+  t[0][2] = 6;
+  t[1][2] = 6;
+  ValidationReport r = MeshValidator().Check(TriangleMesh(p, t));
+  EXPECT_EQ(r.boundaryEdges, 4);
+  EXPECT_EQ(r.coincidentPoints, 1);
+  EXPECT_TRUE(Mentions(r, "1 point coincides with another: merge coincident points")) << r.ErrorSummary();
+}
