@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <set>
 #include <string>
@@ -450,9 +452,18 @@ TEST(PolycubeGenerator, SixConnectedV6)
     }
     EXPECT_EQ(passages, 6);
     EXPECT_EQ(t.genus, 0);
-    // 10 V3 (the tips of the three arms and the back corner), V5 at the three re-entrant
-    // edge ends: 10 - 0 - 2 = 8 once the V6 is counted.
-    EXPECT_EQ(t.nV3 - t.nV5 - 2 * t.nV6, 8);
+    // 13 V3 (four at each arm's tip, and the corner at the origin), three V5 at the inner ends
+    // of the re-entrant edges (1,1,0), (1,0,1), (0,1,1): 13 - 3 - 2 = 8. Charts: three L-shaped
+    // back faces, three tips, two sides per arm.
+    EXPECT_EQ(t.nV3, 13);
+    EXPECT_EQ(t.nV5, 3);
+    EXPECT_EQ(t.numberOfCharts, 12);
+    for (const Vec3& p : { Vec3(1, 1, 0), Vec3(1, 0, 1), Vec3(0, 1, 1) })
+    {
+      const int w = MeshVertexAt(pc, p);
+      ASSERT_GE(w, 0);
+      EXPECT_EQ(t.cornerType[w], 5);
+    }
   }
 }
 
@@ -477,6 +488,10 @@ TEST(PolycubeGenerator, FourConnectedV6)
     }
   }
   EXPECT_EQ(ts, std::multiset<int>({ 1, 1, 2, 2 }));
+  // Regression values (they satisfy 12 - 2 - 2 = 8).
+  EXPECT_EQ(t.nV3, 12);
+  EXPECT_EQ(t.nV5, 2);
+  EXPECT_EQ(t.numberOfCharts, 10);
 }
 
 TEST(PolycubeGenerator, SubdivisionKeepsTruth)
@@ -550,6 +565,39 @@ TEST(PolycubeGenerator, RandomUnionsSatisfyIdentities)
   EXPECT_GE(withV6, 5);
   std::cout << "random unions: " << manifold << " of 200 manifold, " << withV6 << " with V6, " << withGenus
             << " with genus > 0, " << withHoles << " with inner loops\n";
+}
+
+TEST(PolycubeGenerator, TunnelledBlocksSatisfyIdentities)
+{
+  int manifold = 0, withGenus = 0, withHoles = 0, withV6 = 0, maxGenus = 0;
+  for (unsigned seed = 0; seed < 200; ++seed)
+  {
+    const std::vector<Voxel> voxels =
+      polycube::testing::RandomTunnelledBlock(seed, 6, 1 + static_cast<int>(seed % 4), static_cast<int>(seed % 5));
+    ExactPolycube pc;
+    std::string reason;
+    if (!MakeVoxelPolycube(voxels, 1, pc, &reason))
+    {
+      EXPECT_EQ(reason.find("internal"), std::string::npos) << "seed " << seed << ": " << reason;
+      continue;
+    }
+    ++manifold;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    EXPECT_TRUE(MeshIsExact(pc, voxels.size(), 1));
+    EXPECT_TRUE(TruthIsConsistent(pc));
+    withGenus += pc.truth.genus > 0;
+    maxGenus = std::max(maxGenus, pc.truth.genus);
+    withV6 += pc.truth.nV6 > 0;
+    withHoles += CountLoops(pc.truth, [](const LoopTruth& l) { return l.delta < 0; }) > 0;
+  }
+  EXPECT_GE(manifold, 100);
+  EXPECT_GE(withGenus, 50);
+  EXPECT_GE(maxGenus, 3);
+  EXPECT_GE(withHoles, 50);
+  EXPECT_GE(withV6, 20);
+  std::cout << "tunnelled blocks: " << manifold << " of 200 manifold, " << withGenus << " with genus > 0 (max "
+            << maxGenus << "), " << withHoles << " with inner loops, " << withV6 << " with V6\n";
+  EXPECT_EQ(polycube::testing::RandomTunnelledBlock(3, 5, 2, 2), polycube::testing::RandomTunnelledBlock(3, 5, 2, 2));
 }
 
 TEST(PolycubeGenerator, RandomVoxelUnionIsDeterministicAndFaceConnected)

@@ -552,6 +552,78 @@ std::vector<Voxel> RandomVoxelUnion(unsigned seed, int voxelCount, int extent)
   return voxels;
 }
 
+std::vector<Voxel> RandomTunnelledBlock(unsigned seed, int extent, int tunnelCount, int bumpCount)
+{
+  std::vector<Voxel> voxels;
+  if (extent < 3)
+  {
+    return voxels;
+  }
+  std::mt19937 rng(seed);
+  std::array<int, 3> size;
+  for (int& s : size)
+  {
+    s = 3 + static_cast<int>(rng() % static_cast<unsigned>(extent - 2));
+  }
+  // Occupancy with a margin of one cell around the block for the bumps.
+  const std::array<int, 3> dims = { size[0] + 2, size[1] + 2, size[2] + 2 };
+  auto index = [&dims](const Voxel& v) { return ((v[2] + 1) * dims[1] + (v[1] + 1)) * dims[0] + (v[0] + 1); };
+  std::vector<char> occupied(static_cast<size_t>(dims[0]) * dims[1] * dims[2], 0);
+  for (int z = 0; z < size[2]; ++z)
+  {
+    for (int y = 0; y < size[1]; ++y)
+    {
+      for (int x = 0; x < size[0]; ++x)
+      {
+        occupied[index({ x, y, z })] = 1;
+      }
+    }
+  }
+  for (int t = 0; t < tunnelCount; ++t)
+  {
+    const int axis = static_cast<int>(rng() % 3);
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    Voxel v{ 0, 0, 0 };
+    v[a] = 1 + static_cast<int>(rng() % static_cast<unsigned>(size[a] - 2));
+    v[b] = 1 + static_cast<int>(rng() % static_cast<unsigned>(size[b] - 2));
+    for (v[axis] = 0; v[axis] < size[axis]; ++v[axis])
+    {
+      occupied[index(v)] = 0;
+    }
+  }
+  for (int z = 0; z < size[2]; ++z)
+  {
+    for (int y = 0; y < size[1]; ++y)
+    {
+      for (int x = 0; x < size[0]; ++x)
+      {
+        if (occupied[index({ x, y, z })])
+        {
+          voxels.push_back({ x, y, z });
+        }
+      }
+    }
+  }
+  for (int k = 0; k < bumpCount && !voxels.empty(); ++k)
+  {
+    Voxel v = voxels[rng() % voxels.size()];
+    const int label = static_cast<int>(rng() % 6);
+    v[LabelAxis(label)] += LabelSign(label);
+    // Bumps stay within the margin; a bump into a tunnel is fine too.
+    bool inside = true;
+    for (int d = 0; d < 3; ++d)
+    {
+      inside = inside && v[d] >= -1 && v[d] <= size[d];
+    }
+    if (inside && !occupied[index(v)])
+    {
+      occupied[index(v)] = 1;
+      voxels.push_back(v);
+    }
+  }
+  return voxels;
+}
+
 void DisplaceSmoothly(TriangleMesh& mesh, double amplitude, unsigned seed)
 {
   constexpr int terms = 3;

@@ -109,6 +109,13 @@ bool MakeVoxelPolycube(const std::vector<Voxel>& voxels, int subdivisions, Exact
 /// voxelCount is clamped to extent^3. The union may be non-manifold; MakeVoxelPolycube says so.
 std::vector<Voxel> RandomVoxelUnion(unsigned seed, int voxelCount, int extent);
 
+/// A random block of 3..extent voxels per side, pierced by `tunnelCount` straight tunnels
+/// along random axes (each one voxel wide, away from the block's sides, so it raises the genus
+/// unless it crosses an earlier tunnel), then with `bumpCount` random face neighbours added
+/// (deterministic per seed). Exercises genus, inner loops and V6 corners, which grown unions
+/// rarely show. The union may be non-manifold; MakeVoxelPolycube says so.
+std::vector<Voxel> RandomTunnelledBlock(unsigned seed, int extent, int tunnelCount, int bumpCount);
+
 /// Smooth random displacement of every vertex (a sum of three low-frequency sines per axis,
 /// wave numbers at most 1.2 per voxel unit), at most `amplitude` (in voxel units, Euclidean)
 /// per vertex; deterministic per seed. Topology unchanged; the map's Jacobian stays within
