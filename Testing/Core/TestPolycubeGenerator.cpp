@@ -494,6 +494,62 @@ TEST(PolycubeGenerator, FourConnectedV6)
   EXPECT_EQ(t.numberOfCharts, 10);
 }
 
+TEST(PolycubeGenerator, ChartTouchingAVertexTwice)
+{
+  // A 4x4x2 slab with a bump on top at cell (1,2) and a pit at cell (2,1): at (2,2,2) the top
+  // chart owns the two diagonal quadrants (2,2) and (1,1), two sectors of one chart.
+  std::vector<Voxel> voxels;
+  for (int z = 0; z < 2; ++z)
+  {
+    for (int y = 0; y < 4; ++y)
+    {
+      for (int x = 0; x < 4; ++x)
+      {
+        if (!(x == 2 && y == 1 && z == 1))
+        {
+          voxels.push_back({ x, y, z });
+        }
+      }
+    }
+  }
+  voxels.push_back({ 1, 2, 2 });
+  for (int sub : { 1, 2 })
+  {
+    const ExactPolycube pc = Build(voxels, sub);
+    EXPECT_TRUE(MeshIsExact(pc, voxels.size(), sub));
+    EXPECT_TRUE(TruthIsConsistent(pc));
+    const PolycubeTruth& t = pc.truth;
+    const int v = MeshVertexAt(pc, Vec3(2, 2, 2));
+    ASSERT_GE(v, 0);
+    EXPECT_EQ(t.cornerType[v], 6);
+    // The bump's hole and the pit's hole touch at v. Walking with the chart on the left, each
+    // sector leads from one hole's edge to the other's, so the two holes form ONE inner loop of
+    // length 8 through v twice (T1 at both passages, T3 at the six other corners: 2 - 6 = -4).
+    // Splitting it into two square holes would break per-loop Gauss-Bonnet (1 - 3 = -2).
+    std::set<int> topLoops;
+    int topPassages = 0;
+    for (const auto& p : t.passages)
+    {
+      if (p.vertex == v && t.chartLabel[p.chart] == 4)
+      {
+        ++topPassages;
+        topLoops.insert(p.loop);
+        EXPECT_EQ(p.t, 1);
+      }
+    }
+    EXPECT_EQ(topPassages, 2);
+    ASSERT_EQ(topLoops.size(), 1u);
+    const LoopTruth& loop = t.loops[*topLoops.begin()];
+    EXPECT_EQ(loop.delta, -1);
+    EXPECT_EQ(loop.length, 8);
+    EXPECT_EQ(loop.nT[1], 2);
+    EXPECT_EQ(loop.nT[3], 6);
+    // The top chart: an outer loop and the merged inner loop.
+    EXPECT_EQ(CountLoops(t, [&](const LoopTruth& l) { return l.chart == loop.chart; }), 2);
+    EXPECT_EQ(t.genus, 0);
+  }
+}
+
 TEST(PolycubeGenerator, SubdivisionKeepsTruth)
 {
   for (const NamedShape& shape : NamedShapes())
