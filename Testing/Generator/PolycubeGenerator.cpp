@@ -115,6 +115,14 @@ bool MakeVoxelPolycube(const std::vector<Voxel>& voxelsIn, int subdivisions, Exa
     points.origin[d] = cells.origin[d];
     points.size[d] = cells.size[d] + 1;
   }
+  // Fine grid points are packed into 21 bits per axis for welding.
+  for (int d = 0; d < 3; ++d)
+  {
+    if (static_cast<long long>(points.size[d]) * subdivisions >= (1 << 21))
+    {
+      return Fail(reason, "the voxels span too large a box for this subdivision");
+    }
+  }
   std::vector<char> occupied(cells.Count(), 0);
   std::vector<Voxel> voxels;
   voxels.reserve(voxelsIn.size());

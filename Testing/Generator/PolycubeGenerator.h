@@ -24,11 +24,11 @@ using Voxel = std::array<int, 3>;
 struct LoopTruth
 {
   /// Index of the truth chart (0..numberOfCharts-1).
-  int chart;
+  int chart = 0;
   /// Outward normal of the chart: 0:+X 1:-X 2:+Y 3:-Y 4:+Z 5:-Z.
-  int label;
+  int label = 0;
   /// +1 for the outer loop, -1 for an inner loop (a hole) of the planar chart.
-  int delta;
+  int delta = 0;
   /// nT[i] = number of T_i corners on this loop, i = 1..4 (nT[0] unused). Only passages
   /// through corners (3 or more crease edges) count.
   std::array<int, 5> nT{};
@@ -40,13 +40,13 @@ struct LoopTruth
 struct CornerPassage
 {
   /// Mesh vertex id of the corner.
-  int vertex;
+  int vertex = 0;
   /// Truth chart id.
-  int chart;
+  int chart = 0;
   /// Index into PolycubeTruth::loops.
-  int loop;
+  int loop = 0;
   /// T index: number of the chart's unit squares in this sector (1..4), equal to the turn.
-  int t;
+  int t = 0;
 };
 
 /// Ground truth of an exact voxel polycube.
@@ -100,7 +100,8 @@ struct ExactPolycube
 /// Boundary of the union of unit voxels, each unit square split into subdivisions x subdivisions
 /// small squares of 2 triangles each. Duplicate voxels are ignored. Returns false, with a
 /// reason, when the boundary is not a closed 2-manifold (voxels touching only along an edge or
-/// at a vertex), the union or its boundary is not connected (a cavity), or the input is empty.
+/// at a vertex), the union or its boundary is not connected (a cavity), or the input is empty;
+/// `out` is then unspecified. Reasons of failed internal checks start with "internal".
 bool MakeVoxelPolycube(const std::vector<Voxel>& voxels, int subdivisions, ExactPolycube& out,
   std::string* reason = nullptr);
 
