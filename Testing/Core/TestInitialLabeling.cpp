@@ -141,3 +141,42 @@ TEST(InitialLabeling, CompactnessReducesCharts)
   const int highCharts = ComputeCharts(mesh, InitialLabeling::Compute(mesh, high).labels).NumberOfCharts();
   EXPECT_LT(highCharts, lowCharts);
 }
+
+#include "PolycubeGenerator.h"
+
+TEST(InitialLabeling, ExactPolycubesAreLabeledByTheirFaceNormals)
+{
+  namespace shapes = polycube::testing::shapes;
+  const std::vector<std::vector<polycube::testing::Voxel>> all = { shapes::Cube(2), shapes::LShape(), shapes::Plus(),
+    shapes::Staircase(), shapes::Ring(), shapes::DoubleRing(), shapes::CubeWithTunnel(), shapes::SixConnectedV6(),
+    shapes::FourConnectedV6() };
+  int checked = 0;
+  for (size_t s = 0; s < all.size(); ++s)
+  {
+    for (int subdivisions : { 1, 3 })
+    {
+      polycube::testing::ExactPolycube exact;
+      ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(all[s], subdivisions, exact)) << s;
+      for (auto method : { LabelingOptions::Method::GraphCut, LabelingOptions::Method::ClosestAxis })
+      {
+        LabelingOptions options;
+        options.method = method;
+        const LabelingResult r = InitialLabeling::Compute(exact.mesh, options);
+        EXPECT_EQ(r.labels, exact.labels) << "shape " << s << " subdivisions " << subdivisions;
+        ++checked;
+      }
+    }
+  }
+  // Seeded random unions as well.
+  for (unsigned seed = 1; seed <= 30; ++seed)
+  {
+    polycube::testing::ExactPolycube exact;
+    if (!polycube::testing::MakeVoxelPolycube(polycube::testing::RandomVoxelUnion(seed, 12, 4), 2, exact))
+    {
+      continue;
+    }
+    EXPECT_EQ(InitialLabeling::Compute(exact.mesh, LabelingOptions()).labels, exact.labels) << "seed " << seed;
+    ++checked;
+  }
+  EXPECT_GT(checked, 45);
+}
