@@ -92,7 +92,8 @@ public:
   std::vector<std::vector<std::pair<Vec3, Vec3>>> curveSegments;
   int featureEdgeCount = 0;
 
-  void Build(const TriangleMesh& input, double featureAngleDegrees)
+  /// Detects the features; dangling feature chains shorter than pruneLength are dropped.
+  void Build(const TriangleMesh& input, double featureAngleDegrees, double pruneLength)
   {
     this->mesh = &input;
     const int ne = input.NumberOfEdges();
@@ -110,10 +111,17 @@ public:
       if (n0.dot(n1) < cosFeature)
       {
         isFeature[e] = 1;
-        ++this->featureEdgeCount;
         ++featureDegree[input.EdgeVertices(e)[0]];
         ++featureDegree[input.EdgeVertices(e)[1]];
       }
+    }
+    if (pruneLength > 0)
+    {
+      this->PruneDanglingChains(input, pruneLength, isFeature, featureDegree);
+    }
+    for (int e = 0; e < ne; ++e)
+    {
+      this->featureEdgeCount += isFeature[e];
     }
 
     // Feature edges at each vertex, to walk the curves and to find sharp turns.
@@ -227,6 +235,79 @@ public:
     }
 
     this->BuildGrid();
+  }
+
+  /// Drops feature chains that start at a free end (a vertex with one feature edge) and reach a
+  /// branch or another free end within `pruneLength`, repeatedly (a pruned branch can leave a
+  /// new free end). Such chains come from noise on scanned or organic surfaces, and their fixed
+  /// end vertices would force needle triangles.
+  static void PruneDanglingChains(
+    const TriangleMesh& input, double pruneLength, std::vector<char>& isFeature, std::vector<int>& featureDegree)
+  {
+    const int ne = input.NumberOfEdges();
+    const int nv = input.NumberOfPoints();
+    // Incidence of the initial feature edges; pruned ones are skipped by their flag.
+    std::vector<int> offsets(nv + 1, 0);
+    for (int v = 0; v < nv; ++v)
+    {
+      offsets[v + 1] = offsets[v] + featureDegree[v];
+    }
+    std::vector<int> edgesAt(offsets[nv]);
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (int e = 0; e < ne; ++e)
+    {
+      if (isFeature[e])
+      {
+        edgesAt[fill[input.EdgeVertices(e)[0]]++] = e;
+        edgesAt[fill[input.EdgeVertices(e)[1]]++] = e;
+      }
+    }
+    std::vector<int> chain;
+    for (bool changed = true; changed;)
+    {
+      changed = false;
+      for (int start = 0; start < nv; ++start)
+      {
+        if (featureDegree[start] != 1)
+        {
+          continue;
+        }
+        chain.clear();
+        double length = 0;
+        int v = start;
+        int previous = -1;
+        for (;;)
+        {
+          int e = -1;
+          for (int i = offsets[v]; i < offsets[v + 1]; ++i)
+          {
+            if (isFeature[edgesAt[i]] && edgesAt[i] != previous)
+            {
+              e = edgesAt[i];
+              break;
+            }
+          }
+          chain.push_back(e);
+          length += input.EdgeLength(e);
+          v = input.EdgeVertices(e)[0] == v ? input.EdgeVertices(e)[1] : input.EdgeVertices(e)[0];
+          previous = e;
+          if (featureDegree[v] != 2 || length >= pruneLength)
+          {
+            break;
+          }
+        }
+        if (length < pruneLength)
+        {
+          for (int e : chain)
+          {
+            isFeature[e] = 0;
+            --featureDegree[input.EdgeVertices(e)[0]];
+            --featureDegree[input.EdgeVertices(e)[1]];
+          }
+          changed = true;
+        }
+      }
+    }
   }
 
   /// Closest point on the input triangles of one patch (any patch when patch < 0).
@@ -950,6 +1031,10 @@ RemeshResult RemeshSurface(const TriangleMesh& input, const RemeshOptions& optio
   {
     return fail("The number of iterations must not be negative.");
   }
+  if (!std::isfinite(options.pruneFeatureLength) || options.pruneFeatureLength < 0)
+  {
+    return fail("The dangling-feature pruning length must be a finite, non-negative number.");
+  }
   if (!std::isfinite(options.targetEdgeLength) || options.targetEdgeLength < 0)
   {
     return fail("The target edge length must be a finite, non-negative number (0 chooses it automatically).");
@@ -993,7 +1078,7 @@ RemeshResult RemeshSurface(const TriangleMesh& input, const RemeshOptions& optio
   }
 
   InputSurface surface;
-  surface.Build(input, options.featureAngleDegrees);
+  surface.Build(input, options.featureAngleDegrees, options.pruneFeatureLength * L);
   WorkMesh mesh;
   mesh.L = L;
   std::string message;

@@ -26,6 +26,10 @@ struct RemeshOptions
   /// Angle in degrees between the normals of two adjacent input triangles above which their
   /// common edge is a sharp feature. Must lie in (0, 180).
   double featureAngleDegrees = 40.0;
+  /// Feature chains with a free end (a vertex with a single feature edge) that are shorter
+  /// than this many target edge lengths are dropped before remeshing: on scanned or organic
+  /// surfaces they are noise, and their fixed ends would force needle triangles. 0 keeps all.
+  double pruneFeatureLength = 1.0;
   /// Number of split / collapse / flip / smooth rounds (0 keeps the input, useful for checks).
   int iterations = 5;
   /// Collapse edges shorter than 4/5 L. Off gives a cheaper refine-only mode (split, flip,
