@@ -356,9 +356,22 @@ public:
           }
         }
       }
-      // Cells beyond this shell are at least r cell sizes away.
-      const double reach = r * this->cellSize;
-      if (best <= reach * reach)
+      // Every unvisited cell lies beyond a face of the searched box (faces on the grid's
+      // border have nothing beyond them).
+      double reach = std::numeric_limits<double>::infinity();
+      const int c[3] = { cx, cy, cz };
+      for (int d = 0; d < 3; ++d)
+      {
+        if (c[d] - r > 0)
+        {
+          reach = std::min(reach, p[d] - (this->lo[d] + (c[d] - r) * this->cellSize));
+        }
+        if (c[d] + r < this->dims[d] - 1)
+        {
+          reach = std::min(reach, this->lo[d] + (c[d] + r + 1) * this->cellSize - p[d]);
+        }
+      }
+      if (best <= reach * reach || reach == std::numeric_limits<double>::infinity())
       {
         break;
       }
@@ -414,7 +427,9 @@ private:
     }
     const double diagonal = (hi - this->lo).norm();
     const Vec3 extent = (hi - this->lo).cwiseMax(Vec3::Constant(1e-3 * diagonal));
-    this->cellSize = std::cbrt(extent.prod() / std::max(1.0, 0.5 * nt));
+    // Cells of about two mean edge lengths hold a few triangles each on a surface; a cap on
+    // the number of cells keeps the grid small for inputs with very short edges.
+    this->cellSize = std::max(2.0 * m.MeanEdgeLength(), std::cbrt(extent.prod() / 4.0e6));
     for (int d = 0; d < 3; ++d)
     {
       this->dims[d] = std::clamp(static_cast<int>(std::ceil(extent[d] / this->cellSize)), 1, 256);

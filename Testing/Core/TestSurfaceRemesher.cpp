@@ -363,3 +363,29 @@ TEST(SurfaceRemesher, BadOptionsAndInputsFailWithAMessage)
   flippedMesh.BuildAdjacency();
   expectFailure(flippedMesh, RemeshOptions());
 }
+
+TEST(SurfaceRemesher, GenusOneOrganicModelWithPrunedFeatureNoise)
+{
+  TriangleMesh input;
+  ASSERT_TRUE(polycube::testing::ReadOBJ(POLYCUBE_DATA_DIR "/rocker-arm.obj", input));
+  input.BuildAdjacency();
+  ASSERT_EQ(EulerCharacteristic(input), 0);
+  RemeshOptions options;
+  options.targetEdgeLength = input.MeanEdgeLength();
+  TriangleMesh pruned, kept;
+  const RemeshResult r = TimedRemesh("rocker-arm pruned", input, options, pruned);
+  options.pruneFeatureLength = 0;
+  const RemeshResult all = TimedRemesh("rocker-arm all features", input, options, kept);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(all.ok) << all.message;
+  for (const TriangleMesh* mesh : { &pruned, &kept })
+  {
+    EXPECT_TRUE(EveryEdgeHasTwoTriangles(*mesh));
+    EXPECT_EQ(EulerCharacteristic(*mesh), 0);
+    EXPECT_NEAR(mesh->SignedVolume(), input.SignedVolume(), 0.005 * std::abs(input.SignedVolume()));
+  }
+  // Noise creases on the organic surface end freely; dropping the short ones frees their ends.
+  EXPECT_LT(r.cornerVertices, all.cornerVertices);
+  EXPECT_LT(r.featureEdges, all.featureEdges);
+  EXPECT_GE(r.minAngleDegrees, all.minAngleDegrees);
+}
