@@ -1188,24 +1188,33 @@ RemeshResult RemeshSurface(const TriangleMesh& input, const RemeshOptions& optio
     mesh.SmoothAndProject();
   }
 
-  // Final pass: flips that raise the smallest angle of nearly flat pairs (on a plane this
-  // converges to the Delaunay triangulation of the vertices, which maximises the minimum angle).
+  // Final polish: flips that raise the smallest angle of nearly flat pairs (on a plane this
+  // converges to the Delaunay triangulation of the vertices, which maximises the minimum
+  // angle), one more smoothing of the improved connectivity, and the flips again.
   const double flatCos = std::cos(5.0 * Pi / 180.0);
-  for (int pass = 0; pass < 10 && options.iterations > 0; ++pass)
-  {
-    int flips = 0;
-    for (int h = 0; h < static_cast<int>(mesh.V.size()); ++h)
+  auto angleFlips = [&]() {
+    for (int pass = 0; pass < 10; ++pass)
     {
-      if (!mesh.triangleDead[h / 3] && h < mesh.O[h] && mesh.FlipImprovesMinAngle(h) && mesh.FlipAllowed(h, flatCos))
+      int flips = 0;
+      for (int h = 0; h < static_cast<int>(mesh.V.size()); ++h)
       {
-        mesh.Flip(h);
-        ++flips;
+        if (!mesh.triangleDead[h / 3] && h < mesh.O[h] && mesh.FlipImprovesMinAngle(h) && mesh.FlipAllowed(h, flatCos))
+        {
+          mesh.Flip(h);
+          ++flips;
+        }
+      }
+      if (flips == 0)
+      {
+        break;
       }
     }
-    if (flips == 0)
-    {
-      break;
-    }
+  };
+  if (options.iterations > 0)
+  {
+    angleFlips();
+    mesh.SmoothAndProject();
+    angleFlips();
   }
 
   // Compact into the output mesh.

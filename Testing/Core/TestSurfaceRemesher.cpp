@@ -281,7 +281,7 @@ TEST(SurfaceRemesher, CubeIsRefinedAndKeepsItsCorners)
       EXPECT_EQ(std::abs(output.Point(c)[d]), 1.0);
     }
   }
-  EXPECT_GT(MinAngleDegrees(output), 22.0);
+  EXPECT_GT(MinAngleDegrees(output), 30.0);
 }
 
 TEST(SurfaceRemesher, RefineOnlyModeKeepsInputVertices)
@@ -306,8 +306,7 @@ TEST(SurfaceRemesher, RefineOnlyModeKeepsInputVertices)
     }
     EXPECT_EQ(best, 0.0);
   }
-  // Without collapses, the splits of the long input diagonals leave some worse triangles.
-  EXPECT_GT(MinAngleDegrees(output), 15.0);
+  EXPECT_GT(MinAngleDegrees(output), 20.0);
 }
 
 TEST(SurfaceRemesher, BadOptionsAndInputsFailWithAMessage)
