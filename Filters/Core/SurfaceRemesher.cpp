@@ -412,8 +412,7 @@ private:
     return std::clamp(i, 0, this->dims[axis] - 1);
   }
 
-  // A uniform grid with about two triangles per cell; a triangle is stored in every cell its
-  // bounding box touches.
+  // A uniform grid over the input; a triangle is stored in every cell its bounding box touches.
   void BuildGrid()
   {
     const TriangleMesh& m = *this->mesh;
@@ -502,7 +501,6 @@ public:
   std::vector<char> triangleDead;
 
   const InputSurface* surface = nullptr;
-  double L = 1.0;
 
   static int Next(int h) { return h % 3 == 2 ? h - 2 : h + 1; }
   static int Prev(int h) { return h % 3 == 0 ? h + 2 : h - 1; }
@@ -887,8 +885,7 @@ public:
     return cosNew >= std::min(cosOld, minNormalCos) && n1.dot(oldSum) > 0 && n2.dot(oldSum) > 0;
   }
 
-  /// The smallest angle (as its cosine's complement: larger is better) of the pair around h,
-  /// before and after a flip, for the final angle-improving pass.
+  /// Would flipping h raise the smallest angle of its two triangles? (final polishing pass)
   bool FlipImprovesMinAngle(int h) const
   {
     const int o = this->O[h];
@@ -913,7 +910,6 @@ public:
   void SmoothAndProject()
   {
     std::vector<int> ring;
-    std::vector<Vec3> before;
     const int nv = this->NumberOfVertices();
     for (int v = 0; v < nv; ++v)
     {
@@ -963,18 +959,16 @@ public:
         step -= n.dot(step) * n;
       }
       // Full step first; shorter ones when the full one would fold a triangle.
-      bool moved = false;
+      // The last try (no step) only projects; when even that folds a triangle, v stays.
       for (double lambda : { 1.0, 0.5, 0.25, 0.0 })
       {
         const Vec3 q = this->Project(v, p + lambda * step);
         if (this->MoveKeepsTriangles(v, ring, q))
         {
           this->P[v] = q;
-          moved = true;
           break;
         }
       }
-      (void)moved;
     }
   }
 
@@ -1095,7 +1089,6 @@ RemeshResult RemeshSurface(const TriangleMesh& input, const RemeshOptions& optio
   InputSurface surface;
   surface.Build(input, options.featureAngleDegrees, options.pruneFeatureLength * L);
   WorkMesh mesh;
-  mesh.L = L;
   std::string message;
   if (!mesh.Build(input, surface, message))
   {
@@ -1135,7 +1128,7 @@ RemeshResult RemeshSurface(const TriangleMesh& input, const RemeshOptions& optio
       std::sort(candidates.begin(), candidates.end());
       for (const auto& candidate : candidates)
       {
-        // Earlier splits rewire half-edges: re-check the edge is the same and still long.
+        // Earlier splits of this round rewired some half-edges: split only what is still long.
         if (mesh.Length(candidate.second) > high)
         {
           mesh.Split(candidate.second);
