@@ -1,0 +1,66 @@
+#include "HexQuality.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+
+namespace polycube
+{
+
+double HexScaledJacobian(const std::array<Eigen::Vector3d, 8>& corners)
+{
+  double worst = 1.0;
+  for (int c = 0; c < 8; ++c)
+  {
+    const Eigen::Vector3d a = corners[HexCornerNeighbors[c][0]] - corners[c];
+    const Eigen::Vector3d b = corners[HexCornerNeighbors[c][1]] - corners[c];
+    const Eigen::Vector3d e = corners[HexCornerNeighbors[c][2]] - corners[c];
+    const double la = a.norm(), lb = b.norm(), le = e.norm();
+    if (!(la > 0.0) || !(lb > 0.0) || !(le > 0.0))
+    {
+      return 0.0;
+    }
+    worst = std::min(worst, a.dot(b.cross(e)) / (la * lb * le));
+  }
+  return worst;
+}
+
+double HexScaledJacobian(const HexMesh& mesh, int h)
+{
+  std::array<Eigen::Vector3d, 8> corners;
+  for (int k = 0; k < 8; ++k)
+  {
+    corners[k] = mesh.points[mesh.hexes[h][k]];
+  }
+  return HexScaledJacobian(corners);
+}
+
+HexQualityStatistics ComputeHexQuality(const HexMesh& mesh, std::vector<double>* perHex)
+{
+  HexQualityStatistics s;
+  if (perHex)
+  {
+    perHex->resize(mesh.hexes.size());
+  }
+  if (mesh.hexes.empty())
+  {
+    return s;
+  }
+  s.minimum = 1e300;
+  double sum = 0.0;
+  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+  {
+    const double q = HexScaledJacobian(mesh, h);
+    if (perHex)
+    {
+      (*perHex)[h] = q;
+    }
+    s.minimum = std::min(s.minimum, q);
+    sum += q;
+    s.inverted += q <= 0.0 ? 1 : 0;
+  }
+  s.mean = sum / mesh.NumberOfHexes();
+  return s;
+}
+
+} // namespace polycube

@@ -1,0 +1,81 @@
+#include "HexSurfaceDistance.h"
+
+#include "TriangleClosestPoint.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace polycube
+{
+
+HexSurfaceDistanceResult ComputeHexSurfaceDistance(const HexMesh& hexes, const TriangleMesh& surface, int n)
+{
+  n = std::max(1, n);
+  HexSurfaceDistanceResult r;
+  const std::vector<Quad> quads = hexes.BoundaryQuads();
+  if (quads.empty() || surface.NumberOfTriangles() == 0)
+  {
+    return r;
+  }
+  TriangleClosestPoint toSurface;
+  toSurface.Build(surface.Points(), surface.Triangles());
+  std::vector<std::array<int, 3>> split;
+  for (const Quad& q : quads)
+  {
+    split.push_back({ q[0], q[1], q[2] });
+    split.push_back({ q[0], q[2], q[3] });
+  }
+  TriangleClosestPoint toHex;
+  toHex.Build(hexes.points, split);
+
+  Eigen::Vector3d closest;
+  int triangle = 0;
+  double sum = 0.0;
+  long long count = 0;
+  for (const Quad& q : quads)
+  {
+    const Eigen::Vector3d& a = hexes.points[q[0]];
+    const Eigen::Vector3d& b = hexes.points[q[1]];
+    const Eigen::Vector3d& c = hexes.points[q[2]];
+    const Eigen::Vector3d& d = hexes.points[q[3]];
+    for (int i = 0; i <= n; ++i)
+    {
+      for (int j = 0; j <= n; ++j)
+      {
+        const double u = double(i) / n, v = double(j) / n;
+        const Eigen::Vector3d p = (1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d;
+        const double dist = std::sqrt(toSurface.Closest(p, closest, triangle));
+        r.hexToSurfaceMax = std::max(r.hexToSurfaceMax, dist);
+        sum += dist;
+        ++count;
+      }
+    }
+  }
+  r.hexToSurfaceMean = sum / count;
+  sum = 0.0;
+  count = 0;
+  for (const Triangle& t : surface.Triangles())
+  {
+    const Vec3& a = surface.Point(t[0]);
+    const Vec3& b = surface.Point(t[1]);
+    const Vec3& c = surface.Point(t[2]);
+    for (int i = 0; i <= n; ++i)
+    {
+      for (int j = 0; i + j <= n; ++j)
+      {
+        const Vec3 p = a + (double(i) / n) * (b - a) + (double(j) / n) * (c - a);
+        const double dist = std::sqrt(toHex.Closest(p, closest, triangle));
+        r.surfaceToHexMax = std::max(r.surfaceToHexMax, dist);
+        sum += dist;
+        ++count;
+      }
+    }
+  }
+  r.surfaceToHexMean = sum / count;
+  r.hausdorff = std::max(r.hexToSurfaceMax, r.surfaceToHexMax);
+  const double diagonal = surface.BoundingBoxDiagonal();
+  r.relativeHausdorff = diagonal > 0.0 ? r.hausdorff / diagonal : 0.0;
+  return r;
+}
+
+} // namespace polycube
