@@ -233,13 +233,14 @@ bool PolycubeQuantization::Quantize(const TriangleMesh& surface, const ChartSet&
       const int extent = std::max(1, static_cast<int>(std::lround(s * (p[n - 1] - p[0]))));
       if (extent < n - 1)
       {
-        // Not enough integers: find the charts thinner than one hex along d.
+        // Not enough integers: blame the charts that round to zero hexes along d (thinner
+        // than half a hex), else the charts on the two closest planes.
         const double needed = (n - 1) / (p[n - 1] - p[0]);
         suggested = std::max(suggested, needed * lambda);
         std::vector<int> blamed;
         for (int c = 0; c < nc; ++c)
         {
-          if (LabelAxis(charts.chartLabel[c]) != d && s * (box[c][d + 3] - box[c][d]) < 1.0)
+          if (LabelAxis(charts.chartLabel[c]) != d && s * (box[c][d + 3] - box[c][d]) < 0.5)
           {
             blamed.push_back(c);
           }

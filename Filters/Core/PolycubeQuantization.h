@@ -28,7 +28,7 @@
 // Keep-extents mode (SetKeepExtents(true)) fixes k_{n-1} - k_0 = max(1, round(s (p_{n-1} - p_0)))
 // per axis (the box, and so the hex budget, stays). If an axis has more planes than that extent
 // has integers, the quantisation fails and names the charts that cannot be realised (the charts
-// thinner than one hex along that axis, or those on the two closest planes) and the smallest
+// thinner than half a hex along that axis, or those on the two closest planes) and the smallest
 // scale that realises them.
 #pragma once
 

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -178,3 +179,152 @@ TEST(HexExtraction, ExactStaircase) { CheckExactShape("staircase", polycube::tes
 TEST(HexExtraction, ExactRing) { CheckExactShape("ring", polycube::testing::shapes::Ring()); }
 TEST(HexExtraction, ExactDoubleRing) { CheckExactShape("double ring", polycube::testing::shapes::DoubleRing()); }
 TEST(HexExtraction, ExactCubeWithTunnel) { CheckExactShape("tunnel", polycube::testing::shapes::CubeWithTunnel()); }
+
+namespace
+{
+// Piecewise-linear monotone warp of one axis of an exact polycube's vertices: integer i goes to
+// values[i] (the planes of that axis then sit at those values; labels are unchanged).
+void WarpAxis(ExactPolycube& shape, int axis, const std::vector<double>& values)
+{
+  for (Vec3& p : shape.mesh.MutablePoints())
+  {
+    const int i = static_cast<int>(std::lround(p[axis]));
+    ASSERT_NEAR(p[axis], i, 1e-12);
+    ASSERT_GE(i, 0);
+    ASSERT_LT(i, static_cast<int>(values.size()));
+    p[axis] = values[i];
+  }
+  shape.mesh.BuildAdjacency();
+}
+
+// The chart of the given label whose triangles' centroids satisfy `where`.
+int FindChart(const ExactPolycube& shape, const ChartSet& charts, int label, const std::function<bool(const Vec3&)>& where)
+{
+  for (int t = 0; t < shape.mesh.NumberOfTriangles(); ++t)
+  {
+    if (shape.labels[t] == label && where(shape.mesh.TriangleCentroid(t))) return charts.triangleChart[t];
+  }
+  return -1;
+}
+} // namespace
+
+TEST(PolycubeQuantization, KeepsOrderAndRoundsSeparatedPlanes)
+{
+  // Staircase: z planes 0,1,2,3 warped to 0, 0.31, 0.74, 1.5; x planes 0..3 to 0, 0.52, 0.9, 2.04.
+  ExactPolycube shape = MakeShape(polycube::testing::shapes::Staircase());
+  WarpAxis(shape, 2, { 0.0, 0.31, 0.74, 1.5 });
+  WarpAxis(shape, 0, { 0.0, 0.52, 0.9, 2.04 });
+  const ChartSet charts = ComputeCharts(shape.mesh, shape.labels);
+  PolycubeQuantization quantization;
+  quantization.SetScale(10.0);
+  QuantizedPolycube q;
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  EXPECT_NEAR(q.scale, 10.0, 1e-12);
+  EXPECT_NEAR(q.polycubeScale, 10.0, 1e-9); // identity map: same volume
+  ASSERT_EQ(q.planes[2].size(), 4u);
+  ASSERT_EQ(q.planes[0].size(), 4u);
+  ASSERT_EQ(q.planes[1].size(), 2u);
+  // Well separated planes round to the nearest integer of 10 x value (here no repair is needed).
+  const std::vector<int> z = { 0, 3, 7, 15 }, x = { 0, 5, 9, 20 };
+  EXPECT_EQ(q.integers[2], z);
+  EXPECT_EQ(q.integers[0], x);
+  EXPECT_EQ(q.integers[1], std::vector<int>({ 0, 20 }));
+  EXPECT_LE(q.maxShift, 0.5 + 1e-9);
+  // Remap: exact at the planes, monotone in between.
+  for (size_t i = 0; i < 4; ++i)
+  {
+    EXPECT_EQ(q.FromInteger(2, z[i]), q.planes[2][i]);
+    EXPECT_NEAR(q.ToInteger(2, q.planes[2][i]), z[i], 1e-12);
+  }
+  EXPECT_NEAR(q.ToInteger(2, 0.5 * (0.31 + 0.74)), 5.0, 1e-12);
+  // Every chart's plane index points at its own value.
+  for (int c = 0; c < charts.NumberOfCharts(); ++c)
+  {
+    const int axis = LabelAxis(charts.chartLabel[c]);
+    EXPECT_GE(q.chartPlaneIndex[c], 0);
+    EXPECT_LT(q.chartPlaneIndex[c], static_cast<int>(q.planes[axis].size()));
+  }
+  // Extraction: 15 z-cells, 20 x-cells, 20 y-cells; count cells inside the warped staircase
+  // independently from the voxel set.
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  HexExtraction extraction;
+  HexExtractionResult hexes;
+  ASSERT_TRUE(extraction.Extract(tets, tets.points, q, hexes)) << hexes.message;
+  const std::vector<Voxel> voxels = polycube::testing::shapes::Staircase();
+  long long expected = 0;
+  for (const Voxel& v : voxels)
+  {
+    expected += static_cast<long long>(x[v[0] + 1] - x[v[0]]) * 20 / 2 * (z[v[2] + 1] - z[v[2]]);
+  }
+  EXPECT_EQ(hexes.mesh.NumberOfHexes(), expected);
+  const HexQualityStatistics stats = ComputeHexQuality(hexes.mesh);
+  EXPECT_NEAR(stats.minimum, 1.0, 1e-9); // boxes
+  EXPECT_LT(ComputeHexSurfaceDistance(hexes.mesh, shape.mesh, 2).hausdorff, 1e-9);
+}
+
+TEST(PolycubeQuantization, ClosePlanesStayDistinct)
+{
+  // L shape with x planes at 0, 0.1, 1: the arm (x in [0, 0.1]) is thinner than one hex at scale 1,
+  // but its +Y chart needs the planes 0 and 0.1 apart.
+  ExactPolycube shape = MakeShape(polycube::testing::shapes::LShape());
+  WarpAxis(shape, 0, { 0.0, 0.1, 1.0 });
+  const ChartSet charts = ComputeCharts(shape.mesh, shape.labels);
+  const int armTop = FindChart(shape, charts, 2, [](const Vec3& c) { return c.y() > 1.5; });
+  ASSERT_GE(armTop, 0);
+  PolycubeQuantization quantization;
+  quantization.SetScale(1.0);
+  QuantizedPolycube q;
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  ASSERT_EQ(q.planes[0].size(), 3u);
+  EXPECT_LT(q.integers[0][0], q.integers[0][1]);
+  EXPECT_LT(q.integers[0][1], q.integers[0][2]);
+  EXPECT_EQ(q.integers[0][2] - q.integers[0][0], 2);
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  HexExtraction extraction;
+  HexExtractionResult hexes;
+  ASSERT_TRUE(extraction.Extract(tets, tets.points, q, hexes)) << hexes.message;
+  EXPECT_EQ(hexes.mesh.NumberOfHexes(), 3);
+  EXPECT_EQ(ComputeHexQuality(hexes.mesh).inverted, 0);
+
+  // Keeping the box (extent round(1 x 1) = 1 along x) cannot realise the arm's chart.
+  quantization.SetKeepExtents(true);
+  EXPECT_FALSE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q));
+  EXPECT_NE(q.message.find("charts " + std::to_string(armTop) + " (+Y)"), std::string::npos) << q.message;
+  EXPECT_NE(q.message.find("finer scale"), std::string::npos) << q.message;
+  EXPECT_EQ(q.unrealisableCharts, std::vector<int>({ armTop })) << q.message;
+  EXPECT_NEAR(q.suggestedScale, 2.0, 1e-6);
+  // The suggested scale works.
+  quantization.SetScale(q.suggestedScale);
+  EXPECT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  EXPECT_EQ(q.integers[0], std::vector<int>({ 0, 1, 2 }));
+  HexExtractionResult failed;
+  QuantizedPolycube bad;
+  EXPECT_FALSE(extraction.Extract(tets, tets.points, bad, failed));
+}
+
+TEST(PolycubeQuantization, TargetCountAndSize)
+{
+  ExactPolycube shape = MakeShape(polycube::testing::shapes::Cube(2)); // volume 8
+  const ChartSet charts = ComputeCharts(shape.mesh, shape.labels);
+  PolycubeQuantization quantization;
+  QuantizedPolycube q;
+  quantization.SetTargetHexCount(1000); // 1000 / 8 -> 5 per unit
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  EXPECT_NEAR(q.scale, 5.0, 1e-9);
+  EXPECT_EQ(q.Extents(), (std::array<int, 3>{ 10, 10, 10 }));
+  quantization.SetTargetHexSize(0.25);
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  EXPECT_EQ(q.Extents(), (std::array<int, 3>{ 8, 8, 8 }));
+  // A polycube twice as large as the model: hexes per model unit stay, so the polycube scale halves.
+  std::vector<Vec3> doubled = shape.mesh.Points();
+  for (Vec3& p : doubled) p *= 2.0;
+  quantization.SetScale(3.0);
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, charts, doubled, q)) << q.message;
+  EXPECT_NEAR(q.polycubeScale, 1.5, 1e-9);
+  EXPECT_EQ(q.Extents(), (std::array<int, 3>{ 6, 6, 6 }));
+  // A chart that is not planar is refused with its id.
+  std::vector<Vec3> bent = shape.mesh.Points();
+  bent[shape.mesh.Tri(0)[0]][LabelAxis(shape.labels[0])] += 0.01;
+  EXPECT_FALSE(quantization.Quantize(shape.mesh, charts, bent, q));
+  EXPECT_NE(q.message.find("chart " + std::to_string(charts.triangleChart[0])), std::string::npos) << q.message;
+}
