@@ -328,3 +328,30 @@ TEST(PolycubeQuantization, TargetCountAndSize)
   EXPECT_FALSE(quantization.Quantize(shape.mesh, charts, bent, q));
   EXPECT_NE(q.message.find("chart " + std::to_string(charts.triangleChart[0])), std::string::npos) << q.message;
 }
+
+TEST(HexPipeline, DisplacedLShape)
+{
+  testshapes::LabeledSurface shape = testshapes::VoxelSurface(testshapes::LVoxels(), 6);
+  testshapes::Displace(shape.mesh, 1.0);
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  PolycubeDeformation deformation;
+  PolycubeMapResult map;
+  ASSERT_TRUE(deformation.Map(shape.mesh, shape.labels, tets, map)) << map.message;
+  PolycubeQuantization quantization;
+  quantization.SetTargetHexCount(1500);
+  QuantizedPolycube q;
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, map, q)) << q.message;
+  HexExtraction extraction;
+  HexExtractionResult hexes;
+  ASSERT_TRUE(extraction.Extract(map, q, hexes)) << hexes.message;
+  const HexQualityStatistics stats = ComputeHexQuality(hexes.mesh);
+  const HexSurfaceDistanceResult distance = ComputeHexSurfaceDistance(hexes.mesh, shape.mesh);
+  std::cout << "  " << q.message << "; " << hexes.message << ", " << hexes.seconds << " s; SJ min " << stats.minimum
+            << " mean " << stats.mean << ", Hausdorff " << distance.relativeHausdorff << " of the diagonal" << std::endl;
+  EXPECT_EQ(stats.inverted, 0);
+  EXPECT_GT(hexes.mesh.NumberOfHexes(), 1000);
+  EXPECT_LT(hexes.mesh.NumberOfHexes(), 2500);
+  CheckConforming(hexes.mesh);
+  // The boundary quads are chords of the input surface: close, not exact.
+  EXPECT_LT(distance.relativeHausdorff, 0.02);
+}
