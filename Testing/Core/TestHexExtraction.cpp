@@ -5,7 +5,9 @@
 #include "Charts.h"
 #include "HexExtraction.h"
 #include "HexMesh.h"
+#include "HexPadding.h"
 #include "HexQuality.h"
+#include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
 #include "Labels.h"
 #include "PolycubeDeformation.h"
@@ -354,4 +356,44 @@ TEST(HexPipeline, DisplacedLShape)
   CheckConforming(hexes.mesh);
   // The boundary quads are chords of the input surface: close, not exact.
   EXPECT_LT(distance.relativeHausdorff, 0.02);
+}
+
+TEST(HexPostProcessing, ExactShapesStayPerfect)
+{
+  IdentityRun run;
+  RunIdentity(polycube::testing::shapes::LShape(), 2.0, run);
+  HexMesh mesh = run.hexes.mesh;
+  const int boundaryQuads = CheckConforming(mesh);
+  ASSERT_EQ(boundaryQuads, run.shape.truth.numberOfSquares * 4);
+  // Smoothing a uniform grid keeps it (every vertex is the average of its neighbours).
+  HexSmoothing smoothing;
+  HexSmoothingResult smoothed;
+  smoothing.Smooth(mesh, run.shape.mesh, run.shape.labels, &smoothed);
+  EXPECT_NEAR(smoothed.minimumAfter, 1.0, 1e-9);
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    EXPECT_LT((mesh.points[v] - run.hexes.mesh.points[v]).norm(), 1e-12);
+  }
+  // Corners are the V3 and V5 corners. Interior: lattice points strictly inside the L polygon
+  // (0,0)-(4,0)-(4,2)-(2,2)-(2,4)-(0,4) at z = 1: 5. Crease vertices: s - 1 inside each unit
+  // crease edge plus the unit grid points where a crease passes straight (degree 2).
+  const polycube::testing::PolycubeTruth& truth = run.shape.truth;
+  EXPECT_EQ(smoothed.cornerVertices, truth.nV3 + truth.nV5);
+  EXPECT_EQ(smoothed.interiorVertices, 5);
+  int cornerDegrees = 0;
+  for (int v : truth.cornerVertices) cornerDegrees += truth.cornerConnectivity[v];
+  const int passing = (2 * truth.numberOfCreaseEdges - cornerDegrees) / 2;
+  EXPECT_EQ(smoothed.creaseVertices, truth.numberOfCreaseEdges * (2 - 1) + passing);
+  // Padding adds one hex per boundary quad; the surface stays where it was.
+  HexPadding padding;
+  HexPaddingResult padded;
+  ASSERT_TRUE(padding.Pad(mesh, &padded));
+  EXPECT_EQ(padded.addedHexes, boundaryQuads);
+  EXPECT_EQ(mesh.NumberOfHexes(), run.hexes.mesh.NumberOfHexes() + boundaryQuads);
+  EXPECT_EQ(CheckConforming(mesh), boundaryQuads);
+  const HexQualityStatistics stats = ComputeHexQuality(mesh);
+  EXPECT_EQ(stats.inverted, 0);
+  EXPECT_LT(ComputeHexSurfaceDistance(mesh, run.shape.mesh, 2).hausdorff, 1e-9);
+  std::cout << "  padded L at scale 2: SJ min " << stats.minimum << " mean " << stats.mean << ", reduced pushes "
+            << padded.reducedPushes << std::endl;
 }
