@@ -2,6 +2,9 @@
 
 #include "HexQuality.h"
 
+#include "Labels.h"
+
+#include <Eigen/Dense>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -19,6 +22,8 @@ bool HexPadding::Pad(HexMesh& mesh, HexPaddingResult* result) const
   const int n = mesh.NumberOfPoints();
   const bool hasPolycube = static_cast<int>(mesh.polycubePoints.size()) == n;
   std::vector<Eigen::Vector3d> normal(n, Eigen::Vector3d::Zero()), polycubeNormal(n, Eigen::Vector3d::Zero());
+  // Per vertex and label of the incident quads: the sum of their unit normals.
+  std::vector<std::array<Eigen::Vector3d, 6>> labelNormal(n);
   std::vector<int> copy(n, -1);
   for (const Quad& q : quads)
   {
@@ -29,9 +34,14 @@ bool HexPadding::Pad(HexMesh& mesh, HexPaddingResult* result) const
     {
       b = (mesh.polycubePoints[q[2]] - mesh.polycubePoints[q[0]]).cross(mesh.polycubePoints[q[3]] - mesh.polycubePoints[q[1]]);
     }
+    const int label = hasPolycube && b.squaredNorm() > 0.0 ? ClosestLabel(b) : ClosestLabel(a);
     for (int v : q)
     {
-      normal[v] += a.normalized();
+      if (copy[v] < 0)
+      {
+        labelNormal[v].fill(Eigen::Vector3d::Zero());
+      }
+      labelNormal[v][label] += a.normalized();
       polycubeNormal[v] += b.normalized();
       copy[v] = 0;
     }
@@ -70,7 +80,22 @@ bool HexPadding::Pad(HexMesh& mesh, HexPaddingResult* result) const
   {
     if (copy[v] < 0) continue;
     boundary.push_back(v);
-    normal[v].normalize();
+    // The offset d that moves the vertex by the same depth from every incident face (one
+    // normal per label): n_l . d = -1 in the least-squares, minimum-norm sense. On a face it is
+    // the inward normal, on a right-angled crease or corner the diagonal that keeps the pushed
+    // layer parallel to each face (length sqrt 2, sqrt 3).
+    std::vector<Eigen::Vector3d> rows;
+    for (const Eigen::Vector3d& m : labelNormal[v])
+    {
+      if (m.squaredNorm() > 0.0) rows.push_back(m.normalized());
+    }
+    Eigen::MatrixXd a(rows.size(), 3);
+    for (size_t r = 0; r < rows.size(); ++r) a.row(r) = rows[r].transpose();
+    normal[v] = -a.completeOrthogonalDecomposition().solve(Eigen::VectorXd::Constant(rows.size(), -1.0));
+    if (!(normal[v].norm() < 4.0))
+    {
+      normal[v] = normal[v].normalized() * 4.0; // nearly parallel faces of opposite labels
+    }
     push[v] = this->thickness * edgeSum[v] / std::max(1, edgeCount[v]);
   }
   std::vector<char> reduced(n, 0);
@@ -80,7 +105,8 @@ bool HexPadding::Pad(HexMesh& mesh, HexPaddingResult* result) const
     {
       mesh.points[v] = original[v] - push[v] * normal[v];
     }
-    // Halve the pushes around hexes the push made worse than valid.
+    // Halve the pushes at the vertices of old hexes the push inverted and of new hexes (between
+    // the pushed quad and the surface quad) that would be inverted.
     std::vector<int> bad;
     for (int v : boundary)
     {
@@ -88,18 +114,31 @@ bool HexPadding::Pad(HexMesh& mesh, HexPaddingResult* result) const
       {
         if (HexScaledJacobian(mesh, incident[i]) <= 0.0)
         {
-          bad.push_back(incident[i]);
+          bad.insert(bad.end(), mesh.hexes[incident[i]].begin(), mesh.hexes[incident[i]].end());
         }
       }
     }
-    if (bad.empty()) break;
-    for (int h : bad)
+    for (const Quad& q : quads)
     {
-      for (int v : mesh.hexes[h])
+      std::array<Eigen::Vector3d, 8> corners;
+      for (int k = 0; k < 4; ++k)
       {
-        push[v] = attempt == 6 ? 0.0 : 0.5 * push[v];
-        reduced[v] = 1;
+        corners[k] = mesh.points[q[k]];
+        corners[k + 4] = original[q[k]];
       }
+      if (HexScaledJacobian(corners) <= 0.0)
+      {
+        bad.insert(bad.end(), q.begin(), q.end());
+      }
+    }
+    if (bad.empty()) break;
+    std::sort(bad.begin(), bad.end());
+    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+    for (int v : bad)
+    {
+      if (copy[v] < 0) continue; // interior vertices do not move
+      push[v] = attempt == 6 ? 0.0 : 0.5 * push[v];
+      reduced[v] = 1;
     }
     if (attempt == 6)
     {

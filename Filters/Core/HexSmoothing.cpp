@@ -197,13 +197,26 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
         target = (pa - target).squaredNorm() < (pb - target).squaredNorm() ? pa : pb;
       }
       const Eigen::Vector3d old = mesh.points[v];
+      double oldMin = 1e300, oldSum = 0.0;
+      for (int i = incidentOffsets[v]; i < incidentOffsets[v + 1]; ++i)
+      {
+        const double q = HexScaledJacobian(mesh, incident[i]);
+        oldMin = std::min(oldMin, q);
+        oldSum += q;
+      }
       mesh.points[v] = target;
-      double newMin = 1e300;
+      double newMin = 1e300, newSum = 0.0;
       for (int i = incidentOffsets[v]; i < incidentOffsets[v + 1] && newMin > 0.0; ++i)
-        newMin = std::min(newMin, HexScaledJacobian(mesh, incident[i]));
+      {
+        const double q = HexScaledJacobian(mesh, incident[i]);
+        newMin = std::min(newMin, q);
+        newSum += q;
+      }
       // Keep the move if no incident hex drops below the sweep's minimum (nor to <= 0): every
-      // hex is >= threshold already, so the mesh minimum cannot decrease.
-      if (newMin > 0.0 && newMin >= threshold)
+      // hex is >= threshold already, so the mesh minimum cannot decrease. And only if it helps
+      // locally: a better worst incident hex or a better incident sum (plain Laplacian moves
+      // lower the mean on an already good grid).
+      if (newMin > 0.0 && newMin >= threshold && (newMin > oldMin || newSum >= oldSum))
       {
         ++accepted;
       }

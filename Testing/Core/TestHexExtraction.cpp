@@ -356,6 +356,35 @@ TEST(HexPipeline, DisplacedLShape)
   CheckConforming(hexes.mesh);
   // The boundary quads are chords of the input surface: close, not exact.
   EXPECT_LT(distance.relativeHausdorff, 0.02);
+
+  // Post-processing: smoothing alone, padding alone, padding then smoothing.
+  HexSmoothing smoothing;
+  HexPadding padding;
+  auto report = [&](const char* what, const HexMesh& mesh) {
+    const HexQualityStatistics s = ComputeHexQuality(mesh);
+    const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(mesh, shape.mesh);
+    std::cout << "  " << what << ": " << mesh.NumberOfHexes() << " hexes, SJ min " << s.minimum << " mean " << s.mean
+              << ", Hausdorff " << d.relativeHausdorff << std::endl;
+    EXPECT_EQ(s.inverted, 0) << what;
+    EXPECT_LT(d.relativeHausdorff, 0.02) << what;
+    CheckConforming(mesh);
+    return s;
+  };
+  HexMesh smoothedOnly = hexes.mesh;
+  HexSmoothingResult smoothed;
+  smoothing.Smooth(smoothedOnly, shape.mesh, shape.labels, &smoothed);
+  const HexQualityStatistics a = report("smoothed", smoothedOnly);
+  EXPECT_GE(a.minimum, stats.minimum);
+  EXPECT_EQ(smoothed.minimumBefore, stats.minimum);
+  EXPECT_GT(smoothed.acceptedMoves, 0);
+  HexMesh padded = hexes.mesh;
+  HexPaddingResult padInfo;
+  ASSERT_TRUE(padding.Pad(padded, &padInfo));
+  const HexQualityStatistics b = report("padded", padded);
+  EXPECT_EQ(padded.NumberOfHexes(), hexes.mesh.NumberOfHexes() + padInfo.addedHexes);
+  smoothing.Smooth(padded, shape.mesh, shape.labels, &smoothed);
+  const HexQualityStatistics c = report("padded + smoothed", padded);
+  EXPECT_GE(c.minimum, b.minimum);
 }
 
 TEST(HexPostProcessing, ExactShapesStayPerfect)
