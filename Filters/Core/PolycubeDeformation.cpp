@@ -3,6 +3,7 @@
 #include "Labels.h"
 
 #include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -39,9 +40,9 @@ int FindRoot(std::vector<int>& parent, int v)
 
 // Runs work(begin, end, thread) on `threads` contiguous slices of [0, n).
 template <typename Work>
-void ParallelFor(int n, int threads, Work&& work)
+void ParallelFor(int n, int threads, Work&& work, int minimumSize = 2000)
 {
-  if (threads <= 1 || n < 2000)
+  if (threads <= 1 || n < minimumSize)
   {
     work(0, n, 0);
     return;
@@ -89,10 +90,11 @@ struct Problem
   Mat3 Jacobian(const VecX& x, int t) const { return this->Corners(x, this->tets[t]) * this->gradients[t].transpose(); }
 
   // Foldover-free energy and its gradient (when grad != nullptr). Returns +inf on NaN.
-  double Energy(const VecX& x, double eps, double theta, VecX* grad, std::vector<VecX>& scratch) const
+  double Energy(const VecX& x, double eps, double theta, VecX* grad, std::vector<VecX>& scratch, int* inverted = nullptr) const
   {
     const int nt = this->numberOfTets;
     std::vector<double> partial(this->threads, 0.0);
+    std::vector<int> negative(this->threads, 0);
     if (grad)
     {
       scratch.resize(this->threads);
@@ -112,6 +114,7 @@ struct Problem
         C.row(1) = J.row(2).cross(J.row(0));
         C.row(2) = J.row(0).cross(J.row(1));
         const double det = J.row(0).dot(C.row(0));
+        negative[thread] += det <= 0.0 ? 1 : 0;
         const double c = Chi(det, eps);
         const double cp = ChiDerivative(det, eps);
         const double tr = J.squaredNorm();
@@ -141,6 +144,10 @@ struct Problem
     for (double p : partial)
     {
       e += p;
+    }
+    if (inverted)
+    {
+      *inverted = std::accumulate(negative.begin(), negative.end(), 0);
     }
     if (grad)
     {
@@ -177,10 +184,14 @@ struct Problem
   }
 };
 
-// L-BFGS on a fixed eps with Armijo backtracking; returns the iterations used.
+// L-BFGS on a fixed eps with Armijo backtracking; returns the iterations used. Stops when the
+// energy decreased by less than 1e-5 (relative) over the last 10 iterations, or, with
+// stopWhenUntangled, as soon as no tet is inverted (after a few iterations).
 int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int maxIterations,
-  const std::function<bool()>& keepGoing)
+  bool stopWhenUntangled, const std::function<bool()>& keepGoing)
 {
+  std::deque<double> history;
+  int inverted = 1;
   const int memory = 8;
   std::deque<VecX> sList, yList;
   std::deque<double> rhoList;
@@ -237,7 +248,7 @@ int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int
     for (int trial = 0; trial < 40; ++trial)
     {
       xNew = x + step * dir;
-      eNew = problem.Energy(xNew, eps, theta, &gNew, scratch);
+      eNew = problem.Energy(xNew, eps, theta, &gNew, scratch, &inverted);
       if (eNew <= e + 1e-4 * step * slope)
       {
         accepted = true;
@@ -264,11 +275,20 @@ int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int
         rhoList.pop_front();
       }
     }
-    const double decrease = e - eNew;
     x.swap(xNew);
     g.swap(gNew);
     e = eNew;
-    if (decrease <= 1e-13 * std::abs(e))
+    history.push_back(e);
+    if (history.size() > 10)
+    {
+      history.pop_front();
+      if (history.front() - e <= 1e-5 * std::abs(e))
+      {
+        ++iteration;
+        break;
+      }
+    }
+    if (stopWhenUntangled && inverted == 0 && iteration >= 5)
     {
       ++iteration;
       break;
@@ -732,7 +752,17 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
   // --- ARAP ---------------------------------------------------------------------------------
   // Per axis, the Laplacian on the non-pinned variables; reduced index = X index - offset,
   // minus one above the pinned one.
-  std::array<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>, 3> solvers;
+  // Small systems are factorised once; large ones (where the fill of a 3D Laplacian makes the
+  // factorisation dominate) use conjugate gradients warm-started from the previous iterate.
+  struct AxisSolver
+  {
+    bool direct = true;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
+    Eigen::SparseMatrix<double> matrix;
+    bool failed = false;
+  };
+  std::array<AxisSolver, 3> solvers;
   std::array<VecX, 3> pinnedColumn;
   auto reduced = [&](int d, int xi) {
     const int local = xi - problem.offset[d];
@@ -771,10 +801,31 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
         }
       }
     }
-    Eigen::SparseMatrix<double> L(n, n);
-    L.setFromTriplets(triplets.begin(), triplets.end());
-    solvers[d].compute(L);
-    if (solvers[d].info() != Eigen::Success)
+    solvers[d].matrix.resize(n, n);
+    solvers[d].matrix.setFromTriplets(triplets.begin(), triplets.end());
+    solvers[d].direct = n <= this->directSolverLimit;
+  }
+  ParallelFor(3, std::min(3, problem.threads), [&](int begin, int end, int) {
+    for (int d = begin; d < end; ++d)
+    {
+      AxisSolver& solver = solvers[d];
+      if (solver.direct)
+      {
+        solver.ldlt.compute(solver.matrix);
+        solver.failed = solver.ldlt.info() != Eigen::Success;
+      }
+      else
+      {
+        solver.cg.setTolerance(1e-10);
+        solver.cg.setMaxIterations(2000);
+        solver.cg.compute(solver.matrix);
+        solver.failed = solver.cg.info() != Eigen::Success;
+      }
+    }
+  }, 1);
+  for (int d = 0; d < 3; ++d)
+  {
+    if (solvers[d].failed)
     {
       return finish(false, "PolycubeDeformation: the Laplacian of axis " + std::to_string(d) +
           " could not be factorised (disconnected tet mesh?).");
@@ -786,6 +837,8 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     return finish(false, "PolycubeDeformation: aborted.");
   }
 
+  auto now = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  result.setupSeconds = now();
   std::vector<Mat3> rotations(problem.numberOfTets);
   double previousEnergy = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < this->maxArapIterations; ++iteration)
@@ -815,33 +868,44 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     }
     previousEnergy = energy;
     // Global step: one solve per axis with the rotations as targets.
-    for (int d = 0; d < 3; ++d)
-    {
-      VecX rhs = -x[problem.pinned[d]] * pinnedColumn[d];
-      for (int t = 0; t < problem.numberOfTets; ++t)
+    ParallelFor(3, std::min(3, problem.threads), [&](int begin, int end, int) {
+      for (int d = begin; d < end; ++d)
       {
-        const Eigen::Matrix<double, 1, 4> row = problem.weights[t] * rotations[t].row(d) * problem.gradients[t];
-        const Tet& tet = mesh.tets[t];
-        for (int k = 0; k < 4; ++k)
+        VecX rhs = -x[problem.pinned[d]] * pinnedColumn[d];
+        VecX guess(rhs.size());
+        for (int t = 0; t < problem.numberOfTets; ++t)
         {
-          const int r = reduced(d, problem.index[tet[k]][d]);
+          const Eigen::Matrix<double, 1, 4> row = problem.weights[t] * rotations[t].row(d) * problem.gradients[t];
+          const Tet& tet = mesh.tets[t];
+          for (int k = 0; k < 4; ++k)
+          {
+            const int r = reduced(d, problem.index[tet[k]][d]);
+            if (r >= 0)
+            {
+              rhs[r] += row[k];
+            }
+          }
+        }
+        for (int i = 0; i < problem.count[d]; ++i)
+        {
+          const int r = reduced(d, problem.offset[d] + i);
           if (r >= 0)
           {
-            rhs[r] += row[k];
+            guess[r] = x[problem.offset[d] + i];
+          }
+        }
+        const VecX solution = solvers[d].direct ? VecX(solvers[d].ldlt.solve(rhs)) : VecX(solvers[d].cg.solveWithGuess(rhs, guess));
+        for (int i = 0; i < problem.count[d]; ++i)
+        {
+          const int xi = problem.offset[d] + i;
+          const int r = reduced(d, xi);
+          if (r >= 0)
+          {
+            x[xi] = solution[r];
           }
         }
       }
-      const VecX solution = solvers[d].solve(rhs);
-      for (int i = 0; i < problem.count[d]; ++i)
-      {
-        const int xi = problem.offset[d] + i;
-        const int r = reduced(d, xi);
-        if (r >= 0)
-        {
-          x[xi] = solution[r];
-        }
-      }
-    }
+    }, 1);
     result.arapIterations = iteration + 1;
     if (!report(0.05 + 0.25 * (iteration + 1) / std::max(1, this->maxArapIterations)))
     {
@@ -849,32 +913,37 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     }
   }
 
+  result.arapSeconds = now() - result.setupSeconds;
   // --- Foldover-free refinement -----------------------------------------------------------
   int inverted = 0;
   double minDet = problem.MinDeterminant(x, &inverted);
   if (!aborted && (inverted > 0 || minDet < this->minDeterminantTarget))
   {
     const double theta = this->volumeWeight;
-    double eps = std::sqrt(1e-10 + 0.04 * std::pow(std::min(minDet, 0.0), 2));
+    // With a free boundary a large eps makes shrinking everything towards a point cheap (chi
+    // stays ~eps/2 while tr(J^T J) -> 0), so eps is capped well below the reference det of 1.
+    const double maxEps = 0.1;
+    double eps = std::min(maxEps, std::sqrt(1e-10 + 0.04 * std::pow(std::min(minDet, 0.0), 2)));
     std::vector<VecX> scratch;
     for (int outer = 0; outer < this->maxUntangleIterations && !aborted; ++outer)
     {
       const double before = problem.Energy(x, eps, theta, nullptr, scratch);
-      result.lbfgsIterations += MinimizeLbfgs(problem, x, eps, theta, this->maxLbfgsIterations, [&]() { return !aborted; });
+      result.lbfgsIterations += MinimizeLbfgs(problem, x, eps, theta, this->maxLbfgsIterations, eps > 1e-10, [&]() { return !aborted; });
       const double after = problem.Energy(x, eps, theta, nullptr, scratch);
       minDet = problem.MinDeterminant(x, &inverted);
       result.untangleIterations = outer + 1;
       report(0.3 + 0.7 * (outer + 1) / this->maxUntangleIterations);
       const double sigma = std::max(1.0 - after / before, 0.1);
       const double mu = (1.0 - sigma) * Chi(minDet, eps);
-      const bool stalled = std::abs(before - after) <= 1e-5 * std::abs(after);
+      const bool stalled = std::abs(before - after) <= 1e-4 * std::abs(after);
       if (minDet > std::max(0.0, this->minDeterminantTarget) && stalled)
       {
         break;
       }
-      eps = minDet < mu ? 2.0 * std::sqrt(mu * (mu - minDet)) : 1e-10;
+      eps = minDet < mu ? std::min(maxEps, 2.0 * std::sqrt(mu * (mu - minDet))) : 1e-10;
     }
   }
+  result.untangleSeconds = now() - result.setupSeconds - result.arapSeconds;
   if (aborted)
   {
     result.aborted = true;

@@ -71,7 +71,10 @@ struct PolycubeMapResult
   int arapIterations = 0;
   int untangleIterations = 0;  ///< outer (eps) iterations of the refinement
   int lbfgsIterations = 0;     ///< total L-BFGS iterations of the refinement
-  double seconds = 0.0;
+  double seconds = 0.0;          ///< total wall-clock time of Map
+  double setupSeconds = 0.0;     ///< checks, splits, variables, Laplacian factorisation
+  double arapSeconds = 0.0;      ///< ARAP iterations
+  double untangleSeconds = 0.0;  ///< foldover-free refinement
 };
 
 class PolycubeDeformation
@@ -106,6 +109,11 @@ public:
   void SetNumberOfThreads(int n) { this->numberOfThreads = n < 1 ? 1 : n; }
   int GetNumberOfThreads() const { return this->numberOfThreads; }
 
+  /// Axes with at most this many free variables are solved by a sparse Cholesky factorisation
+  /// (exact, factorised once), larger ones by warm-started preconditioned conjugate gradients.
+  void SetDirectSolverLimit(int n) { this->directSolverLimit = n; }
+  int GetDirectSolverLimit() const { return this->directSolverLimit; }
+
   /// Called with the progress in [0,1]; returning false aborts (result.aborted, ok = false).
   void SetProgressCallback(std::function<bool(double)> callback) { this->progress = std::move(callback); }
 
@@ -123,6 +131,7 @@ private:
   double volumeWeight = 0.5;
   double minDeterminantTarget = 0.0;
   int numberOfThreads = 2;
+  int directSolverLimit = 8000;
   std::function<bool(double)> progress;
 };
 
