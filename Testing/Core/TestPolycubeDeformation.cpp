@@ -361,3 +361,56 @@ TEST(PolycubeDeformation, AbortStopsEarly)
   EXPECT_EQ(calls, 3);
   EXPECT_LE(r.arapIterations, 2);
 }
+
+TEST(PolycubeDeformation, InfeasibleLabelingFailsInBoundedTime)
+{
+  // A +X tongue in the top face reaching the +Y face: it passes the cheap checks (it borders Y
+  // and Z charts), but its outline is one segment of z = top and one of y = back, which encloses
+  // no area, so no valid map exists. The solver must give up within its iteration limits.
+  const LabeledSurface cube = testshapes::VoxelSurface(testshapes::CubeVoxels(), 6);
+  std::vector<int> labels = cube.labels;
+  int tongue = -1;
+  for (int t = 0; t < cube.mesh.NumberOfTriangles(); ++t)
+  {
+    const Vec3 c = cube.mesh.TriangleCentroid(t);
+    if (labels[t] == 4 && std::abs(c.x() - 0.5) < 0.17 && c.y() > 0.5)
+    {
+      labels[t] = 0;
+      tongue = t;
+    }
+  }
+  ASSERT_GE(tongue, 0);
+  // Give back to +Z the tongue's corner triangle whose three vertices all lie on its outline
+  // (the cheap degeneracy check would reject it before the solver runs).
+  std::vector<int> onOutline(cube.mesh.NumberOfPoints(), 0);
+  for (int t = 0; t < cube.mesh.NumberOfTriangles(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int n = cube.mesh.TriangleNeighbor(t, k);
+      if (labels[t] == 0 && labels[n] != 0)
+      {
+        onOutline[cube.mesh.Tri(t)[k]] = onOutline[cube.mesh.Tri(t)[(k + 1) % 3]] = 1;
+      }
+    }
+  }
+  for (int t = 0; t < cube.mesh.NumberOfTriangles(); ++t)
+  {
+    const Triangle& f = cube.mesh.Tri(t);
+    if (labels[t] == 0 && cube.labels[t] == 4 && onOutline[f[0]] && onOutline[f[1]] && onOutline[f[2]])
+    {
+      labels[t] = 4;
+    }
+  }
+  const TetMesh tets = Tetrahedralize(cube.mesh);
+  PolycubeDeformation deformation;
+  deformation.SetMaxUntangleIterations(10);
+  deformation.SetMaxLbfgsIterations(200);
+  PolycubeMapResult r;
+  EXPECT_FALSE(deformation.Map(cube.mesh, labels, tets, r));
+  std::cout << "  " << r.message << " (" << r.seconds << " s, " << r.lbfgsIterations << " L-BFGS iterations)" << std::endl;
+  EXPECT_LE(r.untangleIterations, 10);
+  EXPECT_LE(r.lbfgsIterations, 10 * 200);
+  const int chart = r.charts.triangleChart[tongue];
+  EXPECT_NE(std::find(r.collapsedCharts.begin(), r.collapsedCharts.end(), chart), r.collapsedCharts.end());
+}
