@@ -1,4 +1,5 @@
 #include "DeformationTestShapes.h"
+#include "PolycubeGenerator.h"
 
 #include "Charts.h"
 #include "Labels.h"
@@ -413,4 +414,66 @@ TEST(PolycubeDeformation, InfeasibleLabelingFailsInBoundedTime)
   EXPECT_LE(r.lbfgsIterations, 10 * 200);
   const int chart = r.charts.triangleChart[tongue];
   EXPECT_NE(std::find(r.collapsedCharts.begin(), r.collapsedCharts.end(), chart), r.collapsedCharts.end());
+}
+
+namespace
+{
+LabeledSurface FromGenerator(const std::vector<polycube::testing::Voxel>& voxels, int subdivisions)
+{
+  polycube::testing::ExactPolycube exact;
+  std::string reason;
+  EXPECT_TRUE(polycube::testing::MakeVoxelPolycube(voxels, subdivisions, exact, &reason)) << reason;
+  LabeledSurface shape;
+  shape.mesh = exact.mesh;
+  shape.labels = exact.labels;
+  return shape;
+}
+} // namespace
+
+TEST(PolycubeDeformation, GeneratorPolycubesAreSimilarities)
+{
+  namespace shapes = polycube::testing::shapes;
+  for (const auto& voxels : { shapes::LShape(), shapes::Plus(), shapes::Staircase(), shapes::Ring(),
+         shapes::CubeWithTunnel(), shapes::SixConnectedV6(), shapes::FourConnectedV6() })
+  {
+    CheckSimilarity(FromGenerator(voxels, 2));
+  }
+}
+
+TEST(PolycubeDeformation, GeneratorPolycubesDisplaced)
+{
+  namespace shapes = polycube::testing::shapes;
+  unsigned seed = 1;
+  for (const auto& voxels : { shapes::LShape(), shapes::Staircase(), shapes::Ring(), shapes::FourConnectedV6() })
+  {
+    LabeledSurface shape = FromGenerator(voxels, 3);
+    polycube::testing::DisplaceSmoothly(shape.mesh, 0.25, seed++);
+    shape.mesh.BuildAdjacency();
+    const TetMesh tets = Tetrahedralize(shape.mesh);
+    MapDeformed(shape, tets);
+  }
+}
+
+TEST(PolycubeDeformation, RandomUnionsStronglyDisplaced)
+{
+  int mapped = 0;
+  for (unsigned seed = 1; seed <= 12 && mapped < 5; ++seed)
+  {
+    const auto voxels = polycube::testing::RandomVoxelUnion(seed, 8, 3);
+    polycube::testing::ExactPolycube exact;
+    if (!polycube::testing::MakeVoxelPolycube(voxels, 3, exact))
+    {
+      continue; // non-manifold union
+    }
+    LabeledSurface shape;
+    shape.mesh = exact.mesh;
+    shape.labels = exact.labels;
+    polycube::testing::DisplaceSmoothly(shape.mesh, 0.5, seed);
+    shape.mesh.BuildAdjacency();
+    const TetMesh tets = Tetrahedralize(shape.mesh);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    MapDeformed(shape, tets);
+    ++mapped;
+  }
+  EXPECT_EQ(mapped, 5);
 }
