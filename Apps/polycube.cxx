@@ -1,11 +1,13 @@
 // polycube: command-line front end of the Polycube filters.
 //
 //   polycube label INPUT -o OUTPUT.vtp [--method graphcut|closest] [--fidelity F] [--compactness C]
+//   polycube remesh INPUT -o OUTPUT.vtp [--edge-length L] [--feature-angle DEG] [--iterations N]
 //
 // Errors are printed as "polycube: error: ..." and the tool exits with status 1 (2 for usage).
 #include "PolycubeCommandLine.h"
 
 #include "vtkPolycubeInitialLabeling.h"
+#include "vtkPolycubeSurfaceRemeshing.h"
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -28,6 +30,10 @@ const char* Usage =
   "      --method graphcut|closest   graph cut (default) or closest-axis baseline\n"
   "      --fidelity F                data-term weight (default 3)\n"
   "      --compactness C             smoothness-term weight (default 1)\n"
+  "  remesh INPUT -o OUTPUT.vtp  feature-preserving isotropic remeshing (for CAD exports)\n"
+  "      --edge-length L             target edge length (default: automatic)\n"
+  "      --feature-angle DEG         sharp-feature threshold (default 40)\n"
+  "      --iterations N              remeshing rounds (default 5)\n"
   "\n"
   "INPUT: .obj .stl .ply .vtp .vtk (a closed, manifold triangle surface)\n";
 
@@ -109,6 +115,50 @@ int Label(int argc, char** argv)
   return 0;
 }
 
+int Remesh(int argc, char** argv)
+{
+  Arguments args;
+  if (!Parse(argc, argv, 2, { "-o", "--output", "--edge-length", "--feature-angle", "--iterations" }, {}, args))
+  {
+    return 2;
+  }
+  const std::string output = args.Get("-o", args.Get("--output"));
+  if (args.positional.size() != 1 || output.empty())
+  {
+    std::cerr << "polycube: error: remesh needs INPUT and -o OUTPUT\n";
+    return 2;
+  }
+  bool ok = true;
+  vtkNew<vtkPolycubeSurfaceRemeshing> remeshing;
+  remeshing->SetTargetEdgeLength(args.GetNumber("--edge-length", 0.0, ok));
+  remeshing->SetFeatureAngle(args.GetNumber("--feature-angle", 40.0, ok));
+  remeshing->SetNumberOfIterations(static_cast<int>(args.GetNumber("--iterations", 5, ok)));
+  if (!ok)
+  {
+    return 2;
+  }
+  vtkSmartPointer<vtkPolyData> surface = ReadSurface(args.positional[0]);
+  if (!surface)
+  {
+    return 1;
+  }
+  remeshing->SetInputData(surface);
+  if (!RunFilter(remeshing))
+  {
+    return 1;
+  }
+  vtkPolyData* remeshed = remeshing->GetOutput();
+  if (!WriteData(remeshed, output))
+  {
+    return 1;
+  }
+  std::cout << "remeshed " << surface->GetNumberOfCells() << " -> " << remeshed->GetNumberOfCells()
+            << " triangles at edge length " << FieldValue(remeshed, "RemeshTargetEdgeLength") << ", minimum angle "
+            << FieldValue(remeshed, "RemeshMinimumAngle") << " deg, " << FieldValue(remeshed, "RemeshCornerVertices")
+            << " corners -> " << output << "\n";
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -124,6 +174,10 @@ int main(int argc, char** argv)
     if (command == "label")
     {
       return Label(argc, argv);
+    }
+    if (command == "remesh")
+    {
+      return Remesh(argc, argv);
     }
   }
   catch (const std::exception& e)

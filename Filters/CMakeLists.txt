@@ -1,7 +1,8 @@
 # The PolycubeFilters VTK module: one vtkAlgorithm per pipeline stage, each a thin wrapper
 # that converts VTK data, calls PolycubeCore, and writes result arrays.
 set(classes
-  vtkPolycubeInitialLabeling)
+  vtkPolycubeInitialLabeling
+  vtkPolycubeSurfaceRemeshing)
 
 set(private_classes
   vtkPolycubeSurfaceAdapter)

@@ -149,6 +149,28 @@ void vtkPolycubeSurfaceAdapter::CopySurface(vtkPolyData* input, const polycube::
   output->SetPolys(polys);
 }
 
+void vtkPolycubeSurfaceAdapter::MeshToPolyData(const polycube::TriangleMesh& mesh, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh.NumberOfPoints());
+  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+  {
+    const polycube::Vec3& p = mesh.Point(i);
+    points->SetPoint(i, p.x(), p.y(), p.z());
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(mesh.NumberOfTriangles(), 3 * mesh.NumberOfTriangles());
+  for (const polycube::Triangle& t : mesh.Triangles())
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  output->Initialize();
+  output->SetPoints(points);
+  output->SetPolys(polys);
+}
+
 vtkSmartPointer<vtkIntArray> vtkPolycubeSurfaceAdapter::MakeIntArray(const char* name, const std::vector<int>& values)
 {
   auto array = vtkSmartPointer<vtkIntArray>::New();

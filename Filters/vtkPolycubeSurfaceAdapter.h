@@ -41,6 +41,9 @@ public:
   static void CopySurface(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented,
     vtkPolyData* output);
 
+  /// Replaces `output` by the mesh's points and triangles (no arrays).
+  static void MeshToPolyData(const polycube::TriangleMesh& mesh, vtkPolyData* output);
+
   /// A named int array with one value per element.
   static vtkSmartPointer<vtkIntArray> MakeIntArray(const char* name, const std::vector<int>& values);
 

@@ -5,4 +5,5 @@ paraview_add_plugin(PolycubePlugin
   VERSION "${PROJECT_VERSION}"
   MODULES Polycube::PolycubeFilters
   SERVER_MANAGER_XML
-    PolycubeInitialLabeling.xml)
+    PolycubeInitialLabeling.xml
+    PolycubeSurfaceRemeshing.xml)

@@ -1,0 +1,90 @@
+/**
+ * @class   vtkPolycubeSurfaceRemeshing
+ * @brief   Feature-preserving isotropic remeshing of a closed triangle surface.
+ *
+ * CAD exports (STL with few, long, thin triangles) are unusable for labeling and
+ * tetrahedralisation as they are. This filter rebuilds the surface with well-shaped triangles of
+ * a target edge length (Botsch-Kobbelt split / collapse / flip / tangential smoothing with
+ * projection onto the input) and keeps sharp features exactly: feature edges (dihedral angle
+ * above FeatureAngle) are never flipped, feature vertices slide only along their feature line,
+ * corners never move.
+ *
+ * Output: the new surface (no input arrays carried over) with field data
+ * `RemeshTargetEdgeLength`, `RemeshMinimumAngle` (degrees), `RemeshFeatureEdges`,
+ * `RemeshCornerVertices`, `RemeshMaximumDistance` (largest distance of an output vertex to the
+ * input). Input must be a closed, connected, manifold triangle surface; otherwise the filter
+ * fails with a message naming each defect.
+ */
+#ifndef vtkPolycubeSurfaceRemeshing_h
+#define vtkPolycubeSurfaceRemeshing_h
+
+#include "PolycubeFiltersModule.h" // for export macro
+
+#include <vtkPolyDataAlgorithm.h>
+
+class POLYCUBEFILTERS_EXPORT vtkPolycubeSurfaceRemeshing : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPolycubeSurfaceRemeshing* New();
+  vtkTypeMacro(vtkPolycubeSurfaceRemeshing, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Target edge length; 0 (default) picks the smaller of the input's mean edge length and its
+  /// bounding-box diagonal / 50.
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+  ///@{
+  /// Dihedral angle (degrees, between normals) above which an edge is a sharp feature. Default 40.
+  vtkSetClampMacro(FeatureAngle, double, 1.0, 179.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /// Remeshing rounds. Default 5.
+  vtkSetClampMacro(NumberOfIterations, int, 0, 100);
+  vtkGetMacro(NumberOfIterations, int);
+  ///@}
+
+  ///@{
+  /// Collapse edges shorter than 4/5 of the target (default on). Off: refine only, every input
+  /// vertex is kept.
+  vtkSetMacro(CollapseShortEdges, bool);
+  vtkGetMacro(CollapseShortEdges, bool);
+  vtkBooleanMacro(CollapseShortEdges, bool);
+  ///@}
+
+  ///@{
+  /// Dangling feature chains shorter than this many target lengths are treated as noise and
+  /// dropped (default 1; 0 keeps every feature).
+  vtkSetClampMacro(PruneFeatureLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(PruneFeatureLength, double);
+  ///@}
+
+  ///@{
+  /// The filter fails rather than produce more triangles than this (default 5,000,000).
+  vtkSetClampMacro(MaximumNumberOfTriangles, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumNumberOfTriangles, int);
+  ///@}
+
+protected:
+  vtkPolycubeSurfaceRemeshing();
+  ~vtkPolycubeSurfaceRemeshing() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double TargetEdgeLength = 0.0;
+  double FeatureAngle = 40.0;
+  int NumberOfIterations = 5;
+  bool CollapseShortEdges = true;
+  double PruneFeatureLength = 1.0;
+  int MaximumNumberOfTriangles = 5000000;
+
+private:
+  vtkPolycubeSurfaceRemeshing(const vtkPolycubeSurfaceRemeshing&) = delete;
+  void operator=(const vtkPolycubeSurfaceRemeshing&) = delete;
+};
+
+#endif
