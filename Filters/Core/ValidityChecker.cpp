@@ -236,20 +236,32 @@ void ValidityChecker::BuildSectors(const TriangleMesh& mesh)
       const int ti = this->fanTri[i];
       const int li = this->fanLocal[i];
       const int c = tc[ti];
-      const double angle = mesh.CornerAngle(ti, li);
       if (j == 0 || c != this->sectors.back().chart)
       {
-        this->sectors.push_back({ c, r.charts.chartLabel[c], angle, 0, ti, li, ti, li });
+        this->sectors.push_back({ c, r.charts.chartLabel[c], 0.0, 0, ti, li, ti, li });
       }
       else
       {
         Sector& s = this->sectors.back();
-        s.angle += angle;
         s.lastTri = ti;
         s.lastLocal = li;
       }
     }
     const int count = static_cast<int>(this->sectors.size()) - first;
+    if (count >= 3)
+    {
+      // Angles matter only at corners (most boundary vertices have two sectors).
+      int sector = first;
+      for (int j = 0; j < m; ++j)
+      {
+        const int i = (start + j) % m;
+        if (tc[this->fanTri[i]] != this->sectors[sector].chart)
+        {
+          ++sector;
+        }
+        this->sectors[sector].angle += mesh.CornerAngle(this->fanTri[i], this->fanLocal[i]);
+      }
+    }
     this->vertexFirstSector[v] = first;
     this->vertexSectorCount[v] = count;
     // A loop reaches v along the CCW-most edge of a sector and leaves along its CW-most edge,

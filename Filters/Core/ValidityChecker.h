@@ -63,7 +63,7 @@ private:
   {
     int chart;
     int label;
-    double angle;
+    double angle;   // sum of the triangle angles at the vertex (computed at corners only)
     int t;          // T index at a corner, 0 where the vertex is no corner
     int firstTri;   // CW-most triangle of the fan
     int firstLocal; // index of the vertex in firstTri
