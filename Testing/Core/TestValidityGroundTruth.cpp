@@ -120,7 +120,14 @@ void CheckShape(ValidityChecker& checker, const std::vector<Voxel>& voxels, cons
       {
         polycube::testing::DisplaceSmoothly(pc.mesh, Amplitude, seed);
       }
+      // The general-valence option must not change anything on a polycube (k <= 6 there).
+      ValidityChecker::Options options;
+      options.generalValence = true;
+      ValidityChecker general(options);
+      const ValidityReport& g = general.Evaluate(pc.mesh, pc.labels);
       const ValidityReport& r = checker.Evaluate(pc.mesh, pc.labels);
+      EXPECT_EQ(g.cornerType, r.cornerType);
+      EXPECT_EQ(g.validityEnergy, r.validityEnergy);
       ExpectMatchesTruth(pc, r);
       if (extra)
       {
@@ -186,7 +193,15 @@ TEST(ValidityGroundTruth, V6ShapesExpandTheSolvableSpace)
   ValidityChecker checker;
   CheckShape(checker, shapes::SixConnectedV6(), "6-connected V6", 11, [](const ExactPolycube& pc, const ValidityReport& r) {
     EXPECT_EQ(r.nV6ByConnectivity[6], 1);
-    EXPECT_EQ(r.cornerType[pc.mesh.NumberOfPoints() > 0 ? pc.truth.cornerVertices[0] : 0] > 0, true);
+    // Vertex (1,1,1) is the V6: grid points are the first mesh vertices.
+    for (size_t v = 0; v < pc.gridPoints.size(); ++v)
+    {
+      if (pc.gridPoints[v] == Voxel{ 1, 1, 1 })
+      {
+        EXPECT_EQ(r.cornerType[v], 6);
+        EXPECT_EQ(r.cornerConnectivity[v], 6);
+      }
+    }
     EXPECT_FALSE(r.traditionalValid);
     EXPECT_TRUE(r.enhancedValid);
   });

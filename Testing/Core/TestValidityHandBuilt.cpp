@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -308,6 +309,57 @@ TEST(ValidityHandBuilt, FourSectorsAgreeingIsAnErrorVertex)
     named = named || f.find("vertex " + std::to_string(center) + " is an error vertex (4 sectors") != std::string::npos;
   }
   EXPECT_TRUE(named);
+  polycube::testing::ExpectConsistentReport(mesh, r);
+}
+
+TEST(ValidityHandBuilt, ThreeConnectedV6WithT4)
+{
+  // On the flat +Z face, two thin wedges +X and -X side by side at vertex v: the +Z sector
+  // around them exceeds 3pi/2, the two axes are parallel: a 3-connected V6 with a T4.
+  TriangleMesh mesh = MakeBox(4, 4, 4);
+  std::vector<int> labels = NormalLabels(mesh);
+  const int v = FindPoint(mesh, Vec3(2, 2, 4));
+  ASSERT_GE(v, 0);
+  const std::vector<int> fan = OrderedFan(mesh, v);
+  // Two consecutive 45-degree triangles; m is their shared far vertex.
+  int w = -1;
+  for (size_t i = 0; i < fan.size() && w < 0; ++i)
+  {
+    const int a = fan[i], b = fan[(i + 1) % fan.size()];
+    if (std::abs(mesh.CornerAngle(a, mesh.LocalIndex(a, v)) - 0.25 * M_PI) < 1e-9 &&
+      std::abs(mesh.CornerAngle(b, mesh.LocalIndex(b, v)) - 0.25 * M_PI) < 1e-9)
+    {
+      w = static_cast<int>(i);
+    }
+  }
+  ASSERT_GE(w, 0);
+  const int a = fan[w], b = fan[(w + 1) % fan.size()];
+  const int m = mesh.Tri(b)[(mesh.LocalIndex(b, v) + 1) % 3]; // shared edge (v, m)
+  ASSERT_GE(mesh.LocalIndex(a, m), 0);
+  // Narrow both wedges: move v away from m within the face.
+  Vec3& p = mesh.MutablePoints()[v];
+  p += 0.3 * (p - mesh.Point(m)).normalized();
+  labels[a] = 0;
+  labels[b] = 1;
+  ValidityChecker checker;
+  const ValidityReport& r = checker.Evaluate(mesh, labels);
+  EXPECT_EQ(r.cornerType[v], 6);
+  EXPECT_EQ(r.cornerConnectivity[v], 3);
+  EXPECT_EQ(r.nV6ByConnectivity[3], 1);
+  int t4 = 0;
+  for (const BoundaryLoop& loop : r.loops)
+  {
+    for (size_t i = 0; i < loop.vertices.size(); ++i)
+    {
+      if (loop.vertices[i] == v && loop.label == 4)
+      {
+        EXPECT_EQ(loop.cornerT[i], 4);
+        ++t4;
+      }
+    }
+  }
+  EXPECT_EQ(t4, 1);
+  EXPECT_EQ(r.nOppositeLabelBoundaries, 1); // the +X / -X wedges share an edge
   polycube::testing::ExpectConsistentReport(mesh, r);
 }
 
