@@ -132,3 +132,46 @@ TEST(ValidityFuzz, NormalLabelingsAreDeterministic)
   EXPECT_EQ(rb.cornerType, types);
   EXPECT_EQ(a.Evaluate(mesh, labels).validityEnergy, ev);
 }
+
+TEST(ValidityFuzz, ExactBracketIsValid)
+{
+  // coarse_bracket.stl is an exact polycube made of long thin triangles: its closest-axis
+  // labeling must satisfy the theorem and the traditional criterion (it has no V6).
+  TriangleMesh mesh;
+  ASSERT_TRUE(polycube::testing::ReadSTL(std::string(POLYCUBE_DATA_DIR) + "/coarse_bracket.stl", mesh));
+  mesh.BuildAdjacency();
+  ValidityChecker checker;
+  const ValidityReport& r = checker.Evaluate(mesh, ClosestLabels(mesh));
+  EXPECT_EQ(r.genus, 0);
+  EXPECT_EQ(r.nErrorVertices, 0);
+  EXPECT_EQ(r.nV6, 0);
+  EXPECT_EQ(r.nV3, 13); // Data/SOURCES.md
+  EXPECT_EQ(r.nV5, 5);
+  EXPECT_TRUE(r.enhancedValid);
+  EXPECT_EQ(r.validityEnergy, 0);
+  EXPECT_TRUE(r.traditionalValid);
+  EXPECT_EQ(r.nTurningPoints, 0);
+  polycube::testing::ExpectConsistentReport(mesh, r);
+}
+
+TEST(ValidityFuzz, BrokenMeshesDoNotCrash)
+{
+  // Outside the contract (open, non-manifold, pinched): the checker must still return, and
+  // must not call such a labeling valid.
+  for (const char* file : { "bad/woody_open.obj", "bad/suzanne_nonmanifold_open.obj", "bad/cow_pinched_vertex.obj" })
+  {
+    TriangleMesh mesh;
+    ASSERT_TRUE(polycube::testing::ReadOBJ(std::string(POLYCUBE_DATA_DIR) + "/" + file, mesh)) << file;
+    mesh.BuildAdjacency();
+    ValidityChecker checker;
+    const ValidityReport& r = checker.Evaluate(mesh, ClosestLabels(mesh));
+    EXPECT_FALSE(r.enhancedValid) << file;
+    EXPECT_GT(r.validityEnergy, 0) << file;
+  }
+  // A mesh without adjacency is reported, not walked.
+  TriangleMesh raw({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, { { 0, 1, 2 } });
+  ValidityChecker checker;
+  const ValidityReport& r = checker.Evaluate(raw, { 4 });
+  EXPECT_FALSE(r.enhancedValid);
+  EXPECT_FALSE(r.failures.empty());
+}
