@@ -16,7 +16,16 @@
 //   edges bounding a sector of label c between labels p and n run along p x c and c x n, so its
 //   angle is an odd multiple of pi/2 when p and n have different axes (T1 if the angle is below
 //   pi, else T3) and an even one when they share an axis (T2 below 3pi/2, else T4). Where a
-//   neighbour has the opposite label (a fold) the angle is rounded to 1..4.
+//   neighbour has the opposite label (a fold) the angle is rounded to 1..4. The paper's rules
+//   stay in use for 3, 4 and 6 sectors. Note
+//   that an embedded polycube has k <= 6 (the link of a corner visits each of the six axis
+//   half-lines at most once), so V_k with k >= 7 only describes immersed maps.
+// - Turning points: along each polycube edge between labels a and b (not opposite), a vertex
+//   where the step along the axis a x b reverses sign (zero steps are skipped).
+// - Traditional criterion: "boundaries between opposite labels" counts polycube edges.
+// - Condition 2: corners are vertices of three or more sectors, hence always on loops; what
+//   can fail is a chart without any boundary (its singularities are isolated) and error
+//   vertices (corners that are no V_i).
 // - Error vertices, isolated singularities (charts without boundary) and out-of-range labels
 //   make condition 2 (respectively labelsValid) fail and add 1 each to Ev; a chart with a
 //   handle is not planar, makes condition 3 fail and adds 1 per handle.
