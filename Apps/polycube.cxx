@@ -1,11 +1,13 @@
 // polycube: command-line front end of the Polycube filters.
 //
 //   polycube label INPUT -o OUTPUT.vtp [--method graphcut|closest] [--fidelity F] [--compactness C]
+//   polycube validate LABELED.vtp [--json] [--general-valence] [--labels NAME]
 //   polycube remesh INPUT -o OUTPUT.vtp [--edge-length L] [--feature-angle DEG] [--iterations N]
 //
 // Errors are printed as "polycube: error: ..." and the tool exits with status 1 (2 for usage).
 #include "PolycubeCommandLine.h"
 
+#include "vtkPolycubeCornerClassifier.h"
 #include "vtkPolycubeInitialLabeling.h"
 #include "vtkPolycubeSurfaceRemeshing.h"
 
@@ -13,8 +15,10 @@
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 #include <iostream>
+#include <sstream>
 #include <string>
 
 using namespace polycube_cli;
@@ -30,6 +34,10 @@ const char* Usage =
   "      --method graphcut|closest   graph cut (default) or closest-axis baseline\n"
   "      --fidelity F                data-term weight (default 3)\n"
   "      --compactness C             smoothness-term weight (default 1)\n"
+  "  validate LABELED.vtp         corners, loops and validity of a labeling (exit 0 valid, 3 invalid)\n"
+  "      --json                      the report as JSON\n"
+  "      --general-valence           V_k for k >= 7 and the general Gauss-Bonnet count\n"
+  "      --labels NAME               label cell array (default PolycubeLabel)\n"
   "  remesh INPUT -o OUTPUT.vtp  feature-preserving isotropic remeshing (for CAD exports)\n"
   "      --edge-length L             target edge length (default: automatic)\n"
   "      --feature-angle DEG         sharp-feature threshold (default 40)\n"
@@ -115,6 +123,116 @@ int Label(int argc, char** argv)
   return 0;
 }
 
+std::string JsonString(const std::string& text)
+{
+  std::string out = "\"";
+  for (char c : text)
+  {
+    if (c == '"' || c == '\\')
+    {
+      out += '\\';
+      out += c;
+    }
+    else if (static_cast<unsigned char>(c) < 0x20)
+    {
+      out += ' ';
+    }
+    else
+    {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::vector<std::string> Failures(vtkDataObject* data)
+{
+  std::vector<std::string> failures;
+  if (auto* array = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("ValidityFailures")))
+  {
+    for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
+    {
+      failures.push_back(array->GetValue(i));
+    }
+  }
+  return failures;
+}
+
+int Validate(int argc, char** argv)
+{
+  Arguments args;
+  if (!Parse(argc, argv, 2, { "--labels" }, { "--json", "--general-valence" }, args))
+  {
+    return 2;
+  }
+  if (args.positional.size() != 1)
+  {
+    std::cerr << "polycube: error: validate needs exactly one LABELED surface\n";
+    return 2;
+  }
+  vtkSmartPointer<vtkPolyData> surface = ReadSurface(args.positional[0]);
+  if (!surface)
+  {
+    return 1;
+  }
+  vtkNew<vtkPolycubeCornerClassifier> classifier;
+  classifier->SetInputData(surface);
+  classifier->SetGeneralValence(args.Has("--general-valence"));
+  classifier->SetLabelArrayName(args.Get("--labels", "PolycubeLabel").c_str());
+  if (!RunFilter(classifier))
+  {
+    return 1;
+  }
+  vtkPolyData* out = classifier->GetOutput();
+  auto value = [out](const char* name) { return static_cast<long long>(FieldValue(out, name)); };
+  const bool enhanced = value("EnhancedValid") != 0;
+  const std::vector<std::string> failures = Failures(out);
+  const char* numeric[] = { "Genus", "NumberOfCharts", "NumberOfLoops", "NumberOfCorners", "nV3", "nV5", "nV6",
+    "nV6Connectivity3", "nV6Connectivity4", "nV6Connectivity6", "nErrorVertices", "nTurningPoints",
+    "ValidityEnergy", "InvalidityScore" };
+  const char* flags[] = { "Condition1", "Condition2", "Condition3", "EnhancedValid", "TraditionalValid" };
+  if (args.Has("--json"))
+  {
+    std::ostringstream json;
+    json << "{\n  \"input\": " << JsonString(args.positional[0]) << ",\n  \"triangles\": " << out->GetNumberOfCells();
+    for (const char* name : numeric)
+    {
+      json << ",\n  \"" << name << "\": " << value(name);
+    }
+    for (const char* name : flags)
+    {
+      json << ",\n  \"" << name << "\": " << (value(name) ? "true" : "false");
+    }
+    json << ",\n  \"ValidityFailures\": [";
+    for (size_t i = 0; i < failures.size(); ++i)
+    {
+      json << (i ? ", " : "") << JsonString(failures[i]);
+    }
+    json << "]\n}\n";
+    std::cout << json.str();
+  }
+  else
+  {
+    auto pass = [&](const char* name) { return value(name) ? "holds" : "FAILS"; };
+    std::cout << args.positional[0] << ": " << out->GetNumberOfCells() << " triangles, genus " << value("Genus") << "\n"
+              << "charts " << value("NumberOfCharts") << ", boundary loops " << value("NumberOfLoops") << ", corners "
+              << value("NumberOfCorners") << ": V3 " << value("nV3") << ", V5 " << value("nV5") << ", V6 "
+              << value("nV6") << " (3-connected " << value("nV6Connectivity3") << ", 4-connected "
+              << value("nV6Connectivity4") << ", 6-connected " << value("nV6Connectivity6") << "), error vertices "
+              << value("nErrorVertices") << ", turning points " << value("nTurningPoints") << "\n"
+              << "validity theorem: " << (enhanced ? "VALID" : "INVALID") << " (condition 1 " << pass("Condition1")
+              << ", condition 2 " << pass("Condition2") << ", condition 3 " << pass("Condition3")
+              << "), validity energy " << value("ValidityEnergy") << "\n"
+              << "traditional criterion: " << (value("TraditionalValid") ? "VALID" : "INVALID")
+              << " (invalidity score " << value("InvalidityScore") << ")\n";
+    for (const std::string& f : failures)
+    {
+      std::cout << "  - " << f << "\n";
+    }
+  }
+  return enhanced ? 0 : 3;
+}
+
 int Remesh(int argc, char** argv)
 {
   Arguments args;
@@ -174,6 +292,10 @@ int main(int argc, char** argv)
     if (command == "label")
     {
       return Label(argc, argv);
+    }
+    if (command == "validate")
+    {
+      return Validate(argc, argv);
     }
     if (command == "remesh")
     {

@@ -1,6 +1,7 @@
 # The PolycubeFilters VTK module: one vtkAlgorithm per pipeline stage, each a thin wrapper
 # that converts VTK data, calls PolycubeCore, and writes result arrays.
 set(classes
+  vtkPolycubeCornerClassifier
   vtkPolycubeInitialLabeling
   vtkPolycubeSurfaceRemeshing)
 

@@ -5,5 +5,6 @@ paraview_add_plugin(PolycubePlugin
   VERSION "${PROJECT_VERSION}"
   MODULES Polycube::PolycubeFilters
   SERVER_MANAGER_XML
+    PolycubeCornerClassifier.xml
     PolycubeInitialLabeling.xml
     PolycubeSurfaceRemeshing.xml)

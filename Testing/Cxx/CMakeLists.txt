@@ -40,3 +40,21 @@ add_test(NAME CLI.RejectsBadOption
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=label;${POLYCUBE_DATA_DIR}/fandisk.obj;-o;${out}/x.vtp;--fidelity;abc"
     "-DEXPECT=--fidelity expects a number" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 set_tests_properties(CLI.RejectsMissingFile CLI.RejectsBadOption PROPERTIES LABELS cli)
+
+# validate: mambo_B0's graph-cut labeling is a valid polycube (exit 0); fandisk's closest-axis
+# labeling is not (exit 3, the failing condition named).
+add_test(NAME CLI.LabelForValidation
+  COMMAND ${CMAKE_COMMAND} -E chdir "${out}" sh -c
+    "'${cli}' label '${POLYCUBE_DATA_DIR}/mambo_B0.obj' -o mambo_labeled.vtp && '${cli}' label '${POLYCUBE_DATA_DIR}/fandisk.obj' --method closest -o fandisk_closest.vtp")
+set_tests_properties(CLI.LabelForValidation PROPERTIES FIXTURES_SETUP labeled_models LABELS cli)
+add_test(NAME CLI.ValidateValid COMMAND ${cli} validate "${out}/mambo_labeled.vtp" --json)
+set_tests_properties(CLI.ValidateValid PROPERTIES FIXTURES_REQUIRED labeled_models LABELS cli
+  PASS_REGULAR_EXPRESSION "\"EnhancedValid\": true")
+add_test(NAME CLI.ValidateInvalid
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=validate;${out}/fandisk_closest.vtp" -DEXPECT_STATUS=3
+    "-DEXPECT=validity theorem: INVALID.*condition 3" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+set_tests_properties(CLI.ValidateInvalid PROPERTIES FIXTURES_REQUIRED labeled_models LABELS cli)
+add_test(NAME CLI.ValidateUnlabeled
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=validate;${POLYCUBE_DATA_DIR}/fandisk.obj" -DEXPECT_STATUS=1
+    "-DEXPECT=no cell array 'PolycubeLabel'" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+set_tests_properties(CLI.ValidateUnlabeled PROPERTIES LABELS cli)

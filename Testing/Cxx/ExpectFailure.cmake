@@ -1,9 +1,13 @@
-# Runs COMMAND with ARGS and passes when it exits non-zero and its stderr matches EXPECT.
+# Runs COMMAND with ARGS and passes when it exits non-zero and its output (stdout + stderr)
+# matches EXPECT.
 execute_process(COMMAND ${COMMAND} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(DEFINED EXPECT_STATUS AND NOT rc EQUAL EXPECT_STATUS)
+  message(FATAL_ERROR "expected exit status ${EXPECT_STATUS}, got ${rc}\n${out}${err}")
+endif()
 if(rc EQUAL 0)
   message(FATAL_ERROR "expected a failure, got exit status 0\nstdout: ${out}\nstderr: ${err}")
 endif()
-if(NOT err MATCHES "${EXPECT}")
-  message(FATAL_ERROR "stderr does not match '${EXPECT}':\n${err}")
+if(NOT "${out}${err}" MATCHES "${EXPECT}")
+  message(FATAL_ERROR "output does not match '${EXPECT}':\n${err}")
 endif()
 message(STATUS "exit status ${rc}: ${err}")

@@ -1,0 +1,195 @@
+#include "vtkPolycubeCornerClassifier.h"
+
+#include "ValidityChecker.h"
+#include "vtkPolycubeSurfaceAdapter.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <exception>
+
+vtkStandardNewMacro(vtkPolycubeCornerClassifier);
+
+vtkPolycubeCornerClassifier::vtkPolycubeCornerClassifier()
+{
+  this->SetNumberOfOutputPorts(3);
+}
+
+vtkPolyData* vtkPolycubeCornerClassifier::GetLoopsOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+vtkPolyData* vtkPolycubeCornerClassifier::GetCornersOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(2));
+}
+
+namespace
+{
+void WriteReportFields(const polycube::ValidityReport& r, vtkFieldData* fields)
+{
+  using A = vtkPolycubeSurfaceAdapter;
+  A::SetField(fields, "nV3", r.nV3);
+  A::SetField(fields, "nV5", r.nV5);
+  A::SetField(fields, "nV6", r.nV6);
+  A::SetField(fields, "nV6Connectivity3", r.nV6ByConnectivity[3]);
+  A::SetField(fields, "nV6Connectivity4", r.nV6ByConnectivity[4]);
+  A::SetField(fields, "nV6Connectivity6", r.nV6ByConnectivity[6]);
+  A::SetField(fields, "nErrorVertices", r.nErrorVertices);
+  A::SetField(fields, "nTurningPoints", r.nTurningPoints);
+  A::SetField(fields, "Genus", r.genus);
+  A::SetField(fields, "NumberOfCharts", r.numberOfCharts);
+  A::SetField(fields, "NumberOfLoops", static_cast<int>(r.loops.size()));
+  A::SetField(fields, "NumberOfCorners", r.numberOfCorners);
+  A::SetField(fields, "Condition1", static_cast<int>(r.condition1));
+  A::SetField(fields, "Condition2", static_cast<int>(r.condition2));
+  A::SetField(fields, "Condition3", static_cast<int>(r.condition3));
+  A::SetField(fields, "EnhancedValid", static_cast<int>(r.enhancedValid));
+  A::SetField(fields, "TraditionalValid", static_cast<int>(r.traditionalValid));
+  A::SetField(fields, "InvalidityScore", r.invalidityScore);
+  A::SetField(fields, "ValidityEnergy", r.validityEnergy);
+  vtkNew<vtkStringArray> failures;
+  failures->SetName("ValidityFailures");
+  for (const std::string& f : r.failures)
+  {
+    failures->InsertNextValue(f);
+  }
+  fields->RemoveArray("ValidityFailures");
+  fields->AddArray(failures);
+}
+} // namespace
+
+int vtkPolycubeCornerClassifier::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* surface = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* loopsOutput = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* cornersOutput = vtkPolyData::GetData(outputVector, 2);
+  auto fail = [&](const std::string& message) {
+    vtkErrorMacro(<< message);
+    surface->Initialize();
+    loopsOutput->Initialize();
+    cornersOutput->Initialize();
+    return 0;
+  };
+  try
+  {
+    polycube::TriangleMesh mesh;
+    polycube::ValidationReport validation;
+    std::string error;
+    if (!vtkPolycubeSurfaceAdapter::PrepareSurface(input, mesh, validation, error))
+    {
+      return fail(error);
+    }
+    std::vector<int> labels;
+    if (!vtkPolycubeSurfaceAdapter::ReadLabels(input, this->LabelArrayName.c_str(), labels, error))
+    {
+      return fail(error);
+    }
+    for (const std::string& warning : validation.warnings)
+    {
+      vtkWarningMacro(<< warning);
+    }
+    polycube::ValidityChecker::Options options;
+    options.generalValence = this->GeneralValence;
+    polycube::ValidityChecker checker(options);
+    const polycube::ValidityReport& report = checker.Evaluate(mesh, labels);
+    this->UpdateProgress(0.7);
+
+    // Output 0: the surface with charts and corners.
+    vtkPolycubeSurfaceAdapter::CopySurface(
+      input, mesh, validation.flippedInward || validation.reorientedConsistently, surface);
+    surface->GetCellData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("ChartId", report.charts.triangleChart));
+    surface->GetPointData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("CornerType", report.cornerType));
+    surface->GetPointData()->AddArray(
+      vtkPolycubeSurfaceAdapter::MakeIntArray("CornerConnectivity", report.cornerConnectivity));
+    surface->GetPointData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("TurningPoint", report.turningPoint));
+    surface->GetCellData()->SetActiveScalars("ChartId");
+    WriteReportFields(report, surface->GetFieldData());
+
+    // Output 1: loops as closed polylines over the surface points.
+    loopsOutput->Initialize();
+    loopsOutput->SetPoints(surface->GetPoints());
+    vtkNew<vtkCellArray> lines;
+    std::vector<int> chart, label, delta, t1, t2, t3, t4, residual;
+    for (const polycube::BoundaryLoop& loop : report.loops)
+    {
+      if (loop.vertices.empty())
+      {
+        continue;
+      }
+      lines->InsertNextCell(static_cast<vtkIdType>(loop.vertices.size() + 1));
+      for (int v : loop.vertices)
+      {
+        lines->InsertCellPoint(v);
+      }
+      lines->InsertCellPoint(loop.vertices.front());
+      chart.push_back(loop.chart);
+      label.push_back(loop.label);
+      delta.push_back(loop.delta);
+      t1.push_back(loop.nT[1]);
+      t2.push_back(loop.nT[2]);
+      t3.push_back(loop.nT[3]);
+      t4.push_back(loop.nT[4]);
+      residual.push_back(loop.residual);
+    }
+    loopsOutput->SetLines(lines);
+    vtkCellData* loopData = loopsOutput->GetCellData();
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("ChartId", chart));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("PolycubeLabel", label));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("LoopDelta", delta));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("T1", t1));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("T2", t2));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("T3", t3));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("T4", t4));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("LoopResidual", residual));
+    loopData->SetActiveScalars("LoopResidual");
+
+    // Output 2: corner points.
+    vtkNew<vtkPoints> cornerPoints;
+    cornerPoints->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> verts;
+    std::vector<int> cornerType, cornerConnectivity;
+    for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      if (report.cornerType[v] != 0)
+      {
+        const polycube::Vec3& p = mesh.Point(v);
+        const vtkIdType id = cornerPoints->InsertNextPoint(p.x(), p.y(), p.z());
+        verts->InsertNextCell(1, &id);
+        cornerType.push_back(report.cornerType[v]);
+        cornerConnectivity.push_back(report.cornerConnectivity[v]);
+      }
+    }
+    cornersOutput->Initialize();
+    cornersOutput->SetPoints(cornerPoints);
+    cornersOutput->SetVerts(verts);
+    cornersOutput->GetPointData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("CornerType", cornerType));
+    cornersOutput->GetPointData()->AddArray(
+      vtkPolycubeSurfaceAdapter::MakeIntArray("CornerConnectivity", cornerConnectivity));
+    cornersOutput->GetPointData()->SetActiveScalars("CornerType");
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    return fail(std::string("corner classification failed: ") + e.what());
+  }
+}
+
+void vtkPolycubeCornerClassifier::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GeneralValence: " << (this->GeneralValence ? "On" : "Off") << "\n";
+  os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
+}
