@@ -1,7 +1,9 @@
 # The PolycubeFilters VTK module: one vtkAlgorithm per pipeline stage, each a thin wrapper
 # that converts VTK data, calls PolycubeCore, and writes result arrays.
 set(classes
-  vtkPolycubeInitialLabeling)
+  vtkPolycubeCornerClassifier
+  vtkPolycubeInitialLabeling
+  vtkPolycubeSurfaceRemeshing)
 
 set(private_classes
   vtkPolycubeSurfaceAdapter)

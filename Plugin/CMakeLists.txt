@@ -5,4 +5,6 @@ paraview_add_plugin(PolycubePlugin
   VERSION "${PROJECT_VERSION}"
   MODULES Polycube::PolycubeFilters
   SERVER_MANAGER_XML
-    PolycubeInitialLabeling.xml)
+    PolycubeCornerClassifier.xml
+    PolycubeInitialLabeling.xml
+    PolycubeSurfaceRemeshing.xml)
