@@ -816,7 +816,7 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       }
       else
       {
-        solver.cg.setTolerance(1e-10);
+        solver.cg.setTolerance(1e-8);
         solver.cg.setMaxIterations(2000);
         solver.cg.compute(solver.matrix);
         solver.failed = solver.cg.info() != Eigen::Success;
