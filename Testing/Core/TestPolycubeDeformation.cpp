@@ -217,10 +217,11 @@ TEST(Tetrahedralizer, RejectsBadInput)
 namespace
 {
 // Exact polycube labeled by its normals: the map must be the identity up to a similarity.
-void CheckSimilarity(const LabeledSurface& shape)
+void CheckSimilarity(const LabeledSurface& shape, int directSolverLimit = 8000)
 {
   const TetMesh tets = Tetrahedralize(shape.mesh);
   PolycubeDeformation deformation;
+  deformation.SetDirectSolverLimit(directSolverLimit);
   PolycubeMapResult r;
   ASSERT_TRUE(deformation.Map(shape.mesh, shape.labels, tets, r)) << r.message;
   CheckMap(shape, tets, r);
@@ -271,6 +272,28 @@ TEST(PolycubeDeformation, ExactCubeIsSimilarity)
 TEST(PolycubeDeformation, ExactLShapeIsSimilarity)
 {
   CheckSimilarity(testshapes::VoxelSurface(testshapes::LVoxels(), 4));
+}
+
+TEST(PolycubeDeformation, ExactLShapeIsSimilarityWithIterativeSolver)
+{
+  CheckSimilarity(testshapes::VoxelSurface(testshapes::LVoxels(), 4), 0);
+}
+
+TEST(PolycubeDeformation, MinDeterminantTargetTriggersRefinement)
+{
+  LabeledSurface shape = testshapes::VoxelSurface(testshapes::CubeVoxels(), 6);
+  for (Vec3& p : shape.mesh.MutablePoints()) p *= 2.0;
+  testshapes::Displace(shape.mesh, 1.0);
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  PolycubeDeformation plain, refined;
+  PolycubeMapResult a, b;
+  ASSERT_TRUE(plain.Map(shape.mesh, shape.labels, tets, a)) << a.message;
+  EXPECT_EQ(a.untangleIterations, 0);
+  refined.SetMinDeterminantTarget(2.0 * a.minDeterminant);
+  ASSERT_TRUE(refined.Map(shape.mesh, shape.labels, tets, b)) << b.message;
+  EXPECT_GT(b.untangleIterations, 0);
+  EXPECT_GT(b.minDeterminant, a.minDeterminant);
+  EXPECT_LT(b.planarityError, 1e-12);
 }
 
 TEST(PolycubeDeformation, DeformedCube)
