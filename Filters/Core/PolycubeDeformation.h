@@ -3,13 +3,20 @@
 // Unknowns are the polycube positions u_i of every tet vertex. The planarity of every chart is
 // a hard constraint by variable sharing: per axis d, a disjoint-set merges the vertices of all
 // charts of axis d, so each chart's d-coordinate is one unknown (its plane value). The map is
-// computed in two phases:
+// computed on a copy of the tet mesh in which every interior edge, interior face and tet whose
+// vertices all lie on one chart plane is split (such a simplex would be flattened onto the plane
+// or folded across it), in two phases:
 //  1. As-rigid-as-possible local/global iterations (per-tet best rotation by SVD; per axis one
 //     sparse solve with the cotangent tet Laplacian on the merged variables, factorised once).
 //  2. If any tet is inverted or flat: foldover-free refinement (Garanzha, Kaporin, Kudryavtseva,
 //     Protais, Ray, Sokolov 2021) minimising sum_t w_t ((1-theta) tr(J^T J)/chi(det J)^(2/3)
 //     + theta (det J^2 + 1)/chi(det J)), chi(D) = (D + sqrt(eps^2 + D^2))/2, by L-BFGS with a
-//     decreasing eps, until every det J > 0 and the energy stalls.
+//     decreasing eps (capped at 0.1: with a free boundary a large eps makes collapsing the
+//     whole map cheap), until every det J > 0 and the energy stalls.
+// Labelings that cannot be realised are rejected up front where a cheap check suffices (missing
+// label, opposite labels across an edge, a chart not bordering both other axes, a triangle whose
+// vertices all lie on one plane of another axis); otherwise the solver gives up after its
+// iteration limits and reports the charts next to the inverted tets.
 // Every stage is bounded by iteration limits; the result reports what was reached.
 #pragma once
 
