@@ -2,6 +2,8 @@
 # that converts VTK data, calls PolycubeCore, and writes result arrays.
 set(classes
   vtkPolycubeCornerClassifier
+  vtkPolycubeDeformation
+  vtkPolycubeHexExtraction
   vtkPolycubeInitialLabeling
   vtkPolycubeSurfaceRemeshing)
 

@@ -6,5 +6,7 @@ paraview_add_plugin(PolycubePlugin
   MODULES Polycube::PolycubeFilters
   SERVER_MANAGER_XML
     PolycubeCornerClassifier.xml
+    PolycubeDeformation.xml
+    PolycubeHexExtraction.xml
     PolycubeInitialLabeling.xml
     PolycubeSurfaceRemeshing.xml)

@@ -6,7 +6,7 @@ foreach(test_source IN LISTS POLYCUBE_FILTER_TESTS)
   add_executable(Filters${test_name} "${test_source}" FilterTestUtilities.h)
   target_link_libraries(Filters${test_name} PRIVATE
     Polycube::PolycubeFilters PolycubeCore PolycubeTestGenerator
-    VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOXML VTK::FiltersCore
+    VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOXML VTK::FiltersCore VTK::FiltersVerdict
     GTest::gtest GTest::gtest_main)
   target_include_directories(Filters${test_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(Filters${test_name} PRIVATE POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}")

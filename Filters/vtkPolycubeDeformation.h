@@ -1,0 +1,127 @@
+/**
+ * @class   vtkPolycubeDeformation
+ * @brief   Volumetric polycube map of a labeled closed surface: tets whose charts become planes.
+ *
+ * Input: a labeled closed surface (cell array `PolycubeLabel`), valid by the validity theorem
+ * (the filter checks and refuses invalid labelings, naming the failing conditions). The volume
+ * is tetrahedralised with TetGen keeping the surface (so labels transfer 1:1), then every vertex
+ * gets polycube coordinates: each chart is an axis-aligned plane (hard constraint by variable
+ * sharing), the map minimises distortion (as-rigid-as-possible, then a foldover-free barrier
+ * refinement after Garanzha et al. 2021) and inverts no tetrahedron.
+ *
+ * Output 0 (vtkUnstructuredGrid): the tetrahedra at their original positions, point array
+ * `PolycubeCoordinates` (3 components), cell arrays `VolumeRatio` (det J), `Stretch`
+ * (sigma_max / sigma_min of J) and `ConformalDistortion` (tr(J^T J) / (3 det J^(2/3))). Field
+ * data: `NumberOfTets`, `InvertedTets`, `FlippedBoundaryTriangles`, `PlanarityError` (relative to
+ * the bounding-box diagonal), `MinVolumeRatio`, `MaxVolumeRatio`, `MeanStretch`, `MaxStretch`,
+ * `MeanConformalDistortion`, `MaxConformalDistortion`, `DeformationSeconds`, and the labeled
+ * boundary that hex extraction needs: `BoundaryTriangles` (3 point ids per surface triangle;
+ * points 0..n-1 are the surface vertices) and `BoundaryLabels`.
+ *
+ * Output 1 (vtkPolyData): the polycube surface (the boundary triangles in polycube
+ * coordinates) with cell arrays `PolycubeLabel` and `ChartId`, point array
+ * `OriginalCoordinates`, and field array `ChartPlane` (the plane value of every chart).
+ */
+#ifndef vtkPolycubeDeformation_h
+#define vtkPolycubeDeformation_h
+
+#include "PolycubeFiltersModule.h" // for export macro
+
+#include <vtkUnstructuredGridAlgorithm.h>
+
+#include <string>
+
+class vtkPolyData;
+
+class POLYCUBEFILTERS_EXPORT vtkPolycubeDeformation : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkPolycubeDeformation* New();
+  vtkTypeMacro(vtkPolycubeDeformation, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// TetGen radius-edge quality bound (q). Default 1.5.
+  vtkSetClampMacro(QualityRatio, double, 1.1, 10.0);
+  vtkGetMacro(QualityRatio, double);
+  ///@}
+
+  ///@{
+  /// Maximum tet volume; 0 (default) uses a regular tet whose edge is the mean surface edge
+  /// length times EdgeLengthFactor.
+  vtkSetClampMacro(MaximumTetVolume, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumTetVolume, double);
+  ///@}
+
+  ///@{
+  /// Scales the automatic tet size (only when MaximumTetVolume is 0). Default 2.5: interior tets
+  /// 2.5 times the mean surface edge keep real models at tens of thousands of tets.
+  vtkSetClampMacro(EdgeLengthFactor, double, 0.05, 100.0);
+  vtkGetMacro(EdgeLengthFactor, double);
+  ///@}
+
+  ///@{
+  /// As-rigid-as-possible iterations at most. Default 50.
+  vtkSetClampMacro(MaximumArapIterations, int, 0, 10000);
+  vtkGetMacro(MaximumArapIterations, int);
+  ///@}
+
+  ///@{
+  /// Outer iterations of the foldover-free refinement at most. Default 40.
+  vtkSetClampMacro(MaximumUntangleIterations, int, 0, 10000);
+  vtkGetMacro(MaximumUntangleIterations, int);
+  ///@}
+
+  ///@{
+  /// Weight of the volume term of the refinement energy, 0..1. Default 0.5.
+  vtkSetClampMacro(VolumeWeight, double, 0.0, 1.0);
+  vtkGetMacro(VolumeWeight, double);
+  ///@}
+
+  ///@{
+  /// Worker threads. Default 2.
+  vtkSetClampMacro(NumberOfThreads, int, 1, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// Refuse labelings that fail the validity theorem (default on). Off lets the map try anyway;
+  /// it then fails where charts collapse.
+  vtkSetMacro(RequireValidLabeling, bool);
+  vtkGetMacro(RequireValidLabeling, bool);
+  vtkBooleanMacro(RequireValidLabeling, bool);
+  ///@}
+
+  ///@{
+  /// Name of the cell array holding the labels. Default "PolycubeLabel".
+  vtkSetStdStringFromCharMacro(LabelArrayName);
+  vtkGetCharFromStdStringMacro(LabelArrayName);
+  ///@}
+
+  /// Output 1: the polycube surface (output 0, GetOutput(), is the tetrahedral mesh).
+  vtkPolyData* GetPolycubeSurfaceOutput();
+
+protected:
+  vtkPolycubeDeformation();
+  ~vtkPolycubeDeformation() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double QualityRatio = 1.5;
+  double MaximumTetVolume = 0.0;
+  double EdgeLengthFactor = 2.5;
+  int MaximumArapIterations = 50;
+  int MaximumUntangleIterations = 40;
+  double VolumeWeight = 0.5;
+  int NumberOfThreads = 2;
+  bool RequireValidLabeling = true;
+  std::string LabelArrayName = "PolycubeLabel";
+
+private:
+  vtkPolycubeDeformation(const vtkPolycubeDeformation&) = delete;
+  void operator=(const vtkPolycubeDeformation&) = delete;
+};
+
+#endif

@@ -1,0 +1,291 @@
+#include "vtkPolycubeHexExtraction.h"
+
+#include "Charts.h"
+#include "HexExtraction.h"
+#include "HexPadding.h"
+#include "HexSmoothing.h"
+#include "HexSurfaceDistance.h"
+#include "PolycubeQuantization.h"
+#include "TetMesh.h"
+#include "vtkPolycubeSurfaceAdapter.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkMeshQuality.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <cmath>
+#include <exception>
+
+vtkStandardNewMacro(vtkPolycubeHexExtraction);
+
+namespace
+{
+// Reads the tets, their polycube coordinates and the labeled boundary written by
+// vtkPolycubeDeformation. Returns an empty string or the reason the input is unusable.
+std::string ReadInput(vtkUnstructuredGrid* input, polycube::TetMesh& tets, std::vector<Eigen::Vector3d>& polycube,
+  polycube::TriangleMesh& surface, std::vector<int>& labels)
+{
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    return "empty input: expected the tetrahedra of Polycube Deformation";
+  }
+  vtkDataArray* coordinates = input->GetPointData()->GetArray("PolycubeCoordinates");
+  if (!coordinates || coordinates->GetNumberOfComponents() != 3)
+  {
+    return "no 3-component point array 'PolycubeCoordinates': connect the output of Polycube Deformation";
+  }
+  vtkDataArray* triangles = vtkDataArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("BoundaryTriangles"));
+  vtkDataArray* boundaryLabels = vtkDataArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("BoundaryLabels"));
+  if (!triangles || triangles->GetNumberOfComponents() != 3 || !boundaryLabels ||
+    boundaryLabels->GetNumberOfTuples() != triangles->GetNumberOfTuples())
+  {
+    return "no field arrays 'BoundaryTriangles' and 'BoundaryLabels': connect the output of Polycube Deformation";
+  }
+  const vtkIdType np = input->GetNumberOfPoints();
+  tets.points.resize(np);
+  polycube.resize(np);
+  int nonFinite = 0;
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double p[3], q[3];
+    input->GetPoint(i, p);
+    coordinates->GetTuple(i, q);
+    tets.points[i] = Eigen::Vector3d(p[0], p[1], p[2]);
+    polycube[i] = Eigen::Vector3d(q[0], q[1], q[2]);
+    nonFinite += !(tets.points[i].allFinite() && polycube[i].allFinite());
+  }
+  if (nonFinite > 0)
+  {
+    return std::to_string(nonFinite) + " points with a NaN or infinite coordinate";
+  }
+  int nonTets = 0;
+  vtkNew<vtkIdList> ids;
+  tets.tets.clear();
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    if (input->GetCellType(c) != VTK_TETRA)
+    {
+      ++nonTets;
+      continue;
+    }
+    input->GetCellPoints(c, ids);
+    tets.tets.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)),
+      static_cast<int>(ids->GetId(2)), static_cast<int>(ids->GetId(3)) });
+  }
+  if (nonTets > 0)
+  {
+    return std::to_string(nonTets) + " cells are not tetrahedra";
+  }
+  int inverted = 0;
+  for (const polycube::Tet& t : tets.tets)
+  {
+    inverted += !(polycube::TetMesh::SignedVolume(polycube, t) > 0);
+  }
+  if (inverted > 0)
+  {
+    return std::to_string(inverted) + " tetrahedra are inverted or flat in the polycube domain: the map is not "
+                                      "injective (rerun Polycube Deformation)";
+  }
+  const int nt = static_cast<int>(triangles->GetNumberOfTuples());
+  std::vector<polycube::Triangle> tris(nt);
+  labels.resize(nt);
+  int maxIndex = -1, badLabels = 0;
+  for (int t = 0; t < nt; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      tris[t][k] = static_cast<int>(triangles->GetComponent(t, k));
+      maxIndex = std::max(maxIndex, tris[t][k]);
+    }
+    labels[t] = static_cast<int>(boundaryLabels->GetTuple1(t));
+    badLabels += labels[t] < 0 || labels[t] > 5;
+  }
+  if (maxIndex >= np || badLabels > 0)
+  {
+    return "corrupt boundary arrays (" + std::to_string(badLabels) + " labels outside 0..5)";
+  }
+  std::vector<polycube::Vec3> surfacePoints(tets.points.begin(), tets.points.begin() + (maxIndex + 1));
+  surface.SetGeometry(std::move(surfacePoints), std::move(tris));
+  surface.BuildAdjacency();
+  tets.numberOfSurfacePoints = maxIndex + 1;
+  return std::string();
+}
+} // namespace
+
+int vtkPolycubeHexExtraction::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  auto fail = [&](const std::string& message) {
+    vtkErrorMacro(<< message);
+    output->Initialize();
+    return 0;
+  };
+  try
+  {
+    polycube::TetMesh tets;
+    std::vector<Eigen::Vector3d> polycubePoints;
+    polycube::TriangleMesh surface;
+    std::vector<int> labels;
+    const std::string problem = ReadInput(input, tets, polycubePoints, surface, labels);
+    if (!problem.empty())
+    {
+      return fail(problem);
+    }
+    const polycube::ChartSet charts = polycube::ComputeCharts(surface, labels);
+
+    polycube::PolycubeQuantization quantization;
+    quantization.SetScale(this->Scale);
+    quantization.SetTargetHexSize(this->TargetHexSize);
+    quantization.SetTargetHexCount(this->TargetHexCount);
+    quantization.SetKeepExtents(this->KeepExtents);
+    polycube::QuantizedPolycube quantized;
+    std::vector<polycube::Vec3> surfacePolycube(polycubePoints.begin(), polycubePoints.begin() + surface.NumberOfPoints());
+    if (!quantization.Quantize(surface, charts, surfacePolycube, quantized))
+    {
+      return fail("quantisation failed: " + quantized.message);
+    }
+    this->UpdateProgress(0.1);
+
+    polycube::HexExtraction extraction;
+    polycube::HexExtractionResult extracted;
+    if (!extraction.Extract(tets, polycubePoints, quantized, extracted))
+    {
+      return fail("hex extraction failed: " + extracted.message);
+    }
+    if (this->GetAbortExecute())
+    {
+      return fail("hex extraction aborted");
+    }
+    this->UpdateProgress(0.4);
+    polycube::HexMesh& hexes = extracted.mesh;
+    if (this->Padding)
+    {
+      polycube::HexPadding padding;
+      padding.SetThickness(this->PaddingThickness);
+      if (!padding.Pad(hexes))
+      {
+        return fail("padding failed: the hex boundary is not a closed manifold");
+      }
+    }
+    this->UpdateProgress(0.5);
+    if (this->Smoothing && this->SmoothingIterations > 0)
+    {
+      polycube::HexSmoothing smoothing;
+      smoothing.SetIterations(this->SmoothingIterations);
+      smoothing.Smooth(hexes, surface, labels);
+    }
+    if (this->GetAbortExecute())
+    {
+      return fail("hex extraction aborted");
+    }
+    this->UpdateProgress(0.8);
+
+    // Output: hexahedra in VTK node order.
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(hexes.NumberOfPoints());
+    vtkNew<vtkIntArray> grid;
+    grid->SetName("PolycubeGridCoordinates");
+    grid->SetNumberOfComponents(3);
+    grid->SetNumberOfTuples(hexes.NumberOfPoints());
+    for (int i = 0; i < hexes.NumberOfPoints(); ++i)
+    {
+      const Eigen::Vector3d& p = hexes.points[i];
+      points->SetPoint(i, p.x(), p.y(), p.z());
+      for (int d = 0; d < 3; ++d)
+      {
+        grid->SetTypedComponent(i, d, static_cast<int>(std::lround(hexes.polycubePoints[i][d])));
+      }
+    }
+    vtkNew<vtkCellArray> cells;
+    cells->AllocateExact(hexes.NumberOfHexes(), 8 * hexes.NumberOfHexes());
+    for (const polycube::Hex& h : hexes.hexes)
+    {
+      vtkIdType ids[8];
+      std::copy(h.begin(), h.end(), ids);
+      cells->InsertNextCell(8, ids);
+    }
+    vtkNew<vtkUnstructuredGrid> mesh;
+    mesh->SetPoints(points);
+    mesh->SetCells(VTK_HEXAHEDRON, cells);
+    mesh->GetPointData()->AddArray(grid);
+
+    vtkNew<vtkMeshQuality> quality;
+    quality->SetInputData(mesh);
+    quality->SetHexQualityMeasureToScaledJacobian();
+    quality->SaveCellQualityOn();
+    quality->Update();
+    output->ShallowCopy(quality->GetOutput());
+    vtkDataArray* sj = output->GetCellData()->GetArray("Quality");
+    if (!sj)
+    {
+      return fail("vtkMeshQuality produced no Quality array");
+    }
+    sj->SetName("ScaledJacobian");
+    output->GetCellData()->SetActiveScalars("ScaledJacobian");
+    output->GetFieldData()->Initialize();
+
+    double minimum = VTK_DOUBLE_MAX, maximum = -VTK_DOUBLE_MAX, sum = 0;
+    int inverted = 0;
+    for (vtkIdType c = 0; c < sj->GetNumberOfTuples(); ++c)
+    {
+      const double q = sj->GetTuple1(c);
+      // Verdict returns 1e30 for a hex with a collapsed edge: invalid, not perfect.
+      const double value = (q > 1.0 + 1e-9 || !std::isfinite(q)) ? -1.0 : q;
+      inverted += value <= 0;
+      minimum = std::min(minimum, value);
+      maximum = std::max(maximum, value);
+      sum += value;
+    }
+    const polycube::HexSurfaceDistanceResult distance = polycube::ComputeHexSurfaceDistance(hexes, surface);
+    vtkFieldData* fields = output->GetFieldData();
+    using A = vtkPolycubeSurfaceAdapter;
+    A::SetField(fields, "NumberOfHexes", hexes.NumberOfHexes());
+    A::SetField(fields, "MinScaledJacobian", minimum);
+    A::SetField(fields, "MeanScaledJacobian", hexes.NumberOfHexes() ? sum / hexes.NumberOfHexes() : 0.0);
+    A::SetField(fields, "MaxScaledJacobian", maximum);
+    A::SetField(fields, "InvertedHexes", inverted);
+    A::SetField(fields, "HausdorffDistance", distance.hausdorff);
+    A::SetField(fields, "RelativeHausdorffDistance", distance.relativeHausdorff);
+    A::SetField(fields, "HexScale", quantized.scale);
+    vtkNew<vtkIntArray> extents;
+    extents->SetName("GridExtents");
+    for (int e : quantized.Extents())
+    {
+      extents->InsertNextValue(e);
+    }
+    fields->AddArray(extents);
+    this->UpdateProgress(1.0);
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    return fail(std::string("hex extraction failed: ") + e.what());
+  }
+}
+
+void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TargetHexCount: " << this->TargetHexCount << "\n";
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "TargetHexSize: " << this->TargetHexSize << "\n";
+  os << indent << "KeepExtents: " << (this->KeepExtents ? "On" : "Off") << "\n";
+  os << indent << "Padding: " << (this->Padding ? "On" : "Off") << "\n";
+  os << indent << "PaddingThickness: " << this->PaddingThickness << "\n";
+  os << indent << "Smoothing: " << (this->Smoothing ? "On" : "Off") << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+}

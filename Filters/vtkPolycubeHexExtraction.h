@@ -1,0 +1,110 @@
+/**
+ * @class   vtkPolycubeHexExtraction
+ * @brief   All-hexahedral mesh from a polycube map, measured by the scaled Jacobian.
+ *
+ * Input: the tetrahedral output of vtkPolycubeDeformation (point array `PolycubeCoordinates`,
+ * field arrays `BoundaryTriangles` and `BoundaryLabels`). The chart planes are quantised to an
+ * integer grid (distinct planes stay distinct and in order, every chart keeps a positive
+ * extent), every grid cell inside the integer polycube becomes a hexahedron, and its corners are
+ * mapped back to the model by point location in the polycube-domain tets and barycentric
+ * interpolation. Shared corners are merged, so the mesh is conforming. Optional: a padding
+ * (pillow) layer at the boundary and smoothing that keeps the boundary on the input surface and
+ * never lowers the minimum quality.
+ *
+ * Output (vtkUnstructuredGrid of VTK_HEXAHEDRON): cell array `ScaledJacobian` (VTK's
+ * Verdict-based vtkMeshQuality; a value above 1, Verdict's 1e30 for a collapsed edge, counts as
+ * invalid), point array `PolycubeGridCoordinates`; field data `NumberOfHexes`,
+ * `MinScaledJacobian`, `MeanScaledJacobian`, `MaxScaledJacobian`, `InvertedHexes` (scaled
+ * Jacobian <= 0 or invalid), `HausdorffDistance`, `RelativeHausdorffDistance` (over the
+ * bounding-box diagonal), `HexScale` (hexes per model unit), `GridExtents`.
+ */
+#ifndef vtkPolycubeHexExtraction_h
+#define vtkPolycubeHexExtraction_h
+
+#include "PolycubeFiltersModule.h" // for export macro
+
+#include <vtkUnstructuredGridAlgorithm.h>
+
+class POLYCUBEFILTERS_EXPORT vtkPolycubeHexExtraction : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkPolycubeHexExtraction* New();
+  vtkTypeMacro(vtkPolycubeHexExtraction, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Approximate number of hexes wanted (used when Scale and TargetHexSize are 0). Default 3000.
+  vtkSetClampMacro(TargetHexCount, int, 1, 100000000);
+  vtkGetMacro(TargetHexCount, int);
+  ///@}
+
+  ///@{
+  /// Hexes per unit length of the model; 0 (default) derives it from TargetHexSize or
+  /// TargetHexCount.
+  vtkSetClampMacro(Scale, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Scale, double);
+  ///@}
+
+  ///@{
+  /// Target hex edge length in model units; 0 (default) uses TargetHexCount.
+  vtkSetClampMacro(TargetHexSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetHexSize, double);
+  ///@}
+
+  ///@{
+  /// Keep each axis' extent at round(scale * length) instead of widening it to fit every plane;
+  /// fails, naming the charts, when a chart cannot be realised at the scale. Default off.
+  vtkSetMacro(KeepExtents, bool);
+  vtkGetMacro(KeepExtents, bool);
+  vtkBooleanMacro(KeepExtents, bool);
+  ///@}
+
+  ///@{
+  /// Add a padding (pillow) layer of hexes at the boundary. Default off (on the shapes measured
+  /// it lowers the minimum scaled Jacobian; it helps where hexes have several faces on a feature).
+  vtkSetMacro(Padding, bool);
+  vtkGetMacro(Padding, bool);
+  vtkBooleanMacro(Padding, bool);
+  ///@}
+
+  ///@{
+  /// Padding layer thickness as a fraction of the mean incident edge length. Default 0.3.
+  vtkSetClampMacro(PaddingThickness, double, 0.01, 0.9);
+  vtkGetMacro(PaddingThickness, double);
+  ///@}
+
+  ///@{
+  /// Smooth vertices (boundary kept on the input surface; moves that lower the local quality are
+  /// rejected). Default on.
+  vtkSetMacro(Smoothing, bool);
+  vtkGetMacro(Smoothing, bool);
+  vtkBooleanMacro(Smoothing, bool);
+  ///@}
+
+  ///@{
+  /// Smoothing iterations. Default 10.
+  vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+protected:
+  vtkPolycubeHexExtraction() = default;
+  ~vtkPolycubeHexExtraction() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int TargetHexCount = 3000;
+  double Scale = 0.0;
+  double TargetHexSize = 0.0;
+  bool KeepExtents = false;
+  bool Padding = false;
+  double PaddingThickness = 0.3;
+  bool Smoothing = true;
+  int SmoothingIterations = 10;
+
+private:
+  vtkPolycubeHexExtraction(const vtkPolycubeHexExtraction&) = delete;
+  void operator=(const vtkPolycubeHexExtraction&) = delete;
+};
+
+#endif

@@ -1,0 +1,67 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="PolycubeHexExtraction"
+                 class="vtkPolycubeHexExtraction"
+                 label="Polycube Hex Extraction">
+      <Documentation
+        long_help="All-hexahedral mesh from the output of Polycube Deformation: integer grid in the polycube, mapped back, measured by the scaled Jacobian."
+        short_help="Hex mesh from a polycube map.">
+        Quantises the chart planes to an integer grid (distinct planes stay distinct and in
+        order), takes every grid cell inside the polycube as a hexahedron and maps its corners
+        back through the tetrahedral map. Optional padding layer and smoothing. Output: cell array
+        ScaledJacobian (vtkMeshQuality) and field data NumberOfHexes, Min/Mean/MaxScaledJacobian,
+        InvertedHexes, HausdorffDistance, RelativeHausdorffDistance, HexScale, GridExtents.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="3"/>
+        <Documentation>The tetrahedra (output 0) of Polycube Deformation.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="TargetHexCount" command="SetTargetHexCount" number_of_elements="1" default_values="3000">
+        <IntRangeDomain name="range" min="1" max="10000000"/>
+        <Documentation>Approximate number of hexes (used when Scale and Target Hex Size are 0). Default 3000.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Hexes per unit length of the model; 0 (default) derives it from Target Hex Size or Target Hex Count.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TargetHexSize" command="SetTargetHexSize" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Target hex edge length in model units; 0 (default) uses Target Hex Count.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="KeepExtents" command="SetKeepExtents" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep each axis' extent at round(scale x length); fails, naming the charts and a finer scale, when a chart cannot be realised. Default off.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add a padding (pillow) layer of hexes at the boundary. Default off.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PaddingThickness" command="SetPaddingThickness" number_of_elements="1" default_values="0.3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="0.9"/>
+        <Documentation>Padding layer thickness as a fraction of the mean incident edge length. Default 0.3.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Padding" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Smoothing" command="SetSmoothing" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Smooth vertices, keeping the boundary on the input surface and never lowering the local quality. Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Smoothing iterations. Default 10.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Polycube"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+        <ColorBy value="CELLS" name="ScaledJacobian"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,140 @@
+#include "FilterTestUtilities.h"
+#include "Labels.h"
+#include "PolycubeGenerator.h"
+#include "vtkPolycubeDeformation.h"
+#include "vtkPolycubeHexExtraction.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <cmath>
+
+using polycube_test::MessageCapture;
+
+namespace
+{
+double Field(vtkDataObject* data, const char* name)
+{
+  vtkDataArray* a = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return a ? a->GetTuple1(0) : -1e9;
+}
+
+vtkSmartPointer<vtkPolyData> Labeled(const polycube::testing::ExactPolycube& exact)
+{
+  vtkSmartPointer<vtkPolyData> surface = polycube_test::ToPolyData(exact.mesh);
+  vtkNew<vtkIntArray> labels;
+  labels->SetName("PolycubeLabel");
+  for (int l : exact.labels)
+  {
+    labels->InsertNextValue(l);
+  }
+  surface->GetCellData()->AddArray(labels);
+  return surface;
+}
+} // namespace
+
+TEST(vtkPolycubeHexExtraction, ExactLShapeGivesPerfectCubes)
+{
+  polycube::testing::ExactPolycube exact;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::LShape(), 2, exact));
+  vtkNew<vtkPolycubeDeformation> deformation;
+  deformation->SetInputData(Labeled(exact));
+  vtkNew<vtkPolycubeHexExtraction> hexes;
+  hexes->SetInputConnection(deformation->GetOutputPort(0));
+  hexes->SetScale(2.0); // 2 hexes per voxel edge
+  hexes->SmoothingOff();
+  MessageCapture deformationMessages(deformation);
+  MessageCapture hexMessages(hexes);
+  hexes->Update();
+  ASSERT_TRUE(deformationMessages.errors.empty()) << deformationMessages.errors;
+  ASSERT_TRUE(hexMessages.errors.empty()) << hexMessages.errors;
+
+  vtkUnstructuredGrid* tets = deformation->GetOutput();
+  EXPECT_GT(tets->GetNumberOfCells(), 0);
+  EXPECT_EQ(Field(tets, "InvertedTets"), 0);
+  EXPECT_LT(Field(tets, "PlanarityError"), 1e-9);
+  EXPECT_NEAR(Field(tets, "MaxStretch"), 1.0, 1e-6);
+  ASSERT_NE(tets->GetPointData()->GetArray("PolycubeCoordinates"), nullptr);
+  ASSERT_NE(tets->GetCellData()->GetArray("Stretch"), nullptr);
+  EXPECT_EQ(deformation->GetPolycubeSurfaceOutput()->GetNumberOfCells(), exact.mesh.NumberOfTriangles());
+
+  vtkUnstructuredGrid* mesh = hexes->GetOutput();
+  EXPECT_EQ(mesh->GetNumberOfCells(), 3 * 8); // 3 voxels, 2^3 hexes each
+  EXPECT_EQ(Field(mesh, "NumberOfHexes"), 24);
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    EXPECT_EQ(mesh->GetCellType(c), VTK_HEXAHEDRON);
+  }
+  vtkDataArray* sj = mesh->GetCellData()->GetArray("ScaledJacobian");
+  ASSERT_NE(sj, nullptr);
+  for (vtkIdType c = 0; c < sj->GetNumberOfTuples(); ++c)
+  {
+    EXPECT_NEAR(sj->GetTuple1(c), 1.0, 1e-9);
+  }
+  EXPECT_EQ(Field(mesh, "InvertedHexes"), 0);
+  EXPECT_LT(Field(mesh, "RelativeHausdorffDistance"), 1e-9);
+}
+
+TEST(vtkPolycubeHexExtraction, DisplacedStaircaseHasNoInvertedHex)
+{
+  polycube::testing::ExactPolycube exact;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Staircase(), 3, exact));
+  polycube::testing::DisplaceSmoothly(exact.mesh, 0.3, 5);
+  vtkNew<vtkPolycubeDeformation> deformation;
+  deformation->SetInputData(Labeled(exact));
+  vtkNew<vtkPolycubeHexExtraction> hexes;
+  hexes->SetInputConnection(deformation->GetOutputPort(0));
+  hexes->SetTargetHexCount(1500);
+  MessageCapture hexMessages(hexes);
+  hexes->Update();
+  ASSERT_TRUE(hexMessages.errors.empty()) << hexMessages.errors;
+  vtkUnstructuredGrid* mesh = hexes->GetOutput();
+  EXPECT_GT(Field(mesh, "NumberOfHexes"), 750);
+  EXPECT_LT(Field(mesh, "NumberOfHexes"), 3000);
+  EXPECT_EQ(Field(mesh, "InvertedHexes"), 0);
+  EXPECT_GT(Field(mesh, "MinScaledJacobian"), 0.2);
+  EXPECT_GT(Field(mesh, "MeanScaledJacobian"), 0.85);
+  EXPECT_LT(Field(mesh, "RelativeHausdorffDistance"), 0.01);
+  std::printf("displaced staircase: %g hexes, scaled Jacobian min %.3f mean %.3f, Hausdorff %.2e of the diagonal\n",
+    Field(mesh, "NumberOfHexes"), Field(mesh, "MinScaledJacobian"), Field(mesh, "MeanScaledJacobian"),
+    Field(mesh, "RelativeHausdorffDistance"));
+}
+
+TEST(vtkPolycubeDeformation, RefusesInvalidLabelingWithReasons)
+{
+  polycube::testing::ExactPolycube exact;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(), 2, exact));
+  exact.labels[0] = polycube::OppositeLabel(exact.labels[0]);
+  vtkNew<vtkPolycubeDeformation> deformation;
+  deformation->SetInputData(Labeled(exact));
+  MessageCapture capture(deformation);
+  deformation->Update();
+  EXPECT_NE(capture.errors.find("not valid by the validity theorem"), std::string::npos) << capture.errors;
+  EXPECT_EQ(deformation->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(vtkPolycubeHexExtraction, RejectsInputWithoutPolycubeCoordinates)
+{
+  vtkNew<vtkUnstructuredGrid> tets;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  points->InsertNextPoint(0, 1, 0);
+  points->InsertNextPoint(0, 0, 1);
+  tets->SetPoints(points);
+  const vtkIdType ids[4] = { 0, 1, 2, 3 };
+  tets->InsertNextCell(VTK_TETRA, 4, ids);
+  vtkNew<vtkPolycubeHexExtraction> hexes;
+  hexes->SetInputData(tets);
+  MessageCapture capture(hexes);
+  hexes->Update();
+  EXPECT_NE(capture.errors.find("PolycubeCoordinates"), std::string::npos) << capture.errors;
+  EXPECT_EQ(hexes->GetOutput()->GetNumberOfCells(), 0);
+}
