@@ -1,0 +1,158 @@
+// LabelOptimizer: the immune genetic algorithm (I-GA, He et al. IMR 2024, Algorithm 1) that
+// turns a starting labeling (the graph cut) into one that is valid by the validity theorem.
+//
+// fitness(l) = w1 Ev(l) + w2 Ew(l) + w3 Ef(l) + w4 Ec(l)
+//   Ev: ValidityReport::validityEnergy (0 exactly when valid), or Evocube's invalidity score in
+//       the traditional mode;
+//   Ew: distortion of the fast surface polycube (SurfacePolycubeMap). It costs 10-70 ms per
+//       labeling, 50-200 times a validity evaluation (0.2-1.5 ms), and cannot change the order
+//       between labelings of different Ev (w1 dominates). So the search ranks by the other
+//       three terms, an archive keeps the `archiveSize` best distinct valid labelings, and Ew
+//       is computed for those at the end: the one with the best full fitness is returned.
+//       Ew counts as 0 in every fitness the search compares (and in the history);
+//   Ef: fidelity, area-weighted mean of 1 - n_t . d_l;
+//   Ec: compactness, total chart boundary length / sqrt(surface area).
+//
+// Each generation makes `offspringCount` children from the population: a child is a mutant of
+// one rank-biased parent (mutations aimed at the defects the ValidityReport names: error
+// vertices, corners of loops with a nonzero residual, charts with too few neighbours, turning
+// points, opposite-label boundaries in the traditional mode; random boundary moves otherwise)
+// or, with `crossoverProbability`, a chart-by-chart crossover of two parents; then small new
+// islands are absorbed. The immune sort ranks parents and children by fitness and moves an
+// individual within `similarityThreshold` (Hamming distance, fraction of triangles) of a better
+// one behind all others, so the kept `populationSize` stay diverse. The best valid individual is
+// archived. Every child's random stream is derived from (seed, generation, child index) and
+// children are evaluated independently, so results are identical for any thread count.
+#pragma once
+
+#include "TriangleMesh.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace polycube
+{
+
+class LabelOptimizer
+{
+public:
+  enum class ValidityMode
+  {
+    Enhanced = 0,    // the validity theorem (Ev of eq. 4.11, enhancedValid)
+    Traditional = 1, // PolyCut/Evocube: invalidity score, traditionalValid
+  };
+
+  struct Options
+  {
+    /// M: individuals kept between generations.
+    int populationSize = 16;
+    /// N: children made per generation.
+    int offspringCount = 24;
+    /// t: upper bound on generations.
+    int maximumGenerations = 300;
+    /// Stop when the best fitness has not improved by more than `improvementTolerance`
+    /// (relative) for this many generations.
+    int stallGenerations = 15;
+    double improvementTolerance = 1e-3;
+    /// w1 (per unit of Ev or invalidity score), w2 (Ew), w3 (Ef), w4 (Ec).
+    double validityWeight = 1000.0;
+    double distortionWeight = 1.0;
+    double fidelityWeight = 10.0;
+    double compactnessWeight = 0.05;
+    /// Each mutant gets 1..maximumMutations mutations.
+    int maximumMutations = 2;
+    /// Largest region radius of a mutation, in triangle rings.
+    int maximumMutationRadius = 8;
+    /// Probability that a child is a crossover of two parents instead of a mutant.
+    double crossoverProbability = 0.2;
+    /// Hamming distance (fraction of triangles) under which an individual counts as a copy of
+    /// a better one in the immune sort.
+    double similarityThreshold = 0.001;
+    /// After a mutation, charts touching the changed triangles with fewer triangles than this
+    /// are absorbed into their neighbours (0 switches the clean-up off).
+    int minimumIslandSize = 4;
+    /// Valid labelings kept for the final choice by the full fitness (with Ew).
+    int archiveSize = 8;
+    /// Seed of all random choices.
+    std::uint64_t seed = 1;
+    /// Worker threads for the children (0: std::thread::hardware_concurrency()).
+    int numberOfThreads = 0;
+    ValidityMode validityMode = ValidityMode::Enhanced;
+    /// ValidityChecker's general-valence option (V_k for k >= 7).
+    bool generalValence = false;
+  };
+
+  /// The terms of one labeling's fitness.
+  struct Fitness
+  {
+    double total = 0.0;
+    /// Ev (enhanced mode) or the invalidity score (traditional mode): the term weighted by w1.
+    int validityTerm = 0;
+    /// ValidityReport::validityEnergy and invalidityScore, whatever the mode.
+    int validityEnergy = 0;
+    int invalidityScore = 0;
+    double distortion = 0.0;
+    /// Whether `distortion` was computed (else it counts as 0, see the comment on Ew above).
+    bool hasDistortion = false;
+    double fidelity = 0.0;
+    double compactness = 0.0;
+    int charts = 0;
+    /// Valid under the selected mode.
+    bool valid = false;
+  };
+
+  /// One row of the run history.
+  struct GenerationRecord
+  {
+    int generation = 0;
+    /// The best individual of the population after this generation.
+    Fitness best;
+    /// Evaluations so far, and wall-clock seconds since Run() began.
+    long long evaluations = 0;
+    double seconds = 0.0;
+  };
+
+  struct Result
+  {
+    /// The best valid labeling found (by the full fitness, among the archive), else the best
+    /// labeling of the last population.
+    std::vector<int> labels;
+    Fitness fitness;
+    bool valid = false;
+    /// Triangles whose label differs from the starting labeling.
+    int changedTriangles = 0;
+    /// The starting labeling's fitness.
+    Fitness startFitness;
+    std::vector<GenerationRecord> history;
+    long long evaluations = 0;
+    int generations = 0;
+    double seconds = 0.0;
+    /// The progress callback asked to stop.
+    bool aborted = false;
+  };
+
+  /// Called after every generation with the fraction of maximumGenerations done; return false
+  /// to stop (the best labeling so far is returned).
+  using ProgressCallback = std::function<bool(double)>;
+
+  LabelOptimizer() = default;
+  explicit LabelOptimizer(const Options& options) : options(options) {}
+
+  void SetOptions(const Options& opts) { this->options = opts; }
+  const Options& GetOptions() const { return this->options; }
+  void SetProgressCallback(ProgressCallback callback) { this->progress = std::move(callback); }
+
+  /// Optimises from `start` (one label 0..5 per triangle). The mesh must be closed, manifold,
+  /// connected and outward oriented with its adjacency built (MeshValidator::CheckAndOrient).
+  Result Run(const TriangleMesh& mesh, const std::vector<int>& start) const;
+
+  /// The fitness of one labeling under the options (Ew computed when it is valid and w2 > 0).
+  Fitness Evaluate(const TriangleMesh& mesh, const std::vector<int>& labels) const;
+
+private:
+  Options options;
+  ProgressCallback progress;
+};
+
+} // namespace polycube
