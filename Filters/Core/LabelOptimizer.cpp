@@ -830,6 +830,8 @@ LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::
   offerToArchive(population[0]);
 
   double bestTotal = population[0].fitness.total;
+  int bestTerm = population[0].fitness.validityTerm;
+  bool foundValid = population[0].fitness.valid;
   int stall = 0;
   std::vector<Individual> children(childCount);
   for (int generation = 1; generation <= this->options.maximumGenerations; ++generation)
@@ -855,8 +857,22 @@ LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::
     result.history.push_back(record);
     result.generations = generation;
 
-    if (best.fitness.total < bestTotal - this->options.improvementTolerance * std::abs(bestTotal))
+    if (!best.fitness.valid)
     {
+      // Searching for validity: progress is a smaller validity term.
+      if (best.fitness.validityTerm < bestTerm)
+      {
+        bestTerm = best.fitness.validityTerm;
+        stall = 0;
+      }
+      else if (++stall >= this->options.invalidStallGenerations)
+      {
+        break;
+      }
+    }
+    else if (!foundValid || best.fitness.total < bestTotal - this->options.improvementTolerance * std::abs(bestTotal))
+    {
+      foundValid = true;
       bestTotal = best.fitness.total;
       stall = 0;
     }

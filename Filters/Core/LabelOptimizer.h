@@ -51,10 +51,12 @@ public:
     int offspringCount = 24;
     /// t: upper bound on generations.
     int maximumGenerations = 300;
-    /// Stop when the best fitness has not improved by more than `improvementTolerance`
-    /// (relative) for this many generations.
+    /// Once a valid labeling is found: stop when the best fitness has not improved by more
+    /// than `improvementTolerance` (relative) for this many generations.
     int stallGenerations = 15;
     double improvementTolerance = 1e-3;
+    /// Before: stop when the smallest validity term has not decreased for this many generations.
+    int invalidStallGenerations = 80;
     /// w1 (per unit of Ev or invalidity score), w2 (Ew), w3 (Ef), w4 (Ec).
     double validityWeight = 1000.0;
     double distortionWeight = 1.0;
