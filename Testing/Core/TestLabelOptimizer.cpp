@@ -1,0 +1,208 @@
+#include "InitialLabeling.h"
+#include "LabelOptimizer.h"
+#include "MeshValidator.h"
+#include "PolycubeGenerator.h"
+#include "TestMeshIO.h"
+#include "ValidityChecker.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+using namespace polycube;
+
+namespace
+{
+struct Model
+{
+  TriangleMesh mesh;
+  std::vector<int> start;
+};
+
+// Models and their graph-cut labelings, loaded once per test executable.
+const Model& LoadModel(const std::string& name)
+{
+  static std::map<std::string, Model> cache;
+  auto it = cache.find(name);
+  if (it == cache.end())
+  {
+    Model model;
+    EXPECT_TRUE(polycube::testing::ReadMesh(std::string(POLYCUBE_DATA_DIR) + "/" + name, model.mesh));
+    EXPECT_TRUE(MeshValidator().CheckAndOrient(model.mesh).IsValid());
+    model.start = InitialLabeling::Compute(model.mesh, LabelingOptions()).labels;
+    it = cache.emplace(name, std::move(model)).first;
+  }
+  return it->second;
+}
+
+void PrintRun(const std::string& name, const LabelOptimizer::Result& r)
+{
+  std::printf("%s: %s after %d generations, %lld evaluations, %.2f s, %d triangles changed\n", name.c_str(),
+    r.valid ? "valid" : "NOT valid", r.generations, r.evaluations, r.seconds, r.changedTriangles);
+  std::printf("  %5s %12s %6s %6s %8s %8s %7s %8s\n", "gen", "fitness", "Ev", "inv", "Ef", "Ec", "charts", "seconds");
+  const size_t n = r.history.size();
+  for (size_t i = 0; i < n; ++i)
+  {
+    const LabelOptimizer::GenerationRecord& h = r.history[i];
+    if (i < 5 || i + 1 == n || h.generation % 10 == 0)
+    {
+      std::printf("  %5d %12.4f %6d %6d %8.4f %8.3f %7d %8.2f\n", h.generation, h.best.total, h.best.validityEnergy,
+        h.best.invalidityScore, h.best.fidelity, h.best.compactness, h.best.charts, h.seconds);
+    }
+  }
+  std::printf("  result: Ev %d, invalidity %d, Ew %.4f, Ef %.4f (start %.4f), Ec %.3f (start %.3f), charts %d (start %d)\n",
+    r.fitness.validityEnergy, r.fitness.invalidityScore, r.fitness.distortion, r.fitness.fidelity,
+    r.startFitness.fidelity, r.fitness.compactness, r.startFitness.compactness, r.fitness.charts,
+    r.startFitness.charts);
+}
+
+LabelOptimizer::Result Optimize(const Model& model, LabelOptimizer::Options options = LabelOptimizer::Options())
+{
+  if (options.numberOfThreads == 0)
+  {
+    options.numberOfThreads = 2;
+  }
+  return LabelOptimizer(options).Run(model.mesh, model.start);
+}
+
+// The checker's own verdict on a result (independent of the optimiser's bookkeeping).
+void ExpectValidByTheorem(const TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  ValidityChecker checker;
+  const ValidityReport& report = checker.Evaluate(mesh, labels);
+  EXPECT_TRUE(report.enhancedValid);
+  EXPECT_EQ(report.validityEnergy, 0);
+  for (const std::string& f : report.failures)
+  {
+    ADD_FAILURE() << f;
+  }
+}
+} // namespace
+
+class RealModel : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(RealModel, DefaultRunIsValidByTheTheorem)
+{
+  const Model& model = LoadModel(GetParam());
+  const LabelOptimizer::Result result = Optimize(model);
+  PrintRun(GetParam(), result);
+  EXPECT_TRUE(result.valid);
+  EXPECT_EQ(result.fitness.validityEnergy, 0);
+  ExpectValidByTheorem(model.mesh, result.labels);
+  // The start fitness and the change count agree with the labelings themselves.
+  const LabelOptimizer evaluator;
+  EXPECT_EQ(evaluator.Evaluate(model.mesh, model.start).validityEnergy, result.startFitness.validityEnergy);
+  int changed = 0;
+  for (size_t t = 0; t < model.start.size(); ++t)
+  {
+    changed += model.start[t] != result.labels[t];
+  }
+  EXPECT_EQ(changed, result.changedTriangles);
+  // Fixing a few defects must not wreck fidelity.
+  EXPECT_LT(result.fitness.fidelity, result.startFitness.fidelity + 0.01);
+  ASSERT_FALSE(result.history.empty());
+  EXPECT_EQ(result.history.back().generation, result.generations);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, RealModel, ::testing::Values("fandisk.obj", "spot.obj", "mambo_B0.obj"),
+  [](const ::testing::TestParamInfo<const char*>& info) {
+    std::string name = info.param;
+    return name.substr(0, name.find('.'));
+  });
+
+TEST(LabelOptimizer, ExactPolycubeLabelingIsReturnedUnchanged)
+{
+  using namespace polycube::testing::shapes;
+  for (const auto& voxels : { Cube(2), LShape(), Staircase(), Ring(), CubeWithTunnel(), FourConnectedV6(), SixConnectedV6() })
+  {
+    polycube::testing::ExactPolycube shape;
+    ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(voxels, 2, shape));
+    LabelOptimizer::Options options;
+    options.numberOfThreads = 2;
+    const LabelOptimizer::Result result = LabelOptimizer(options).Run(shape.mesh, shape.labels);
+    EXPECT_TRUE(result.valid);
+    EXPECT_EQ(result.changedTriangles, 0);
+    EXPECT_EQ(result.labels, shape.labels);
+    EXPECT_NEAR(result.fitness.fidelity, 0.0, 1e-12);
+    EXPECT_LE(result.fitness.distortion, 1e-9);
+    EXPECT_GT(result.evaluations, 1); // it searched, and found nothing better
+  }
+}
+
+TEST(LabelOptimizer, SameSeedGivesSameLabelsForAnyThreadCount)
+{
+  const Model& model = LoadModel("spot.obj");
+  LabelOptimizer::Options options;
+  options.seed = 42;
+  options.numberOfThreads = 1;
+  const LabelOptimizer::Result one = Optimize(model, options);
+  options.numberOfThreads = 2;
+  const LabelOptimizer::Result two = Optimize(model, options);
+  const LabelOptimizer::Result again = Optimize(model, options);
+  EXPECT_EQ(one.labels, two.labels);
+  EXPECT_EQ(two.labels, again.labels);
+  EXPECT_EQ(one.generations, two.generations);
+  EXPECT_EQ(one.evaluations, again.evaluations);
+  ASSERT_EQ(one.history.size(), two.history.size());
+  for (size_t i = 0; i < one.history.size(); ++i)
+  {
+    EXPECT_EQ(one.history[i].best.total, two.history[i].best.total);
+  }
+  // Another seed explores differently.
+  options.seed = 43;
+  const LabelOptimizer::Result other = Optimize(model, options);
+  EXPECT_NE(other.labels, two.labels);
+}
+
+TEST(LabelOptimizer, TraditionalModeAgainstTheTheorem)
+{
+  for (const char* name : { "fandisk.obj", "spot.obj" })
+  {
+    const Model& model = LoadModel(name);
+    LabelOptimizer::Options options;
+    options.validityMode = LabelOptimizer::ValidityMode::Traditional;
+    const LabelOptimizer::Result traditional = Optimize(model, options);
+    PrintRun(std::string(name) + " (traditional)", traditional);
+    EXPECT_TRUE(traditional.valid);
+    ValidityChecker checker;
+    const ValidityReport& report = checker.Evaluate(model.mesh, traditional.labels);
+    EXPECT_TRUE(report.traditionalValid);
+    EXPECT_EQ(report.invalidityScore, 0);
+    const LabelOptimizer::Result enhanced = Optimize(model);
+    std::printf("%s: changed triangles enhanced %d, traditional %d; fidelity enhanced %.4f, traditional %.4f; "
+                "Ev of the traditional result %d\n",
+      name, enhanced.changedTriangles, traditional.changedTriangles, enhanced.fitness.fidelity,
+      traditional.fitness.fidelity, report.validityEnergy);
+  }
+}
+
+TEST(LabelOptimizer, ProgressCallbackCanAbort)
+{
+  const Model& model = LoadModel("fandisk.obj");
+  LabelOptimizer optimizer;
+  int calls = 0;
+  optimizer.SetProgressCallback([&calls](double fraction) {
+    EXPECT_GT(fraction, 0.0);
+    EXPECT_LE(fraction, 1.0);
+    return ++calls < 2;
+  });
+  const LabelOptimizer::Result result = optimizer.Run(model.mesh, model.start);
+  EXPECT_TRUE(result.aborted);
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(result.generations, 2);
+  EXPECT_EQ(static_cast<int>(result.labels.size()), model.mesh.NumberOfTriangles());
+}
+
+TEST(LabelOptimizer, WrongSizedStartIsReturnedAsIs)
+{
+  const Model& model = LoadModel("spot.obj");
+  const std::vector<int> shortStart(10, 0);
+  const LabelOptimizer::Result result = LabelOptimizer().Run(model.mesh, shortStart);
+  EXPECT_EQ(result.labels, shortStart);
+  EXPECT_FALSE(result.valid);
+  EXPECT_EQ(result.evaluations, 0);
+}
