@@ -1,0 +1,42 @@
+// Benchmark of LabelOptimizer::Run with the default options on 2 threads, from the graph-cut
+// labeling of each real model: median wall-clock seconds of 3 runs (the runs are identical, the
+// seed being fixed), and the charts, corners, Ev and fidelity of the result.
+#include "BenchTimer.h"
+#include "InitialLabeling.h"
+#include "LabelOptimizer.h"
+#include "MeshValidator.h"
+#include "TestMeshIO.h"
+#include "ValidityChecker.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+int main()
+{
+  const char* models[] = { "fandisk.obj", "rocker-arm.obj", "spot.obj", "mambo_B0.obj" };
+  std::printf("%-16s %9s %9s %6s %6s %6s %7s %8s %8s %6s %8s %8s\n", "model", "triangles", "median_s", "valid",
+    "gens", "charts", "corners", "Ev", "startEv", "fidel", "changed", "evals");
+  for (const char* model : models)
+  {
+    polycube::TriangleMesh mesh;
+    if (!polycube::testing::ReadMesh(std::string(POLYCUBE_DATA_DIR) + "/" + model, mesh) ||
+      !polycube::MeshValidator().CheckAndOrient(mesh).IsValid())
+    {
+      std::printf("%-16s cannot be read\n", model);
+      return 1;
+    }
+    const std::vector<int> start = polycube::InitialLabeling::Compute(mesh, polycube::LabelingOptions()).labels;
+    polycube::LabelOptimizer::Options options;
+    options.numberOfThreads = 2;
+    const polycube::LabelOptimizer optimizer(options);
+    polycube::LabelOptimizer::Result result;
+    const double seconds = polycube::testing::MedianSeconds(3, [&]() { result = optimizer.Run(mesh, start); });
+    polycube::ValidityChecker checker;
+    const polycube::ValidityReport& r = checker.Evaluate(mesh, result.labels);
+    std::printf("%-16s %9d %9.2f %6s %6d %6d %7d %8d %8d %6.4f %8d %8lld\n", model, mesh.NumberOfTriangles(), seconds,
+      result.valid ? "yes" : "no", result.generations, r.numberOfCharts, r.numberOfCorners, r.validityEnergy,
+      result.startFitness.validityEnergy, result.fitness.fidelity, result.changedTriangles, result.evaluations);
+  }
+  return 0;
+}
