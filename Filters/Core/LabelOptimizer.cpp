@@ -226,6 +226,21 @@ public:
     f.total += this->options.distortionWeight * f.distortion;
   }
 
+  // A triangle around v of the smallest chart there (the likeliest sliver to dissolve).
+  int SmallestChartTriangle(const ValidityReport& r, int v) const
+  {
+    int best = -1;
+    for (const int* it = this->mesh.VertexTrianglesBegin(v); it != this->mesh.VertexTrianglesEnd(v); ++it)
+    {
+      const int c = r.charts.triangleChart[*it];
+      if (best < 0 || r.charts.chartSize[c] < r.charts.chartSize[r.charts.triangleChart[best]])
+      {
+        best = *it;
+      }
+    }
+    return best;
+  }
+
   void CollectDefects(Workspace& ws, const ValidityReport& r, Individual& ind) const
   {
     ind.defects.clear();
@@ -251,7 +266,7 @@ public:
       {
         if (r.cornerType[v] < 0)
         {
-          ind.defects.push_back({ DefectKind::ErrorVertex, v, -1 });
+          ind.defects.push_back({ DefectKind::ErrorVertex, v, this->SmallestChartTriangle(r, v) });
           closeGroup();
         }
       }
@@ -544,7 +559,7 @@ public:
     if (defect && defect->triangle >= 0 && labels[defect->triangle] == parent.labels[defect->triangle])
     {
       const double pDissolve = defect->kind == DefectKind::ChartDeficit ? 0.6 : 0.25;
-      if (random.Uniform() < pDissolve && this->CollectChart(ws, labels, defect->triangle, this->nt / 4))
+      if (random.Uniform() < pDissolve && this->CollectChart(ws, labels, defect->triangle, this->nt / 20))
       {
         this->DissolveChart(ws, labels);
         return;
@@ -559,7 +574,7 @@ public:
     }
     const double s = random.Uniform();
     const int radius = static_cast<int>(s * s * maxRadius) + (defect && defect->kind == DefectKind::ErrorVertex ? 0 : 1);
-    static const double thresholds[] = { -2.0, -0.2, 0.2 };
+    static const double thresholds[] = { -0.5, 0.0, 0.3 };
     this->RelabelRegion(ws, labels, vertex, label, radius, thresholds[random.Int(3)]);
   }
 
