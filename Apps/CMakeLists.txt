@@ -11,6 +11,7 @@ target_link_libraries(polycube PRIVATE
   VTK::IOGeometry
   VTK::IOPLY
   VTK::IOLegacy
-  VTK::IOXML)
+  VTK::IOXML
+  VTK::IOCore)
 vtk_module_autoinit(TARGETS polycube MODULES Polycube::PolycubeFilters VTK::IOGeometry VTK::IOPLY VTK::IOLegacy VTK::IOXML)
 install(TARGETS polycube RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,10 @@
 // polycube: command-line front end of the Polycube filters.
 //
 //   polycube label INPUT -o OUTPUT.vtp [--method graphcut|closest] [--fidelity F] [--compactness C]
+//   polycube optimize LABELED -o OUT.vtp [--seed N] [--generations T] [--mode enhanced|traditional]
+//   polycube deform LABELED -o OUT.vtu [--edge-length-factor F] [--polycube SURFACE.vtp]
+//   polycube extract TETS.vtu -o HEX.vtu [--hexes N] [--scale S] [--padding] [--no-smoothing]
+//   polycube run INPUT -o OUTDIR [--remesh] [stage options]
 //   polycube validate LABELED.vtp [--json] [--general-valence] [--labels NAME]
 //   polycube remesh INPUT -o OUTPUT.vtp [--edge-length L] [--feature-angle DEG] [--iterations N]
 //
@@ -8,7 +12,10 @@
 #include "PolycubeCommandLine.h"
 
 #include "vtkPolycubeCornerClassifier.h"
+#include "vtkPolycubeDeformation.h"
+#include "vtkPolycubeHexExtraction.h"
 #include "vtkPolycubeInitialLabeling.h"
+#include "vtkPolycubeLabelOptimizer.h"
 #include "vtkPolycubeSurfaceRemeshing.h"
 
 #include <vtkDataArray.h>
@@ -16,9 +23,16 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkDelimitedTextWriter.h>
 
 #include <iostream>
 #include <sstream>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 using namespace polycube_cli;
@@ -34,6 +48,23 @@ const char* Usage =
   "      --method graphcut|closest   graph cut (default) or closest-axis baseline\n"
   "      --fidelity F                data-term weight (default 3)\n"
   "      --compactness C             smoothness-term weight (default 1)\n"
+  "  optimize LABELED -o OUT.vtp   I-GA: make the labeling valid by the theorem (PolycubeLabel)\n"
+  "      --seed N                    random seed (default 1)\n"
+  "      --generations T             generations at most (default 300)\n"
+  "      --mode enhanced|traditional solvable space to search (default enhanced)\n"
+  "      --threads K                 fitness threads (default: all cores; results do not depend on it)\n"
+  "      --table RUN.csv             also write the run table (one row per generation)\n"
+  "  deform LABELED -o OUT.vtu     tetrahedral polycube map (PolycubeCoordinates); valid labelings only\n"
+  "      --edge-length-factor F      interior tet size / mean surface edge (default 2.5)\n"
+  "      --polycube SURFACE.vtp      also write the polycube surface\n"
+  "  extract TETS.vtu -o HEX.vtu   hexahedral mesh from a polycube map (ScaledJacobian)\n"
+  "      --hexes N                   approximate hex count (default 3000)\n"
+  "      --scale S                   hexes per model unit (overrides --hexes)\n"
+  "      --padding / --no-smoothing  padding layer on / smoothing off\n"
+  "  run INPUT -o OUTDIR           the whole pipeline: label, optimise, classify, deform, extract;\n"
+  "                                writes every stage's output and report.json\n"
+  "      --remesh                    remesh the surface first (CAD exports with long thin triangles)\n"
+  "      (and the options of the stages above)\n"
   "  validate LABELED.vtp         corners, loops and validity of a labeling (exit 0 valid, 3 invalid)\n"
   "      --json                      the report as JSON\n"
   "      --general-valence           V_k for k >= 7 and the general Gauss-Bonnet count\n"
@@ -277,6 +308,382 @@ int Remesh(int argc, char** argv)
   return 0;
 }
 
+
+// Options shared by the stage commands and `run`.
+const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table" };
+const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--polycube" };
+const std::vector<std::string> ExtractOptions = { "--hexes", "--scale" };
+const std::vector<std::string> ExtractFlags = { "--padding", "--no-smoothing" };
+
+std::vector<std::string> Concat(std::initializer_list<std::vector<std::string>> lists)
+{
+  std::vector<std::string> all;
+  for (const auto& l : lists)
+  {
+    all.insert(all.end(), l.begin(), l.end());
+  }
+  return all;
+}
+
+bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimizer)
+{
+  bool ok = true;
+  optimizer->SetSeed(static_cast<int>(args.GetNumber("--seed", 1, ok)));
+  optimizer->SetMaximumGenerations(static_cast<int>(args.GetNumber("--generations", 300, ok)));
+  optimizer->SetNumberOfThreads(static_cast<int>(args.GetNumber("--threads", 0, ok)));
+  const std::string mode = args.Get("--mode", "enhanced");
+  if (mode == "enhanced")
+  {
+    optimizer->SetValidityMode(vtkPolycubeLabelOptimizer::ENHANCED);
+  }
+  else if (mode == "traditional")
+  {
+    optimizer->SetValidityMode(vtkPolycubeLabelOptimizer::TRADITIONAL);
+  }
+  else
+  {
+    std::cerr << "polycube: error: --mode must be enhanced or traditional, not '" << mode << "'\n";
+    ok = false;
+  }
+  return ok;
+}
+
+bool ConfigureDeformation(const Arguments& args, vtkPolycubeDeformation* deformation)
+{
+  bool ok = true;
+  deformation->SetEdgeLengthFactor(args.GetNumber("--edge-length-factor", 2.5, ok));
+  return ok;
+}
+
+bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extraction)
+{
+  bool ok = true;
+  extraction->SetTargetHexCount(static_cast<int>(args.GetNumber("--hexes", 3000, ok)));
+  extraction->SetScale(args.GetNumber("--scale", 0.0, ok));
+  extraction->SetPadding(args.Has("--padding"));
+  extraction->SetSmoothing(!args.Has("--no-smoothing"));
+  return ok;
+}
+
+bool WriteTable(vtkTable* table, const std::string& path)
+{
+  vtkNew<vtkDelimitedTextWriter> writer;
+  writer->SetInputData(table);
+  writer->SetFileName(path.c_str());
+  writer->SetFieldDelimiter(",");
+  writer->SetUseStringDelimiter(false);
+  if (!writer->Write())
+  {
+    std::cerr << "polycube: error: writing '" << path << "' failed\n";
+    return false;
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> ReadVolume(const std::string& path)
+{
+  if (!std::ifstream(path).good())
+  {
+    std::cerr << "polycube: error: cannot open '" << path << "'\n";
+    return nullptr;
+  }
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(path.c_str());
+  if (!RunFilter(reader))
+  {
+    std::cerr << "polycube: error: could not read '" << path << "' (expected a .vtu from 'polycube deform')\n";
+    return nullptr;
+  }
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->ShallowCopy(reader->GetOutput());
+  return grid;
+}
+
+std::string OutputPath(const Arguments& args)
+{
+  return args.Get("-o", args.Get("--output"));
+}
+
+int Optimize(int argc, char** argv)
+{
+  Arguments args;
+  if (!Parse(argc, argv, 2, Concat({ { "-o", "--output" }, OptimizeOptions }), {}, args))
+  {
+    return 2;
+  }
+  const std::string output = OutputPath(args);
+  if (args.positional.size() != 1 || output.empty())
+  {
+    std::cerr << "polycube: error: optimize needs LABELED and -o OUTPUT\n";
+    return 2;
+  }
+  vtkNew<vtkPolycubeLabelOptimizer> optimizer;
+  if (!ConfigureOptimizer(args, optimizer))
+  {
+    return 2;
+  }
+  vtkSmartPointer<vtkPolyData> surface = ReadSurface(args.positional[0]);
+  if (!surface)
+  {
+    return 1;
+  }
+  optimizer->SetInputData(surface);
+  if (!RunFilter(optimizer))
+  {
+    return 1;
+  }
+  vtkPolyData* result = optimizer->GetOutput();
+  if (!WriteData(result, output) || (args.Has("--table") && !WriteTable(optimizer->GetRunTableOutput(), args.Get("--table"))))
+  {
+    return 1;
+  }
+  const bool valid = FieldValue(result, "OptimizerValid") != 0;
+  std::cout << "optimised in " << FieldValue(result, "OptimizerGenerations") << " generations ("
+            << FieldValue(result, "OptimizerSeconds") << " s): " << (valid ? "valid" : "NOT valid") << ", validity energy "
+            << FieldValue(result, "ValidityEnergy") << ", " << FieldValue(result, "NumberOfCharts") << " charts, "
+            << FieldValue(result, "OptimizerChangedTriangles") << " triangles changed -> " << output << "\n";
+  return valid ? 0 : 3;
+}
+
+int Deform(int argc, char** argv)
+{
+  Arguments args;
+  if (!Parse(argc, argv, 2, Concat({ { "-o", "--output" }, DeformOptions }), {}, args))
+  {
+    return 2;
+  }
+  const std::string output = OutputPath(args);
+  if (args.positional.size() != 1 || output.empty())
+  {
+    std::cerr << "polycube: error: deform needs LABELED and -o OUTPUT.vtu\n";
+    return 2;
+  }
+  vtkNew<vtkPolycubeDeformation> deformation;
+  if (!ConfigureDeformation(args, deformation))
+  {
+    return 2;
+  }
+  vtkSmartPointer<vtkPolyData> surface = ReadSurface(args.positional[0]);
+  if (!surface)
+  {
+    return 1;
+  }
+  deformation->SetInputData(surface);
+  if (!RunFilter(deformation))
+  {
+    return 1;
+  }
+  vtkUnstructuredGrid* tets = deformation->GetOutput();
+  if (!WriteData(tets, output) ||
+    (args.Has("--polycube") && !WriteData(deformation->GetPolycubeSurfaceOutput(), args.Get("--polycube"))))
+  {
+    return 1;
+  }
+  std::cout << "mapped " << tets->GetNumberOfCells() << " tets: " << FieldValue(tets, "InvertedTets")
+            << " inverted, planarity error " << FieldValue(tets, "PlanarityError") << ", mean stretch "
+            << FieldValue(tets, "MeanStretch") << " (" << FieldValue(tets, "DeformationSeconds") << " s) -> " << output
+            << "\n";
+  return 0;
+}
+
+int Extract(int argc, char** argv)
+{
+  Arguments args;
+  if (!Parse(argc, argv, 2, Concat({ { "-o", "--output" }, ExtractOptions }), ExtractFlags, args))
+  {
+    return 2;
+  }
+  const std::string output = OutputPath(args);
+  if (args.positional.size() != 1 || output.empty())
+  {
+    std::cerr << "polycube: error: extract needs TETS.vtu and -o OUTPUT.vtu\n";
+    return 2;
+  }
+  vtkNew<vtkPolycubeHexExtraction> extraction;
+  if (!ConfigureExtraction(args, extraction))
+  {
+    return 2;
+  }
+  vtkSmartPointer<vtkUnstructuredGrid> tets = ReadVolume(args.positional[0]);
+  if (!tets)
+  {
+    return 1;
+  }
+  extraction->SetInputData(tets);
+  if (!RunFilter(extraction))
+  {
+    return 1;
+  }
+  vtkUnstructuredGrid* hexes = extraction->GetOutput();
+  if (!WriteData(hexes, output))
+  {
+    return 1;
+  }
+  std::cout << "extracted " << FieldValue(hexes, "NumberOfHexes") << " hexes: scaled Jacobian min "
+            << FieldValue(hexes, "MinScaledJacobian") << " mean " << FieldValue(hexes, "MeanScaledJacobian") << ", "
+            << FieldValue(hexes, "InvertedHexes") << " inverted, Hausdorff "
+            << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal -> " << output << "\n";
+  return 0;
+}
+
+// The whole pipeline with timings per stage; report.json records what each stage produced, or
+// where and why the run stopped.
+int Run(int argc, char** argv)
+{
+  Arguments args;
+  const std::vector<std::string> valueOptions = Concat({ { "-o", "--output", "--method", "--fidelity",
+    "--compactness", "--edge-length" }, OptimizeOptions, DeformOptions, ExtractOptions });
+  if (!Parse(argc, argv, 2, valueOptions, Concat({ { "--remesh" }, ExtractFlags }), args))
+  {
+    return 2;
+  }
+  const std::string outdir = OutputPath(args);
+  if (args.positional.size() != 1 || outdir.empty())
+  {
+    std::cerr << "polycube: error: run needs INPUT and -o OUTDIR\n";
+    return 2;
+  }
+  vtkNew<vtkPolycubeSurfaceRemeshing> remeshing;
+  vtkNew<vtkPolycubeInitialLabeling> labeling;
+  vtkNew<vtkPolycubeLabelOptimizer> optimizer;
+  vtkNew<vtkPolycubeCornerClassifier> classifier;
+  vtkNew<vtkPolycubeDeformation> deformation;
+  vtkNew<vtkPolycubeHexExtraction> extraction;
+  bool ok = ConfigureLabeling(args, labeling) && ConfigureOptimizer(args, optimizer) &&
+    ConfigureDeformation(args, deformation) && ConfigureExtraction(args, extraction);
+  remeshing->SetTargetEdgeLength(args.GetNumber("--edge-length", 0.0, ok));
+  if (!ok)
+  {
+    return 2;
+  }
+  std::error_code fsError;
+  std::filesystem::create_directories(outdir, fsError);
+  if (fsError)
+  {
+    return Fail("cannot create '" + outdir + "': " + fsError.message());
+  }
+  const std::string name = std::filesystem::path(args.positional[0]).stem().string();
+  auto path = [&](const std::string& file) { return (std::filesystem::path(outdir) / (name + "_" + file)).string(); };
+
+  std::ostringstream stages;
+  double totalSeconds = 0;
+  std::string failedStage, failure;
+  auto stage = [&](const char* stageName, vtkAlgorithm* algorithm, const std::string& summary) {
+    const auto start = std::chrono::steady_clock::now();
+    const bool success = RunFilter(algorithm);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    totalSeconds += seconds;
+    stages << (stages.tellp() > 0 ? ",\n" : "") << "    {\"stage\": " << JsonString(stageName) << ", \"seconds\": " << seconds
+           << ", \"ok\": " << (success ? "true" : "false") << summary << "}";
+    std::cout << "  " << stageName << ": " << (success ? "ok" : "FAILED") << " (" << seconds << " s)\n";
+    if (!success)
+    {
+      failedStage = stageName;
+    }
+    return success;
+  };
+  auto writeReport = [&](const std::string& extra) {
+    std::ofstream report(path("report.json"));
+    report << "{\n  \"input\": " << JsonString(args.positional[0]) << ",\n  \"ok\": " << (failedStage.empty() ? "true" : "false");
+    if (!failedStage.empty())
+    {
+      report << ",\n  \"failed_stage\": " << JsonString(failedStage);
+    }
+    report << ",\n  \"total_seconds\": " << totalSeconds << ",\n  \"stages\": [\n" << stages.str() << "\n  ]" << extra << "\n}\n";
+  };
+
+  vtkSmartPointer<vtkPolyData> surface = ReadSurface(args.positional[0]);
+  if (!surface)
+  {
+    return 1;
+  }
+  std::cout << "polycube run " << args.positional[0] << " (" << surface->GetNumberOfCells() << " cells) -> " << outdir << "\n";
+  vtkAlgorithm* last = nullptr;
+  if (args.Has("--remesh"))
+  {
+    remeshing->SetInputData(surface);
+    if (!stage("remesh", remeshing, ""))
+    {
+      writeReport("");
+      return 1;
+    }
+    labeling->SetInputConnection(remeshing->GetOutputPort());
+    WriteData(remeshing->GetOutput(), path("remeshed.vtp"));
+  }
+  else
+  {
+    labeling->SetInputData(surface);
+  }
+  if (!stage("label", labeling, ""))
+  {
+    writeReport("");
+    return 1;
+  }
+  WriteData(labeling->GetOutput(), path("labeled.vtp"));
+  last = labeling;
+
+  optimizer->SetInputConnection(labeling->GetOutputPort());
+  if (!stage("optimize", optimizer, ""))
+  {
+    writeReport("");
+    return 1;
+  }
+  vtkPolyData* optimized = optimizer->GetOutput();
+  WriteData(optimized, path("optimized.vtp"));
+  WriteTable(optimizer->GetRunTableOutput(), path("optimizer_run.csv"));
+  last = optimizer;
+
+  classifier->SetInputConnection(optimizer->GetOutputPort());
+  stage("classify", classifier, "");
+  WriteData(classifier->GetLoopsOutput(), path("loops.vtp"));
+  WriteData(classifier->GetCornersOutput(), path("corners.vtp"));
+  vtkPolyData* classified = classifier->GetOutput();
+  std::ostringstream labelingReport;
+  labelingReport << ",\n  \"labeling\": {\"charts\": " << FieldValue(classified, "NumberOfCharts")
+                 << ", \"corners\": " << FieldValue(classified, "NumberOfCorners") << ", \"nV3\": " << FieldValue(classified, "nV3")
+                 << ", \"nV5\": " << FieldValue(classified, "nV5") << ", \"nV6\": " << FieldValue(classified, "nV6")
+                 << ", \"validity_energy\": " << FieldValue(classified, "ValidityEnergy")
+                 << ", \"enhanced_valid\": " << (FieldValue(classified, "EnhancedValid") ? "true" : "false")
+                 << ", \"traditional_valid\": " << (FieldValue(classified, "TraditionalValid") ? "true" : "false")
+                 << ", \"optimizer_generations\": " << FieldValue(optimized, "OptimizerGenerations")
+                 << ", \"changed_triangles\": " << FieldValue(optimized, "OptimizerChangedTriangles")
+                 << ", \"fidelity\": " << FieldValue(optimized, "OptimizerFidelity") << "}";
+
+  deformation->SetInputConnection(last->GetOutputPort());
+  if (!stage("deform", deformation, ""))
+  {
+    writeReport(labelingReport.str());
+    return 1;
+  }
+  vtkUnstructuredGrid* tets = deformation->GetOutput();
+  WriteData(tets, path("tets.vtu"));
+  WriteData(deformation->GetPolycubeSurfaceOutput(), path("polycube.vtp"));
+  std::ostringstream mapReport;
+  mapReport << ",\n  \"map\": {\"tets\": " << tets->GetNumberOfCells() << ", \"inverted_tets\": "
+            << FieldValue(tets, "InvertedTets") << ", \"planarity_error\": " << FieldValue(tets, "PlanarityError")
+            << ", \"mean_stretch\": " << FieldValue(tets, "MeanStretch") << ", \"max_stretch\": " << FieldValue(tets, "MaxStretch") << "}";
+
+  extraction->SetInputConnection(deformation->GetOutputPort(0));
+  if (!stage("extract", extraction, ""))
+  {
+    writeReport(labelingReport.str() + mapReport.str());
+    return 1;
+  }
+  vtkUnstructuredGrid* hexes = extraction->GetOutput();
+  WriteData(hexes, path("hexes.vtu"));
+  std::ostringstream hexReport;
+  hexReport << ",\n  \"hexes\": {\"count\": " << FieldValue(hexes, "NumberOfHexes") << ", \"min_scaled_jacobian\": "
+            << FieldValue(hexes, "MinScaledJacobian") << ", \"mean_scaled_jacobian\": " << FieldValue(hexes, "MeanScaledJacobian")
+            << ", \"inverted\": " << FieldValue(hexes, "InvertedHexes") << ", \"relative_hausdorff\": "
+            << FieldValue(hexes, "RelativeHausdorffDistance") << ", \"scale\": " << FieldValue(hexes, "HexScale") << "}";
+  writeReport(labelingReport.str() + mapReport.str() + hexReport.str());
+  std::cout << "hexes " << FieldValue(hexes, "NumberOfHexes") << ", scaled Jacobian min " << FieldValue(hexes, "MinScaledJacobian")
+            << " mean " << FieldValue(hexes, "MeanScaledJacobian") << ", inverted " << FieldValue(hexes, "InvertedHexes")
+            << ", Hausdorff " << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal; total "
+            << totalSeconds << " s; report " << path("report.json") << "\n";
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -292,6 +699,22 @@ int main(int argc, char** argv)
     if (command == "label")
     {
       return Label(argc, argv);
+    }
+    if (command == "optimize")
+    {
+      return Optimize(argc, argv);
+    }
+    if (command == "deform")
+    {
+      return Deform(argc, argv);
+    }
+    if (command == "extract")
+    {
+      return Extract(argc, argv);
+    }
+    if (command == "run")
+    {
+      return Run(argc, argv);
     }
     if (command == "validate")
     {

@@ -5,6 +5,7 @@ set(classes
   vtkPolycubeDeformation
   vtkPolycubeHexExtraction
   vtkPolycubeInitialLabeling
+  vtkPolycubeLabelOptimizer
   vtkPolycubeSurfaceRemeshing)
 
 set(private_classes

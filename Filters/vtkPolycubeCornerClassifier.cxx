@@ -34,40 +34,6 @@ vtkPolyData* vtkPolycubeCornerClassifier::GetCornersOutput()
   return vtkPolyData::SafeDownCast(this->GetOutputDataObject(2));
 }
 
-namespace
-{
-void WriteReportFields(const polycube::ValidityReport& r, vtkFieldData* fields)
-{
-  using A = vtkPolycubeSurfaceAdapter;
-  A::SetField(fields, "nV3", r.nV3);
-  A::SetField(fields, "nV5", r.nV5);
-  A::SetField(fields, "nV6", r.nV6);
-  A::SetField(fields, "nV6Connectivity3", r.nV6ByConnectivity[3]);
-  A::SetField(fields, "nV6Connectivity4", r.nV6ByConnectivity[4]);
-  A::SetField(fields, "nV6Connectivity6", r.nV6ByConnectivity[6]);
-  A::SetField(fields, "nErrorVertices", r.nErrorVertices);
-  A::SetField(fields, "nTurningPoints", r.nTurningPoints);
-  A::SetField(fields, "Genus", r.genus);
-  A::SetField(fields, "NumberOfCharts", r.numberOfCharts);
-  A::SetField(fields, "NumberOfLoops", static_cast<int>(r.loops.size()));
-  A::SetField(fields, "NumberOfCorners", r.numberOfCorners);
-  A::SetField(fields, "Condition1", static_cast<int>(r.condition1));
-  A::SetField(fields, "Condition2", static_cast<int>(r.condition2));
-  A::SetField(fields, "Condition3", static_cast<int>(r.condition3));
-  A::SetField(fields, "EnhancedValid", static_cast<int>(r.enhancedValid));
-  A::SetField(fields, "TraditionalValid", static_cast<int>(r.traditionalValid));
-  A::SetField(fields, "InvalidityScore", r.invalidityScore);
-  A::SetField(fields, "ValidityEnergy", r.validityEnergy);
-  vtkNew<vtkStringArray> failures;
-  failures->SetName("ValidityFailures");
-  for (const std::string& f : r.failures)
-  {
-    failures->InsertNextValue(f);
-  }
-  fields->RemoveArray("ValidityFailures");
-  fields->AddArray(failures);
-}
-} // namespace
 
 int vtkPolycubeCornerClassifier::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -110,13 +76,8 @@ int vtkPolycubeCornerClassifier::RequestData(
     // Output 0: the surface with charts and corners.
     vtkPolycubeSurfaceAdapter::CopySurface(
       input, mesh, validation.flippedInward || validation.reorientedConsistently, surface);
-    surface->GetCellData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("ChartId", report.charts.triangleChart));
-    surface->GetPointData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("CornerType", report.cornerType));
-    surface->GetPointData()->AddArray(
-      vtkPolycubeSurfaceAdapter::MakeIntArray("CornerConnectivity", report.cornerConnectivity));
-    surface->GetPointData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("TurningPoint", report.turningPoint));
+    vtkPolycubeSurfaceAdapter::AddValidityArrays(report, surface);
     surface->GetCellData()->SetActiveScalars("ChartId");
-    WriteReportFields(report, surface->GetFieldData());
 
     // Output 1: loops as closed polylines over the surface points.
     loopsOutput->Initialize();

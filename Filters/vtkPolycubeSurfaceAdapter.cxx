@@ -9,6 +9,7 @@
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
@@ -205,4 +206,41 @@ void vtkPolycubeSurfaceAdapter::SetField(vtkFieldData* fields, const char* name,
   array->InsertNextValue(value);
   fields->RemoveArray(name);
   fields->AddArray(array);
+}
+
+void vtkPolycubeSurfaceAdapter::AddValidityArrays(const polycube::ValidityReport& r, vtkPolyData* surface)
+{
+  using A = vtkPolycubeSurfaceAdapter;
+  surface->GetCellData()->AddArray(A::MakeIntArray("ChartId", r.charts.triangleChart));
+  surface->GetPointData()->AddArray(A::MakeIntArray("CornerType", r.cornerType));
+  surface->GetPointData()->AddArray(A::MakeIntArray("CornerConnectivity", r.cornerConnectivity));
+  surface->GetPointData()->AddArray(A::MakeIntArray("TurningPoint", r.turningPoint));
+  vtkFieldData* fields = surface->GetFieldData();
+  A::SetField(fields, "nV3", r.nV3);
+  A::SetField(fields, "nV5", r.nV5);
+  A::SetField(fields, "nV6", r.nV6);
+  A::SetField(fields, "nV6Connectivity3", r.nV6ByConnectivity[3]);
+  A::SetField(fields, "nV6Connectivity4", r.nV6ByConnectivity[4]);
+  A::SetField(fields, "nV6Connectivity6", r.nV6ByConnectivity[6]);
+  A::SetField(fields, "nErrorVertices", r.nErrorVertices);
+  A::SetField(fields, "nTurningPoints", r.nTurningPoints);
+  A::SetField(fields, "Genus", r.genus);
+  A::SetField(fields, "NumberOfCharts", r.numberOfCharts);
+  A::SetField(fields, "NumberOfLoops", static_cast<int>(r.loops.size()));
+  A::SetField(fields, "NumberOfCorners", r.numberOfCorners);
+  A::SetField(fields, "Condition1", static_cast<int>(r.condition1));
+  A::SetField(fields, "Condition2", static_cast<int>(r.condition2));
+  A::SetField(fields, "Condition3", static_cast<int>(r.condition3));
+  A::SetField(fields, "EnhancedValid", static_cast<int>(r.enhancedValid));
+  A::SetField(fields, "TraditionalValid", static_cast<int>(r.traditionalValid));
+  A::SetField(fields, "InvalidityScore", r.invalidityScore);
+  A::SetField(fields, "ValidityEnergy", r.validityEnergy);
+  vtkNew<vtkStringArray> failures;
+  failures->SetName("ValidityFailures");
+  for (const std::string& f : r.failures)
+  {
+    failures->InsertNextValue(f);
+  }
+  fields->RemoveArray("ValidityFailures");
+  fields->AddArray(failures);
 }

@@ -6,6 +6,7 @@
 
 #include "MeshValidator.h"
 #include "TriangleMesh.h"
+#include "ValidityReport.h"
 
 #include <vtkSmartPointer.h>
 
@@ -43,6 +44,11 @@ public:
 
   /// Replaces `output` by the mesh's points and triangles (no arrays).
   static void MeshToPolyData(const polycube::TriangleMesh& mesh, vtkPolyData* output);
+
+  /// Adds the classifier's arrays to a surface: cell `ChartId`, point `CornerType`,
+  /// `CornerConnectivity`, `TurningPoint`, and the validity field data (see
+  /// vtkPolycubeCornerClassifier), so that every stage reporting validity writes the same names.
+  static void AddValidityArrays(const polycube::ValidityReport& report, vtkPolyData* surface);
 
   /// A named int array with one value per element.
   static vtkSmartPointer<vtkIntArray> MakeIntArray(const char* name, const std::vector<int>& values);

@@ -9,4 +9,5 @@ paraview_add_plugin(PolycubePlugin
     PolycubeDeformation.xml
     PolycubeHexExtraction.xml
     PolycubeInitialLabeling.xml
+    PolycubeLabelOptimizer.xml
     PolycubeSurfaceRemeshing.xml)
