@@ -30,6 +30,7 @@ def main():
     parser.add_argument("--plugin", help="PolycubePlugin.so, to read outputs that need it")
     parser.add_argument("--array", default="PolycubeLabel")
     parser.add_argument("--size", default="1200x900")
+    parser.add_argument("--edges", action="store_true", help="show cell edges (hex meshes)")
     args = parser.parse_args()
     if args.plugin:
         LoadPlugin(args.plugin, remote=False, ns=globals())
@@ -47,6 +48,14 @@ def main():
     lut = GetColorTransferFunction(args.array)
     if args.array == "PolycubeLabel":
         apply_label_colors(lut)
+    elif args.array == "ScaledJacobian":
+        # Quality on a fixed scale so that pictures of different meshes compare: 0 (bad) .. 1.
+        lut.ApplyPreset("Turbo", True)
+        lut.RescaleTransferFunction(0.0, 1.0)
+        lut.AutomaticRescaleRangeMode = "Never"
+    if args.edges:
+        display.SetRepresentationType("Surface With Edges")
+        display.EdgeColor = [0.15, 0.15, 0.15]
     display.SetScalarBarVisibility(view, True)
     bar = GetScalarBar(lut, view)
     bar.Title = args.array

@@ -6,7 +6,7 @@ foreach(test_source IN LISTS POLYCUBE_FILTER_TESTS)
   add_executable(Filters${test_name} "${test_source}" FilterTestUtilities.h)
   target_link_libraries(Filters${test_name} PRIVATE
     Polycube::PolycubeFilters PolycubeCore PolycubeTestGenerator
-    VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOXML VTK::FiltersCore VTK::FiltersVerdict
+    VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOXML VTK::FiltersCore VTK::FiltersVerdict VTK::CommonCore
     GTest::gtest GTest::gtest_main)
   target_include_directories(Filters${test_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(Filters${test_name} PRIVATE POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}")
@@ -58,3 +58,16 @@ add_test(NAME CLI.ValidateUnlabeled
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=validate;${POLYCUBE_DATA_DIR}/fandisk.obj" -DEXPECT_STATUS=1
     "-DEXPECT=no cell array 'PolycubeLabel'" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 set_tests_properties(CLI.ValidateUnlabeled PROPERTIES LABELS cli)
+
+# The whole pipeline from the command line on mambo_B0 (valid after optimisation, maps and
+# meshes); and stage commands on bad input.
+add_test(NAME CLI.RunMambo COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/mambo_B0.obj" -o "${out}/run_mambo" --hexes 1500)
+set_tests_properties(CLI.RunMambo PROPERTIES LABELS cli TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "inverted 0, Hausdorff")
+add_test(NAME CLI.DeformRejectsUnlabeled
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=deform;${POLYCUBE_DATA_DIR}/fandisk.obj;-o;${out}/x.vtu" -DEXPECT_STATUS=1
+    "-DEXPECT=no cell array 'PolycubeLabel'" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+add_test(NAME CLI.ExtractRejectsSurface
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=extract;${POLYCUBE_DATA_DIR}/fandisk.obj;-o;${out}/x.vtu" -DEXPECT_STATUS=1
+    "-DEXPECT=could not read" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+set_tests_properties(CLI.DeformRejectsUnlabeled CLI.ExtractRejectsSurface PROPERTIES LABELS cli)
