@@ -64,13 +64,10 @@ int vtkPolycubeDeformation::RequestData(
   {
     polycube::TriangleMesh mesh;
     polycube::ValidationReport validation;
-    std::string error;
-    if (!vtkPolycubeSurfaceAdapter::PrepareSurface(input, mesh, validation, error))
-    {
-      return fail(error);
-    }
     std::vector<int> labels;
-    if (!vtkPolycubeSurfaceAdapter::ReadLabels(input, this->LabelArrayName.c_str(), labels, error))
+    std::string error;
+    if (!vtkPolycubeSurfaceAdapter::PrepareLabeledSurface(
+          input, this->LabelArrayName.c_str(), mesh, validation, labels, error))
     {
       return fail(error);
     }

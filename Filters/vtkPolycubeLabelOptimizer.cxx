@@ -54,13 +54,10 @@ int vtkPolycubeLabelOptimizer::RequestData(
   {
     polycube::TriangleMesh mesh;
     polycube::ValidationReport validation;
-    std::string error;
-    if (!vtkPolycubeSurfaceAdapter::PrepareSurface(input, mesh, validation, error))
-    {
-      return fail(error);
-    }
     std::vector<int> start;
-    if (!vtkPolycubeSurfaceAdapter::ReadLabels(input, this->LabelArrayName.c_str(), start, error))
+    std::string error;
+    if (!vtkPolycubeSurfaceAdapter::PrepareLabeledSurface(
+          input, this->LabelArrayName.c_str(), mesh, validation, start, error))
     {
       return fail(error);
     }

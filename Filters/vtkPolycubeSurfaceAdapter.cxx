@@ -132,6 +132,12 @@ bool vtkPolycubeSurfaceAdapter::ReadLabels(vtkPolyData* input, const char* array
   return true;
 }
 
+bool vtkPolycubeSurfaceAdapter::PrepareLabeledSurface(vtkPolyData* input, const char* arrayName,
+  polycube::TriangleMesh& mesh, polycube::ValidationReport& report, std::vector<int>& labels, std::string& error)
+{
+  return PrepareSurface(input, mesh, report, error) && ReadLabels(input, arrayName, labels, error);
+}
+
 void vtkPolycubeSurfaceAdapter::CopySurface(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented,
   vtkPolyData* output)
 {

@@ -37,6 +37,10 @@ public:
   static bool ReadLabels(vtkPolyData* input, const char* arrayName, std::vector<int>& labels,
     std::string& error);
 
+  /// PrepareSurface followed by ReadLabels: the input of every stage after the labeling.
+  static bool PrepareLabeledSurface(vtkPolyData* input, const char* arrayName, polycube::TriangleMesh& mesh,
+    polycube::ValidationReport& report, std::vector<int>& labels, std::string& error);
+
   /// Makes `output` a copy of `input` sharing its arrays; when the core reoriented triangles, the
   /// polygons are replaced by the mesh's (same cell order, so cell data stays aligned).
   static void CopySurface(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented,

@@ -7,6 +7,8 @@
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIntArray.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 #include <vtkNew.h>
@@ -81,6 +83,20 @@ inline vtkSmartPointer<vtkPolyData> ToPolyData(const polycube::TriangleMesh& mes
   auto surface = vtkSmartPointer<vtkPolyData>::New();
   surface->SetPoints(points);
   surface->SetPolys(polys);
+  return surface;
+}
+
+/// A surface with its labels as cell array PolycubeLabel.
+inline vtkSmartPointer<vtkPolyData> ToLabeledPolyData(const polycube::TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  vtkSmartPointer<vtkPolyData> surface = ToPolyData(mesh);
+  vtkNew<vtkIntArray> array;
+  array->SetName("PolycubeLabel");
+  for (int l : labels)
+  {
+    array->InsertNextValue(l);
+  }
+  surface->GetCellData()->AddArray(array);
   return surface;
 }
 

@@ -27,15 +27,7 @@ vtkSmartPointer<vtkPolyData> ExactPolycube(const std::vector<polycube::testing::
   polycube::testing::ExactPolycube& exact)
 {
   EXPECT_TRUE(polycube::testing::MakeVoxelPolycube(voxels, subdivisions, exact));
-  vtkSmartPointer<vtkPolyData> surface = polycube_test::ToPolyData(exact.mesh);
-  vtkNew<vtkIntArray> labels;
-  labels->SetName("PolycubeLabel");
-  for (int l : exact.labels)
-  {
-    labels->InsertNextValue(l);
-  }
-  surface->GetCellData()->AddArray(labels);
-  return surface;
+  return polycube_test::ToLabeledPolyData(exact.mesh, exact.labels);
 }
 } // namespace
 

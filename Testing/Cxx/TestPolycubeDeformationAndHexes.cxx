@@ -28,15 +28,7 @@ double Field(vtkDataObject* data, const char* name)
 
 vtkSmartPointer<vtkPolyData> Labeled(const polycube::testing::ExactPolycube& exact)
 {
-  vtkSmartPointer<vtkPolyData> surface = polycube_test::ToPolyData(exact.mesh);
-  vtkNew<vtkIntArray> labels;
-  labels->SetName("PolycubeLabel");
-  for (int l : exact.labels)
-  {
-    labels->InsertNextValue(l);
-  }
-  surface->GetCellData()->AddArray(labels);
-  return surface;
+  return polycube_test::ToLabeledPolyData(exact.mesh, exact.labels);
 }
 } // namespace
 
