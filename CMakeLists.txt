@@ -19,8 +19,13 @@ include(GNUInstallDirs)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+# Installed libraries and the CLI find the project's libraries relative to themselves, so an
+# installed prefix works wherever it is (the plugin and Python module add their own paths).
+file(RELATIVE_PATH _polycube_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+list(APPEND CMAKE_INSTALL_RPATH "$ORIGIN" "$ORIGIN/${_polycube_bin_to_lib}")
 
 set(POLYCUBE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 add_subdirectory(Filters/Core)
 
@@ -35,10 +40,15 @@ if(NOT POLYCUBE_CORE_ONLY)
     ENABLE_TESTS      OFF)
   vtk_module_build(
     MODULES           ${polycube_modules}
+    PACKAGE           PolycubeFilters
     INSTALL_EXPORT    PolycubeFilters
     CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PolycubeFilters"
     HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/polycube"
     VERSION           "${PROJECT_VERSION}")
+
+  # Python wrapping: the module's classes become a Python package `polycube` (pvpython:
+  # `from polycube import vtkPolycubeInitialLabeling`), alongside ParaView's `vtkmodules`.
+  include(PolycubePython)
 
   # The ParaView plugin (one XML proxy per filter).
   paraview_plugin_scan(
@@ -53,6 +63,9 @@ if(NOT POLYCUBE_CORE_ONLY)
     LIBRARY_SUBDIRECTORY "paraview-plugins")
 
   add_subdirectory(Apps)
+
+  # `find_package(PolycubeFilters)` for installed and build trees (Polycube::PolycubeFilters).
+  include(PolycubePackage)
 endif()
 
 if(BUILD_TESTING)

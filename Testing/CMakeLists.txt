@@ -10,4 +10,6 @@ add_subdirectory(Benchmarks)
 if(NOT POLYCUBE_CORE_ONLY)
   add_subdirectory(Cxx)
   add_subdirectory(Python)
+  # After Python: its include file sets PYTHONPATH on Python.TestWrappedModule.
+  add_subdirectory(Integration)
 endif()
