@@ -2,6 +2,7 @@
 #
 # Result, in the build tree and under the install prefix alike:
 #   ${POLYCUBE_PYTHON_DESTINATION}/polycube/__init__.py          (re-exports the classes)
+#   ${POLYCUBE_PYTHON_DESTINATION}/polycube/colors.py            (label colours for ParaView)
 #   ${POLYCUBE_PYTHON_DESTINATION}/polycube/PolycubeFilters*.so   (the wrapped VTK module)
 # so that with that folder on PYTHONPATH, pvpython (or Debian's python3 with python3-paraview)
 # can `from polycube import vtkPolycubeInitialLabeling` and use it as any VTK class.
@@ -26,10 +27,13 @@ if(NOT polycube_python_modules)
   message(FATAL_ERROR "vtk_module_wrap_python wrapped none of: ${polycube_modules}")
 endif()
 
-# The package's __init__.py, copied next to the wrapped module in the build tree.
-set(_polycube_python_init "${CMAKE_CURRENT_LIST_DIR}/python/polycube/__init__.py")
-configure_file("${_polycube_python_init}"
-  "${CMAKE_BINARY_DIR}/${POLYCUBE_PYTHON_DESTINATION}/polycube/__init__.py" COPYONLY)
-install(FILES "${_polycube_python_init}"
+# The package's pure-Python files (__init__.py, colors.py), copied next to the wrapped module in
+# the build tree and installed with it.
+file(GLOB _polycube_python_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/python/polycube/*.py")
+foreach(_file IN LISTS _polycube_python_files)
+  get_filename_component(_name "${_file}" NAME)
+  configure_file("${_file}" "${CMAKE_BINARY_DIR}/${POLYCUBE_PYTHON_DESTINATION}/polycube/${_name}" COPYONLY)
+endforeach()
+install(FILES ${_polycube_python_files}
   DESTINATION "${POLYCUBE_PYTHON_DESTINATION}/polycube"
   COMPONENT python)

@@ -85,7 +85,7 @@ if(PARAVIEW_GUI_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
       --gui-script "${CMAKE_CURRENT_SOURCE_DIR}/GUIPipeline.py"
       --plugin "${polycube_plugin}"
       --data "${POLYCUBE_DATA_DIR}"
-      --preset "${PROJECT_SOURCE_DIR}/Documentation/PolycubeLabelColors.json"
+      --pythonpath "${polycube_python_path}"
       --output "${polycube_integration_out}")
   set_tests_properties(Integration.GUIScreenshot PROPERTIES
     LABELS integration TIMEOUT 150 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}")

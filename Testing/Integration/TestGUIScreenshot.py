@@ -1,0 +1,89 @@
+"""Starts the ParaView GUI under a virtual X server with GUIPipeline.py, then checks that it
+exited in time and that its screenshot shows the labeled model in the label colours."""
+import argparse
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from polycube_test_support import check  # noqa: E402
+
+GUI_TIMEOUT = 120  # seconds for the GUI to start, run the pipeline and quit
+
+
+def dominant_fractions(path):
+    """Fraction of pixels that differ from the background (the corner pixel), and among those the
+    fractions whose red, green or blue channel clearly dominates."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    pixels = image.GetPointData().GetScalars()
+    components = pixels.GetNumberOfComponents()
+    count = pixels.GetNumberOfTuples()
+    background = [pixels.GetComponent(0, k) for k in range(3)]
+    foreground = 0
+    dominant = [0, 0, 0]
+    for i in range(count):
+        rgb = [pixels.GetComponent(i, k) for k in range(3)]
+        if max(abs(rgb[k] - background[k]) for k in range(3)) <= 8:
+            continue
+        foreground += 1
+        for k in range(3):
+            others = [rgb[j] for j in range(3) if j != k]
+            if rgb[k] > max(others) + 25:
+                dominant[k] += 1
+    del components
+    return foreground / float(count), [d / float(max(foreground, 1)) for d in dominant]
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--paraview", required=True)
+    parser.add_argument("--xvfb-run", required=True)
+    parser.add_argument("--gui-script", required=True)
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--data", required=True)
+    parser.add_argument("--output", required=True)
+    parser.add_argument("--pythonpath", required=True, help="folder holding the polycube Python package")
+    args = parser.parse_args()
+
+    screenshot = os.path.join(args.output, "gui_screenshot.png")
+    status_path = os.path.join(args.output, "gui_status.txt")
+    for path in (screenshot, status_path):
+        if os.path.exists(path):
+            os.remove(path)
+    env = dict(os.environ, POLYCUBE_PLUGIN=args.plugin, POLYCUBE_DATA=args.data, POLYCUBE_SCREENSHOT=screenshot,
+               POLYCUBE_STATUS=status_path,
+               PYTHONPATH=os.pathsep.join(p for p in (args.pythonpath, os.environ.get("PYTHONPATH")) if p))
+    command = [args.xvfb_run, "-a", "-s", "-screen 0 1280x1024x24", args.paraview, "--dr",
+               "--script=" + args.gui_script]
+    try:
+        # xvfb-run's process group is killed on timeout so no X server or GUI stays behind.
+        process = subprocess.Popen(command, env=env, start_new_session=True,
+                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        output, _ = process.communicate(timeout=GUI_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, 9)
+        process.communicate()
+        check(False, "the GUI finished within %d s" % GUI_TIMEOUT)
+    status = open(status_path).read() if os.path.exists(status_path) else "(no status file)\n"
+    print("GUI status:\n" + status)
+    check(process.returncode == 0, "the GUI ran the pipeline and exited with 0 (got %d)\n%s"
+          % (process.returncode, output[-3000:]))
+    check("Surface PolycubeLabel" in status and "Wireframe LoopResidual" in status and "CornerType" in status,
+          "GUI display defaults: labels coloured by PolycubeLabel, loops by LoopResidual, corners by CornerType")
+    check(os.path.exists(screenshot) and os.path.getsize(screenshot) > 0, "screenshot written: " + screenshot)
+    covered, dominant = dominant_fractions(screenshot)
+    check(covered > 0.05, "the model covers %.1f%% of the screenshot" % (100 * covered))
+    # The label table has red (+/-X), green (+/-Y) and blue (+/-Z) hues; ParaView's default map
+    # (blue-white-red) has no green, so green pixels show the label colours were applied.
+    check(min(dominant) > 0.02, "red, green and blue label colours visible (%.1f%%, %.1f%%, %.1f%% of the model)"
+          % tuple(100 * d for d in dominant))
+    print("all checks passed")
+
+
+if __name__ == "__main__":
+    main()
