@@ -38,7 +38,7 @@
         <ShowInMenu category="Polycube"/>
         <RepresentationType view="RenderView" type="Surface" port="0"/>
         <RepresentationType view="RenderView" type="Wireframe" port="1"/>
-        <RepresentationType view="RenderView" type="Points" port="2"/>
+        <RepresentationType view="RenderView" type="Point Gaussian" port="2"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

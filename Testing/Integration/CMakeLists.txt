@@ -99,13 +99,16 @@ add_test(NAME Integration.LoadState
     --data "${POLYCUBE_DATA_DIR}"
     --output "${polycube_integration_out}")
 set_tests_properties(Integration.LoadState PROPERTIES
-  LABELS integration TIMEOUT 120 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}")
+  LABELS integration TIMEOUT 120 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}"
+  ENVIRONMENT "PYTHONPATH=${polycube_python_path}")
 
 # 6. Display defaults that the plugin XML hints give each output port.
 add_test(NAME Integration.DisplayDefaults
   COMMAND ${PVPYTHON_EXECUTABLE} --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestDisplayDefaults.py"
     --plugin "${polycube_plugin}"
     --data "${POLYCUBE_DATA_DIR}"
-    --output "${polycube_integration_out}")
+    --output "${polycube_integration_out}"
+    --source "${PROJECT_SOURCE_DIR}")
 set_tests_properties(Integration.DisplayDefaults PROPERTIES
-  LABELS integration TIMEOUT 120 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}")
+  LABELS integration TIMEOUT 120 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}"
+  ENVIRONMENT "PYTHONPATH=${polycube_python_path}")

@@ -60,15 +60,21 @@ def main():
                PYTHONPATH=os.pathsep.join(p for p in (args.pythonpath, os.environ.get("PYTHONPATH")) if p))
     command = [args.xvfb_run, "-a", "-s", "-screen 0 1280x1024x24", args.paraview, "--dr",
                "--script=" + args.gui_script]
-    try:
-        # xvfb-run's process group is killed on timeout so no X server or GUI stays behind.
+    # A second try only when the GUI never reached the script (no status file): a virtual X
+    # server that failed to start, as xvfb-run -a can when another one starts at the same moment.
+    for attempt in (1, 2):
+        # start_new_session: on timeout the whole group (xvfb-run, Xvfb, paraview) is killed.
         process = subprocess.Popen(command, env=env, start_new_session=True,
                                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        output, _ = process.communicate(timeout=GUI_TIMEOUT)
-    except subprocess.TimeoutExpired:
-        os.killpg(process.pid, 9)
-        process.communicate()
-        check(False, "the GUI finished within %d s" % GUI_TIMEOUT)
+        try:
+            output, _ = process.communicate(timeout=GUI_TIMEOUT)
+        except subprocess.TimeoutExpired:
+            os.killpg(process.pid, 9)
+            process.communicate()
+            check(False, "the GUI finished within %d s" % GUI_TIMEOUT)
+        if os.path.exists(status_path) or attempt == 2:
+            break
+        print("the GUI did not start (exit %d), trying once more:\n%s" % (process.returncode, output[-1500:]))
     status = open(status_path).read() if os.path.exists(status_path) else "(no status file)\n"
     print("GUI status:\n" + status)
     check(process.returncode == 0, "the GUI ran the pipeline and exited with 0 (got %d)\n%s"
