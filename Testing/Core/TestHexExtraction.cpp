@@ -1,0 +1,428 @@
+// Tests of quantisation, hex extraction, hex quality, padding, smoothing and surface distance.
+#include "DeformationTestShapes.h"
+#include "PolycubeGenerator.h"
+
+#include "Charts.h"
+#include "HexExtraction.h"
+#include "HexMesh.h"
+#include "HexPadding.h"
+#include "HexQuality.h"
+#include "HexSmoothing.h"
+#include "HexSurfaceDistance.h"
+#include "Labels.h"
+#include "PolycubeDeformation.h"
+#include "PolycubeQuantization.h"
+#include "Tetrahedralizer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <set>
+
+using namespace polycube;
+using polycube::testing::ExactPolycube;
+using polycube::testing::Voxel;
+
+namespace
+{
+TetMesh Tetrahedralize(const TriangleMesh& surface)
+{
+  Tetrahedralizer tetrahedralizer;
+  TetMesh tets;
+  EXPECT_TRUE(tetrahedralizer.Tetrahedralize(surface, tets)) << tetrahedralizer.GetMessage();
+  return tets;
+}
+
+ExactPolycube MakeShape(const std::vector<Voxel>& voxels)
+{
+  ExactPolycube shape;
+  std::string reason;
+  EXPECT_TRUE(polycube::testing::MakeVoxelPolycube(voxels, 1, shape, &reason)) << reason;
+  return shape;
+}
+
+// Independent conformity check: every hex face is used once (boundary) or twice (interior);
+// the boundary quads form a closed, consistently oriented 2-manifold: each directed edge once,
+// each undirected edge in exactly two quads. Returns the number of boundary quads.
+int CheckConforming(const HexMesh& mesh)
+{
+  const int faces[6][4] = { { 0, 4, 7, 3 }, { 1, 2, 6, 5 }, { 0, 1, 5, 4 }, { 3, 7, 6, 2 }, { 0, 3, 2, 1 }, { 4, 5, 6, 7 } };
+  std::map<std::array<int, 4>, std::vector<std::array<int, 4>>> uses;
+  for (const Hex& h : mesh.hexes)
+  {
+    std::set<int> distinct(h.begin(), h.end());
+    EXPECT_EQ(distinct.size(), 8u);
+    for (const auto& f : faces)
+    {
+      std::array<int, 4> q = { h[f[0]], h[f[1]], h[f[2]], h[f[3]] };
+      std::array<int, 4> key = q;
+      std::sort(key.begin(), key.end());
+      uses[key].push_back(q);
+    }
+  }
+  std::map<std::pair<int, int>, int> directed;
+  int boundary = 0;
+  for (const auto& [key, list] : uses)
+  {
+    EXPECT_LE(list.size(), 2u);
+    if (list.size() != 1) continue;
+    ++boundary;
+    const auto& q = list[0];
+    for (int k = 0; k < 4; ++k)
+    {
+      ++directed[{ q[k], q[(k + 1) % 4] }];
+    }
+  }
+  int bad = 0;
+  for (const auto& [edge, n] : directed)
+  {
+    const auto back = directed.find({ edge.second, edge.first });
+    bad += (n != 1 || back == directed.end() || back->second != 1) ? 1 : 0;
+  }
+  EXPECT_EQ(bad, 0);
+  return boundary;
+}
+
+// Identity map of an exact polycube, quantised at `scale` and extracted.
+struct IdentityRun
+{
+  ExactPolycube shape;
+  TetMesh tets;
+  QuantizedPolycube quantized;
+  HexExtractionResult hexes;
+};
+
+void RunIdentity(const std::vector<Voxel>& voxels, double scale, IdentityRun& run)
+{
+  run.shape = MakeShape(voxels);
+  run.tets = Tetrahedralize(run.shape.mesh);
+  const ChartSet charts = ComputeCharts(run.shape.mesh, run.shape.labels);
+  PolycubeQuantization quantization;
+  quantization.SetScale(scale);
+  ASSERT_TRUE(quantization.Quantize(run.shape.mesh, charts, run.tets.points, run.quantized)) << run.quantized.message;
+  HexExtraction extraction;
+  ASSERT_TRUE(extraction.Extract(run.tets, run.tets.points, run.quantized, run.hexes)) << run.hexes.message;
+}
+
+void CheckExactShape(const char* name, const std::vector<Voxel>& voxels)
+{
+  const std::set<Voxel> filled(voxels.begin(), voxels.end());
+  for (int s = 1; s <= 3; ++s)
+  {
+    SCOPED_TRACE(std::string(name) + " scale " + std::to_string(s));
+    IdentityRun run;
+    RunIdentity(voxels, s, run);
+    const HexMesh& mesh = run.hexes.mesh;
+    ASSERT_EQ(mesh.NumberOfHexes(), static_cast<int>(filled.size()) * s * s * s);
+    EXPECT_EQ(run.hexes.unlocatedCorners, 0);
+    // Every hex is an axis-aligned cube of edge 1/s inside a voxel of the shape.
+    std::vector<double> quality;
+    const HexQualityStatistics stats = ComputeHexQuality(mesh, &quality);
+    EXPECT_EQ(stats.inverted, 0);
+    for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+    {
+      ASSERT_NEAR(quality[h], 1.0, 1e-9);
+      const Eigen::Vector3d& p0 = mesh.points[mesh.hexes[h][0]];
+      const Eigen::Vector3d& p6 = mesh.points[mesh.hexes[h][6]];
+      ASSERT_LT((p6 - p0 - Eigen::Vector3d::Constant(1.0 / s)).norm(), 1e-9);
+      const Eigen::Vector3d c = 0.5 * (p0 + p6);
+      const Voxel v = { int(std::floor(c.x())), int(std::floor(c.y())), int(std::floor(c.z())) };
+      ASSERT_TRUE(filled.count(v));
+    }
+    // Conforming; the boundary has s^2 quads per unit square of the voxel boundary.
+    EXPECT_EQ(CheckConforming(mesh), run.shape.truth.numberOfSquares * s * s);
+    const HexSurfaceDistanceResult distance = ComputeHexSurfaceDistance(mesh, run.shape.mesh, 2);
+    EXPECT_LT(distance.hausdorff, 1e-9);
+  }
+}
+} // namespace
+
+TEST(HexQuality, UnitCubeNodeOrder)
+{
+  // The VTK order of the unit cube.
+  std::array<Eigen::Vector3d, 8> cube = { Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0),
+    Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 1), Eigen::Vector3d(1, 1, 1),
+    Eigen::Vector3d(0, 1, 1) };
+  EXPECT_NEAR(HexScaledJacobian(cube), 1.0, 1e-15);
+  // Mirrored (top and bottom swapped).
+  std::array<Eigen::Vector3d, 8> mirrored;
+  for (int k = 0; k < 4; ++k)
+  {
+    mirrored[k] = cube[k + 4];
+    mirrored[k + 4] = cube[k];
+  }
+  EXPECT_NEAR(HexScaledJacobian(mirrored), -1.0, 1e-15);
+  // A sheared cube: the corner angle is 45 degrees, so sin = 1/sqrt(2).
+  std::array<Eigen::Vector3d, 8> sheared = cube;
+  for (int k = 4; k < 8; ++k) sheared[k].x() += 1.0;
+  EXPECT_NEAR(HexScaledJacobian(sheared), std::sqrt(0.5), 1e-12);
+  // A zero-length edge is invalid, not perfect.
+  std::array<Eigen::Vector3d, 8> collapsed = cube;
+  collapsed[1] = collapsed[0];
+  EXPECT_LE(HexScaledJacobian(collapsed), 0.0);
+  // Extraction produces the VTK order: a unit cube at scale 1 is exactly `cube`.
+  IdentityRun run;
+  RunIdentity(polycube::testing::shapes::Cube(1), 1.0, run);
+  ASSERT_EQ(run.hexes.mesh.NumberOfHexes(), 1);
+  for (int k = 0; k < 8; ++k)
+  {
+    EXPECT_LT((run.hexes.mesh.points[run.hexes.mesh.hexes[0][k]] - cube[k]).norm(), 1e-12) << k;
+  }
+}
+
+TEST(HexExtraction, ExactCube) { CheckExactShape("cube", polycube::testing::shapes::Cube(2)); }
+TEST(HexExtraction, ExactLShape) { CheckExactShape("L", polycube::testing::shapes::LShape()); }
+TEST(HexExtraction, ExactPlus) { CheckExactShape("plus", polycube::testing::shapes::Plus()); }
+TEST(HexExtraction, ExactStaircase) { CheckExactShape("staircase", polycube::testing::shapes::Staircase()); }
+TEST(HexExtraction, ExactRing) { CheckExactShape("ring", polycube::testing::shapes::Ring()); }
+TEST(HexExtraction, ExactDoubleRing) { CheckExactShape("double ring", polycube::testing::shapes::DoubleRing()); }
+TEST(HexExtraction, ExactCubeWithTunnel) { CheckExactShape("tunnel", polycube::testing::shapes::CubeWithTunnel()); }
+
+namespace
+{
+// Piecewise-linear monotone warp of one axis of an exact polycube's vertices: integer i goes to
+// values[i] (the planes of that axis then sit at those values; labels are unchanged).
+void WarpAxis(ExactPolycube& shape, int axis, const std::vector<double>& values)
+{
+  for (Vec3& p : shape.mesh.MutablePoints())
+  {
+    const int i = static_cast<int>(std::lround(p[axis]));
+    ASSERT_NEAR(p[axis], i, 1e-12);
+    ASSERT_GE(i, 0);
+    ASSERT_LT(i, static_cast<int>(values.size()));
+    p[axis] = values[i];
+  }
+  shape.mesh.BuildAdjacency();
+}
+
+// The chart of the given label whose triangles' centroids satisfy `where`.
+int FindChart(const ExactPolycube& shape, const ChartSet& charts, int label, const std::function<bool(const Vec3&)>& where)
+{
+  for (int t = 0; t < shape.mesh.NumberOfTriangles(); ++t)
+  {
+    if (shape.labels[t] == label && where(shape.mesh.TriangleCentroid(t))) return charts.triangleChart[t];
+  }
+  return -1;
+}
+} // namespace
+
+TEST(PolycubeQuantization, KeepsOrderAndRoundsSeparatedPlanes)
+{
+  // Staircase: z planes 0,1,2,3 warped to 0, 0.31, 0.74, 1.5; x planes 0..3 to 0, 0.52, 0.9, 2.04.
+  ExactPolycube shape = MakeShape(polycube::testing::shapes::Staircase());
+  WarpAxis(shape, 2, { 0.0, 0.31, 0.74, 1.5 });
+  WarpAxis(shape, 0, { 0.0, 0.52, 0.9, 2.04 });
+  const ChartSet charts = ComputeCharts(shape.mesh, shape.labels);
+  PolycubeQuantization quantization;
+  quantization.SetScale(10.0);
+  QuantizedPolycube q;
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  EXPECT_NEAR(q.scale, 10.0, 1e-12);
+  EXPECT_NEAR(q.polycubeScale, 10.0, 1e-9); // identity map: same volume
+  ASSERT_EQ(q.planes[2].size(), 4u);
+  ASSERT_EQ(q.planes[0].size(), 4u);
+  ASSERT_EQ(q.planes[1].size(), 2u);
+  // Well separated planes round to the nearest integer of 10 x value (here no repair is needed).
+  const std::vector<int> z = { 0, 3, 7, 15 }, x = { 0, 5, 9, 20 };
+  EXPECT_EQ(q.integers[2], z);
+  EXPECT_EQ(q.integers[0], x);
+  EXPECT_EQ(q.integers[1], std::vector<int>({ 0, 20 }));
+  EXPECT_LE(q.maxShift, 0.5 + 1e-9);
+  // Remap: exact at the planes, monotone in between.
+  for (size_t i = 0; i < 4; ++i)
+  {
+    EXPECT_EQ(q.FromInteger(2, z[i]), q.planes[2][i]);
+    EXPECT_NEAR(q.ToInteger(2, q.planes[2][i]), z[i], 1e-12);
+  }
+  EXPECT_NEAR(q.ToInteger(2, 0.5 * (0.31 + 0.74)), 5.0, 1e-12);
+  // Every chart's plane index points at its own value.
+  for (int c = 0; c < charts.NumberOfCharts(); ++c)
+  {
+    const int axis = LabelAxis(charts.chartLabel[c]);
+    EXPECT_GE(q.chartPlaneIndex[c], 0);
+    EXPECT_LT(q.chartPlaneIndex[c], static_cast<int>(q.planes[axis].size()));
+  }
+  // Extraction: 15 z-cells, 20 x-cells, 20 y-cells; count cells inside the warped staircase
+  // independently from the voxel set.
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  HexExtraction extraction;
+  HexExtractionResult hexes;
+  ASSERT_TRUE(extraction.Extract(tets, tets.points, q, hexes)) << hexes.message;
+  const std::vector<Voxel> voxels = polycube::testing::shapes::Staircase();
+  long long expected = 0;
+  for (const Voxel& v : voxels)
+  {
+    expected += static_cast<long long>(x[v[0] + 1] - x[v[0]]) * 20 / 2 * (z[v[2] + 1] - z[v[2]]);
+  }
+  EXPECT_EQ(hexes.mesh.NumberOfHexes(), expected);
+  const HexQualityStatistics stats = ComputeHexQuality(hexes.mesh);
+  EXPECT_NEAR(stats.minimum, 1.0, 1e-9); // boxes
+  EXPECT_LT(ComputeHexSurfaceDistance(hexes.mesh, shape.mesh, 2).hausdorff, 1e-9);
+}
+
+TEST(PolycubeQuantization, ClosePlanesStayDistinct)
+{
+  // L shape with x planes at 0, 0.1, 1: the arm (x in [0, 0.1]) is thinner than one hex at scale 1,
+  // but its +Y chart needs the planes 0 and 0.1 apart.
+  ExactPolycube shape = MakeShape(polycube::testing::shapes::LShape());
+  WarpAxis(shape, 0, { 0.0, 0.1, 1.0 });
+  const ChartSet charts = ComputeCharts(shape.mesh, shape.labels);
+  const int armTop = FindChart(shape, charts, 2, [](const Vec3& c) { return c.y() > 1.5; });
+  ASSERT_GE(armTop, 0);
+  PolycubeQuantization quantization;
+  quantization.SetScale(1.0);
+  QuantizedPolycube q;
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  ASSERT_EQ(q.planes[0].size(), 3u);
+  EXPECT_LT(q.integers[0][0], q.integers[0][1]);
+  EXPECT_LT(q.integers[0][1], q.integers[0][2]);
+  EXPECT_EQ(q.integers[0][2] - q.integers[0][0], 2);
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  HexExtraction extraction;
+  HexExtractionResult hexes;
+  ASSERT_TRUE(extraction.Extract(tets, tets.points, q, hexes)) << hexes.message;
+  EXPECT_EQ(hexes.mesh.NumberOfHexes(), 3);
+  EXPECT_EQ(ComputeHexQuality(hexes.mesh).inverted, 0);
+
+  // Keeping the box (extent round(1 x 1) = 1 along x) cannot realise the arm's chart.
+  quantization.SetKeepExtents(true);
+  EXPECT_FALSE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q));
+  EXPECT_NE(q.message.find("charts " + std::to_string(armTop) + " (+Y)"), std::string::npos) << q.message;
+  EXPECT_NE(q.message.find("finer scale"), std::string::npos) << q.message;
+  EXPECT_EQ(q.unrealisableCharts, std::vector<int>({ armTop })) << q.message;
+  EXPECT_NEAR(q.suggestedScale, 2.0, 1e-6);
+  // The suggested scale works.
+  quantization.SetScale(q.suggestedScale);
+  EXPECT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  EXPECT_EQ(q.integers[0], std::vector<int>({ 0, 1, 2 }));
+  HexExtractionResult failed;
+  QuantizedPolycube bad;
+  EXPECT_FALSE(extraction.Extract(tets, tets.points, bad, failed));
+}
+
+TEST(PolycubeQuantization, TargetCountAndSize)
+{
+  ExactPolycube shape = MakeShape(polycube::testing::shapes::Cube(2)); // volume 8
+  const ChartSet charts = ComputeCharts(shape.mesh, shape.labels);
+  PolycubeQuantization quantization;
+  QuantizedPolycube q;
+  quantization.SetTargetHexCount(1000); // 1000 / 8 -> 5 per unit
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  EXPECT_NEAR(q.scale, 5.0, 1e-9);
+  EXPECT_EQ(q.Extents(), (std::array<int, 3>{ 10, 10, 10 }));
+  quantization.SetTargetHexSize(0.25);
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  EXPECT_EQ(q.Extents(), (std::array<int, 3>{ 8, 8, 8 }));
+  // A polycube twice as large as the model: hexes per model unit stay, so the polycube scale halves.
+  std::vector<Vec3> doubled = shape.mesh.Points();
+  for (Vec3& p : doubled) p *= 2.0;
+  quantization.SetScale(3.0);
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, charts, doubled, q)) << q.message;
+  EXPECT_NEAR(q.polycubeScale, 1.5, 1e-9);
+  EXPECT_EQ(q.Extents(), (std::array<int, 3>{ 6, 6, 6 }));
+  // A chart that is not planar is refused with its id.
+  std::vector<Vec3> bent = shape.mesh.Points();
+  bent[shape.mesh.Tri(0)[0]][LabelAxis(shape.labels[0])] += 0.01;
+  EXPECT_FALSE(quantization.Quantize(shape.mesh, charts, bent, q));
+  EXPECT_NE(q.message.find("chart " + std::to_string(charts.triangleChart[0])), std::string::npos) << q.message;
+}
+
+TEST(HexPipeline, DisplacedLShape)
+{
+  testshapes::LabeledSurface shape = testshapes::VoxelSurface(testshapes::LVoxels(), 6);
+  testshapes::Displace(shape.mesh, 1.0);
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  PolycubeDeformation deformation;
+  PolycubeMapResult map;
+  ASSERT_TRUE(deformation.Map(shape.mesh, shape.labels, tets, map)) << map.message;
+  PolycubeQuantization quantization;
+  quantization.SetTargetHexCount(1500);
+  QuantizedPolycube q;
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, map, q)) << q.message;
+  HexExtraction extraction;
+  HexExtractionResult hexes;
+  ASSERT_TRUE(extraction.Extract(map, q, hexes)) << hexes.message;
+  const HexQualityStatistics stats = ComputeHexQuality(hexes.mesh);
+  const HexSurfaceDistanceResult distance = ComputeHexSurfaceDistance(hexes.mesh, shape.mesh);
+  std::cout << "  " << q.message << "; " << hexes.message << ", " << hexes.seconds << " s; SJ min " << stats.minimum
+            << " mean " << stats.mean << ", Hausdorff " << distance.relativeHausdorff << " of the diagonal" << std::endl;
+  EXPECT_EQ(stats.inverted, 0);
+  EXPECT_GT(hexes.mesh.NumberOfHexes(), 1000);
+  EXPECT_LT(hexes.mesh.NumberOfHexes(), 2500);
+  CheckConforming(hexes.mesh);
+  // The boundary quads are chords of the input surface: close, not exact.
+  EXPECT_LT(distance.relativeHausdorff, 0.02);
+
+  // Post-processing: smoothing alone, padding alone, padding then smoothing.
+  HexSmoothing smoothing;
+  HexPadding padding;
+  auto report = [&](const char* what, const HexMesh& mesh) {
+    const HexQualityStatistics s = ComputeHexQuality(mesh);
+    const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(mesh, shape.mesh);
+    std::cout << "  " << what << ": " << mesh.NumberOfHexes() << " hexes, SJ min " << s.minimum << " mean " << s.mean
+              << ", Hausdorff " << d.relativeHausdorff << std::endl;
+    EXPECT_EQ(s.inverted, 0) << what;
+    EXPECT_LT(d.relativeHausdorff, 0.02) << what;
+    CheckConforming(mesh);
+    return s;
+  };
+  HexMesh smoothedOnly = hexes.mesh;
+  HexSmoothingResult smoothed;
+  smoothing.Smooth(smoothedOnly, shape.mesh, shape.labels, &smoothed);
+  const HexQualityStatistics a = report("smoothed", smoothedOnly);
+  EXPECT_GE(a.minimum, stats.minimum);
+  EXPECT_EQ(smoothed.minimumBefore, stats.minimum);
+  EXPECT_GT(smoothed.acceptedMoves, 0);
+  HexMesh padded = hexes.mesh;
+  HexPaddingResult padInfo;
+  ASSERT_TRUE(padding.Pad(padded, &padInfo));
+  const HexQualityStatistics b = report("padded", padded);
+  EXPECT_EQ(padded.NumberOfHexes(), hexes.mesh.NumberOfHexes() + padInfo.addedHexes);
+  smoothing.Smooth(padded, shape.mesh, shape.labels, &smoothed);
+  const HexQualityStatistics c = report("padded + smoothed", padded);
+  EXPECT_GE(c.minimum, b.minimum);
+}
+
+TEST(HexPostProcessing, ExactShapesStayPerfect)
+{
+  IdentityRun run;
+  RunIdentity(polycube::testing::shapes::LShape(), 2.0, run);
+  HexMesh mesh = run.hexes.mesh;
+  const int boundaryQuads = CheckConforming(mesh);
+  ASSERT_EQ(boundaryQuads, run.shape.truth.numberOfSquares * 4);
+  // Smoothing a uniform grid keeps it (every vertex is the average of its neighbours).
+  HexSmoothing smoothing;
+  HexSmoothingResult smoothed;
+  smoothing.Smooth(mesh, run.shape.mesh, run.shape.labels, &smoothed);
+  EXPECT_NEAR(smoothed.minimumAfter, 1.0, 1e-9);
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    EXPECT_LT((mesh.points[v] - run.hexes.mesh.points[v]).norm(), 1e-12);
+  }
+  // Corners are the V3 and V5 corners. Interior: lattice points strictly inside the L polygon
+  // (0,0)-(4,0)-(4,2)-(2,2)-(2,4)-(0,4) at z = 1: 5. Crease vertices: s - 1 inside each unit
+  // crease edge plus the unit grid points where a crease passes straight (degree 2).
+  const polycube::testing::PolycubeTruth& truth = run.shape.truth;
+  EXPECT_EQ(smoothed.cornerVertices, truth.nV3 + truth.nV5);
+  EXPECT_EQ(smoothed.interiorVertices, 5);
+  int cornerDegrees = 0;
+  for (int v : truth.cornerVertices) cornerDegrees += truth.cornerConnectivity[v];
+  const int passing = (2 * truth.numberOfCreaseEdges - cornerDegrees) / 2;
+  EXPECT_EQ(smoothed.creaseVertices, truth.numberOfCreaseEdges * (2 - 1) + passing);
+  // Padding adds one hex per boundary quad; the surface stays where it was.
+  HexPadding padding;
+  HexPaddingResult padded;
+  ASSERT_TRUE(padding.Pad(mesh, &padded));
+  EXPECT_EQ(padded.addedHexes, boundaryQuads);
+  EXPECT_EQ(mesh.NumberOfHexes(), run.hexes.mesh.NumberOfHexes() + boundaryQuads);
+  EXPECT_EQ(CheckConforming(mesh), boundaryQuads);
+  const HexQualityStatistics stats = ComputeHexQuality(mesh);
+  EXPECT_EQ(stats.inverted, 0);
+  EXPECT_LT(ComputeHexSurfaceDistance(mesh, run.shape.mesh, 2).hausdorff, 1e-9);
+  std::cout << "  padded L at scale 2: SJ min " << stats.minimum << " mean " << stats.mean << ", reduced pushes "
+            << padded.reducedPushes << std::endl;
+}
