@@ -112,3 +112,12 @@ add_test(NAME Integration.DisplayDefaults
 set_tests_properties(Integration.DisplayDefaults PROPERTIES
   LABELS integration TIMEOUT 120 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}"
   ENVIRONMENT "PYTHONPATH=${polycube_python_path}")
+
+# Tests that render share one X display (xvfb-run); two ParaView processes rendering at once
+# on it were seen to abort now and then, so they take turns.
+foreach(rendering_test IN ITEMS Integration.ClientServer Integration.GUIScreenshot Integration.LoadState
+    Integration.DisplayDefaults)
+  if(TEST ${rendering_test})
+    set_tests_properties(${rendering_test} PROPERTIES RESOURCE_LOCK x_display)
+  endif()
+endforeach()

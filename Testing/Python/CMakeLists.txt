@@ -8,6 +8,6 @@ foreach(test_script IN LISTS POLYCUBE_PYTHON_TESTS)
       --plugin "$<TARGET_FILE:PolycubePlugin>"
       --data "${POLYCUBE_DATA_DIR}"
       --output "${CMAKE_CURRENT_BINARY_DIR}")
-  set_tests_properties(Python.${test_name} PROPERTIES LABELS python TIMEOUT 600
+  set_tests_properties(Python.${test_name} PROPERTIES LABELS python TIMEOUT 600 RESOURCE_LOCK x_display
     FAIL_REGULAR_EXPRESSION "Traceback;FAILED")
 endforeach()
