@@ -60,7 +60,6 @@
       <Hints>
         <ShowInMenu category="Polycube"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
-        <ColorBy value="CELLS" name="ScaledJacobian"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

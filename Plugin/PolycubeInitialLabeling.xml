@@ -73,7 +73,6 @@
       <Hints>
         <ShowInMenu category="Polycube"/>
         <RepresentationType view="RenderView" type="Surface"/>
-        <ColorBy value="CELLS" name="PolycubeLabel"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
