@@ -12,4 +12,6 @@ if(NOT POLYCUBE_CORE_ONLY)
   add_subdirectory(Python)
   # After Python: its include file sets PYTHONPATH on Python.TestWrappedModule.
   add_subdirectory(Integration)
+  # Batch meshing over MPI (scripts/batch_mesh.py).
+  add_subdirectory(Evaluation)
 endif()
