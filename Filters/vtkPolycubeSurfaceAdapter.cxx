@@ -14,6 +14,7 @@
 #include <vtkStringArray.h>
 
 #include <cmath>
+#include <limits>
 
 void vtkPolycubeSurfaceAdapter::Convert(vtkPolyData* input, polycube::TriangleMesh& mesh, int& nonTriangleCells)
 {
@@ -36,9 +37,12 @@ void vtkPolycubeSurfaceAdapter::Convert(vtkPolyData* input, polycube::TriangleMe
     {
       // Polygons are fan-split so that the validator can still report the other defects of
       // the surface; the caller rejects them anyway.
+      // An id that int cannot hold becomes -1 (reported as referring to no point) instead of
+      // wrapping around onto a real point.
+      auto id = [](vtkIdType v) { return v >= 0 && v <= std::numeric_limits<int>::max() ? static_cast<int>(v) : -1; };
       for (vtkIdType k = 1; k + 1 < npts; ++k)
       {
-        triangles.push_back({ static_cast<int>(pts[0]), static_cast<int>(pts[k]), static_cast<int>(pts[k + 1]) });
+        triangles.push_back({ id(pts[0]), id(pts[k]), id(pts[k + 1]) });
       }
       nonTriangleCells += npts != 3;
     }
