@@ -80,6 +80,13 @@ bool vtkPolycubeSurfaceAdapter::ReadLabels(vtkPolyData* input, const char* array
   std::string& error)
 {
   vtkDataArray* array = input->GetCellData()->GetArray(arrayName);
+  if (!array && input->GetCellData()->GetAbstractArray(arrayName))
+  {
+    error = std::string("cell array '") + arrayName + "' is a " +
+      input->GetCellData()->GetAbstractArray(arrayName)->GetClassName() +
+      ", not a numeric array: expected one integer label 0..5 per triangle";
+    return false;
+  }
   if (!array)
   {
     error = std::string("no cell array '") + arrayName + "': label the surface first (Polycube Initial Labeling)";
