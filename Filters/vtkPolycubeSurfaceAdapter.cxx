@@ -115,7 +115,7 @@ bool vtkPolycubeSurfaceAdapter::ReadLabels(vtkPolyData* input, const char* array
       ++fractional;
       labels[i] = -1;
     }
-    else if (!polycube::IsValidLabel(static_cast<int>(value)) || std::abs(value) > 1e9)
+    else if (!(value >= 0 && value < polycube::NumberOfLabels)) // before the cast: beyond int it is UB
     {
       ++outOfRange;
       labels[i] = -1;
