@@ -3,6 +3,9 @@
 # The list is the one verified to configure, build and load a ParaView 5.11 plugin on a minimal
 # Debian 12 system. Do not add libvtk9-dev: it pulls python3-vtk9, which conflicts with
 # python3-paraview.
+#   bash scripts/setup.sh          the build and test packages (what CI needs)
+#   bash scripts/setup.sh --fuzz   only the fuzzing toolchain (clang 14 and its libFuzzer runtime),
+#                                  used by scripts/fuzz.sh; not needed by CI
 set -euo pipefail
 
 PACKAGES=(
@@ -15,6 +18,12 @@ PACKAGES=(
   libgdal-dev libfreetype-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libexpat1-dev libboost-dev libdouble-conversion-dev libutfcpp-dev libx11-dev libxt-dev
 )
+
+# libclang-rt-14-dev holds libclang_rt.fuzzer and the clang sanitizer runtimes.
+FUZZ_PACKAGES=(clang clang-14 libclang-rt-14-dev)
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES=("${FUZZ_PACKAGES[@]}")
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

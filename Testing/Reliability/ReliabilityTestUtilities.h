@@ -1,0 +1,36 @@
+// Helpers of the reliability tests of the VTK filters: run a filter by its CLI name and collect
+// what it said.
+#pragma once
+
+#include "BadCorpus.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkPolyData;
+
+namespace polycube_reliability
+{
+
+/// What one run of a filter produced.
+struct FilterRun
+{
+  bool failed = false;      // an error was reported
+  std::string errors;       // every error message, concatenated
+  std::string warnings;     // every warning message, concatenated
+  vtkSmartPointer<vtkPolyData> output; // output port 0 (a copy)
+  double seconds = 0;
+};
+
+/// Makes the filter behind a CLI command name ("label", "remesh", "validate"); null when unknown.
+vtkSmartPointer<vtkAlgorithm> MakeFilter(const std::string& command);
+
+/// Runs `filter` on `input` and captures its messages.
+FilterRun RunFilter(vtkAlgorithm* filter, vtkPolyData* input);
+
+/// A one-value numeric field of `data` (NaN when missing).
+double Field(vtkPolyData* data, const char* name);
+
+} // namespace polycube_reliability
