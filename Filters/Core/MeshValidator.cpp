@@ -335,7 +335,17 @@ ValidationReport MeshValidator::Run(TriangleMesh& mesh, bool repair) const
   if (topologyOk && !r.nonOrientable && r.nonFinitePoints == 0 &&
     (r.inconsistentEdges == 0 || r.reorientedConsistently))
   {
-    if (mesh.SignedVolume() < 0)
+    // A closed surface that encloses no volume (two layers on top of each other, e.g. an
+    // octahedron with its two apexes at one point) has no inside: orientation is undefined.
+    const double volume = mesh.SignedVolume();
+    const double diagonal = mesh.BoundingBoxDiagonal();
+    if (!(std::abs(volume) > 1e-12 * diagonal * diagonal * diagonal))
+    {
+      std::ostringstream message;
+      message << "the surface encloses no volume (signed volume " << volume << "): it is flat or overlaps itself";
+      r.errors.push_back(message.str());
+    }
+    else if (volume < 0)
     {
       if (repair)
       {
