@@ -19,6 +19,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 using namespace polycube;
 
@@ -61,7 +62,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
   const TriangleMesh original(points, triangles);
   MeshValidator validator;
   const ValidationReport checked = validator.Check(original);
-  Require(original.Points() == points && original.Triangles() == triangles, "Check() modified the mesh");
+  // Bitwise: NaN coordinates never compare equal.
+  Require(std::memcmp(original.Points().data(), points.data(), points.size() * sizeof(Vec3)) == 0 &&
+      original.Triangles() == triangles,
+    "Check() modified the mesh");
   Require(checked.numberOfTriangles == static_cast<int>(triangles.size()), "triangle count");
   Require(checked.IsValid() == checked.errors.empty(), "IsValid");
 
@@ -92,7 +96,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
 
   RemeshOptions remesh;
   remesh.iterations = 1;
-  remesh.maxTriangles = 20000; // bounded work per input
+  // A coarse target and a cap keep the work per input small (the default target would make
+  // thousands of triangles from a tetrahedron).
+  remesh.targetEdgeLength = mesh.BoundingBoxDiagonal() / 8;
+  remesh.maxTriangles = 5000;
   TriangleMesh remeshed;
   const RemeshResult result = RemeshSurface(mesh, remesh, remeshed);
   Require(result.ok || !result.message.empty(), "a failed remesh says why");

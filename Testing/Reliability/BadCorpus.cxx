@@ -249,6 +249,16 @@ const std::vector<std::pair<std::string, Builder>>& Builders()
         s.polys.push_back({ first[0], first[0], first[1] });
         return ToPolyData(s);
       } },
+    { "zero_volume",
+      [] {
+        // An octahedron whose two apexes coincide: closed and manifold, but its two halves
+        // lie on top of each other (found by FuzzMeshValidation).
+        Shape s;
+        s.points = { { 1, 0, 0 }, { -1, 0, 0 }, { 0.75, 1.25, 0 }, { 0, 0, 1 }, { 0, 0, -1 }, { 0, 0, -1 } };
+        s.polys = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 }, { 1, 2, 5 }, { 3, 1, 5 },
+          { 0, 3, 5 } };
+        return ToPolyData(s);
+      } },
     { "nan_point",
       [] {
         Shape s = Cube();
