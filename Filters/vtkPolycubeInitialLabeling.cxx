@@ -12,6 +12,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <cmath>
 #include <exception>
 
 vtkStandardNewMacro(vtkPolycubeInitialLabeling);
@@ -23,6 +24,14 @@ int vtkPolycubeInitialLabeling::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  // The setters clamp ranges, but NaN passes a clamp and would make every energy NaN.
+  if (!std::isfinite(this->Fidelity) || !std::isfinite(this->Compactness))
+  {
+    vtkErrorMacro(<< "Fidelity and Compactness must be finite (got " << this->Fidelity << ", " << this->Compactness
+                  << ")");
+    output->Initialize();
+    return 0;
+  }
   try
   {
     polycube::TriangleMesh mesh;
