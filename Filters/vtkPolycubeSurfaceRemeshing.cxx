@@ -9,6 +9,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <cmath>
 #include <exception>
 
 vtkStandardNewMacro(vtkPolycubeSurfaceRemeshing);
@@ -20,6 +21,14 @@ int vtkPolycubeSurfaceRemeshing::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  // The setters clamp ranges, but NaN passes a clamp.
+  if (std::isnan(this->TargetEdgeLength) || std::isnan(this->FeatureAngle) || std::isnan(this->PruneFeatureLength))
+  {
+    vtkErrorMacro(<< "TargetEdgeLength, FeatureAngle and PruneFeatureLength must be numbers (got "
+                  << this->TargetEdgeLength << ", " << this->FeatureAngle << ", " << this->PruneFeatureLength << ")");
+    output->Initialize();
+    return 0;
+  }
   try
   {
     polycube::TriangleMesh mesh;
