@@ -27,7 +27,7 @@ add_executable(polycube-make-bad-corpus MakeBadCorpus.cxx)
 target_link_libraries(polycube-make-bad-corpus PRIVATE PolycubeReliabilityCorpus)
 vtk_module_autoinit(TARGETS polycube-make-bad-corpus MODULES VTK::IOXML)
 
-foreach(test_name IN ITEMS TestReliabilityCorpus TestFilterDeterminism TestLargeSurface)
+foreach(test_name IN ITEMS TestReliabilityCorpus TestFilterDeterminism TestLargeSurface TestBadParameters)
   add_executable(Reliability${test_name} ${test_name}.cxx)
   target_link_libraries(Reliability${test_name} PRIVATE PolycubeReliabilityCorpus GTest::gtest GTest::gtest_main)
   target_compile_definitions(Reliability${test_name} PRIVATE
@@ -37,6 +37,8 @@ endforeach()
 gtest_discover_tests(ReliabilityTestReliabilityCorpus TEST_PREFIX "Reliability." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS "reliability;filters")
 gtest_discover_tests(ReliabilityTestFilterDeterminism TEST_PREFIX "Reliability." DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS "reliability;filters")
+gtest_discover_tests(ReliabilityTestBadParameters TEST_PREFIX "Reliability." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS "reliability;filters")
 gtest_discover_tests(ReliabilityTestLargeSurface TEST_PREFIX "Reliability." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS "reliability;filters;large" TIMEOUT 300 RUN_SERIAL ON)
