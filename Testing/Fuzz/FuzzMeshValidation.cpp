@@ -63,7 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
   MeshValidator validator;
   const ValidationReport checked = validator.Check(original);
   // Bitwise: NaN coordinates never compare equal.
-  Require(std::memcmp(original.Points().data(), points.data(), points.size() * sizeof(Vec3)) == 0 &&
+  Require((points.empty() || std::memcmp(original.Points().data(), points.data(), points.size() * sizeof(Vec3)) == 0) &&
       original.Triangles() == triangles,
     "Check() modified the mesh");
   Require(checked.numberOfTriangles == static_cast<int>(triangles.size()), "triangle count");
