@@ -15,6 +15,7 @@
 #include <vtkStringArray.h>
 
 #include <cmath>
+#include <limits>
 
 void vtkPolycubeSurfaceAdapter::Convert(vtkPolyData* input, polycube::TriangleMesh& mesh, int& nonTriangleCells)
 {
@@ -37,9 +38,12 @@ void vtkPolycubeSurfaceAdapter::Convert(vtkPolyData* input, polycube::TriangleMe
     {
       // Polygons are fan-split so that the validator can still report the other defects of
       // the surface; the caller rejects them anyway.
+      // An id that int cannot hold becomes -1 (reported as referring to no point) instead of
+      // wrapping around onto a real point.
+      auto id = [](vtkIdType v) { return v >= 0 && v <= std::numeric_limits<int>::max() ? static_cast<int>(v) : -1; };
       for (vtkIdType k = 1; k + 1 < npts; ++k)
       {
-        triangles.push_back({ static_cast<int>(pts[0]), static_cast<int>(pts[k]), static_cast<int>(pts[k + 1]) });
+        triangles.push_back({ id(pts[0]), id(pts[k]), id(pts[k + 1]) });
       }
       nonTriangleCells += npts != 3;
     }
@@ -77,6 +81,13 @@ bool vtkPolycubeSurfaceAdapter::ReadLabels(vtkPolyData* input, const char* array
   std::string& error)
 {
   vtkDataArray* array = input->GetCellData()->GetArray(arrayName);
+  if (!array && input->GetCellData()->GetAbstractArray(arrayName))
+  {
+    error = std::string("cell array '") + arrayName + "' is a " +
+      input->GetCellData()->GetAbstractArray(arrayName)->GetClassName() +
+      ", not a numeric array: expected one integer label 0..5 per triangle";
+    return false;
+  }
   if (!array)
   {
     error = std::string("no cell array '") + arrayName + "': label the surface first (Polycube Initial Labeling)";
@@ -105,7 +116,7 @@ bool vtkPolycubeSurfaceAdapter::ReadLabels(vtkPolyData* input, const char* array
       ++fractional;
       labels[i] = -1;
     }
-    else if (!polycube::IsValidLabel(static_cast<int>(value)) || std::abs(value) > 1e9)
+    else if (!(value >= 0 && value < polycube::NumberOfLabels)) // before the cast: beyond int it is UB
     {
       ++outOfRange;
       labels[i] = -1;
