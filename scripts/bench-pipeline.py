@@ -85,7 +85,7 @@ def error_message(out, err):
     """The first error line a failed command printed (the project's messages are one line)."""
     for line in (err + "\n" + out).splitlines():
         if "error" in line.lower() or "refus" in line.lower() or "fail" in line.lower():
-            return line.strip()
+            return line.strip().replace("polycube: error: ", "", 1)
     lines = [l.strip() for l in (err + "\n" + out).splitlines() if l.strip()]
     return lines[-1] if lines else "no message"
 
@@ -186,7 +186,7 @@ def summarise(runs, pipelines=()):
     return summary
 
 
-def plot_bars(rows, path, panels, title):
+def plot_bars(rows, path, panels, title, baseline=None):
     """Grouped bars per model and stage, one panel per (key, y label); a red x marks a stage that
     failed in some run. Returns False without matplotlib."""
     try:
@@ -223,6 +223,9 @@ def plot_bars(rows, path, panels, title):
         if log:
             ax.set_yscale("log")
         ax.grid(axis="y", alpha=0.3)
+        if baseline:
+            ax.axhline(baseline[0], color="gray", linestyle="--", linewidth=1)
+            ax.text(len(models) - 0.5, baseline[0], baseline[1], ha="right", va="bottom", fontsize=7, color="gray")
     axes[0, 0].set_title(title, fontsize=8)
     axes[0, 0].legend(fontsize=8, ncol=6, loc="upper left")
     fig.tight_layout()
@@ -308,7 +311,8 @@ def main():
                       [("median_in_process_seconds", "seconds inside `polycube run`", True),
                        ("median_seconds", "wall s, stage as own process", True)], title)
     plot_bars(rows, os.path.join(plots, "pipeline_memory.png"),
-              [("median_peak_rss_mib", "peak RSS of the stage process (MiB)", False)], title)
+              [("median_peak_rss_mib", "peak RSS of the stage process (MiB)", False)], title,
+              (startup["peak_rss_mib"], "process start-up (polycube --help)"))
     print()
     print("| model | stage | ok runs | median wall, own process (s) | median in `run` (s) | median peak RSS (MiB) | failure |")
     print("|---|---|---|---|---|---|---|")
