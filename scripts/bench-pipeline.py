@@ -5,7 +5,7 @@ process start-up and reading/writing its files (a `polycube run` keeps everythin
 its in-process seconds are in its report). Median of N runs per model and stage.
 
     /usr/bin/python3 scripts/bench-pipeline.py [--build DIR] [--runs N] [--models a,b]
-        [--output DIR] [--plots DIR]
+        [--output DIR] [--plots DIR] [--update-doc Documentation/results.md] [--from-json JSON]
 
 Writes OUTPUT/pipeline_bench.csv, OUTPUT/pipeline_bench.json and, with matplotlib,
 PLOTS/pipeline_time.png and PLOTS/pipeline_memory.png. Functions here are also used by
@@ -15,6 +15,7 @@ import argparse
 import json
 import os
 import platform
+import re
 import statistics
 import subprocess
 import sys
@@ -123,6 +124,9 @@ def run_stages(polycube, model, work, extra=None, timeout=None, log=print):
             entry["message"] = error_message(out, err)
         if stage == "optimize":
             entry["valid"] = code == 0
+        counted = re.search(r"labeled (\d+) triangles", out) if stage == "label" else None
+        if counted:
+            entry["triangles"] = int(counted.group(1))
         results.append(entry)
         log("    %-8s %s %7.2f s %7.1f MiB%s" % (stage, "ok  " if ok else "FAIL", wall, rss,
                                                  "" if ok else "  " + entry["message"]))
@@ -186,6 +190,53 @@ def summarise(runs, pipelines=()):
     return summary
 
 
+def replace_section(path, key, text):
+    """Replaces the text between <!-- key:begin --> and <!-- key:end --> of a Markdown file
+    (appends both markers if absent)."""
+    begin, end = "<!-- %s:begin -->" % key, "<!-- %s:end -->" % key
+    with open(path) as f:
+        doc = f.read()
+    block = begin + "\n" + text + end
+    if begin in doc and end in doc:
+        doc = doc[:doc.index(begin)] + block + doc[doc.index(end) + len(end):]
+    else:
+        doc = doc.rstrip("\n") + "\n\n" + block + "\n"
+    with open(path, "w") as f:
+        f.write(doc)
+
+
+def summary_table(report):
+    """One row per model: in-process seconds per stage (median), the whole run, peak memory."""
+    stages = ["remesh", "label", "optimize", "classify", "deform", "extract"]
+    lines = ["| model | triangles | " + " | ".join(stages) + " | whole `run` wall (s) | peak RSS of `run` (MiB) | largest stage RSS (MiB) | result |",
+             "|---" * (len(stages) + 6) + "|"]
+    for m in report["models"]:
+        by_stage = {r["stage"]: r for r in m["median"]}
+        cells = []
+        for stage in stages:
+            r = by_stage.get(stage)
+            if r is None:
+                cells.append("")
+            elif r.get("median_in_process_seconds") is None:
+                cells.append("%.2f*" % r["median_seconds"])
+            else:
+                cells.append("%.3f%s" % (r["median_in_process_seconds"], "" if r["ok_runs"] == r["runs"] else " (failed)"))
+        pipe = m.get("pipeline_median", {})
+        triangles = next((e["triangles"] for run in m["runs"] for e in run if e.get("triangles")), "")
+        failed = [r for r in m["median"] if r["ok_runs"] < r["runs"]]
+        result = "meshed" if not failed else "fails in %s: %s" % (failed[0]["stage"], failed[0].get("message", "")[:160])
+        lines.append("| %s | %s | %s | %s | %.0f | %.0f | %s |" % (
+            m["model"], triangles, " | ".join(cells), "%.2f" % pipe["seconds"] if pipe else "",
+            pipe.get("peak_rss_mib", float("nan")), max(r["median_peak_rss_mib"] for r in m["median"]),
+            result.replace("polycube: error: ", "").replace("|", "/")))
+    info = report["machine"]
+    lines += ["", "Median of %d runs; stage columns: seconds inside `polycube run` (from its report). Machine: %s,"
+              " load average %.1f-%.1f while measuring (shared with other jobs). Process start-up: %.2f s, %.0f MiB."
+              % (report["runs"], machine_line(info), info["load_average"][0], info.get("load_average_end", [0])[0],
+                 report["startup"]["seconds"], report["startup"]["peak_rss_mib"])]
+    return "\n".join(lines) + "\n"
+
+
 def plot_bars(rows, path, panels, title, baseline=None):
     """Grouped bars per model and stage, one panel per (key, y label); a red x marks a stage that
     failed in some run. Returns False without matplotlib."""
@@ -244,9 +295,18 @@ def main():
     parser.add_argument("--output", default=os.path.join(HERE, "bench-out"), help="CSV/JSON folder")
     parser.add_argument("--plots", default="", help="PNG folder (default: OUTPUT)")
     parser.add_argument("--timeout", type=float, default=1800, help="seconds per stage command")
+    parser.add_argument("--update-doc", default="", help="Markdown file whose pipeline-bench section is replaced")
     parser.add_argument("--no-run", action="store_true",
                         help="skip the `polycube run` per run (in-process stage seconds, pipeline peak RSS)")
+    parser.add_argument("--from-json", default="", help="re-render the table of an earlier pipeline_bench.json")
     args = parser.parse_args()
+    if args.from_json:
+        with open(args.from_json) as f:
+            text = summary_table(json.load(f))
+        print(text)
+        if args.update_doc:
+            replace_section(args.update_doc, "pipeline-bench", text)
+        return
     polycube = os.path.join(args.build, "bin", "polycube")
     if not os.access(polycube, os.X_OK):
         sys.exit("bench-pipeline: no %s (build first)" % polycube)
@@ -325,6 +385,13 @@ def main():
         print("| %s | whole `run` | %d/%d | %.2f | | %.0f | %s |" % (
             r["model"], r["ok_runs"], r["runs"], r["seconds"], r["peak_rss_mib"],
             "failed stage " + r["failed_stage"] if r["failed_stage"] else ""))
+    text = summary_table(report)
+    with open(os.path.join(args.output, "pipeline_bench.md"), "w") as f:
+        f.write(text)
+    print()
+    print(text)
+    if args.update_doc:
+        replace_section(args.update_doc, "pipeline-bench", text)
     print("\nwrote %s, pipeline_bench.json%s" % (csv_path, ", plots in " + plots if drawn else " (no matplotlib: no plots)"))
 
 

@@ -8,7 +8,7 @@ fidelity, changed triangles; and the hex quality where the result meshes. Each m
 and their T2/T4 corners (loops output) and opposite-label edges are counted here.
 
     /usr/bin/python3 scripts/solvable-space-study.py [--build DIR] [--models a,b] [--output DIR]
-        [--update-doc Documentation/results.md]
+        [--update-doc Documentation/results.md] [--from-json OUTPUT/solvable_space.json]
 
 Writes OUTPUT/solvable_space.json and .md; with --update-doc, replaces the section between
 <!-- solvable-space-study:begin --> and <!-- solvable-space-study:end --> of that file.
@@ -140,7 +140,7 @@ def table(entries, info):
             elif r["ok"]:
                 result = "meshed"
             else:
-                msg = r.get("message", "").replace("|", "/")
+                msg = r.get("message", "").replace("polycube: error: ", "").replace("|", "/")
                 result = "fails in %s: %s" % (r["failed_stage"], msg[:220] + ("..." if len(msg) > 220 else ""))
             lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 e["model"], r.get("triangles", ""), title, yes(r.get("EnhancedValid")), yes(r.get("TraditionalValid")),
@@ -153,20 +153,6 @@ def table(entries, info):
     return "\n".join(lines) + "\n"
 
 
-def replace_section(path, key, text):
-    """Replaces the text between <!-- key:begin --> and <!-- key:end --> (appends both if absent)."""
-    begin, end = "<!-- %s:begin -->" % key, "<!-- %s:end -->" % key
-    with open(path) as f:
-        doc = f.read()
-    block = begin + "\n" + text + end
-    if begin in doc and end in doc:
-        doc = doc[:doc.index(begin)] + block + doc[doc.index(end) + len(end):]
-    else:
-        doc = doc.rstrip("\n") + "\n\n" + block + "\n"
-    with open(path, "w") as f:
-        f.write(doc)
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", default=bench.default_build())
@@ -175,7 +161,16 @@ def main():
     parser.add_argument("--output", default=os.path.join(HERE, "bench-out"))
     parser.add_argument("--update-doc", default="", help="Markdown file whose study section is replaced")
     parser.add_argument("--timeout", type=float, default=3600)
+    parser.add_argument("--from-json", default="", help="re-render the table of an earlier solvable_space.json")
     args = parser.parse_args()
+    if args.from_json:
+        with open(args.from_json) as f:
+            earlier = json.load(f)
+        text = table(earlier["models"], earlier["machine"])
+        print(text)
+        if args.update_doc:
+            bench.replace_section(args.update_doc, "solvable-space-study", text)
+        return
     polycube = os.path.join(args.build, "bin", "polycube")
     if not os.access(polycube, os.X_OK):
         sys.exit("solvable-space-study: no %s (build first)" % polycube)
@@ -194,7 +189,7 @@ def main():
         f.write(text)
     print(text)
     if args.update_doc:
-        replace_section(args.update_doc, "solvable-space-study", text)
+        bench.replace_section(args.update_doc, "solvable-space-study", text)
         print("updated " + args.update_doc)
 
 
