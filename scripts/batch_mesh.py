@@ -122,7 +122,29 @@ def read_surface(path):
     if messages.errors or surface is None or surface.GetNumberOfCells() == 0:
         raise RuntimeError("cannot read %s: %s" % (os.path.basename(path), messages.first_error()
                                                      if messages.errors else "no cells"))
+    if path.lower().endswith(".obj") and surface.GetNumberOfPoints() > obj_vertex_count(path):
+        # As the polycube CLI does: vtkOBJReader duplicates a vertex wherever its texture
+        # coordinates or normals differ between faces; weld exactly coincident points back so
+        # the seams do not open the surface. Only then: welding a file's own coincident
+        # vertices would hide its defects. Point attributes are dropped (geometry only).
+        from vtkmodules.vtkFiltersCore import vtkStaticCleanPolyData
+        weld = vtkStaticCleanPolyData()
+        weld.SetInputData(surface)
+        weld.SetTolerance(0.0)
+        weld.ConvertLinesToPointsOff()
+        weld.ConvertPolysToLinesOff()
+        weld.ConvertStripsToPolysOff()
+        weld.RemoveUnusedPointsOff()
+        weld.Update()
+        surface = weld.GetOutput()
+        surface.GetPointData().Initialize()
     return surface
+
+
+def obj_vertex_count(path):
+    """Number of 'v' lines of an OBJ file."""
+    with open(path, errors="replace") as f:
+        return sum(1 for line in f if line.startswith("v "))
 
 
 def field(data, name, default=None):

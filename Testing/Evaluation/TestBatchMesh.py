@@ -1,7 +1,8 @@
 """Runs scripts/batch_mesh.py with 2 MPI ranks of pvbatch on 4 models and checks its report.
 
 Models: mambo_B0 (real, meshes end to end), coarse_bracket.stl (remeshed first), an exact L-shaped
-polycube of three voxels written here, and Data/bad/woody_open.obj (an open surface). Checks: the
+polycube of three voxels written here (with per-corner texture coordinates, which the OBJ reader
+turns into split vertices that must be welded), and Data/bad/woody_open.obj (an open surface). Checks: the
 open surface failed in the labeling stage with a message naming its boundary-edge count, which
 this script counts itself; the others meshed without inverted hexes; the generated polycube's hex
 mesh fills its known volume; mambo_B0's fills the volume its surface encloses; each rank meshed
@@ -37,7 +38,8 @@ L_VOXELS = [(0, 0, 0), (1, 0, 0), (0, 1, 0)]
 
 def write_voxel_obj(path, voxels, n, size):
     """Closed surface of a face-connected voxel union: every voxel face not shared by two voxels,
-    split into n x n quads of two triangles, outward-oriented, vertices shared."""
+    split into n x n quads of two triangles, outward-oriented, vertices shared (texture
+    coordinates are not)."""
     cells = set(voxels)
     index, points, triangles = {}, [], []
 
@@ -71,8 +73,11 @@ def write_voxel_obj(path, voxels, n, size):
     with open(path, "w") as f:
         for p in points:
             f.write("v %g %g %g\n" % tuple(c * size / n for c in p))
-        for t in triangles:
-            f.write("f %d %d %d\n" % t)
+        # Texture coordinates per triangle corner: vtkOBJReader then splits every vertex per face,
+        # as in many real OBJ exports, and batch_mesh.py must weld them back (as the CLI does).
+        for i, t in enumerate(triangles):
+            f.write("vt 0 0\nvt 1 0\nvt 0 1\n")
+            f.write("f %d/%d %d/%d %d/%d\n" % (t[0], 3 * i + 1, t[1], 3 * i + 2, t[2], 3 * i + 3))
     return len(triangles)
 
 
