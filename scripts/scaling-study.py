@@ -104,7 +104,14 @@ def main():
     parser.add_argument("--output", default=os.path.join(HERE, "bench-out"))
     parser.add_argument("--plots", default="")
     parser.add_argument("--timeout", type=float, default=7200, help="seconds per run")
+    parser.add_argument("--from-json", default="", help="re-render an earlier scaling.json (no runs)")
     args = parser.parse_args()
+    if args.from_json:
+        with open(args.from_json) as f:
+            earlier = json.load(f)
+        finish(earlier["rows"], earlier["machine"], earlier["model"], earlier.get("runs", 1), earlier["fit_range"],
+               args.output, args.plots or args.output)
+        return
     polycube = os.path.join(args.build, "bin", "polycube")
     if not os.access(polycube, os.X_OK):
         sys.exit("scaling-study: no %s (build first)" % polycube)
@@ -155,19 +162,32 @@ def main():
         if not first["ok"]:
             row["failed_stage"] = first["report"].get("failed_stage", "?")
             row["message"] = first.get("message", "")
+            row["exit_code"] = first["exit_code"]
+            if not first["report"]:  # the process died before writing its report
+                row["message"] = "process ended with exit code %d and no report; %s" % (first["exit_code"], row["message"])
         rows.append(row)
     info["load_average_end"] = list(os.getloadavg())
 
+    finish(rows, info, args.model, args.runs, fit, args.output, args.plots or args.output)
+
+
+
+def finish(rows, info, model, runs, fit, output, plots):
+    """Exponents, JSON, Markdown table and plot of measured rows."""
     in_fit = [r for r in rows if fit[0] * 0.85 <= r["triangles"] <= fit[1] * 1.15]
-    exponents = {}
+    exponents, exponent_sizes = {}, {}
     for stage in STAGES + ("total",):
+        # Over the sizes of the range where the stage succeeded (two at least); the sizes used
+        # are reported beside it.
         pts = [(r["triangles"], r["seconds"][stage]) for r in in_fit if stage in r["seconds"]]
-        # An exponent is reported only when the stage ran at every size of the range.
-        if len(pts) == len(in_fit):
+        if len(pts) >= 2:
             exponents[stage] = slope(pts)
-    dominant = max((s for s in STAGES if s in rows[-1]["seconds"]), key=lambda s: rows[-1]["seconds"][s], default=None)
-    with open(os.path.join(args.output, "scaling.json"), "w") as f:
-        json.dump({"machine": info, "model": args.model, "fit_range": fit, "rows": rows, "exponents": exponents,
+            exponent_sizes[stage] = [p[0] for p in pts]
+    reached = [r for r in rows if "deform" in r["seconds"]] or rows
+    dominant = max((s for s in STAGES if s in reached[-1]["seconds"]), key=lambda s: reached[-1]["seconds"][s], default=None)
+    with open(os.path.join(output, "scaling.json"), "w") as f:
+        json.dump({"machine": info, "model": model, "runs": runs, "fit_range": fit, "rows": rows, "exponents": exponents,
+                   "exponent_sizes": exponent_sizes,
                    "dominant_stage_at_largest": dominant}, f, indent=1)
 
     lines = ["| triangles | edge length | charts | tets | hexes | min SJ | " + " | ".join(STAGES) + " | total (s) | peak RSS (MiB) | result |",
@@ -179,16 +199,16 @@ def main():
             "%.3f" % r["min_sj"] if r["min_sj"] is not None else "", " | ".join(cell(s) for s in STAGES), cell("total"),
             r["peak_rss_mib"], "ok" if "failed_stage" not in r else "failed in %s: %s" % (r["failed_stage"], r["message"][:200])))
     lines.append("")
-    lines.append("Exponents (log-log slope, %d to %d triangles): %s. Dominant stage at the largest size: %s." % (
-        fit[0], fit[1], ", ".join("%s %.2f" % (s, e) for s, e in exponents.items() if e is not None) or "none",
-        dominant))
+    lines.append("Exponents (log-log slope over the sizes from %d to %d triangles where the stage ran): %s."
+                 " Dominant stage at the largest size that reached it: %s." % (
+                     fit[0], fit[1], ", ".join("%s %.2f (%s)" % (s, e, "-".join("%dk" % round(n / 1000) for n in exponent_sizes[s]))
+                                               for s, e in exponents.items() if e is not None) or "none", dominant))
     text = "\n".join(lines) + "\n"
-    with open(os.path.join(args.output, "scaling.md"), "w") as f:
+    with open(os.path.join(output, "scaling.md"), "w") as f:
         f.write(text)
     print(text)
-    plots = args.plots or args.output
     title = ("%s remeshed; %d run(s) per size; %d cores (%s) shared, load average %.1f-%.1f"
-             % (args.model, args.runs, info["cores"], info["cpu"], info["load_average"][0], info["load_average_end"][0]))
+             % (model, runs, info["cores"], info["cpu"], info["load_average"][0], info["load_average_end"][0]))
     if plot(rows, exponents, fit, os.path.join(plots, "scaling.png"), title):
         print("plot: " + os.path.join(plots, "scaling.png"))
 
