@@ -1,12 +1,15 @@
 #include "PolycubeDeformation.h"
 
 #include "Labels.h"
+#include "ValidityChecker.h"
 
 #include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <cstdint>
 #include <initializer_list>
@@ -75,6 +78,26 @@ struct Problem
   std::array<int, 3> count{};            // variables of axis d
   std::array<int, 3> pinned{};           // index in X of the pinned variable of each axis
   int threads = 1;
+  // Boundary faces: in-plane (2D) Jacobians of the chart map, so that a chart cannot fold within
+  // its plane (tets alone allow it: they wrap around the fold with positive volume).
+  std::vector<std::array<int, 3>> faces;
+  std::vector<std::array<int, 2>> faceAxes;  // the two in-plane axes, ordered so that det > 0 is right
+  std::vector<Eigen::Matrix2d> faceInverse;  // inverse of the reference 2D edge matrix
+  std::vector<double> faceWeights;           // area / total area x boundary weight
+
+  Eigen::Matrix2d FaceJacobian(const VecX& x, int f) const
+  {
+    const std::array<int, 3>& tri = this->faces[f];
+    const std::array<int, 2>& ax = this->faceAxes[f];
+    Eigen::Matrix2d ds;
+    for (int r = 0; r < 2; ++r)
+    {
+      const double u0 = x[this->index[tri[0]][ax[r]]];
+      ds(r, 0) = x[this->index[tri[1]][ax[r]]] - u0;
+      ds(r, 1) = x[this->index[tri[2]][ax[r]]] - u0;
+    }
+    return ds * this->faceInverse[f];
+  }
 
   Mat34 Corners(const VecX& x, const Tet& t) const
   {
@@ -145,9 +168,38 @@ struct Problem
     {
       e += p;
     }
+    int negativeFaces = 0;
+    VecX* g0 = grad ? &scratch[0] : nullptr;
+    for (int f = 0; f < static_cast<int>(this->faces.size()); ++f)
+    {
+      const Eigen::Matrix2d J = this->FaceJacobian(x, f);
+      const double det = J.determinant();
+      negativeFaces += det <= 0.0 ? 1 : 0;
+      Eigen::Matrix2d C;
+      C << J(1, 1), -J(1, 0), -J(0, 1), J(0, 0);
+      const double c = Chi(det, eps);
+      const double cp = ChiDerivative(det, eps);
+      const double fs = J.squaredNorm() / c;
+      const double gv = (det * det + 1.0) / c;
+      const double w = this->faceWeights[f];
+      e += w * ((1.0 - theta) * fs + theta * gv);
+      if (g0)
+      {
+        const Eigen::Matrix2d P = w * ((1.0 - theta) * (2.0 / c * J - fs / c * cp * C) + theta * (2.0 * det / c - gv / c * cp) * C);
+        const Eigen::Matrix2d dS = P * this->faceInverse[f].transpose();
+        const std::array<int, 3>& tri = this->faces[f];
+        const std::array<int, 2>& ax = this->faceAxes[f];
+        for (int r = 0; r < 2; ++r)
+        {
+          (*g0)[this->index[tri[0]][ax[r]]] -= dS(r, 0) + dS(r, 1);
+          (*g0)[this->index[tri[1]][ax[r]]] += dS(r, 0);
+          (*g0)[this->index[tri[2]][ax[r]]] += dS(r, 1);
+        }
+      }
+    }
     if (inverted)
     {
-      *inverted = std::accumulate(negative.begin(), negative.end(), 0);
+      *inverted = std::accumulate(negative.begin(), negative.end(), 0) + negativeFaces;
     }
     if (grad)
     {
@@ -176,11 +228,19 @@ struct Problem
         counts[thread] += det <= 0.0 ? 1 : 0;
       }
     });
+    double minimum = *std::min_element(mins.begin(), mins.end());
+    int faceCount = 0;
+    for (int f = 0; f < static_cast<int>(this->faces.size()); ++f)
+    {
+      const double det = this->FaceJacobian(x, f).determinant();
+      minimum = std::min(minimum, det);
+      faceCount += det <= 0.0 ? 1 : 0;
+    }
     if (inverted)
     {
-      *inverted = std::accumulate(counts.begin(), counts.end(), 0);
+      *inverted = std::accumulate(counts.begin(), counts.end(), 0) + faceCount;
     }
-    return *std::min_element(mins.begin(), mins.end());
+    return minimum;
   }
 };
 
@@ -295,6 +355,64 @@ int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int
     }
   }
   return iteration;
+}
+
+// Per axis d, a disjoint-set over the surface vertices of the charts of axis d: the vertices of
+// one set share their d-coordinate in the polycube (-1 for vertices on no chart of axis d).
+std::array<std::vector<int>, 3> ComputePlaneSets(const TriangleMesh& surface, const std::vector<int>& labels)
+{
+  const int nt = surface.NumberOfTriangles();
+  const int nsv = surface.NumberOfPoints();
+  std::array<std::vector<int>, 3> setOf;
+  for (int d = 0; d < 3; ++d)
+  {
+    std::vector<int> parent(nsv);
+    std::iota(parent.begin(), parent.end(), 0);
+    std::vector<char> used(nsv, 0);
+    for (int t = 0; t < nt; ++t)
+    {
+      if (LabelAxis(labels[t]) == d)
+      {
+        const Triangle& tri = surface.Tri(t);
+        const int r0 = FindRoot(parent, tri[0]);
+        const int r1 = FindRoot(parent, tri[1]);
+        const int r2 = FindRoot(parent, tri[2]);
+        parent[r1] = r0;
+        parent[r2] = r0;
+        used[tri[0]] = used[tri[1]] = used[tri[2]] = 1;
+      }
+    }
+    setOf[d].assign(nsv, -1);
+    for (int v = 0; v < nsv; ++v)
+    {
+      if (used[v])
+      {
+        setOf[d][v] = FindRoot(parent, v);
+      }
+    }
+  }
+  return setOf;
+}
+
+// Triangles whose three vertices lie in one plane set of an axis other than their label's.
+std::vector<int> FindDegenerateTriangles(
+  const TriangleMesh& surface, const std::vector<int>& labels, const std::array<std::vector<int>, 3>& setOf)
+{
+  std::vector<int> degenerate;
+  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
+  {
+    const Triangle& tri = surface.Tri(t);
+    for (int d = 0; d < 3; ++d)
+    {
+      if (setOf[d][tri[0]] >= 0 && setOf[d][tri[0]] == setOf[d][tri[1]] && setOf[d][tri[0]] == setOf[d][tri[2]] &&
+        d != LabelAxis(labels[t]))
+      {
+        degenerate.push_back(t);
+        break;
+      }
+    }
+  }
+  return degenerate;
 }
 
 uint64_t EdgeKey(int a, int b)
@@ -472,6 +590,141 @@ std::string JoinIds(const std::vector<int>& ids, size_t limit = 12)
 }
 } // namespace
 
+int PolycubeDeformation::RelabelDegenerateTriangles(const TriangleMesh& surface, std::vector<int>& labels)
+{
+  if (!surface.HasAdjacency() || static_cast<int>(labels.size()) != surface.NumberOfTriangles())
+  {
+    return -1;
+  }
+  ValidityChecker checker;
+  ValidityChecker::Options options;
+  options.describeFailures = false;
+  checker.SetOptions(options);
+  const int startEnergy = checker.Evaluate(surface, labels).validityEnergy;
+  int relabeled = 0;
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    const std::array<std::vector<int>, 3> setOf = ComputePlaneSets(surface, labels);
+    const std::vector<int> degenerate = FindDegenerateTriangles(surface, labels, setOf);
+    int changed = 0;
+    for (int t : degenerate)
+    {
+      const Triangle& tri = surface.Tri(t);
+      const int own = labels[t];
+      for (int k = 0; k < 3 && labels[t] == own; ++k)
+      {
+        // A neighbour of the axis whose plane holds the triangle: the triangle is a tooth of
+        // that chart's boundary, and joining it keeps its vertices where they already are.
+        const int n = surface.TriangleNeighbor(t, k);
+        const int candidate = labels[n];
+        const int axis = LabelAxis(candidate);
+        if (axis == LabelAxis(own) || setOf[axis][tri[0]] < 0 || setOf[axis][tri[0]] != setOf[axis][tri[1]] ||
+          setOf[axis][tri[0]] != setOf[axis][tri[2]])
+        {
+          continue;
+        }
+        bool opposite = false;
+        for (int j = 0; j < 3; ++j)
+        {
+          opposite |= labels[surface.TriangleNeighbor(t, j)] == OppositeLabel(candidate);
+        }
+        if (opposite)
+        {
+          continue;
+        }
+        labels[t] = candidate;
+        if (checker.Evaluate(surface, labels).validityEnergy > startEnergy)
+        {
+          labels[t] = own;
+          continue;
+        }
+        ++changed;
+      }
+    }
+    relabeled += changed;
+    if (changed == 0)
+    {
+      break;
+    }
+  }
+  return relabeled;
+}
+
+int PolycubeDeformation::RefineDegenerateTriangles(TriangleMesh& surface, std::vector<int>& labels)
+{
+  if (!surface.HasAdjacency() || static_cast<int>(labels.size()) != surface.NumberOfTriangles())
+  {
+    return -1;
+  }
+  int inserted = 0;
+  // One pass fixes every triangle it splits (the new vertex belongs to charts of the triangle's
+  // own axis only); a later pass handles triangles whose split edge was taken by a neighbour.
+  for (int pass = 0; pass < 8; ++pass)
+  {
+    const std::vector<int> degenerate = FindDegenerateTriangles(surface, labels, ComputePlaneSets(surface, labels));
+    if (degenerate.empty())
+    {
+      break;
+    }
+    std::vector<Vec3> points = surface.Points();
+    std::vector<Triangle> triangles = surface.Triangles();
+    std::vector<char> touched(triangles.size(), 0);
+    for (int t : degenerate)
+    {
+      if (touched[t])
+      {
+        continue;
+      }
+      // Longest edge shared with a same-label neighbour: its midpoint is interior to the chart.
+      int bestEdge = -1;
+      double bestLength = -1.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const int n = surface.TriangleNeighbor(t, k);
+        const double length = surface.EdgeLength(surface.TriangleEdge(t, k));
+        if (n >= 0 && !touched[n] && labels[n] == labels[t] && length > bestLength)
+        {
+          bestEdge = k;
+          bestLength = length;
+        }
+      }
+      const Triangle tri = triangles[t];
+      const int m = static_cast<int>(points.size());
+      touched[t] = 1;
+      if (bestEdge >= 0)
+      {
+        const int a = tri[bestEdge], b = tri[(bestEdge + 1) % 3], c = tri[(bestEdge + 2) % 3];
+        const int n = surface.TriangleNeighbor(t, bestEdge);
+        const Triangle other = triangles[n];
+        const int j = surface.LocalIndex(n, b); // other = (b, a, d) from j
+        const int d = other[(j + 2) % 3];
+        points.push_back(0.5 * (points[a] + points[b]));
+        triangles[t] = { a, m, c };
+        triangles.push_back({ m, b, c });
+        labels.push_back(labels[t]);
+        triangles[n] = { b, m, d };
+        triangles.push_back({ m, a, d });
+        labels.push_back(labels[n]);
+        touched[n] = 1;
+      }
+      else
+      {
+        points.push_back((points[tri[0]] + points[tri[1]] + points[tri[2]]) / 3.0);
+        triangles[t] = { tri[0], tri[1], m };
+        triangles.push_back({ tri[1], tri[2], m });
+        triangles.push_back({ tri[2], tri[0], m });
+        labels.push_back(labels[t]);
+        labels.push_back(labels[t]);
+      }
+      touched.resize(triangles.size(), 1);
+      ++inserted;
+    }
+    surface.SetGeometry(std::move(points), std::move(triangles));
+    surface.BuildAdjacency();
+  }
+  return inserted;
+}
+
 bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int>& labels, const TetMesh& inputMesh,
   PolycubeMapResult& result) const
 {
@@ -589,51 +842,12 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
   {
     return finish(false, "PolycubeDeformation: more than 2^21 surface points are not supported.");
   }
-  std::array<std::vector<int>, 3> setOf;
-  for (int d = 0; d < 3; ++d)
-  {
-    std::vector<int> parent(nsv);
-    std::iota(parent.begin(), parent.end(), 0);
-    std::vector<char> used(nsv, 0);
-    for (int t = 0; t < nt; ++t)
-    {
-      if (LabelAxis(labels[t]) == d)
-      {
-        const Triangle& tri = surface.Tri(t);
-        const int r0 = FindRoot(parent, tri[0]);
-        const int r1 = FindRoot(parent, tri[1]);
-        const int r2 = FindRoot(parent, tri[2]);
-        parent[r1] = r0;
-        parent[r2] = r0;
-        used[tri[0]] = used[tri[1]] = used[tri[2]] = 1;
-      }
-    }
-    setOf[d].assign(nsv, -1);
-    for (int v = 0; v < nsv; ++v)
-    {
-      if (used[v])
-      {
-        setOf[d][v] = FindRoot(parent, v);
-      }
-    }
-  }
+  const std::array<std::vector<int>, 3> setOf = ComputePlaneSets(surface, labels);
   // A triangle whose three vertices share a plane of another axis than its own becomes a
-  // segment: the surface is too coarse along that chart boundary for this labeling.
+  // segment: the surface is too coarse along that chart boundary for this labeling
+  // (RefineDegenerateTriangles splits such triangles).
   {
-    std::vector<int> degenerate;
-    for (int t = 0; t < nt; ++t)
-    {
-      const Triangle& tri = surface.Tri(t);
-      for (int d = 0; d < 3; ++d)
-      {
-        if (setOf[d][tri[0]] >= 0 && setOf[d][tri[0]] == setOf[d][tri[1]] && setOf[d][tri[0]] == setOf[d][tri[2]] &&
-          d != LabelAxis(labels[t]))
-        {
-          degenerate.push_back(t);
-          break;
-        }
-      }
-    }
+    const std::vector<int> degenerate = FindDegenerateTriangles(surface, labels, setOf);
     if (!degenerate.empty())
     {
       for (int t : degenerate)
@@ -644,7 +858,7 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       result.collapsedCharts.erase(std::unique(result.collapsedCharts.begin(), result.collapsedCharts.end()), result.collapsedCharts.end());
       return finish(false, "PolycubeDeformation: " + std::to_string(degenerate.size()) +
           " triangles (first " + std::to_string(degenerate[0]) + ") have all three vertices on one plane of another axis "
-          "and would degenerate; refine the surface along the chart boundaries. Charts: " + JoinIds(result.collapsedCharts) + ".");
+          "and would degenerate; refine the surface along the chart boundaries (RefineDegenerateTriangles). Charts: " + JoinIds(result.collapsedCharts) + ".");
     }
   }
 
@@ -732,6 +946,41 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
   for (double& w : problem.weights)
   {
     w /= totalVolume;
+  }
+  if (this->boundaryWeight > 0.0)
+  {
+    double totalArea = 0.0;
+    for (int t = 0; t < nt; ++t)
+    {
+      totalArea += surface.TriangleArea(t);
+    }
+    for (int t = 0; t < nt; ++t)
+    {
+      const Triangle& tri = surface.Tri(t);
+      const Eigen::Vector3d e1 = surface.Point(tri[1]) - surface.Point(tri[0]);
+      const Eigen::Vector3d e2 = surface.Point(tri[2]) - surface.Point(tri[0]);
+      const Eigen::Vector3d n = e1.cross(e2);
+      const double area = 0.5 * n.norm();
+      if (!(area > 0.0))
+      {
+        continue;
+      }
+      const Eigen::Vector3d a = e1.normalized();
+      const Eigen::Vector3d b = n.normalized().cross(a);
+      Eigen::Matrix2d dm;
+      dm << e1.dot(a), e2.dot(a), e1.dot(b), e2.dot(b);
+      const int axis = LabelAxis(labels[t]);
+      // (axis+1, axis+2) is right-handed about +axis; a face of a negative label swaps them.
+      std::array<int, 2> ax = { (axis + 1) % 3, (axis + 2) % 3 };
+      if (LabelSign(labels[t]) < 0)
+      {
+        std::swap(ax[0], ax[1]);
+      }
+      problem.faces.push_back(tri);
+      problem.faceAxes.push_back(ax);
+      problem.faceInverse.push_back(dm.inverse());
+      problem.faceWeights.push_back(this->boundaryWeight * area / totalArea);
+    }
   }
 
   // Start: the mean original coordinate of every merged set.
@@ -936,6 +1185,7 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       const double sigma = std::max(1.0 - after / before, 0.1);
       const double mu = (1.0 - sigma) * Chi(minDet, eps);
       const bool stalled = std::abs(before - after) <= 1e-4 * std::abs(after);
+      if (std::getenv("PCDEBUG")) std::fprintf(stderr, "outer %d eps %g minDet %g inverted %d E %g -> %g lbfgs %d t %.2f\n", outer, eps, minDet, inverted, before, after, result.lbfgsIterations, now());
       if (minDet > std::max(0.0, this->minDeterminantTarget) && stalled)
       {
         break;

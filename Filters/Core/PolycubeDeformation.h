@@ -112,6 +112,12 @@ public:
   void SetMinDeterminantTarget(double d) { this->minDeterminantTarget = d; }
   double GetMinDeterminantTarget() const { return this->minDeterminantTarget; }
 
+  /// Weight of the boundary term of the refinement energy: the same energy on the in-plane 2D
+  /// Jacobian of every boundary triangle (area-weighted, summing to this weight), which keeps
+  /// charts from folding within their planes (0 switches it off).
+  void SetBoundaryWeight(double w) { this->boundaryWeight = w; }
+  double GetBoundaryWeight() const { return this->boundaryWeight; }
+
   /// Worker threads for the per-tet loops (1 or more).
   void SetNumberOfThreads(int n) { this->numberOfThreads = n < 1 ? 1 : n; }
   int GetNumberOfThreads() const { return this->numberOfThreads; }
@@ -123,6 +129,26 @@ public:
 
   /// Called with the progress in [0,1]; returning false aborts (result.aborted, ok = false).
   void SetProgressCallback(std::function<bool(double)> callback) { this->progress = std::move(callback); }
+
+  /// Relabels triangles that have all three vertices on one plane of an axis other than their
+  /// label's (Map rejects them) with the label of a neighbour of that axis, when this puts no
+  /// opposite labels across an edge and does not raise the labeling's validity energy
+  /// (ValidityChecker). Such a triangle is a tooth on the boundary of the neighbour's chart;
+  /// joining that chart keeps its vertices where the map puts them anyway, while splitting it
+  /// (RefineDegenerateTriangles) leaves a strip that the map must squeeze to zero width.
+  /// Returns the number of relabeled triangles (-1 on bad input).
+  static int RelabelDegenerateTriangles(const TriangleMesh& surface, std::vector<int>& labels);
+
+  /// Refines `surface` (adjacency built) so that no triangle has all three vertices on one plane
+  /// of an axis other than its label's (Map rejects such triangles: they would map to a
+  /// segment). Each such triangle is split at the midpoint of its longest edge shared with a
+  /// same-label neighbour (both triangles are split), or at its centroid when every edge is a
+  /// chart boundary. The new vertex lies on a chart of the triangle's own axis only, so it is
+  /// free along the other axes. The geometry is unchanged, the triangulation refined: new points
+  /// and triangles are appended (triangle t keeps its index for its first part), new triangles
+  /// inherit their label. Call it before tetrahedralising. Returns the number of inserted
+  /// points (-1 on bad input: no adjacency or a label count that does not match).
+  static int RefineDegenerateTriangles(TriangleMesh& surface, std::vector<int>& labels);
 
   /// Maps the solid (see PolycubeMapResult::mesh for the refined tet mesh). `surface` is the closed, outward triangle surface (adjacency built) that
   /// `tets` was made from (TetMesh::numberOfSurfacePoints == surface points, one boundary face per
@@ -137,6 +163,7 @@ private:
   int maxLbfgsIterations = 300;
   double volumeWeight = 0.5;
   double minDeterminantTarget = 0.0;
+  double boundaryWeight = 0.5;
   int numberOfThreads = 2;
   int directSolverLimit = 8000;
   std::function<bool(double)> progress;
