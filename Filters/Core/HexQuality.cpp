@@ -22,7 +22,17 @@ double HexScaledJacobian(const std::array<Eigen::Vector3d, 8>& corners)
     }
     worst = std::min(worst, a.dot(b.cross(e)) / (la * lb * le));
   }
-  return worst;
+  // The centre, from the principal axes (sums of the four parallel edges), as Verdict does.
+  const auto& x = corners;
+  const Eigen::Vector3d xi = (x[1] - x[0]) + (x[2] - x[3]) + (x[5] - x[4]) + (x[6] - x[7]);
+  const Eigen::Vector3d eta = (x[3] - x[0]) + (x[2] - x[1]) + (x[7] - x[4]) + (x[6] - x[5]);
+  const Eigen::Vector3d zeta = (x[4] - x[0]) + (x[5] - x[1]) + (x[6] - x[2]) + (x[7] - x[3]);
+  const double lengths = xi.norm() * eta.norm() * zeta.norm();
+  if (!(lengths > 0.0))
+  {
+    return 0.0;
+  }
+  return std::min(worst, xi.dot(eta.cross(zeta)) / lengths);
 }
 
 double HexScaledJacobian(const HexMesh& mesh, int h)

@@ -1,11 +1,11 @@
-// HexQuality: scaled Jacobian of hexahedra (VTK order), as Verdict defines it at the corners.
+// HexQuality: scaled Jacobian of hexahedra (VTK order), as Verdict (vtkMeshQuality) defines it.
 //
 // At each corner the three edges to its neighbours, in right-handed order for a positive hex,
-// are normalised; the corner's scaled Jacobian is their determinant. The hex's value is the
-// minimum over the 8 corners: 1 for a parallelepiped with right angles, <= 0 when some corner is
-// inverted or flat, 0 when an edge has zero length (Verdict returns 1e30 there; here such a
-// hex counts as invalid). vtkMeshQuality also evaluates the centre's principal axes; the corner
-// minimum is what the tests and post-processing need.
+// are normalised; the corner's scaled Jacobian is their determinant. Like Verdict, the centre
+// is evaluated too, from the normalised principal axes (each the sum of four parallel edges).
+// The hex's value is the minimum of these 9: 1 for a parallelepiped with right angles, <= 0
+// when some corner is inverted or flat, 0 when an edge or axis has zero length (Verdict returns
+// 1e30 there; here such a hex counts as invalid).
 #pragma once
 
 #include "HexMesh.h"

@@ -162,9 +162,37 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       for (int v : mesh.hexes[h]) incident[fill[v]++] = h;
   }
 
+  // Boundary vertices stay on the input surface: face vertices on the triangles of their label,
+  // crease vertices on their initial crease polyline.
+  auto project = [&](int v, const Eigen::Vector3d& target) -> Eigen::Vector3d {
+    if (kind[v] == Face)
+    {
+      const TriangleClosestPoint& tree =
+        useLabels && perLabel[faceLabel[v]].NumberOfTriangles() > 0 ? perLabel[faceLabel[v]] : all;
+      Eigen::Vector3d closest;
+      int triangle = 0;
+      tree.Closest(target, closest, triangle);
+      return closest;
+    }
+    if (kind[v] == Crease)
+    {
+      const int a = creaseIds[creaseOffsets[v]], b = creaseIds[creaseOffsets[v] + 1];
+      const Eigen::Vector3d pa = ClosestOnSegment(target, initial[a], initial[v]);
+      const Eigen::Vector3d pb = ClosestOnSegment(target, initial[v], initial[b]);
+      return (pa - target).squaredNorm() < (pb - target).squaredNorm() ? pa : pb;
+    }
+    return target;
+  };
+  auto incidentMinimum = [&](int v) {
+    double q = 1e300;
+    for (int i = incidentOffsets[v]; i < incidentOffsets[v + 1]; ++i)
+    {
+      q = std::min(q, HexScaledJacobian(mesh, incident[i]));
+    }
+    return q;
+  };
+
   double threshold = before.minimum;
-  Eigen::Vector3d closest;
-  int triangle = 0;
   for (int sweep = 0; sweep < this->iterations; ++sweep)
   {
     int accepted = 0;
@@ -181,21 +209,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       Eigen::Vector3d average = Eigen::Vector3d::Zero();
       for (int i = off[v]; i < off[v + 1]; ++i) average += mesh.points[ids[i]];
       average /= double(off[v + 1] - off[v]);
-      Eigen::Vector3d target = mesh.points[v] + this->relaxation * (average - mesh.points[v]);
-      if (k == Face)
-      {
-        const TriangleClosestPoint& tree =
-          useLabels && perLabel[faceLabel[v]].NumberOfTriangles() > 0 ? perLabel[faceLabel[v]] : all;
-        tree.Closest(target, closest, triangle);
-        target = closest;
-      }
-      else if (k == Crease)
-      {
-        const int a = creaseIds[creaseOffsets[v]], b = creaseIds[creaseOffsets[v] + 1];
-        const Eigen::Vector3d pa = ClosestOnSegment(target, initial[a], initial[v]);
-        const Eigen::Vector3d pb = ClosestOnSegment(target, initial[v], initial[b]);
-        target = (pa - target).squaredNorm() < (pb - target).squaredNorm() ? pa : pb;
-      }
+      const Eigen::Vector3d target = project(v, mesh.points[v] + this->relaxation * (average - mesh.points[v]));
       const Eigen::Vector3d old = mesh.points[v];
       double oldMin = 1e300, oldSum = 0.0;
       for (int i = incidentOffsets[v]; i < incidentOffsets[v + 1]; ++i)
@@ -231,6 +245,66 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     threshold = ComputeHexQuality(mesh).minimum;
     if (accepted == 0) break;
   }
+
+  // Worst-hex optimisation: every movable vertex of a hex below the quality threshold tries
+  // steps along the 26 lattice directions at a few lengths (projected like above) and takes the
+  // one that most raises the minimum scaled Jacobian of its incident hexes. Only those hexes
+  // change and their minimum rises, so the mesh minimum never decreases; inverted hexes can be
+  // repaired (the Laplacian pass above never moves their vertices).
+  std::vector<Eigen::Vector3d> directions;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz)
+        if (dx || dy || dz) directions.push_back(Eigen::Vector3d(dx, dy, dz).normalized());
+  std::vector<double> quality;
+  for (int sweep = 0; sweep < this->optimizationIterations; ++sweep)
+  {
+    ComputeHexQuality(mesh, &quality);
+    std::vector<char> bad(n, 0);
+    for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+    {
+      if (quality[h] < this->optimizationThreshold)
+        for (int v : mesh.hexes[h]) bad[v] = 1;
+    }
+    int improved = 0;
+    for (int v = 0; v < n; ++v)
+    {
+      if (!bad[v] || kind[v] == Corner || (kind[v] == Interior && !this->smoothInterior) ||
+        (kind[v] != Interior && !this->smoothBoundary))
+      {
+        continue;
+      }
+      double edge = 0.0;
+      for (int i = hexOffsets[v]; i < hexOffsets[v + 1]; ++i) edge += (mesh.points[hexIds[i]] - mesh.points[v]).norm();
+      edge /= std::max(1, hexOffsets[v + 1] - hexOffsets[v]);
+      const Eigen::Vector3d old = mesh.points[v];
+      const double oldMin = incidentMinimum(v);
+      double bestMin = oldMin;
+      Eigen::Vector3d best = old;
+      for (double step : { 0.2, 0.05, 0.01 })
+      {
+        for (const Eigen::Vector3d& d : directions)
+        {
+          mesh.points[v] = project(v, old + step * edge * d);
+          const double q = incidentMinimum(v);
+          if (q > bestMin)
+          {
+            bestMin = q;
+            best = mesh.points[v];
+          }
+        }
+      }
+      mesh.points[v] = best;
+      if (bestMin > oldMin)
+      {
+        ++improved;
+        ++info.optimizedMoves;
+      }
+    }
+    ++info.optimizationSweeps;
+    if (improved == 0) break;
+  }
+
   const HexQualityStatistics after = ComputeHexQuality(mesh);
   info.minimumAfter = after.minimum;
   info.meanAfter = after.mean;

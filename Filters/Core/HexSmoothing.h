@@ -11,6 +11,10 @@
 // their initial crease polyline (the two initial segments at the vertex). A move is kept only if
 // every incident hex keeps a scaled Jacobian >= the mesh minimum at the start of the sweep and
 // > 0, so the minimum never decreases and no hex inverts.
+// Then a worst-hex optimisation: each movable vertex of a hex whose scaled Jacobian is below a
+// threshold tries steps along the 26 lattice directions (at 0.2, 0.05 and 0.01 of its mean edge
+// length, projected as above) and keeps the one that most raises the minimum scaled Jacobian of
+// its incident hexes; this also repairs inverted hexes, which the Laplacian pass cannot move.
 #pragma once
 
 #include "HexMesh.h"
@@ -28,6 +32,8 @@ struct HexSmoothingResult
   int acceptedMoves = 0, rejectedMoves = 0;
   int faceVertices = 0, creaseVertices = 0, cornerVertices = 0, interiorVertices = 0;
   int sweeps = 0;
+  int optimizedMoves = 0;     ///< accepted moves of the worst-hex optimisation
+  int optimizationSweeps = 0; ///< its sweeps
 };
 
 class HexSmoothing
@@ -45,6 +51,13 @@ public:
   void SetSmoothBoundary(bool on) { this->smoothBoundary = on; }
   bool GetSmoothBoundary() const { return this->smoothBoundary; }
 
+  /// Sweeps of the worst-hex optimisation run after the Laplacian sweeps (default 30, 0: off).
+  void SetOptimizationIterations(int n) { this->optimizationIterations = n; }
+  int GetOptimizationIterations() const { return this->optimizationIterations; }
+  /// Hexes with a scaled Jacobian below this have their vertices optimised (default 0.5).
+  void SetOptimizationThreshold(double q) { this->optimizationThreshold = q; }
+  double GetOptimizationThreshold() const { return this->optimizationThreshold; }
+
   /// Smooths `mesh` in place. `surface` is the input surface; `labels` (one per triangle, or
   /// empty) restricts each face vertex's projection to the triangles of its label.
   void Smooth(HexMesh& mesh, const TriangleMesh& surface, const std::vector<int>& labels,
@@ -55,6 +68,8 @@ private:
   double relaxation = 0.5;
   bool smoothInterior = true;
   bool smoothBoundary = true;
+  int optimizationIterations = 30;
+  double optimizationThreshold = 0.5;
 };
 
 } // namespace polycube

@@ -76,8 +76,9 @@ int main(int argc, char** argv)
     std::fflush(stdout);
 
     std::vector<int> labels = optimized.labels;
+    const int relabeled = polycube::PolycubeDeformation::RelabelDegenerateTriangles(mesh, labels);
     const int refined = polycube::PolycubeDeformation::RefineDegenerateTriangles(mesh, labels);
-    std::printf("  refinement inserted %d points\n", refined);
+    std::printf("  degenerate triangles: %d relabeled, %d points inserted\n", relabeled, refined);
     start = std::chrono::steady_clock::now();
     polycube::Tetrahedralizer tetrahedralizer;
     tetrahedralizer.SetEdgeLengthFactor(edgeFactor);
@@ -97,7 +98,7 @@ int main(int argc, char** argv)
       tets.NumberOfTets(), map.insertedPoints, tetSeconds, mapSeconds, map.setupSeconds, map.arapSeconds,
       map.untangleSeconds, map.message.c_str());
     std::fflush(stdout);
-    if (!mapped)
+    if (!mapped && (map.invertedTets > 100 || map.points.empty()))
     {
       continue;
     }
