@@ -183,12 +183,18 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     }
     return target;
   };
-  auto incidentMinimum = [&](int v) {
+  // Minimum and mean scaled Jacobian of the hexes around v; a collapsed edge (exactly 0) counts
+  // as worse than any inverted hex, so that no move merges two vertices.
+  auto incidentQuality = [&](int v, double& mean) {
     double q = 1e300;
+    mean = 0.0;
     for (int i = incidentOffsets[v]; i < incidentOffsets[v + 1]; ++i)
     {
-      q = std::min(q, HexScaledJacobian(mesh, incident[i]));
+      const double h = HexScaledJacobian(mesh, incident[i]);
+      q = std::min(q, h == 0.0 ? -2.0 : h);
+      mean += h;
     }
+    mean /= std::max(1, incidentOffsets[v + 1] - incidentOffsets[v]);
     return q;
   };
 
@@ -248,9 +254,9 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
 
   // Worst-hex optimisation: every movable vertex of a hex below the quality threshold tries
   // steps along the 26 lattice directions at a few lengths (projected like above) and takes the
-  // one that most raises the minimum scaled Jacobian of its incident hexes. Only those hexes
-  // change and their minimum rises, so the mesh minimum never decreases; inverted hexes can be
-  // repaired (the Laplacian pass above never moves their vertices).
+  // one that best raises the minimum (then the mean) scaled Jacobian of its incident hexes.
+  // Only those hexes change and their minimum does not drop, so the mesh minimum never
+  // decreases; inverted hexes can be repaired (the Laplacian pass above never moves them).
   std::vector<Eigen::Vector3d> directions;
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
@@ -278,24 +284,38 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       for (int i = hexOffsets[v]; i < hexOffsets[v + 1]; ++i) edge += (mesh.points[hexIds[i]] - mesh.points[v]).norm();
       edge /= std::max(1, hexOffsets[v + 1] - hexOffsets[v]);
       const Eigen::Vector3d old = mesh.points[v];
-      const double oldMin = incidentMinimum(v);
-      double bestMin = oldMin;
+      double oldMean = 0.0;
+      const double oldMin = incidentQuality(v, oldMean);
+      // Score: the incident minimum, then (weighted 0.2) the incident mean, so that raising the
+      // worst hex does not flatten its neighbours more than needed; the minimum may not drop.
+      double bestScore = oldMin + 0.2 * oldMean;
       Eigen::Vector3d best = old;
+      auto tryPosition = [&](const Eigen::Vector3d& p) {
+        mesh.points[v] = project(v, p);
+        double mean = 0.0;
+        const double q = incidentQuality(v, mean);
+        if (q >= oldMin && q + 0.2 * mean > bestScore + 1e-9)
+        {
+          bestScore = q + 0.2 * mean;
+          best = mesh.points[v];
+        }
+      };
+      // Towards the neighbour average (the way out of a fold), then the lattice directions.
+      const std::vector<int>& off = kind[v] == Interior ? hexOffsets : (kind[v] == Face ? boundaryOffsets : creaseOffsets);
+      const std::vector<int>& ids = kind[v] == Interior ? hexIds : (kind[v] == Face ? boundaryIds : creaseIds);
+      if (off[v + 1] > off[v])
+      {
+        Eigen::Vector3d average = Eigen::Vector3d::Zero();
+        for (int i = off[v]; i < off[v + 1]; ++i) average += mesh.points[ids[i]];
+        average /= double(off[v + 1] - off[v]);
+        for (double f : { 1.0, 0.5, 0.25 }) tryPosition(old + f * (average - old));
+      }
       for (double step : { 0.2, 0.05, 0.01 })
       {
-        for (const Eigen::Vector3d& d : directions)
-        {
-          mesh.points[v] = project(v, old + step * edge * d);
-          const double q = incidentMinimum(v);
-          if (q > bestMin)
-          {
-            bestMin = q;
-            best = mesh.points[v];
-          }
-        }
+        for (const Eigen::Vector3d& d : directions) tryPosition(old + step * edge * d);
       }
       mesh.points[v] = best;
-      if (bestMin > oldMin)
+      if (best != old)
       {
         ++improved;
         ++info.optimizedMoves;

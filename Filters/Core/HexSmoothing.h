@@ -12,9 +12,10 @@
 // every incident hex keeps a scaled Jacobian >= the mesh minimum at the start of the sweep and
 // > 0, so the minimum never decreases and no hex inverts.
 // Then a worst-hex optimisation: each movable vertex of a hex whose scaled Jacobian is below a
-// threshold tries steps along the 26 lattice directions (at 0.2, 0.05 and 0.01 of its mean edge
-// length, projected as above) and keeps the one that most raises the minimum scaled Jacobian of
-// its incident hexes; this also repairs inverted hexes, which the Laplacian pass cannot move.
+// threshold tries moves towards its neighbour average and along the 26 lattice directions (at
+// 0.2, 0.05 and 0.01 of its mean edge length), projected as above, and keeps the one that best
+// raises the minimum scaled Jacobian of its incident hexes (plus 0.2 x their mean; the minimum
+// never drops). This also repairs inverted hexes, which the Laplacian pass cannot move.
 #pragma once
 
 #include "HexMesh.h"

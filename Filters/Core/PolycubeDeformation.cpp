@@ -8,8 +8,6 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <chrono>
 #include <cstdint>
 #include <initializer_list>
@@ -1185,7 +1183,6 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       const double sigma = std::max(1.0 - after / before, 0.1);
       const double mu = (1.0 - sigma) * Chi(minDet, eps);
       const bool stalled = std::abs(before - after) <= 1e-4 * std::abs(after);
-      if (std::getenv("PCDEBUG")) std::fprintf(stderr, "outer %d eps %g minDet %g inverted %d E %g -> %g lbfgs %d t %.2f\n", outer, eps, minDet, inverted, before, after, result.lbfgsIterations, now());
       if (minDet > std::max(0.0, this->minDeterminantTarget) && stalled)
       {
         break;

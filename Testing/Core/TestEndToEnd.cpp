@@ -1,0 +1,248 @@
+// End-to-end tests on the real models: graph cut -> LabelOptimizer -> degenerate-triangle
+// repair -> Tetrahedralizer -> PolycubeDeformation::Map -> PolycubeQuantization ->
+// HexExtraction -> HexSmoothing -> scaled Jacobian and Hausdorff distance; plus the repair of
+// degenerate triangles and the worst-hex optimisation on their own.
+#include "HexExtraction.h"
+#include "HexQuality.h"
+#include "HexSmoothing.h"
+#include "HexSurfaceDistance.h"
+#include "InitialLabeling.h"
+#include "LabelOptimizer.h"
+#include "Labels.h"
+#include "MeshValidator.h"
+#include "PolycubeDeformation.h"
+#include "PolycubeQuantization.h"
+#include "TestMeshIO.h"
+#include "Tetrahedralizer.h"
+#include "ValidityChecker.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+namespace
+{
+
+TriangleMesh ReadModel(const std::string& name)
+{
+  TriangleMesh mesh;
+  EXPECT_TRUE(testing::ReadMesh(std::string(POLYCUBE_DATA_DIR) + "/" + name, mesh));
+  EXPECT_TRUE(MeshValidator().CheckAndOrient(mesh).IsValid());
+  return mesh;
+}
+
+std::vector<int> OptimizedLabels(const TriangleMesh& mesh)
+{
+  LabelOptimizer::Options options;
+  options.numberOfThreads = 2;
+  const LabelOptimizer::Result result =
+    LabelOptimizer(options).Run(mesh, InitialLabeling::Compute(mesh, LabelingOptions()).labels);
+  EXPECT_TRUE(result.valid);
+  return result.labels;
+}
+
+// Independent count of triangles whose three vertices are joined, through triangles of one
+// other axis, into one plane: a flood fill per axis over the triangles of that axis.
+int CountDegenerateTriangles(const TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  const int nv = mesh.NumberOfPoints();
+  int count = 0;
+  std::vector<std::vector<int>> component(3, std::vector<int>(nv, -1));
+  for (int d = 0; d < 3; ++d)
+  {
+    // vertex -> triangles of axis d, flood over shared vertices.
+    std::vector<std::vector<int>> vertexTriangles(nv);
+    for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+    {
+      if (LabelAxis(labels[t]) == d)
+      {
+        for (int v : mesh.Tri(t)) vertexTriangles[v].push_back(t);
+      }
+    }
+    int next = 0;
+    for (int seed = 0; seed < nv; ++seed)
+    {
+      if (component[d][seed] >= 0 || vertexTriangles[seed].empty()) continue;
+      std::vector<int> stack = { seed };
+      component[d][seed] = next;
+      while (!stack.empty())
+      {
+        const int v = stack.back();
+        stack.pop_back();
+        for (int t : vertexTriangles[v])
+        {
+          for (int w : mesh.Tri(t))
+          {
+            if (component[d][w] < 0)
+            {
+              component[d][w] = next;
+              stack.push_back(w);
+            }
+          }
+        }
+      }
+      ++next;
+    }
+  }
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    const Triangle& tri = mesh.Tri(t);
+    for (int d = 0; d < 3; ++d)
+    {
+      if (d != LabelAxis(labels[t]) && component[d][tri[0]] >= 0 && component[d][tri[0]] == component[d][tri[1]] &&
+        component[d][tri[0]] == component[d][tri[2]])
+      {
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+double TotalArea(const TriangleMesh& mesh)
+{
+  double area = 0.0;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t) area += mesh.TriangleArea(t);
+  return area;
+}
+
+// The optimiser's labelings of fandisk and spot have such triangles (Map used to reject them);
+// relabeling plus splitting removes all, keeps the labeling valid and the geometry unchanged.
+TEST(EndToEnd, DegenerateTrianglesRepaired)
+{
+  for (const char* name : { "fandisk.obj", "spot.obj" })
+  {
+    SCOPED_TRACE(name);
+    TriangleMesh mesh = ReadModel(name);
+    std::vector<int> labels = OptimizedLabels(mesh);
+    const int before = CountDegenerateTriangles(mesh, labels);
+    EXPECT_GT(before, 0);
+    const double area = TotalArea(mesh), volume = mesh.SignedVolume();
+    const int points = mesh.NumberOfPoints();
+
+    const int relabeled = PolycubeDeformation::RelabelDegenerateTriangles(mesh, labels);
+    EXPECT_GT(relabeled, 0);
+    ValidityChecker checker;
+    EXPECT_TRUE(checker.Evaluate(mesh, labels).enhancedValid);
+    const int inserted = PolycubeDeformation::RefineDegenerateTriangles(mesh, labels);
+    EXPECT_GE(inserted, 0);
+    EXPECT_EQ(mesh.NumberOfPoints(), points + inserted);
+    EXPECT_EQ(static_cast<int>(labels.size()), mesh.NumberOfTriangles());
+    EXPECT_EQ(CountDegenerateTriangles(mesh, labels), 0);
+    EXPECT_TRUE(checker.Evaluate(mesh, labels).enhancedValid);
+    EXPECT_TRUE(MeshValidator().Check(mesh).IsValid());
+    EXPECT_NEAR(TotalArea(mesh), area, 1e-9 * area);
+    EXPECT_NEAR(mesh.SignedVolume(), volume, 1e-9 * std::abs(volume));
+  }
+}
+
+// A triangle whose three vertices lie on a chart of another axis and whose edges are all chart
+// boundaries: the split inserts its centroid, and the three parts inherit its label.
+TEST(EndToEnd, SplitInheritsLabelsAndKeepsPoints)
+{
+  // Surface of a tetrahedron: triangle 0 is +Z, the three others one +X chart through all four
+  // vertices.
+  std::vector<Vec3> points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1) };
+  std::vector<Triangle> triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
+  TriangleMesh tet(points, triangles);
+  tet.BuildAdjacency();
+  std::vector<int> labels = { 4, 0, 0, 0 }; // one +Z triangle, its three neighbours +X
+  ASSERT_EQ(CountDegenerateTriangles(tet, labels), 1);
+  EXPECT_EQ(PolycubeDeformation::RefineDegenerateTriangles(tet, labels), 1);
+  EXPECT_EQ(tet.NumberOfPoints(), 5);
+  // Every edge of triangle 0 is a chart boundary: centroid split into three +Z triangles.
+  EXPECT_EQ(tet.NumberOfTriangles(), 6);
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), 4), 3);
+  EXPECT_TRUE((tet.Point(4) - Vec3(1.0 / 3, 1.0 / 3, 0)).norm() < 1e-15);
+  EXPECT_EQ(CountDegenerateTriangles(tet, labels), 0);
+  EXPECT_NEAR(tet.SignedVolume(), 1.0 / 6.0, 1e-15);
+}
+
+// The worst-hex optimisation repairs an inverted hex that the guarded Laplacian cannot move.
+TEST(EndToEnd, SmoothingRepairsInvertedHex)
+{
+  HexMesh mesh;
+  const int n = 4;
+  auto id = [&](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+      {
+        mesh.points.emplace_back(i, j, k);
+        mesh.polycubePoints.emplace_back(i, j, k);
+      }
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        mesh.hexes.push_back({ id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
+          id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) });
+  // Push interior vertex (2,2,2) past its neighbour (3,3,3): the hexes around it invert.
+  mesh.points[id(2, 2, 2)] = Eigen::Vector3d(3.3, 3.2, 3.4);
+  ASSERT_GT(ComputeHexQuality(mesh).inverted, 0);
+  // Boundary: the cube's own faces (two triangles each).
+  std::vector<Vec3> sp = { Vec3(0, 0, 0), Vec3(n, 0, 0), Vec3(n, n, 0), Vec3(0, n, 0), Vec3(0, 0, n), Vec3(n, 0, n),
+    Vec3(n, n, n), Vec3(0, n, n) };
+  std::vector<Triangle> st = { { 0, 3, 2 }, { 0, 2, 1 }, { 4, 5, 6 }, { 4, 6, 7 }, { 0, 1, 5 }, { 0, 5, 4 }, { 3, 7, 6 },
+    { 3, 6, 2 }, { 0, 4, 7 }, { 0, 7, 3 }, { 1, 2, 6 }, { 1, 6, 5 } };
+  TriangleMesh surface(sp, st);
+  surface.BuildAdjacency();
+
+  HexMesh laplacianOnly = mesh;
+  HexSmoothing plain;
+  plain.SetOptimizationIterations(0);
+  plain.Smooth(laplacianOnly, surface, {});
+  EXPECT_GT(ComputeHexQuality(laplacianOnly).inverted, 0);
+
+  HexSmoothingResult info;
+  HexSmoothing().Smooth(mesh, surface, {}, &info);
+  const HexQualityStatistics q = ComputeHexQuality(mesh);
+  EXPECT_EQ(q.inverted, 0);
+  EXPECT_GT(q.minimum, 0.5);
+  EXPECT_GT(info.optimizedMoves, 0);
+  // Boundary vertices stayed on the cube.
+  for (const Eigen::Vector3d& p : mesh.points)
+  {
+    EXPECT_GE(p.minCoeff(), -1e-12);
+    EXPECT_LE(p.maxCoeff(), n + 1e-12);
+  }
+}
+
+// Whole pipeline on mambo_B0 (19,964 triangles): the issue-6 targets.
+TEST(EndToEnd, MamboHexMeshMeetsTargets)
+{
+  TriangleMesh mesh = ReadModel("mambo_B0.obj");
+  std::vector<int> labels = OptimizedLabels(mesh);
+  ASSERT_GE(PolycubeDeformation::RelabelDegenerateTriangles(mesh, labels), 0);
+  ASSERT_GE(PolycubeDeformation::RefineDegenerateTriangles(mesh, labels), 0);
+  Tetrahedralizer tetrahedralizer;
+  tetrahedralizer.SetEdgeLengthFactor(2.5);
+  TetMesh tets;
+  ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets)) << tetrahedralizer.GetMessage();
+  PolycubeMapResult map;
+  ASSERT_TRUE(PolycubeDeformation().Map(mesh, labels, tets, map)) << map.message;
+  EXPECT_EQ(map.invertedTets, 0);
+  QuantizedPolycube quantized;
+  PolycubeQuantization quantization;
+  quantization.SetTargetHexCount(2000);
+  ASSERT_TRUE(quantization.Quantize(mesh, map, quantized)) << quantized.message;
+  HexExtractionResult hexes;
+  ASSERT_TRUE(HexExtraction().Extract(map, quantized, hexes)) << hexes.message;
+  EXPECT_GT(hexes.mesh.NumberOfHexes(), 1000);
+  HexSmoothing().Smooth(hexes.mesh, mesh, labels);
+  const HexQualityStatistics q = ComputeHexQuality(hexes.mesh);
+  EXPECT_EQ(q.inverted, 0);
+  EXPECT_GT(q.minimum, 0.5);
+  EXPECT_GE(q.mean, 0.85);
+  const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(hexes.mesh, mesh);
+  EXPECT_LT(d.relativeHausdorff, 0.01);
+}
+
+} // namespace
+} // namespace polycube
