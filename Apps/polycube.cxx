@@ -659,7 +659,7 @@ int Run(int argc, char** argv)
   WriteData(tets, path("tets.vtu"));
   WriteData(deformation->GetPolycubeSurfaceOutput(), path("polycube.vtp"));
   std::ostringstream mapReport;
-  mapReport << ",\n  \"map\": {\"tets\": " << tets->GetNumberOfCells() << ", \"inverted_tets\": "
+  mapReport << ",\n  \"map\": {\"tets\": " << tets->GetNumberOfCells() << ", \"valid\": " << (FieldValue(tets, "MapValid") ? "true" : "false") << ", \"inverted_tets\": "
             << FieldValue(tets, "InvertedTets") << ", \"planarity_error\": " << FieldValue(tets, "PlanarityError")
             << ", \"mean_stretch\": " << FieldValue(tets, "MeanStretch") << ", \"max_stretch\": " << FieldValue(tets, "MaxStretch") << "}";
 

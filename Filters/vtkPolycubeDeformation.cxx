@@ -21,6 +21,7 @@
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
 #include <exception>
 
 vtkStandardNewMacro(vtkPolycubeDeformation);
@@ -93,6 +94,17 @@ int vtkPolycubeDeformation::RequestData(
     }
     this->UpdateProgress(0.02);
 
+    // Triangles whose three vertices lie on one plane of another axis would be flattened by the
+    // map: relabel them where that keeps the labeling valid, split the rest (labels inherited;
+    // the surface triangulation is then finer than the input's).
+    const int relabeled = polycube::PolycubeDeformation::RelabelDegenerateTriangles(mesh, labels);
+    const int inserted = polycube::PolycubeDeformation::RefineDegenerateTriangles(mesh, labels);
+    if (relabeled > 0 || inserted > 0)
+    {
+      vtkWarningMacro(<< "repaired triangles that the map would flatten: " << std::max(relabeled, 0)
+                      << " relabeled, " << std::max(inserted, 0) << " points inserted by splits");
+    }
+
     polycube::Tetrahedralizer tetrahedralizer;
     tetrahedralizer.SetQualityRatio(this->QualityRatio);
     tetrahedralizer.SetMaxVolume(this->MaximumTetVolume);
@@ -109,6 +121,7 @@ int vtkPolycubeDeformation::RequestData(
     deformation.SetMaxUntangleIterations(this->MaximumUntangleIterations);
     deformation.SetVolumeWeight(this->VolumeWeight);
     deformation.SetNumberOfThreads(this->NumberOfThreads);
+    deformation.SetBoundaryWeight(this->BoundaryWeight);
     deformation.SetProgressCallback([this](double progress) {
       this->UpdateProgress(0.1 + 0.85 * progress);
       return !this->GetAbortExecute();
@@ -119,7 +132,18 @@ int vtkPolycubeDeformation::RequestData(
     {
       return fail("deformation aborted");
     }
-    if (!mapped)
+    const int defects = map.invertedTets + map.flippedBoundaryTriangles;
+    const bool nearlyInjective = !mapped && !map.points.empty() && defects > 0 &&
+      defects <= this->MaximumDefectFraction * map.mesh.NumberOfTets();
+    if (nearlyInjective)
+    {
+      // A handful of inverted elements at tight corners: hex extraction and its smoothing can
+      // still produce a valid mesh, so hand the map on, flagged.
+      vtkWarningMacro(<< "the map has " << map.invertedTets << " inverted tets and " << map.flippedBoundaryTriangles
+                      << " flipped boundary triangles (" << map.message
+                      << "); passing it on with MapValid = 0 (within MaximumDefectFraction)");
+    }
+    else if (!mapped)
     {
       std::string message = "polycube map failed: " + map.message;
       if (!map.collapsedCharts.empty())
@@ -185,6 +209,9 @@ int vtkPolycubeDeformation::RequestData(
     A::SetField(fields, "MeanConformalDistortion", map.meanConformal);
     A::SetField(fields, "MaxConformalDistortion", map.maxConformal);
     A::SetField(fields, "DeformationSeconds", map.seconds);
+    A::SetField(fields, "MapValid", static_cast<int>(mapped));
+    A::SetField(fields, "RelabeledTriangles", std::max(relabeled, 0));
+    A::SetField(fields, "InsertedSurfacePoints", std::max(inserted, 0));
     // The labeled boundary travels with the tets so that hex extraction needs only this output:
     // points 0..n-1 are the surface vertices, BoundaryTriangles index them.
     vtkNew<vtkIntArray> boundaryTriangles;
@@ -249,6 +276,8 @@ void vtkPolycubeDeformation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumUntangleIterations: " << this->MaximumUntangleIterations << "\n";
   os << indent << "VolumeWeight: " << this->VolumeWeight << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "MaximumDefectFraction: " << this->MaximumDefectFraction << "\n";
+  os << indent << "BoundaryWeight: " << this->BoundaryWeight << "\n";
   os << indent << "RequireValidLabeling: " << (this->RequireValidLabeling ? "On" : "Off") << "\n";
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
 }

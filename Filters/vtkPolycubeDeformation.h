@@ -14,7 +14,9 @@
  * (sigma_max / sigma_min of J) and `ConformalDistortion` (tr(J^T J) / (3 det J^(2/3))). Field
  * data: `NumberOfTets`, `InvertedTets`, `FlippedBoundaryTriangles`, `PlanarityError` (relative to
  * the bounding-box diagonal), `MinVolumeRatio`, `MaxVolumeRatio`, `MeanStretch`, `MaxStretch`,
- * `MeanConformalDistortion`, `MaxConformalDistortion`, `DeformationSeconds`, and the labeled
+ * `MeanConformalDistortion`, `MaxConformalDistortion`, `DeformationSeconds`, `MapValid` (1 when
+ * no tet is inverted and no boundary triangle flipped), `RelabeledTriangles`,
+ * `InsertedSurfacePoints` (repairs of triangles the map would flatten), and the labeled
  * boundary that hex extraction needs: `BoundaryTriangles` (3 point ids per surface triangle;
  * points 0..n-1 are the surface vertices) and `BoundaryLabels`.
  *
@@ -79,6 +81,22 @@ public:
   ///@}
 
   ///@{
+  /// Weight of the in-plane term that keeps boundary triangles from folding inside their chart
+  /// plane (0..1). Default 0.5.
+  vtkSetClampMacro(BoundaryWeight, double, 0.0, 1.0);
+  vtkGetMacro(BoundaryWeight, double);
+  ///@}
+
+  ///@{
+  /// A map whose only defects are inverted tets and flipped boundary triangles, at most this
+  /// fraction of the tets, is passed on with a warning and `MapValid` = 0 (hex extraction and
+  /// its smoothing can still give a valid mesh); more fails. Default 0.001; 0 accepts only
+  /// injective maps.
+  vtkSetClampMacro(MaximumDefectFraction, double, 0.0, 1.0);
+  vtkGetMacro(MaximumDefectFraction, double);
+  ///@}
+
+  ///@{
   /// Worker threads. Default 2.
   vtkSetClampMacro(NumberOfThreads, int, 1, 256);
   vtkGetMacro(NumberOfThreads, int);
@@ -116,6 +134,8 @@ protected:
   int MaximumUntangleIterations = 40;
   double VolumeWeight = 0.5;
   int NumberOfThreads = 2;
+  double BoundaryWeight = 0.5;
+  double MaximumDefectFraction = 0.001;
   bool RequireValidLabeling = true;
   std::string LabelArrayName = "PolycubeLabel";
 

@@ -34,7 +34,7 @@ namespace
 // Reads the tets, their polycube coordinates and the labeled boundary written by
 // vtkPolycubeDeformation. Returns an empty string or the reason the input is unusable.
 std::string ReadInput(vtkUnstructuredGrid* input, polycube::TetMesh& tets, std::vector<Eigen::Vector3d>& polycube,
-  polycube::TriangleMesh& surface, std::vector<int>& labels)
+  polycube::TriangleMesh& surface, std::vector<int>& labels, int& invertedTets)
 {
   if (!input || input->GetNumberOfCells() == 0)
   {
@@ -92,10 +92,14 @@ std::string ReadInput(vtkUnstructuredGrid* input, polycube::TetMesh& tets, std::
   {
     inverted += !(polycube::TetMesh::SignedVolume(polycube, t) > 0);
   }
-  if (inverted > 0)
+  invertedTets = inverted;
+  // A few inverted tets at tight corners (Polycube Deformation passes such maps on, flagged) only
+  // disturb point location locally; many mean the map is unusable.
+  if (inverted > 0.01 * static_cast<double>(tets.tets.size()))
   {
-    return std::to_string(inverted) + " tetrahedra are inverted or flat in the polycube domain: the map is not "
-                                      "injective (rerun Polycube Deformation)";
+    return std::to_string(inverted) + " of " + std::to_string(tets.tets.size()) +
+      " tetrahedra are inverted or flat in the polycube domain: the map is not injective (rerun Polycube "
+      "Deformation)";
   }
   const int nt = static_cast<int>(triangles->GetNumberOfTuples());
   std::vector<polycube::Triangle> tris(nt);
@@ -139,10 +143,16 @@ int vtkPolycubeHexExtraction::RequestData(
     std::vector<Eigen::Vector3d> polycubePoints;
     polycube::TriangleMesh surface;
     std::vector<int> labels;
-    const std::string problem = ReadInput(input, tets, polycubePoints, surface, labels);
+    int invertedTets = 0;
+    const std::string problem = ReadInput(input, tets, polycubePoints, surface, labels, invertedTets);
     if (!problem.empty())
     {
       return fail(problem);
+    }
+    if (invertedTets > 0)
+    {
+      vtkWarningMacro(<< invertedTets << " tetrahedra are inverted in the polycube domain; the hexes near them "
+                      << "rely on smoothing (check InvertedHexes)");
     }
     const polycube::ChartSet charts = polycube::ComputeCharts(surface, labels);
 
