@@ -52,6 +52,14 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Weight of the volume term of the refinement energy (0..1). Default 0.5.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoundaryWeight" command="SetBoundaryWeight" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Weight of the in-plane term that keeps boundary triangles from folding inside their chart plane. Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumDefectFraction" command="SetMaximumDefectFraction" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>A map whose only defects are inverted tets and flipped boundary triangles, at most this fraction of the tets, is passed on with a warning and MapValid = 0 (hex smoothing can still give a valid mesh). Default 0.001; 0 accepts only injective maps.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="256"/>
         <Documentation>Worker threads. Default 2.</Documentation>

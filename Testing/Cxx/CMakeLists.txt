@@ -71,3 +71,5 @@ add_test(NAME CLI.ExtractRejectsSurface
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=extract;${POLYCUBE_DATA_DIR}/fandisk.obj;-o;${out}/x.vtu" -DEXPECT_STATUS=1
     "-DEXPECT=could not read" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 set_tests_properties(CLI.DeformRejectsUnlabeled CLI.ExtractRejectsSurface PROPERTIES LABELS cli)
+add_test(NAME CLI.RunFandisk COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/fandisk.obj" -o "${out}/run_fandisk" --hexes 1500)
+set_tests_properties(CLI.RunFandisk PROPERTIES LABELS cli TIMEOUT 600 PASS_REGULAR_EXPRESSION "inverted 0, Hausdorff")
