@@ -2,6 +2,7 @@
 
 #include "Charts.h"
 #include "Labels.h"
+#include "RealisabilityChecker.h"
 #include "SurfacePolycubeMap.h"
 #include "ValidityChecker.h"
 
@@ -56,6 +57,9 @@ enum class DefectKind
   ChartDeficit,     // a chart with fewer than 4 neighbours (traditional mode)
   BadCorner,        // a corner with more than 3 polycube edges (traditional mode)
   OppositeBoundary, // a boundary between opposite labels (traditional mode)
+  OppositeEdge,     // realisability: a mesh edge between opposite labels
+  MissingAxis,      // realisability: a chart not bordering both other axes
+  Flattened,        // realisability: a triangle left flattened by the repair
 };
 
 struct Defect
@@ -91,6 +95,7 @@ struct Geometry
 struct Workspace
 {
   ValidityChecker checker;
+  RealisabilityChecker realisability;
   SurfacePolycubeMap map;
   ChartSet charts;
   std::vector<int> stampOf; // per triangle: last stamp that touched it
@@ -183,6 +188,17 @@ public:
     f.validityTerm = traditional ? r.invalidityScore : r.validityEnergy;
     f.valid = traditional ? r.traditionalValid : r.enhancedValid;
     f.charts = r.numberOfCharts;
+    const RealisabilityReport& rr = ws.realisability.Evaluate(this->mesh, labels);
+    f.missingLabels = rr.missingLabels;
+    f.oppositeEdges = rr.oppositeEdges;
+    f.chartsMissingAxis = rr.chartsMissingAxis;
+    f.flattenedTriangles = rr.flattenedTriangles;
+    f.realisabilityDefects = rr.Total();
+    if (this->options.requireRealisable)
+    {
+      f.validityTerm += f.realisabilityDefects;
+      f.valid = f.valid && f.realisabilityDefects == 0;
+    }
     double fidelity = 0.0;
     double boundary = 0.0;
     for (int t = 0; t < this->nt; ++t)
@@ -210,6 +226,10 @@ public:
       this->AddDistortion(ws, ind);
     }
     this->CollectDefects(ws, r, ind);
+    if (this->options.requireRealisable)
+    {
+      this->CollectRealisabilityDefects(rr, ind);
+    }
     ind.hash = HashLabels(labels);
   }
 
@@ -360,6 +380,109 @@ public:
       if (r.turningPoint[v] && (seen++ % step) == 0)
       {
         ind.turningPoints.push_back(v);
+      }
+    }
+  }
+
+  // One group per opposite polycube boundary (at most 4 of its edges, evenly spread), per chart
+  // missing an axis and per flattened triangle (at most 16).
+  void CollectRealisabilityDefects(const RealisabilityReport& rr, Individual& ind) const
+  {
+    auto closeGroup = [&ind]() {
+      if (static_cast<int>(ind.defects.size()) > ind.groupStart.back())
+      {
+        ind.groupStart.push_back(static_cast<int>(ind.defects.size()));
+      }
+    };
+    // Opposite edges: grouped by the pair of charts they separate.
+    const int ne = static_cast<int>(rr.oppositeEdgeIds.size());
+    std::vector<long long> pairKey(ne);
+    std::vector<int> order(ne);
+    for (int i = 0; i < ne; ++i)
+    {
+      const int e = rr.oppositeEdgeIds[i];
+      const int a = rr.charts.triangleChart[this->mesh.EdgeTriangle(e, 0)];
+      const int b = rr.charts.triangleChart[this->mesh.EdgeTriangle(e, 1)];
+      pairKey[i] = static_cast<long long>(std::min(a, b)) * (rr.charts.NumberOfCharts() + 1) + std::max(a, b);
+      order[i] = i;
+    }
+    std::stable_sort(order.begin(), order.end(), [&pairKey](int x, int y) { return pairKey[x] < pairKey[y]; });
+    for (int i = 0; i < ne;)
+    {
+      int j = i;
+      while (j < ne && pairKey[order[j]] == pairKey[order[i]])
+      {
+        ++j;
+      }
+      const int step = std::max(1, (j - i) / 4);
+      for (int k = i; k < j; k += step)
+      {
+        const int e = rr.oppositeEdgeIds[order[k]];
+        const int s = this->mesh.EdgeTriangle(e, 0);
+        const int t = this->mesh.EdgeTriangle(e, 1);
+        // Name the triangle of the smaller chart: the likelier one to give way.
+        const int small = rr.charts.chartSize[rr.charts.triangleChart[s]] <= rr.charts.chartSize[rr.charts.triangleChart[t]] ? s : t;
+        ind.defects.push_back({ DefectKind::OppositeEdge, this->mesh.EdgeVertices(e)[0], small });
+      }
+      closeGroup();
+      i = j;
+    }
+    for (int c : rr.chartsMissingAxisIds)
+    {
+      int seed = -1;
+      for (int t = 0; t < this->nt && seed < 0; ++t)
+      {
+        seed = rr.charts.triangleChart[t] == c ? t : -1;
+      }
+      ind.defects.push_back({ DefectKind::MissingAxis, this->mesh.Tri(seed)[0], seed });
+      closeGroup();
+    }
+    const int nf = static_cast<int>(rr.flattenedTriangleIds.size());
+    const int step = std::max(1, nf / 16);
+    for (int i = 0; i < nf; i += step)
+    {
+      const int t = rr.flattenedTriangleIds[i];
+      ind.defects.push_back({ DefectKind::Flattened, this->mesh.Tri(t)[0], t });
+      closeGroup();
+    }
+  }
+
+  // Relabels every flattened triangle to the label of the plane set it lies on (the label of
+  // that axis most of its neighbours have): the repair that realisability needs most often, a
+  // tooth of one chart between two triangles of another. A few rounds, since a relabeled
+  // triangle can leave a neighbour flattened.
+  void RepairFlattened(Workspace& ws, std::vector<int>& labels) const
+  {
+    for (int round = 0; round < 3; ++round)
+    {
+      const RealisabilityReport& rr = ws.realisability.Evaluate(this->mesh, labels);
+      if (rr.flattenedTriangleIds.empty())
+      {
+        return;
+      }
+      for (size_t i = 0; i < rr.flattenedTriangleIds.size(); ++i)
+      {
+        const int t = rr.flattenedTriangleIds[i];
+        const int axis = rr.flattenedTriangleAxis[i];
+        int votes[2] = { 0, 0 };
+        for (int n : this->mesh.TriangleNeighbors(t))
+        {
+          if (n >= 0 && IsValidLabel(labels[n]) && LabelAxis(labels[n]) == axis)
+          {
+            votes[labels[n] & 1] += 4;
+          }
+        }
+        for (const int v : this->mesh.Tri(t))
+        {
+          for (const int* it = this->mesh.VertexTrianglesBegin(v); it != this->mesh.VertexTrianglesEnd(v); ++it)
+          {
+            if (IsValidLabel(labels[*it]) && LabelAxis(labels[*it]) == axis)
+            {
+              votes[labels[*it] & 1] += 1;
+            }
+          }
+        }
+        labels[t] = MakeLabel(axis, votes[1] > votes[0] ? -1 : 1);
       }
     }
   }
@@ -558,7 +681,8 @@ public:
     // Charts named by a defect may be dissolved into their neighbours.
     if (defect && defect->triangle >= 0 && labels[defect->triangle] == parent.labels[defect->triangle])
     {
-      const double pDissolve = defect->kind == DefectKind::ChartDeficit ? 0.6 : 0.25;
+      const double pDissolve =
+        defect->kind == DefectKind::ChartDeficit || defect->kind == DefectKind::MissingAxis ? 0.6 : 0.25;
       if (random.Uniform() < pDissolve && this->CollectChart(ws, labels, defect->triangle, this->nt / 20))
       {
         this->DissolveChart(ws, labels);
@@ -683,6 +807,10 @@ public:
       }
     }
     this->CleanUp(ws, child.labels);
+    if (this->options.requireRealisable)
+    {
+      this->RepairFlattened(ws, child.labels);
+    }
     this->Evaluate(ws, child, false);
   }
 

@@ -3,7 +3,7 @@
 //
 // fitness(l) = w1 Ev(l) + w2 Ew(l) + w3 Ef(l) + w4 Ec(l)
 //   Ev: ValidityReport::validityEnergy (0 exactly when valid), or Evocube's invalidity score in
-//       the traditional mode;
+//       the traditional mode; plus, with requireRealisable, the RealisabilityChecker defects;
 //   Ew: distortion of the fast surface polycube (SurfacePolycubeMap). It costs 10-70 ms per
 //       labeling, 50-200 times a validity evaluation (0.2-1.5 ms), and cannot change the order
 //       between labelings of different Ev (w1 dominates). So the search ranks by the other
@@ -83,6 +83,13 @@ public:
     ValidityMode validityMode = ValidityMode::Enhanced;
     /// ValidityChecker's general-valence option (V_k for k >= 7).
     bool generalValence = false;
+    /// Also require what PolycubeDeformation::Map needs beyond the theorem (RealisabilityChecker:
+    /// all six labels, no opposite labels across an edge, every chart bordering both other axes,
+    /// no triangle flattened onto a plane of another axis). Each defect then counts like one unit
+    /// of the validity term and "valid" means valid and realisable; children get their flattened
+    /// triangles relabeled to the plane they lie on. Off: the theorem alone decides (its expanded
+    /// solvable space allows opposite labels side by side, which the map cannot realise yet).
+    bool requireRealisable = true;
   };
 
   /// The terms of one labeling's fitness.
@@ -100,7 +107,13 @@ public:
     double fidelity = 0.0;
     double compactness = 0.0;
     int charts = 0;
-    /// Valid under the selected mode.
+    /// RealisabilityChecker counts (computed whatever requireRealisable says) and their sum.
+    int missingLabels = 0;
+    int oppositeEdges = 0;
+    int chartsMissingAxis = 0;
+    int flattenedTriangles = 0;
+    int realisabilityDefects = 0;
+    /// Valid under the selected mode (and realisable when requireRealisable is on).
     bool valid = false;
   };
 

@@ -1,0 +1,77 @@
+// RealisabilityChecker: the cheap rejection rules of PolycubeDeformation::Map, counted.
+//
+// A labeling can be valid by the validity theorem (its polycube exists as an immersion, the
+// "expanded solvable space" even allows opposite labels side by side) and still be one the
+// volumetric map rejects before solving. The map needs:
+//  - all six labels present;
+//  - no mesh edge between opposite labels (+X next to -X would fold the surface flat there);
+//  - every chart bordering charts of both other axes (else its polygon has edges in one
+//    direction only and collapses);
+//  - no triangle whose three vertices lie on one plane of another axis than its own: per axis
+//    d, the vertices of all triangles of axis d are merged (disjoint set) into plane sets, and
+//    such a triangle would be flattened to a segment.
+// The checker counts each kind and lists where it occurs, so the I-GA can penalise and target
+// them and the VTK layer can report them. Buffers are kept between calls.
+#pragma once
+
+#include "Charts.h"
+#include "TriangleMesh.h"
+
+#include <array>
+#include <vector>
+
+namespace polycube
+{
+
+struct RealisabilityReport
+{
+  /// Labels 0..5 that no triangle has.
+  int missingLabels = 0;
+  /// Mesh edges between two triangles of opposite labels.
+  int oppositeEdges = 0;
+  /// Charts that do not border charts of both axes other than their own.
+  int chartsMissingAxis = 0;
+  /// Triangles whose three vertices lie in one plane set of an axis other than their own.
+  int flattenedTriangles = 0;
+  /// Triangles whose label is outside 0..5 (or missing from a too-short label vector).
+  int invalidLabels = 0;
+
+  /// Where: mesh edge ids, chart ids (in `charts`), triangle ids; all in increasing order.
+  std::vector<int> oppositeEdgeIds;
+  std::vector<int> chartsMissingAxisIds;
+  std::vector<int> flattenedTriangleIds;
+  /// Per entry of flattenedTriangleIds: the axis of the plane set holding its three vertices.
+  std::vector<int> flattenedTriangleAxis;
+  /// The charts of the labeling.
+  ChartSet charts;
+
+  /// Sum of the five counts.
+  int Total() const
+  {
+    return this->missingLabels + this->oppositeEdges + this->chartsMissingAxis + this->flattenedTriangles +
+      this->invalidLabels;
+  }
+  /// True when PolycubeDeformation::Map passes all its cheap checks on this labeling.
+  bool IsRealisable() const { return this->Total() == 0; }
+};
+
+class RealisabilityChecker
+{
+public:
+  /// Counts the defects of a labeling (one label per triangle) on a closed manifold mesh with
+  /// its adjacency built. The report is owned by the checker and overwritten by the next call.
+  const RealisabilityReport& Evaluate(const TriangleMesh& mesh, const std::vector<int>& labels);
+
+  /// The report of the last Evaluate() call.
+  const RealisabilityReport& GetReport() const { return this->report; }
+
+private:
+  int Find(std::vector<int>& parent, int v) const;
+
+  RealisabilityReport report;
+  std::vector<int> labelBuffer;
+  std::array<std::vector<int>, 3> planeParent;
+  std::vector<unsigned char> chartAxes;
+};
+
+} // namespace polycube
