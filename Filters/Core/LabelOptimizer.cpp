@@ -2,6 +2,7 @@
 
 #include "Charts.h"
 #include "Labels.h"
+#include "LocalGraphCut.h"
 #include "RealisabilityChecker.h"
 #include "SurfacePolycubeMap.h"
 #include "ValidityChecker.h"
@@ -107,6 +108,10 @@ struct Workspace
   std::vector<int> chartSeed;
   std::vector<int> chartTriangles;
   std::vector<char> polycubeEdgeSeen;
+  LocalGraphCut::Scratch cut;
+  std::vector<int> band;
+  std::vector<int> bandLabels;
+  std::vector<unsigned char> forbidden;
 
   int NewStamp(int nt)
   {
@@ -148,8 +153,8 @@ int Hamming(const std::vector<int>& a, const std::vector<int>& b, int limit)
 class Engine
 {
 public:
-  Engine(const TriangleMesh& mesh, const LabelOptimizer::Options& options)
-    : mesh(mesh), options(options), nt(mesh.NumberOfTriangles())
+  Engine(const TriangleMesh& mesh, const LabelOptimizer::Options& options, const std::vector<int>* start = nullptr)
+    : mesh(mesh), options(options), nt(mesh.NumberOfTriangles()), cut(mesh, CutOptions(options)), start(start)
   {
     this->geometry.normals.resize(this->nt);
     this->geometry.areas.resize(this->nt);
@@ -165,6 +170,15 @@ public:
         this->geometry.edgeLengths[t][k] = (mesh.Point(tri[(k + 1) % 3]) - mesh.Point(tri[k])).norm();
       }
     }
+  }
+
+  static LocalGraphCut::Options CutOptions(const LabelOptimizer::Options& options)
+  {
+    LocalGraphCut::Options o;
+    // Opposite labels side by side are what realisability forbids most often: make the cut
+    // pay for them (the pairwise term stays submodular by truncation).
+    o.oppositePenalty = options.requireRealisable ? 4.0 : 1.0;
+    return o;
   }
 
   void ConfigureChecker(Workspace& ws) const
@@ -188,7 +202,7 @@ public:
     f.validityTerm = traditional ? r.invalidityScore : r.validityEnergy;
     f.valid = traditional ? r.traditionalValid : r.enhancedValid;
     f.charts = r.numberOfCharts;
-    const RealisabilityReport& rr = ws.realisability.Evaluate(this->mesh, labels);
+    const RealisabilityReport& rr = ws.realisability.Evaluate(this->mesh, labels, r.charts);
     f.missingLabels = rr.missingLabels;
     f.oppositeEdges = rr.oppositeEdges;
     f.chartsMissingAxis = rr.chartsMissingAxis;
@@ -447,43 +461,34 @@ public:
     }
   }
 
-  // Relabels every flattened triangle to the label of the plane set it lies on (the label of
-  // that axis most of its neighbours have): the repair that realisability needs most often, a
-  // tooth of one chart between two triangles of another. A few rounds, since a relabeled
-  // triangle can leave a neighbour flattened.
-  void RepairFlattened(Workspace& ws, std::vector<int>& labels) const
+  // Relabels every flattened triangle of the report to the label of the plane set it lies on
+  // (the label of that axis most of its neighbours have): the repair realisability needs most
+  // often, a tooth of one chart between two triangles of another.
+  void RepairFlattened(const RealisabilityReport& rr, std::vector<int>& labels) const
   {
-    for (int round = 0; round < 3; ++round)
+    for (size_t i = 0; i < rr.flattenedTriangleIds.size(); ++i)
     {
-      const RealisabilityReport& rr = ws.realisability.Evaluate(this->mesh, labels);
-      if (rr.flattenedTriangleIds.empty())
+      const int t = rr.flattenedTriangleIds[i];
+      const int axis = rr.flattenedTriangleAxis[i];
+      int votes[2] = { 0, 0 };
+      for (int n : this->mesh.TriangleNeighbors(t))
       {
-        return;
-      }
-      for (size_t i = 0; i < rr.flattenedTriangleIds.size(); ++i)
-      {
-        const int t = rr.flattenedTriangleIds[i];
-        const int axis = rr.flattenedTriangleAxis[i];
-        int votes[2] = { 0, 0 };
-        for (int n : this->mesh.TriangleNeighbors(t))
+        if (n >= 0 && IsValidLabel(labels[n]) && LabelAxis(labels[n]) == axis)
         {
-          if (n >= 0 && IsValidLabel(labels[n]) && LabelAxis(labels[n]) == axis)
+          votes[labels[n] & 1] += 4;
+        }
+      }
+      for (const int v : this->mesh.Tri(t))
+      {
+        for (const int* it = this->mesh.VertexTrianglesBegin(v); it != this->mesh.VertexTrianglesEnd(v); ++it)
+        {
+          if (IsValidLabel(labels[*it]) && LabelAxis(labels[*it]) == axis)
           {
-            votes[labels[n] & 1] += 4;
+            votes[labels[*it] & 1] += 1;
           }
         }
-        for (const int v : this->mesh.Tri(t))
-        {
-          for (const int* it = this->mesh.VertexTrianglesBegin(v); it != this->mesh.VertexTrianglesEnd(v); ++it)
-          {
-            if (IsValidLabel(labels[*it]) && LabelAxis(labels[*it]) == axis)
-            {
-              votes[labels[*it] & 1] += 1;
-            }
-          }
-        }
-        labels[t] = MakeLabel(axis, votes[1] > votes[0] ? -1 : 1);
       }
+      labels[t] = MakeLabel(axis, votes[1] > votes[0] ? -1 : 1);
     }
   }
 
@@ -650,10 +655,44 @@ public:
     return count;
   }
 
+  // Gives the triangles within a random radius of a random triangle that differs from the start
+  // back their start labels: undoes changes that the defects no longer need (most often the
+  // fidelity lost to an early fix). Returns false when nothing differs.
+  bool RevertTowardStart(Workspace& ws, Random& random, std::vector<int>& labels) const
+  {
+    const std::vector<int>& original = *this->start;
+    const int offset = random.Int(this->nt);
+    int seed = -1;
+    for (int i = 0; i < this->nt && seed < 0; ++i)
+    {
+      const int t = (offset + i) % this->nt;
+      seed = labels[t] != original[t] ? t : -1;
+    }
+    if (seed < 0)
+    {
+      return false;
+    }
+    ws.band.assign(1, seed);
+    this->GrowBand(ws, random.Int(2 * std::max(1, this->options.maximumMutationRadius) + 1));
+    for (int t : ws.band)
+    {
+      if (labels[t] != original[t])
+      {
+        labels[t] = original[t];
+        ws.changed.push_back(t);
+      }
+    }
+    return true;
+  }
+
   void Mutate(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels) const
   {
     const int groups = parent.NumberOfGroups();
     const int maxRadius = std::max(1, this->options.maximumMutationRadius);
+    if (this->start && random.Uniform() < this->options.revertProbability && this->RevertTowardStart(ws, random, labels))
+    {
+      return;
+    }
     int vertex = -1;
     const Defect* defect = nullptr;
     const double u = random.Uniform();
@@ -685,7 +724,14 @@ public:
         defect->kind == DefectKind::ChartDeficit || defect->kind == DefectKind::MissingAxis ? 0.6 : 0.25;
       if (random.Uniform() < pDissolve && this->CollectChart(ws, labels, defect->triangle, this->nt / 20))
       {
-        this->DissolveChart(ws, labels);
+        if (random.Uniform() < this->options.graphCutProbability)
+        {
+          this->CutDissolveChart(ws, labels, std::exp2(2.0 * random.Uniform() - 1.0));
+        }
+        else
+        {
+          this->DissolveChart(ws, labels);
+        }
         return;
       }
     }
@@ -696,10 +742,115 @@ public:
     {
       label = parent.labels[defect->triangle]; // grow the chart of the defect
     }
+    if (random.Uniform() < this->options.graphCutProbability)
+    {
+      const int mode = random.Int(3);
+      const int radius = 2 + random.Int(maxRadius + 2);
+      this->CutAroundVertex(ws, labels, vertex, label, mode, radius, std::exp2(3.0 * random.Uniform() - 1.0));
+      return;
+    }
     const double s = random.Uniform();
     const int radius = static_cast<int>(s * s * maxRadius) + (defect && defect->kind == DefectKind::ErrorVertex ? 0 : 1);
     static const double thresholds[] = { -0.5, 0.0, 0.3 };
     this->RelabelRegion(ws, labels, vertex, label, radius, thresholds[random.Int(3)]);
+  }
+
+  // The triangles within `radius` rings of ws.band's current content (the seeds), into ws.band.
+  void GrowBand(Workspace& ws, int radius) const
+  {
+    const int stamp = ws.NewStamp(this->nt);
+    ws.depth.assign(ws.band.size(), 0);
+    for (int t : ws.band)
+    {
+      ws.stampOf[t] = stamp;
+    }
+    for (size_t head = 0; head < ws.band.size(); ++head)
+    {
+      const int t = ws.band[head];
+      const int depth = ws.depth[head];
+      if (depth >= radius)
+      {
+        continue;
+      }
+      for (int n : this->mesh.TriangleNeighbors(t))
+      {
+        if (n >= 0 && ws.stampOf[n] != stamp)
+        {
+          ws.stampOf[n] = stamp;
+          ws.band.push_back(n);
+          ws.depth.push_back(depth + 1);
+        }
+      }
+    }
+  }
+
+  // Runs the local graph cut on ws.band with ws.forbidden over the labels present in the band
+  // and around it plus `extraLabels`; records the changed triangles.
+  void CutBand(Workspace& ws, std::vector<int>& labels, unsigned extraLabels, unsigned excludedLabels, double scale) const
+  {
+    unsigned mask = extraLabels;
+    for (int t : ws.band)
+    {
+      for (int n : this->mesh.TriangleNeighbors(t))
+      {
+        if (n >= 0 && IsValidLabel(labels[n]))
+        {
+          mask |= 1u << labels[n];
+        }
+      }
+    }
+    mask &= ~excludedLabels;
+    ws.bandLabels.resize(ws.band.size());
+    for (size_t i = 0; i < ws.band.size(); ++i)
+    {
+      ws.bandLabels[i] = labels[ws.band[i]];
+    }
+    if (this->cut.Solve(labels, ws.band, mask, ws.forbidden, scale, ws.cut) == 0)
+    {
+      return;
+    }
+    for (size_t i = 0; i < ws.band.size(); ++i)
+    {
+      if (labels[ws.band[i]] != ws.bandLabels[i])
+      {
+        ws.changed.push_back(ws.band[i]);
+      }
+    }
+  }
+
+  // Local graph cut around vertex v: force `label` on its fan (mode 0), forbid it on the fan
+  // and the ring around (mode 1), or only smooth (mode 2), within `radius` rings, with the
+  // compactness scaled by `scale`.
+  void CutAroundVertex(Workspace& ws, std::vector<int>& labels, int v, int label, int mode, int radius, double scale) const
+  {
+    ws.band.assign(this->mesh.VertexTrianglesBegin(v), this->mesh.VertexTrianglesEnd(v));
+    const size_t fan = ws.band.size();
+    this->GrowBand(ws, radius);
+    ws.forbidden.assign(ws.band.size(), 0);
+    const unsigned all = (1u << NumberOfLabels) - 1u;
+    for (size_t i = 0; i < ws.band.size(); ++i)
+    {
+      if (mode == 0 && i < fan)
+      {
+        ws.forbidden[i] = static_cast<unsigned char>(all & ~(1u << label));
+      }
+      else if (mode == 1 && ws.depth[i] <= 1)
+      {
+        ws.forbidden[i] = static_cast<unsigned char>(1u << label);
+      }
+    }
+    this->CutBand(ws, labels, mode == 0 ? 1u << label : 0u, 0u, scale);
+  }
+
+  // Dissolves the chart in ws.chartTriangles by a graph cut on it and two rings around, its
+  // label forbidden everywhere there.
+  void CutDissolveChart(Workspace& ws, std::vector<int>& labels, double scale) const
+  {
+    const int own = labels[ws.chartTriangles[0]];
+    ws.band = ws.chartTriangles;
+    this->GrowBand(ws, 2);
+    ws.forbidden.assign(ws.band.size(), static_cast<unsigned char>(1u << own));
+    this->CutBand(ws, labels, 0u, 1u << own, scale);
   }
 
   // Copies the labels of `other` on a random half of the charts of `labels`.
@@ -807,11 +958,13 @@ public:
       }
     }
     this->CleanUp(ws, child.labels);
-    if (this->options.requireRealisable)
-    {
-      this->RepairFlattened(ws, child.labels);
-    }
     this->Evaluate(ws, child, false);
+    // A few repair rounds, since a relabeled triangle can leave a neighbour flattened.
+    for (int round = 0; round < 3 && this->options.requireRealisable && child.fitness.flattenedTriangles > 0; ++round)
+    {
+      this->RepairFlattened(ws.realisability.GetReport(), child.labels);
+      this->Evaluate(ws, child, false);
+    }
   }
 
   // The immune sort: by fitness, with individuals near a better kept one moved behind the
@@ -865,6 +1018,8 @@ public:
   const TriangleMesh& mesh;
   const LabelOptimizer::Options& options;
   const int nt;
+  const LocalGraphCut cut;
+  const std::vector<int>* start;
   Geometry geometry;
 };
 
@@ -894,7 +1049,7 @@ LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::
     result.labels = start;
     return result;
   }
-  const Engine engine(mesh, this->options);
+  const Engine engine(mesh, this->options, &start);
   int threads = this->options.numberOfThreads > 0 ? this->options.numberOfThreads
                                                   : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::max(1, std::min(threads, std::max(1, this->options.offspringCount)));

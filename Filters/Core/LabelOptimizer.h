@@ -66,6 +66,14 @@ public:
     int maximumMutations = 2;
     /// Largest region radius of a mutation, in triangle rings.
     int maximumMutationRadius = 8;
+    /// Probability that a mutation re-solves a band around its target by a local graph cut
+    /// (LocalGraphCut: the start labeling's energy with the target's label forced, forbidden or
+    /// only smoothed, or a chart's label forbidden to dissolve it) instead of relabeling a
+    /// region by normal thresholds.
+    double graphCutProbability = 0.5;
+    /// Probability that a mutation gives a random region where the labeling differs from the
+    /// start back its start labels (undoing changes the defects no longer need).
+    double revertProbability = 0.15;
     /// Probability that a child is a crossover of two parents instead of a mutant.
     double crossoverProbability = 0.2;
     /// Hamming distance (fraction of triangles) under which an individual counts as a copy of

@@ -2,22 +2,36 @@
 
 #include "Labels.h"
 
+#include <algorithm>
 #include <numeric>
 
 namespace polycube
 {
 
-int RealisabilityChecker::Find(std::vector<int>& parent, int v) const
+int RealisabilityChecker::Find(int c)
 {
-  while (parent[v] != v)
+  std::vector<int>& parent = this->chartParent;
+  while (parent[c] != c)
   {
-    parent[v] = parent[parent[v]]; // path halving
-    v = parent[v];
+    parent[c] = parent[parent[c]]; // path halving
+    c = parent[c];
   }
-  return v;
+  return c;
 }
 
-const RealisabilityReport& RealisabilityChecker::Evaluate(const TriangleMesh& mesh, const std::vector<int>& input)
+const RealisabilityReport& RealisabilityChecker::Evaluate(const TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  return this->Run(mesh, labels, nullptr);
+}
+
+const RealisabilityReport& RealisabilityChecker::Evaluate(
+  const TriangleMesh& mesh, const std::vector<int>& labels, const ChartSet& charts)
+{
+  return this->Run(mesh, labels, &charts);
+}
+
+const RealisabilityReport& RealisabilityChecker::Run(
+  const TriangleMesh& mesh, const std::vector<int>& input, const ChartSet* givenCharts)
 {
   RealisabilityReport& r = this->report;
   const int nt = mesh.NumberOfTriangles();
@@ -43,6 +57,7 @@ const RealisabilityReport& RealisabilityChecker::Evaluate(const TriangleMesh& me
       this->labelBuffer[t] = IsValidLabel(input[t]) ? input[t] : -1;
     }
     labelsPtr = &this->labelBuffer;
+    givenCharts = nullptr; // the caller's charts may group the invalid values differently
   }
   const std::vector<int>& labels = *labelsPtr;
 
@@ -63,36 +78,51 @@ const RealisabilityReport& RealisabilityChecker::Evaluate(const TriangleMesh& me
     r.missingLabels += p ? 0 : 1;
   }
 
-  ComputeCharts(mesh, labels, r.charts);
+  if (givenCharts)
+  {
+    r.charts = *givenCharts;
+  }
+  else
+  {
+    ComputeCharts(mesh, labels, r.charts);
+  }
+  const std::vector<int>& chartOf = r.charts.triangleChart;
   const int nc = r.charts.NumberOfCharts();
   // Bit a of chartAxes[c]: chart c borders a chart of axis a.
   this->chartAxes.assign(nc, 0);
-  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  for (int t = 0; t < nt; ++t)
   {
-    if (mesh.EdgeValence(e) != 2)
+    const int ls = labels[t];
+    if (ls < 0)
     {
       continue;
     }
-    const int s = mesh.EdgeTriangle(e, 0);
-    const int t = mesh.EdgeTriangle(e, 1);
-    const int ls = labels[s];
-    const int lt = labels[t];
-    if (ls == lt || ls < 0 || lt < 0)
+    for (int k = 0; k < 3; ++k)
     {
-      continue;
+      const int n = mesh.TriangleNeighbor(t, k);
+      if (n < t) // each edge once; -1 for non-manifold edges
+      {
+        continue;
+      }
+      const int lt = labels[n];
+      if (lt == ls || lt < 0)
+      {
+        continue;
+      }
+      if (lt == OppositeLabel(ls))
+      {
+        ++r.oppositeEdges;
+        r.oppositeEdgeIds.push_back(mesh.TriangleEdge(t, k));
+      }
+      this->chartAxes[chartOf[t]] |= static_cast<unsigned char>(1u << LabelAxis(lt));
+      this->chartAxes[chartOf[n]] |= static_cast<unsigned char>(1u << LabelAxis(ls));
     }
-    if (lt == OppositeLabel(ls))
-    {
-      ++r.oppositeEdges;
-      r.oppositeEdgeIds.push_back(e);
-    }
-    this->chartAxes[r.charts.triangleChart[s]] |= static_cast<unsigned char>(1u << LabelAxis(lt));
-    this->chartAxes[r.charts.triangleChart[t]] |= static_cast<unsigned char>(1u << LabelAxis(ls));
   }
+  std::sort(r.oppositeEdgeIds.begin(), r.oppositeEdgeIds.end());
   for (int c = 0; c < nc; ++c)
   {
     const int l = r.charts.chartLabel[c];
-    if (l < 0)
+    if (!IsValidLabel(l))
     {
       continue;
     }
@@ -105,12 +135,13 @@ const RealisabilityReport& RealisabilityChecker::Evaluate(const TriangleMesh& me
     }
   }
 
-  // Plane sets per axis: the vertices of all triangles of that axis, merged along triangles.
+  // Plane sets: charts of one axis sharing a vertex are merged (their vertices get one
+  // coordinate along the axis); a vertex's set per axis is that of any chart of the axis on it.
+  this->chartParent.resize(nc);
+  std::iota(this->chartParent.begin(), this->chartParent.end(), 0);
   for (int d = 0; d < 3; ++d)
   {
-    std::vector<int>& parent = this->planeParent[d];
-    parent.resize(nv);
-    std::iota(parent.begin(), parent.end(), 0);
+    this->vertexChart[d].assign(nv, -1);
   }
   for (int t = 0; t < nt; ++t)
   {
@@ -118,17 +149,32 @@ const RealisabilityReport& RealisabilityChecker::Evaluate(const TriangleMesh& me
     {
       continue;
     }
-    std::vector<int>& parent = this->planeParent[LabelAxis(labels[t])];
-    const Triangle& tri = mesh.Tri(t);
-    const int r0 = this->Find(parent, tri[0]);
-    const int r1 = this->Find(parent, tri[1]);
-    const int r2 = this->Find(parent, tri[2]);
-    parent[r1] = r0;
-    parent[this->Find(parent, r2)] = r0;
+    std::vector<int>& onVertex = this->vertexChart[LabelAxis(labels[t])];
+    const int c = chartOf[t];
+    for (const int v : mesh.Tri(t))
+    {
+      if (onVertex[v] < 0)
+      {
+        onVertex[v] = c;
+      }
+      else if (onVertex[v] != c)
+      {
+        const int a = this->Find(onVertex[v]);
+        const int b = this->Find(c);
+        if (a != b)
+        {
+          this->chartParent[b] = a;
+        }
+      }
+    }
   }
-  // A vertex belongs to a plane set of axis d only if some triangle of axis d uses it; a
-  // singleton root of an unused vertex never equals the roots of two other vertices, so the
-  // three-way root comparison needs no "used" flag.
+  for (int d = 0; d < 3; ++d)
+  {
+    for (int& c : this->vertexChart[d])
+    {
+      c = c < 0 ? -1 : this->Find(c);
+    }
+  }
   for (int t = 0; t < nt; ++t)
   {
     if (labels[t] < 0)
@@ -139,13 +185,9 @@ const RealisabilityReport& RealisabilityChecker::Evaluate(const TriangleMesh& me
     const int own = LabelAxis(labels[t]);
     for (int d = 0; d < 3; ++d)
     {
-      if (d == own)
-      {
-        continue;
-      }
-      std::vector<int>& parent = this->planeParent[d];
-      const int r0 = this->Find(parent, tri[0]);
-      if (r0 == this->Find(parent, tri[1]) && r0 == this->Find(parent, tri[2]))
+      const std::vector<int>& set = this->vertexChart[d];
+      const int s0 = set[tri[0]];
+      if (d != own && s0 >= 0 && s0 == set[tri[1]] && s0 == set[tri[2]])
       {
         ++r.flattenedTriangles;
         r.flattenedTriangleIds.push_back(t);

@@ -62,15 +62,23 @@ public:
   /// its adjacency built. The report is owned by the checker and overwritten by the next call.
   const RealisabilityReport& Evaluate(const TriangleMesh& mesh, const std::vector<int>& labels);
 
+  /// The same with the charts of `labels` already computed (e.g. ValidityReport::charts), which
+  /// saves the chart flood fill; `charts` must belong to `labels`.
+  const RealisabilityReport& Evaluate(const TriangleMesh& mesh, const std::vector<int>& labels, const ChartSet& charts);
+
   /// The report of the last Evaluate() call.
   const RealisabilityReport& GetReport() const { return this->report; }
 
 private:
-  int Find(std::vector<int>& parent, int v) const;
+  const RealisabilityReport& Run(const TriangleMesh& mesh, const std::vector<int>& labels, const ChartSet* charts);
+  int Find(int c);
 
   RealisabilityReport report;
   std::vector<int> labelBuffer;
-  std::array<std::vector<int>, 3> planeParent;
+  // Plane sets are unions of same-axis charts that share a vertex: a disjoint set over charts,
+  // and per axis and vertex one chart of that axis using the vertex (-1: none).
+  std::vector<int> chartParent;
+  std::array<std::vector<int>, 3> vertexChart;
   std::vector<unsigned char> chartAxes;
 };
 
