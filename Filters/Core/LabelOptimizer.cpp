@@ -685,11 +685,14 @@ public:
     return true;
   }
 
-  void Mutate(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels) const
+  // `level` > 0 when the search has stalled: larger regions (radius times 1 + level).
+  void Mutate(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels, int level) const
   {
     const int groups = parent.NumberOfGroups();
-    const int maxRadius = std::max(1, this->options.maximumMutationRadius);
-    if (this->start && random.Uniform() < this->options.revertProbability && this->RevertTowardStart(ws, random, labels))
+    const int maxRadius = std::max(1, this->options.maximumMutationRadius) * (1 + level);
+    // Reverting only pays once valid: before, it pulls back into the start's local minimum.
+    if (this->start && parent.fitness.valid && random.Uniform() < this->options.revertProbability &&
+      this->RevertTowardStart(ws, random, labels))
     {
       return;
     }
@@ -932,7 +935,7 @@ public:
   }
 
   void MakeChild(Workspace& ws, std::uint64_t generation, int index, const std::vector<Individual>& population,
-    Individual& child) const
+    Individual& child, int level) const
   {
     Random random(this->options.seed, generation, static_cast<std::uint64_t>(index));
     const int size = static_cast<int>(population.size());
@@ -951,10 +954,10 @@ public:
     }
     else
     {
-      const int mutations = 1 + random.Int(std::max(1, this->options.maximumMutations));
+      const int mutations = 1 + random.Int(std::max(1, this->options.maximumMutations) + level);
       for (int m = 0; m < mutations; ++m)
       {
-        this->Mutate(ws, random, parent, child.labels);
+        this->Mutate(ws, random, parent, child.labels, level);
       }
     }
     this->CleanUp(ws, child.labels);
@@ -1132,10 +1135,11 @@ LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::
   bool foundValid = population[0].fitness.valid;
   int stall = 0;
   std::vector<Individual> children(childCount);
+  int level = 0; // escalation while the validity term stalls
   for (int generation = 1; generation <= this->options.maximumGenerations; ++generation)
   {
     parallel(childCount, [&](int i, Workspace& ws) {
-      engine.MakeChild(ws, static_cast<std::uint64_t>(generation), i, population, children[i]);
+      engine.MakeChild(ws, static_cast<std::uint64_t>(generation), i, population, children[i], level);
     });
     evaluations += childCount;
     for (Individual& child : children)
@@ -1167,9 +1171,13 @@ LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::
       {
         break;
       }
+      level = this->options.escalationGenerations > 0
+        ? std::min(this->options.maximumEscalation, stall / this->options.escalationGenerations)
+        : 0;
     }
     else if (!foundValid || best.fitness.total < bestTotal - this->options.improvementTolerance * std::abs(bestTotal))
     {
+      level = 0;
       foundValid = true;
       bestTotal = best.fitness.total;
       stall = 0;

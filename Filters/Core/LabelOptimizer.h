@@ -57,6 +57,12 @@ public:
     double improvementTolerance = 1e-3;
     /// Before: stop when the smallest validity term has not decreased for this many generations.
     int invalidStallGenerations = 80;
+    /// While searching for validity, every `escalationGenerations` generations without a smaller
+    /// validity term raise the escalation level by one (at most `maximumEscalation`): mutation
+    /// radii grow by the factor 1 + level and children get up to `level` more mutations, so the
+    /// search can leave a local minimum that small moves cannot (0 switches it off).
+    int escalationGenerations = 10;
+    int maximumEscalation = 3;
     /// w1 (per unit of Ev or invalidity score), w2 (Ew), w3 (Ef), w4 (Ec).
     double validityWeight = 1000.0;
     double distortionWeight = 1.0;
@@ -71,9 +77,10 @@ public:
     /// only smoothed, or a chart's label forbidden to dissolve it) instead of relabeling a
     /// region by normal thresholds.
     double graphCutProbability = 0.5;
-    /// Probability that a mutation gives a random region where the labeling differs from the
-    /// start back its start labels (undoing changes the defects no longer need).
-    double revertProbability = 0.15;
+    /// Probability that a mutation of a valid parent gives a random region where the labeling
+    /// differs from the start back its start labels (undoing changes validity does not need;
+    /// before validity such moves pull the search back into the start's local minimum).
+    double revertProbability = 0.3;
     /// Probability that a child is a crossover of two parents instead of a mutant.
     double crossoverProbability = 0.2;
     /// Hamming distance (fraction of triangles) under which an individual counts as a copy of
