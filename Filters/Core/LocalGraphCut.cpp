@@ -2,12 +2,17 @@
 
 #include "Labels.h"
 
+#include <maxflow/graph.h>
+
 #include <cmath>
 
 namespace polycube
 {
 
 using FlowGraph = maxflow::Graph<double, double, double>;
+
+LocalGraphCut::Scratch::Scratch() = default;
+LocalGraphCut::Scratch::~Scratch() = default;
 
 LocalGraphCut::LocalGraphCut(const TriangleMesh& mesh, const Options& options) : mesh(&mesh), options(options)
 {

@@ -14,11 +14,15 @@
 
 #include "TriangleMesh.h"
 
-#include <maxflow/graph.h>
-
 #include <array>
 #include <memory>
 #include <vector>
+
+namespace maxflow
+{
+template <typename captype, typename tcaptype, typename flowtype>
+class Graph;
+}
 
 namespace polycube
 {
@@ -40,6 +44,10 @@ public:
   /// Per-call buffers; one per thread (Solve itself only reads the LocalGraphCut).
   struct Scratch
   {
+    Scratch();
+    ~Scratch(); // out of line: the max-flow graph type is complete only in the .cpp
+    Scratch(const Scratch&) = delete;
+    Scratch& operator=(const Scratch&) = delete;
     std::vector<int> localIndex; // triangle -> index in the band, -1 outside
     std::vector<int> current;
     std::vector<int> candidate;

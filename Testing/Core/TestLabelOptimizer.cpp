@@ -2,11 +2,13 @@
 #include "LabelOptimizer.h"
 #include "MeshValidator.h"
 #include "PolycubeGenerator.h"
+#include "RealisabilityChecker.h"
 #include "TestMeshIO.h"
 #include "ValidityChecker.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -78,6 +80,18 @@ void ExpectValidByTheorem(const TriangleMesh& mesh, const std::vector<int>& labe
   {
     ADD_FAILURE() << f;
   }
+  // What PolycubeDeformation::Map checks before solving (requireRealisable is on by default).
+  RealisabilityChecker realisability;
+  const RealisabilityReport& r = realisability.Evaluate(mesh, labels);
+  EXPECT_EQ(r.Total(), 0) << "opposite edges " << r.oppositeEdges << ", charts missing an axis "
+                          << r.chartsMissingAxis << ", flattened triangles " << r.flattenedTriangles;
+}
+
+// Largest fidelity loss accepted per model: realisability costs spot a -Y chart under the
+// head and rocker-arm most of its -Y lobes (measured 0.0217 and 0.0759 with the default seed).
+double FidelityAllowance(const std::string& name)
+{
+  return name == "rocker-arm.obj" ? 0.09 : name == "spot.obj" ? 0.03 : 0.01;
 }
 } // namespace
 
@@ -103,15 +117,18 @@ TEST_P(RealModel, DefaultRunIsValidByTheTheorem)
   }
   EXPECT_EQ(changed, result.changedTriangles);
   // Fixing a few defects must not wreck fidelity.
-  EXPECT_LT(result.fitness.fidelity, result.startFitness.fidelity + 0.01);
+  EXPECT_LT(result.fitness.fidelity, result.startFitness.fidelity + FidelityAllowance(GetParam()));
+  EXPECT_EQ(result.fitness.realisabilityDefects, 0);
   ASSERT_FALSE(result.history.empty());
   EXPECT_EQ(result.history.back().generation, result.generations);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, RealModel, ::testing::Values("fandisk.obj", "spot.obj", "mambo_B0.obj"),
+INSTANTIATE_TEST_SUITE_P(Models, RealModel, ::testing::Values("fandisk.obj", "spot.obj", "mambo_B0.obj", "rocker-arm.obj"),
   [](const ::testing::TestParamInfo<const char*>& info) {
     std::string name = info.param;
-    return name.substr(0, name.find('.'));
+    name = name.substr(0, name.find('.'));
+    name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
+    return name;
   });
 
 TEST(LabelOptimizer, ExactPolycubeLabelingIsReturnedUnchanged)
