@@ -1,10 +1,12 @@
 // Benchmark of LabelOptimizer::Run with the default options on 2 threads, from the graph-cut
 // labeling of each real model: median wall-clock seconds of 3 runs (the runs are identical, the
-// seed being fixed), and the charts, corners, Ev and fidelity of the result.
+// seed being fixed), and the charts, corners, Ev, fidelity and realisability defects (opposite
+// edges / charts missing an axis / flattened triangles, RealisabilityChecker) of the result.
 #include "BenchTimer.h"
 #include "InitialLabeling.h"
 #include "LabelOptimizer.h"
 #include "MeshValidator.h"
+#include "RealisabilityChecker.h"
 #include "TestMeshIO.h"
 #include "ValidityChecker.h"
 
@@ -15,8 +17,8 @@
 int main()
 {
   const char* models[] = { "fandisk.obj", "rocker-arm.obj", "spot.obj", "mambo_B0.obj" };
-  std::printf("%-16s %9s %9s %6s %6s %6s %7s %8s %8s %6s %8s %8s\n", "model", "triangles", "median_s", "valid",
-    "gens", "charts", "corners", "Ev", "startEv", "fidel", "changed", "evals");
+  std::printf("%-16s %9s %9s %6s %6s %6s %7s %5s %7s %7s %7s %8s %6s %10s\n", "model", "triangles", "median_s", "valid",
+    "gens", "charts", "corners", "Ev", "startEv", "fidel", "startEf", "changed", "evals", "opp/ax/fl");
   for (const char* model : models)
   {
     polycube::TriangleMesh mesh;
@@ -34,9 +36,14 @@ int main()
     const double seconds = polycube::testing::MedianSeconds(3, [&]() { result = optimizer.Run(mesh, start); });
     polycube::ValidityChecker checker;
     const polycube::ValidityReport& r = checker.Evaluate(mesh, result.labels);
-    std::printf("%-16s %9d %9.2f %6s %6d %6d %7d %8d %8d %6.4f %8d %8lld\n", model, mesh.NumberOfTriangles(), seconds,
-      result.valid ? "yes" : "no", result.generations, r.numberOfCharts, r.numberOfCorners, r.validityEnergy,
-      result.startFitness.validityEnergy, result.fitness.fidelity, result.changedTriangles, result.evaluations);
+    polycube::RealisabilityChecker realisability;
+    const polycube::RealisabilityReport& q = realisability.Evaluate(mesh, result.labels);
+    const std::string defects =
+      std::to_string(q.oppositeEdges) + "/" + std::to_string(q.chartsMissingAxis) + "/" + std::to_string(q.flattenedTriangles);
+    std::printf("%-16s %9d %9.2f %6s %6d %6d %7d %5d %7d %7.4f %7.4f %8d %6lld %10s\n", model, mesh.NumberOfTriangles(),
+      seconds, result.valid ? "yes" : "no", result.generations, r.numberOfCharts, r.numberOfCorners, r.validityEnergy,
+      result.startFitness.validityEnergy, result.fitness.fidelity, result.startFitness.fidelity, result.changedTriangles,
+      result.evaluations, defects.c_str());
   }
   return 0;
 }
