@@ -3,7 +3,7 @@
 //
 // fitness(l) = w1 Ev(l) + w2 Ew(l) + w3 Ef(l) + w4 Ec(l)
 //   Ev: ValidityReport::validityEnergy (0 exactly when valid), or Evocube's invalidity score in
-//       the traditional mode;
+//       the traditional mode; plus, with requireRealisable, the RealisabilityChecker defects;
 //   Ew: distortion of the fast surface polycube (SurfacePolycubeMap). It costs 10-70 ms per
 //       labeling, 50-200 times a validity evaluation (0.2-1.5 ms), and cannot change the order
 //       between labelings of different Ev (w1 dominates). So the search ranks by the other
@@ -57,6 +57,12 @@ public:
     double improvementTolerance = 1e-3;
     /// Before: stop when the smallest validity term has not decreased for this many generations.
     int invalidStallGenerations = 80;
+    /// While searching for validity, every `escalationGenerations` generations without a smaller
+    /// validity term raise the escalation level by one (at most `maximumEscalation`): mutation
+    /// radii grow by the factor 1 + level and children get up to `level` more mutations, so the
+    /// search can leave a local minimum that small moves cannot (0 switches it off).
+    int escalationGenerations = 10;
+    int maximumEscalation = 3;
     /// w1 (per unit of Ev or invalidity score), w2 (Ew), w3 (Ef), w4 (Ec).
     double validityWeight = 1000.0;
     double distortionWeight = 1.0;
@@ -66,6 +72,15 @@ public:
     int maximumMutations = 2;
     /// Largest region radius of a mutation, in triangle rings.
     int maximumMutationRadius = 8;
+    /// Probability that a mutation re-solves a band around its target by a local graph cut
+    /// (LocalGraphCut: the start labeling's energy with the target's label forced, forbidden or
+    /// only smoothed, or a chart's label forbidden to dissolve it) instead of relabeling a
+    /// region by normal thresholds.
+    double graphCutProbability = 0.5;
+    /// Probability that a mutation of a valid parent gives a random region where the labeling
+    /// differs from the start back its start labels (undoing changes validity does not need;
+    /// before validity such moves pull the search back into the start's local minimum).
+    double revertProbability = 0.3;
     /// Probability that a child is a crossover of two parents instead of a mutant.
     double crossoverProbability = 0.2;
     /// Hamming distance (fraction of triangles) under which an individual counts as a copy of
@@ -83,6 +98,13 @@ public:
     ValidityMode validityMode = ValidityMode::Enhanced;
     /// ValidityChecker's general-valence option (V_k for k >= 7).
     bool generalValence = false;
+    /// Also require what PolycubeDeformation::Map needs beyond the theorem (RealisabilityChecker:
+    /// all six labels, no opposite labels across an edge, every chart bordering both other axes,
+    /// no triangle flattened onto a plane of another axis). Each defect then counts like one unit
+    /// of the validity term and "valid" means valid and realisable; children get their flattened
+    /// triangles relabeled to the plane they lie on. Off: the theorem alone decides (its expanded
+    /// solvable space allows opposite labels side by side, which the map cannot realise yet).
+    bool requireRealisable = true;
   };
 
   /// The terms of one labeling's fitness.
@@ -100,7 +122,13 @@ public:
     double fidelity = 0.0;
     double compactness = 0.0;
     int charts = 0;
-    /// Valid under the selected mode.
+    /// RealisabilityChecker counts (computed whatever requireRealisable says) and their sum.
+    int missingLabels = 0;
+    int oppositeEdges = 0;
+    int chartsMissingAxis = 0;
+    int flattenedTriangles = 0;
+    int realisabilityDefects = 0;
+    /// Valid under the selected mode (and realisable when requireRealisable is on).
     bool valid = false;
   };
 
