@@ -7,8 +7,11 @@ add_subdirectory(Core)
 # Bad-input corpus and determinism (issue 9), fuzz targets.
 add_subdirectory(Reliability)
 add_subdirectory(Fuzz)
-# Benchmarks (built, not run by ctest; see scripts/bench).
-add_subdirectory(Benchmarks)
+# Benchmarks (built, not run by ctest; see scripts/bench). Not in the sanitizer build, which
+# runs only tests (saves build time in that CI stage).
+if(NOT POLYCUBE_SANITIZE)
+  add_subdirectory(Benchmarks)
+endif()
 
 if(NOT POLYCUBE_CORE_ONLY)
   add_subdirectory(Cxx)
