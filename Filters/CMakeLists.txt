@@ -2,7 +2,10 @@
 # that converts VTK data, calls PolycubeCore, and writes result arrays.
 set(classes
   vtkPolycubeCornerClassifier
+  vtkPolycubeDeformation
+  vtkPolycubeHexExtraction
   vtkPolycubeInitialLabeling
+  vtkPolycubeLabelOptimizer
   vtkPolycubeSurfaceRemeshing)
 
 set(private_classes

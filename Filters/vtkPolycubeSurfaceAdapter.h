@@ -6,6 +6,7 @@
 
 #include "MeshValidator.h"
 #include "TriangleMesh.h"
+#include "ValidityReport.h"
 
 #include <vtkSmartPointer.h>
 
@@ -36,6 +37,10 @@ public:
   static bool ReadLabels(vtkPolyData* input, const char* arrayName, std::vector<int>& labels,
     std::string& error);
 
+  /// PrepareSurface followed by ReadLabels: the input of every stage after the labeling.
+  static bool PrepareLabeledSurface(vtkPolyData* input, const char* arrayName, polycube::TriangleMesh& mesh,
+    polycube::ValidationReport& report, std::vector<int>& labels, std::string& error);
+
   /// Makes `output` a copy of `input` sharing its arrays; when the core reoriented triangles, the
   /// polygons are replaced by the mesh's (same cell order, so cell data stays aligned).
   static void CopySurface(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented,
@@ -43,6 +48,11 @@ public:
 
   /// Replaces `output` by the mesh's points and triangles (no arrays).
   static void MeshToPolyData(const polycube::TriangleMesh& mesh, vtkPolyData* output);
+
+  /// Adds the classifier's arrays to a surface: cell `ChartId`, point `CornerType`,
+  /// `CornerConnectivity`, `TurningPoint`, and the validity field data (see
+  /// vtkPolycubeCornerClassifier), so that every stage reporting validity writes the same names.
+  static void AddValidityArrays(const polycube::ValidityReport& report, vtkPolyData* surface);
 
   /// A named int array with one value per element.
   static vtkSmartPointer<vtkIntArray> MakeIntArray(const char* name, const std::vector<int>& values);
