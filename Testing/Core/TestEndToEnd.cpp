@@ -37,10 +37,11 @@ TriangleMesh ReadModel(const std::string& name)
   return mesh;
 }
 
-std::vector<int> OptimizedLabels(const TriangleMesh& mesh)
+std::vector<int> OptimizedLabels(const TriangleMesh& mesh, bool requireRealisable = true)
 {
   LabelOptimizer::Options options;
   options.numberOfThreads = 2;
+  options.requireRealisable = requireRealisable;
   const LabelOptimizer::Result result =
     LabelOptimizer(options).Run(mesh, InitialLabeling::Compute(mesh, LabelingOptions()).labels);
   EXPECT_TRUE(result.valid);
@@ -113,15 +114,16 @@ double TotalArea(const TriangleMesh& mesh)
   return area;
 }
 
-// The optimiser's labelings of fandisk and spot have such triangles (Map used to reject them);
-// relabeling plus splitting removes all, keeps the labeling valid and the geometry unchanged.
+// Labelings optimised for validity alone (requireRealisable off) have such triangles on fandisk
+// and spot (Map used to reject them); relabeling plus splitting removes all, keeps the labeling
+// valid and the geometry unchanged.
 TEST(EndToEnd, DegenerateTrianglesRepaired)
 {
   for (const char* name : { "fandisk.obj", "spot.obj" })
   {
     SCOPED_TRACE(name);
     TriangleMesh mesh = ReadModel(name);
-    std::vector<int> labels = OptimizedLabels(mesh);
+    std::vector<int> labels = OptimizedLabels(mesh, false);
     const int before = CountDegenerateTriangles(mesh, labels);
     EXPECT_GT(before, 0);
     const double area = TotalArea(mesh), volume = mesh.SignedVolume();
