@@ -61,6 +61,8 @@ const char* Usage =
   "      --hexes N                   approximate hex count (default 3000)\n"
   "      --scale S                   hexes per model unit (overrides --hexes)\n"
   "      --padding / --no-smoothing  padding layer on / smoothing off\n"
+  "      --smoothing-iterations K    smoothing sweeps (default 10)\n"
+  "      --optimization-iterations K worst-hex optimisation sweeps (default 30)\n"
   "  run INPUT -o OUTDIR           the whole pipeline: label, optimise, classify, deform, extract;\n"
   "                                writes every stage's output and report.json\n"
   "      --remesh                    remesh the surface first (CAD exports with long thin triangles)\n"
@@ -312,7 +314,7 @@ int Remesh(int argc, char** argv)
 // Options shared by the stage commands and `run`.
 const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--polycube" };
-const std::vector<std::string> ExtractOptions = { "--hexes", "--scale" };
+const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations" };
 const std::vector<std::string> ExtractFlags = { "--padding", "--no-smoothing" };
 
 std::vector<std::string> Concat(std::initializer_list<std::vector<std::string>> lists)
@@ -362,6 +364,8 @@ bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extrac
   extraction->SetScale(args.GetNumber("--scale", 0.0, ok));
   extraction->SetPadding(args.Has("--padding"));
   extraction->SetSmoothing(!args.Has("--no-smoothing"));
+  extraction->SetSmoothingIterations(static_cast<int>(args.GetNumber("--smoothing-iterations", 10, ok)));
+  extraction->SetOptimizationIterations(static_cast<int>(args.GetNumber("--optimization-iterations", 30, ok)));
   return ok;
 }
 

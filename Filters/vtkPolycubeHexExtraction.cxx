@@ -195,6 +195,8 @@ int vtkPolycubeHexExtraction::RequestData(
     {
       polycube::HexSmoothing smoothing;
       smoothing.SetIterations(this->SmoothingIterations);
+      smoothing.SetOptimizationIterations(this->OptimizationIterations);
+      smoothing.SetOptimizationThreshold(this->OptimizationThreshold);
       smoothing.Smooth(hexes, surface, labels);
     }
     if (this->GetAbortExecute())
@@ -298,4 +300,6 @@ void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PaddingThickness: " << this->PaddingThickness << "\n";
   os << indent << "Smoothing: " << (this->Smoothing ? "On" : "Off") << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "OptimizationIterations: " << this->OptimizationIterations << "\n";
+  os << indent << "OptimizationThreshold: " << this->OptimizationThreshold << "\n";
 }

@@ -87,6 +87,20 @@ public:
   vtkGetMacro(SmoothingIterations, int);
   ///@}
 
+  ///@{
+  /// Sweeps of the worst-hex optimisation that follows the smoothing (vertex moves that raise
+  /// the minimum scaled Jacobian of the incident hexes; this is what repairs inverted hexes).
+  /// Default 30.
+  vtkSetClampMacro(OptimizationIterations, int, 0, 10000);
+  vtkGetMacro(OptimizationIterations, int);
+  ///@}
+
+  ///@{
+  /// Hexes whose scaled Jacobian is below this are optimised. Default 0.5.
+  vtkSetClampMacro(OptimizationThreshold, double, 0.0, 1.0);
+  vtkGetMacro(OptimizationThreshold, double);
+  ///@}
+
 protected:
   vtkPolycubeHexExtraction() = default;
   ~vtkPolycubeHexExtraction() override = default;
@@ -101,6 +115,8 @@ protected:
   double PaddingThickness = 0.3;
   bool Smoothing = true;
   int SmoothingIterations = 10;
+  int OptimizationIterations = 30;
+  double OptimizationThreshold = 0.5;
 
 private:
   vtkPolycubeHexExtraction(const vtkPolycubeHexExtraction&) = delete;

@@ -57,6 +57,16 @@
         <Documentation>Smoothing iterations. Default 10.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="OptimizationIterations" command="SetOptimizationIterations" number_of_elements="1" default_values="30" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Sweeps of the worst-hex optimisation after smoothing (moves that raise the minimum scaled Jacobian of the incident hexes; repairs inverted hexes). Default 30.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OptimizationThreshold" command="SetOptimizationThreshold" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Hexes whose scaled Jacobian is below this are optimised. Default 0.5.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Polycube"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
