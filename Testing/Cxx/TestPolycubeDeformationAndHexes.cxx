@@ -130,3 +130,28 @@ TEST(vtkPolycubeHexExtraction, RejectsInputWithoutPolycubeCoordinates)
   EXPECT_NE(capture.errors.find("PolycubeCoordinates"), std::string::npos) << capture.errors;
   EXPECT_EQ(hexes->GetOutput()->GetNumberOfCells(), 0);
 }
+
+TEST(vtkPolycubeHexExtraction, RejectsAMapWithInvertedTets)
+{
+  // The map of the exact cube, mirrored in x: every tet is inverted in the polycube domain.
+  polycube::testing::ExactPolycube exact;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(), 2, exact));
+  vtkNew<vtkPolycubeDeformation> deformation;
+  deformation->SetInputData(Labeled(exact));
+  deformation->Update();
+  vtkNew<vtkUnstructuredGrid> mirrored;
+  mirrored->DeepCopy(deformation->GetOutput());
+  vtkDataArray* coordinates = mirrored->GetPointData()->GetArray("PolycubeCoordinates");
+  ASSERT_NE(coordinates, nullptr);
+  for (vtkIdType i = 0; i < coordinates->GetNumberOfTuples(); ++i)
+  {
+    coordinates->SetComponent(i, 0, -coordinates->GetComponent(i, 0));
+  }
+  vtkNew<vtkPolycubeHexExtraction> hexes;
+  hexes->SetInputData(mirrored);
+  MessageCapture capture(hexes);
+  hexes->Update();
+  EXPECT_NE(capture.errors.find("tetrahedra are inverted or flat in the polycube domain"), std::string::npos)
+    << capture.errors;
+  EXPECT_EQ(hexes->GetOutput()->GetNumberOfCells(), 0);
+}

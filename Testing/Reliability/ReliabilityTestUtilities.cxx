@@ -1,6 +1,8 @@
 #include "ReliabilityTestUtilities.h"
 
 #include "vtkPolycubeCornerClassifier.h"
+#include "vtkPolycubeDeformation.h"
+#include "vtkPolycubeLabelOptimizer.h"
 #include "vtkPolycubeInitialLabeling.h"
 #include "vtkPolycubeSurfaceRemeshing.h"
 
@@ -49,6 +51,14 @@ vtkSmartPointer<vtkAlgorithm> MakeFilter(const std::string& command)
   {
     return vtkSmartPointer<vtkPolycubeCornerClassifier>::New();
   }
+  if (command == "optimize")
+  {
+    return vtkSmartPointer<vtkPolycubeLabelOptimizer>::New();
+  }
+  if (command == "deform")
+  {
+    return vtkSmartPointer<vtkPolycubeDeformation>::New();
+  }
   return nullptr;
 }
 
@@ -69,14 +79,15 @@ FilterRun RunFilter(vtkAlgorithm* filter, vtkPolyData* input)
   filter->RemoveObserver(w);
   filter->GetExecutive()->RemoveObserver(x);
   run.output = vtkSmartPointer<vtkPolyData>::New();
-  if (vtkPolyData* out = vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0)))
+  if (vtkDataSet* out = vtkDataSet::SafeDownCast(filter->GetOutputDataObject(0)))
   {
+    run.output = vtkSmartPointer<vtkDataSet>::Take(out->NewInstance());
     run.output->DeepCopy(out);
   }
   return run;
 }
 
-double Field(vtkPolyData* data, const char* name)
+double Field(vtkDataObject* data, const char* name)
 {
   vtkDataArray* a = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
   return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : std::numeric_limits<double>::quiet_NaN();

@@ -5,6 +5,7 @@
 #include "BadCorpus.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkDataSet.h>
 #include <vtkSmartPointer.h>
 
 #include <string>
@@ -20,17 +21,18 @@ struct FilterRun
   bool failed = false;      // an error was reported
   std::string errors;       // every error message, concatenated
   std::string warnings;     // every warning message, concatenated
-  vtkSmartPointer<vtkPolyData> output; // output port 0 (a copy)
+  vtkSmartPointer<vtkDataSet> output; // output port 0 (a copy: vtkPolyData, or the tets of deform)
   double seconds = 0;
 };
 
-/// Makes the filter behind a CLI command name ("label", "remesh", "validate"); null when unknown.
+/// Makes the filter behind a CLI command name ("label", "remesh", "validate", "optimize",
+/// "deform"); null when unknown.
 vtkSmartPointer<vtkAlgorithm> MakeFilter(const std::string& command);
 
 /// Runs `filter` on `input` and captures its messages.
 FilterRun RunFilter(vtkAlgorithm* filter, vtkPolyData* input);
 
 /// A one-value numeric field of `data` (NaN when missing).
-double Field(vtkPolyData* data, const char* name);
+double Field(vtkDataObject* data, const char* name);
 
 } // namespace polycube_reliability

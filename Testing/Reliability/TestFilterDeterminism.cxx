@@ -78,7 +78,7 @@ std::string RunWithThreads(const std::string& command, vtkPolyData* input, int t
   vtkSMPTools::Initialize(threads);
   const FilterRun run = RunFilter(MakeFilter(command), input);
   EXPECT_FALSE(run.failed) << run.errors;
-  return Serialize(run.output);
+  return Serialize(vtkPolyData::SafeDownCast(run.output));
 }
 
 void ExpectDeterministic(const std::string& command, vtkPolyData* input)
@@ -98,7 +98,7 @@ TEST(FilterDeterminism, LabelThenValidateFandisk)
   ExpectDeterministic("label", surface);
   const FilterRun labeled = RunFilter(MakeFilter("label"), surface);
   ASSERT_FALSE(labeled.failed) << labeled.errors;
-  ExpectDeterministic("validate", labeled.output);
+  ExpectDeterministic("validate", vtkPolyData::SafeDownCast(labeled.output));
 }
 
 TEST(FilterDeterminism, LabelThenValidateRockerArm)
@@ -107,7 +107,7 @@ TEST(FilterDeterminism, LabelThenValidateRockerArm)
   ExpectDeterministic("label", surface);
   const FilterRun labeled = RunFilter(MakeFilter("label"), surface);
   ASSERT_FALSE(labeled.failed) << labeled.errors;
-  ExpectDeterministic("validate", labeled.output);
+  ExpectDeterministic("validate", vtkPolyData::SafeDownCast(labeled.output));
 }
 
 TEST(FilterDeterminism, RemeshCoarseBracket)

@@ -34,7 +34,7 @@ TEST(LargeSurface, SphereOf2MTriangles)
   EXPECT_EQ(Field(labeled.output, "NumberOfCharts"), 6);
   EXPECT_LT(labeled.seconds, LabelSecondsBound);
 
-  const FilterRun classified = RunFilter(MakeFilter("validate"), labeled.output);
+  const FilterRun classified = RunFilter(MakeFilter("validate"), vtkPolyData::SafeDownCast(labeled.output));
   ASSERT_FALSE(classified.failed) << classified.errors;
   EXPECT_EQ(Field(classified.output, "nV3"), 8);
   EXPECT_EQ(Field(classified.output, "EnhancedValid"), 1);
