@@ -28,6 +28,7 @@
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkDelimitedTextWriter.h>
 
+#include <cmath>
 #include <iostream>
 #include <sstream>
 #include <chrono>
@@ -154,6 +155,19 @@ int Label(int argc, char** argv)
             << " charts, genus " << FieldValue(labeled, "Genus") << ", energy " << FieldValue(labeled, "LabelingEnergy")
             << " -> " << output << "\n";
   return 0;
+}
+
+// JSON has no NaN or infinity: write null for them.
+std::string JsonNumber(double value)
+{
+  if (!std::isfinite(value))
+  {
+    return "null";
+  }
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
 }
 
 std::string JsonString(const std::string& text)
@@ -643,15 +657,15 @@ int Run(int argc, char** argv)
   WriteData(classifier->GetCornersOutput(), path("corners.vtp"));
   vtkPolyData* classified = classifier->GetOutput();
   std::ostringstream labelingReport;
-  labelingReport << ",\n  \"labeling\": {\"charts\": " << FieldValue(classified, "NumberOfCharts")
-                 << ", \"corners\": " << FieldValue(classified, "NumberOfCorners") << ", \"nV3\": " << FieldValue(classified, "nV3")
-                 << ", \"nV5\": " << FieldValue(classified, "nV5") << ", \"nV6\": " << FieldValue(classified, "nV6")
-                 << ", \"validity_energy\": " << FieldValue(classified, "ValidityEnergy")
+  labelingReport << ",\n  \"labeling\": {\"charts\": " << JsonNumber(FieldValue(classified, "NumberOfCharts"))
+                 << ", \"corners\": " << JsonNumber(FieldValue(classified, "NumberOfCorners")) << ", \"nV3\": " << JsonNumber(FieldValue(classified, "nV3"))
+                 << ", \"nV5\": " << JsonNumber(FieldValue(classified, "nV5")) << ", \"nV6\": " << JsonNumber(FieldValue(classified, "nV6"))
+                 << ", \"validity_energy\": " << JsonNumber(FieldValue(classified, "ValidityEnergy"))
                  << ", \"enhanced_valid\": " << (FieldValue(classified, "EnhancedValid") ? "true" : "false")
                  << ", \"traditional_valid\": " << (FieldValue(classified, "TraditionalValid") ? "true" : "false")
-                 << ", \"optimizer_generations\": " << FieldValue(optimized, "OptimizerGenerations")
-                 << ", \"changed_triangles\": " << FieldValue(optimized, "OptimizerChangedTriangles")
-                 << ", \"fidelity\": " << FieldValue(optimized, "OptimizerFidelity") << "}";
+                 << ", \"optimizer_generations\": " << JsonNumber(FieldValue(optimized, "OptimizerGenerations"))
+                 << ", \"changed_triangles\": " << JsonNumber(FieldValue(optimized, "OptimizerChangedTriangles"))
+                 << ", \"fidelity\": " << JsonNumber(FieldValue(optimized, "OptimizerFidelity")) << "}";
 
   deformation->SetInputConnection(last->GetOutputPort());
   if (!stage("deform", deformation, ""))
@@ -664,8 +678,8 @@ int Run(int argc, char** argv)
   WriteData(deformation->GetPolycubeSurfaceOutput(), path("polycube.vtp"));
   std::ostringstream mapReport;
   mapReport << ",\n  \"map\": {\"tets\": " << tets->GetNumberOfCells() << ", \"valid\": " << (FieldValue(tets, "MapValid") ? "true" : "false") << ", \"inverted_tets\": "
-            << FieldValue(tets, "InvertedTets") << ", \"planarity_error\": " << FieldValue(tets, "PlanarityError")
-            << ", \"mean_stretch\": " << FieldValue(tets, "MeanStretch") << ", \"max_stretch\": " << FieldValue(tets, "MaxStretch") << "}";
+            << JsonNumber(FieldValue(tets, "InvertedTets")) << ", \"planarity_error\": " << JsonNumber(FieldValue(tets, "PlanarityError"))
+            << ", \"mean_stretch\": " << JsonNumber(FieldValue(tets, "MeanStretch")) << ", \"max_stretch\": " << JsonNumber(FieldValue(tets, "MaxStretch")) << "}";
 
   extraction->SetInputConnection(deformation->GetOutputPort(0));
   if (!stage("extract", extraction, ""))
@@ -676,10 +690,10 @@ int Run(int argc, char** argv)
   vtkUnstructuredGrid* hexes = extraction->GetOutput();
   WriteData(hexes, path("hexes.vtu"));
   std::ostringstream hexReport;
-  hexReport << ",\n  \"hexes\": {\"count\": " << FieldValue(hexes, "NumberOfHexes") << ", \"min_scaled_jacobian\": "
-            << FieldValue(hexes, "MinScaledJacobian") << ", \"mean_scaled_jacobian\": " << FieldValue(hexes, "MeanScaledJacobian")
-            << ", \"inverted\": " << FieldValue(hexes, "InvertedHexes") << ", \"relative_hausdorff\": "
-            << FieldValue(hexes, "RelativeHausdorffDistance") << ", \"scale\": " << FieldValue(hexes, "HexScale") << "}";
+  hexReport << ",\n  \"hexes\": {\"count\": " << JsonNumber(FieldValue(hexes, "NumberOfHexes")) << ", \"min_scaled_jacobian\": "
+            << JsonNumber(FieldValue(hexes, "MinScaledJacobian")) << ", \"mean_scaled_jacobian\": " << JsonNumber(FieldValue(hexes, "MeanScaledJacobian"))
+            << ", \"inverted\": " << JsonNumber(FieldValue(hexes, "InvertedHexes")) << ", \"relative_hausdorff\": "
+            << JsonNumber(FieldValue(hexes, "RelativeHausdorffDistance")) << ", \"scale\": " << JsonNumber(FieldValue(hexes, "HexScale")) << "}";
   writeReport(labelingReport.str() + mapReport.str() + hexReport.str());
   std::cout << "hexes " << FieldValue(hexes, "NumberOfHexes") << ", scaled Jacobian min " << FieldValue(hexes, "MinScaledJacobian")
             << " mean " << FieldValue(hexes, "MeanScaledJacobian") << ", inverted " << FieldValue(hexes, "InvertedHexes")

@@ -72,4 +72,13 @@ add_test(NAME CLI.ExtractRejectsSurface
     "-DEXPECT=could not read" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 set_tests_properties(CLI.DeformRejectsUnlabeled CLI.ExtractRejectsSurface PROPERTIES LABELS cli)
 add_test(NAME CLI.RunFandisk COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/fandisk.obj" -o "${out}/run_fandisk" --hexes 1500)
-set_tests_properties(CLI.RunFandisk PROPERTIES LABELS cli TIMEOUT 600 PASS_REGULAR_EXPRESSION "inverted 0, Hausdorff")
+set_tests_properties(CLI.RunFandisk PROPERTIES LABELS cli TIMEOUT 600 PASS_REGULAR_EXPRESSION "inverted 0, Hausdorff"
+  FIXTURES_SETUP fandisk_run)
+# report.json must be strict JSON (fandisk's map has infinite stretch at its few inverted tets).
+find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SYSTEM_PYTHON3)
+  add_test(NAME CLI.RunReportIsJson COMMAND ${SYSTEM_PYTHON3} -c
+    "import json,sys; r=json.load(open(sys.argv[1])); assert r['ok'] and r['hexes']['count'] > 0, r"
+    "${out}/run_fandisk/fandisk_report.json")
+  set_tests_properties(CLI.RunReportIsJson PROPERTIES LABELS cli FIXTURES_REQUIRED fandisk_run)
+endif()
