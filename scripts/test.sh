@@ -12,7 +12,14 @@ runner=()
 if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
   runner=(xvfb-run -a -s "-screen 0 1280x1024x24")
 fi
-"${runner[@]}" ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200
+# Two phases: everything that does not render, then the ParaView tests that draw on the virtual
+# display (labels python, integration). Those take turns on the display, and each may run a
+# second time when the first try fails: the X connection of Xvfb was seen to drop now and then
+# under load ("bad X server connection"), an infrastructure fault, not a product one. A real
+# failure fails twice.
+"${runner[@]}" ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200 -LE "python|integration"
+"${runner[@]}" ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200 -L "python|integration" \
+  --repeat until-pass:2
 if [ "${POLYCUBE_SKIP_SANITIZERS:-0}" != 1 ]; then
   bash "$here/scripts/sanitize.sh"
 fi
