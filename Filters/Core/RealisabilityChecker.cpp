@@ -1,0 +1,202 @@
+#include "RealisabilityChecker.h"
+
+#include "Labels.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace polycube
+{
+
+int RealisabilityChecker::Find(int c)
+{
+  std::vector<int>& parent = this->chartParent;
+  while (parent[c] != c)
+  {
+    parent[c] = parent[parent[c]]; // path halving
+    c = parent[c];
+  }
+  return c;
+}
+
+const RealisabilityReport& RealisabilityChecker::Evaluate(const TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  return this->Run(mesh, labels, nullptr);
+}
+
+const RealisabilityReport& RealisabilityChecker::Evaluate(
+  const TriangleMesh& mesh, const std::vector<int>& labels, const ChartSet& charts)
+{
+  return this->Run(mesh, labels, &charts);
+}
+
+const RealisabilityReport& RealisabilityChecker::Run(
+  const TriangleMesh& mesh, const std::vector<int>& input, const ChartSet* givenCharts)
+{
+  RealisabilityReport& r = this->report;
+  const int nt = mesh.NumberOfTriangles();
+  const int nv = mesh.NumberOfPoints();
+  r.missingLabels = r.oppositeEdges = r.chartsMissingAxis = r.flattenedTriangles = r.invalidLabels = 0;
+  r.oppositeEdgeIds.clear();
+  r.chartsMissingAxisIds.clear();
+  r.flattenedTriangleIds.clear();
+  r.flattenedTriangleAxis.clear();
+
+  // Out-of-range or missing labels become -1 and take part in no rule.
+  const std::vector<int>* labelsPtr = &input;
+  bool clean = static_cast<int>(input.size()) == nt;
+  for (int t = 0; clean && t < nt; ++t)
+  {
+    clean = IsValidLabel(input[t]);
+  }
+  if (!clean)
+  {
+    this->labelBuffer.assign(nt, -1);
+    for (int t = 0; t < nt && t < static_cast<int>(input.size()); ++t)
+    {
+      this->labelBuffer[t] = IsValidLabel(input[t]) ? input[t] : -1;
+    }
+    labelsPtr = &this->labelBuffer;
+    givenCharts = nullptr; // the caller's charts may group the invalid values differently
+  }
+  const std::vector<int>& labels = *labelsPtr;
+
+  bool present[NumberOfLabels] = { false, false, false, false, false, false };
+  for (int t = 0; t < nt; ++t)
+  {
+    if (labels[t] < 0)
+    {
+      ++r.invalidLabels;
+    }
+    else
+    {
+      present[labels[t]] = true;
+    }
+  }
+  for (bool p : present)
+  {
+    r.missingLabels += p ? 0 : 1;
+  }
+
+  if (givenCharts)
+  {
+    r.charts = *givenCharts;
+  }
+  else
+  {
+    ComputeCharts(mesh, labels, r.charts);
+  }
+  const std::vector<int>& chartOf = r.charts.triangleChart;
+  const int nc = r.charts.NumberOfCharts();
+  // Bit a of chartAxes[c]: chart c borders a chart of axis a.
+  this->chartAxes.assign(nc, 0);
+  for (int t = 0; t < nt; ++t)
+  {
+    const int ls = labels[t];
+    if (ls < 0)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const int n = mesh.TriangleNeighbor(t, k);
+      if (n < t) // each edge once; -1 for non-manifold edges
+      {
+        continue;
+      }
+      const int lt = labels[n];
+      if (lt == ls || lt < 0)
+      {
+        continue;
+      }
+      if (lt == OppositeLabel(ls))
+      {
+        ++r.oppositeEdges;
+        r.oppositeEdgeIds.push_back(mesh.TriangleEdge(t, k));
+      }
+      this->chartAxes[chartOf[t]] |= static_cast<unsigned char>(1u << LabelAxis(lt));
+      this->chartAxes[chartOf[n]] |= static_cast<unsigned char>(1u << LabelAxis(ls));
+    }
+  }
+  std::sort(r.oppositeEdgeIds.begin(), r.oppositeEdgeIds.end());
+  for (int c = 0; c < nc; ++c)
+  {
+    const int l = r.charts.chartLabel[c];
+    if (!IsValidLabel(l))
+    {
+      continue;
+    }
+    const int axis = LabelAxis(l);
+    const unsigned need = (1u << ((axis + 1) % 3)) | (1u << ((axis + 2) % 3));
+    if ((this->chartAxes[c] & need) != need)
+    {
+      ++r.chartsMissingAxis;
+      r.chartsMissingAxisIds.push_back(c);
+    }
+  }
+
+  // Plane sets: charts of one axis sharing a vertex are merged (their vertices get one
+  // coordinate along the axis); a vertex's set per axis is that of any chart of the axis on it.
+  this->chartParent.resize(nc);
+  std::iota(this->chartParent.begin(), this->chartParent.end(), 0);
+  for (int d = 0; d < 3; ++d)
+  {
+    this->vertexChart[d].assign(nv, -1);
+  }
+  for (int t = 0; t < nt; ++t)
+  {
+    if (labels[t] < 0)
+    {
+      continue;
+    }
+    std::vector<int>& onVertex = this->vertexChart[LabelAxis(labels[t])];
+    const int c = chartOf[t];
+    for (const int v : mesh.Tri(t))
+    {
+      if (onVertex[v] < 0)
+      {
+        onVertex[v] = c;
+      }
+      else if (onVertex[v] != c)
+      {
+        const int a = this->Find(onVertex[v]);
+        const int b = this->Find(c);
+        if (a != b)
+        {
+          this->chartParent[b] = a;
+        }
+      }
+    }
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    for (int& c : this->vertexChart[d])
+    {
+      c = c < 0 ? -1 : this->Find(c);
+    }
+  }
+  for (int t = 0; t < nt; ++t)
+  {
+    if (labels[t] < 0)
+    {
+      continue;
+    }
+    const Triangle& tri = mesh.Tri(t);
+    const int own = LabelAxis(labels[t]);
+    for (int d = 0; d < 3; ++d)
+    {
+      const std::vector<int>& set = this->vertexChart[d];
+      const int s0 = set[tri[0]];
+      if (d != own && s0 >= 0 && s0 == set[tri[1]] && s0 == set[tri[2]])
+      {
+        ++r.flattenedTriangles;
+        r.flattenedTriangleIds.push_back(t);
+        r.flattenedTriangleAxis.push_back(d);
+        break;
+      }
+    }
+  }
+  return r;
+}
+
+} // namespace polycube
