@@ -60,10 +60,7 @@ int vtkPolycubeCornerClassifier::RequestData(
     {
       return fail(error);
     }
-    for (const std::string& warning : validation.warnings)
-    {
-      vtkWarningMacro(<< warning);
-    }
+    vtkPolycubeSurfaceAdapter::EmitWarnings(this, validation);
     polycube::ValidityChecker::Options options;
     options.generalValence = this->GeneralValence;
     polycube::ValidityChecker checker(options);

@@ -72,10 +72,7 @@ int vtkPolycubeDeformation::RequestData(
     {
       return fail(error);
     }
-    for (const std::string& warning : validation.warnings)
-    {
-      vtkWarningMacro(<< warning);
-    }
+    vtkPolycubeSurfaceAdapter::EmitWarnings(this, validation);
     if (this->RequireValidLabeling)
     {
       polycube::ValidityChecker checker;

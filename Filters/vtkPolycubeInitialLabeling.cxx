@@ -43,10 +43,7 @@ int vtkPolycubeInitialLabeling::RequestData(
       output->Initialize();
       return 0;
     }
-    for (const std::string& warning : report.warnings)
-    {
-      vtkWarningMacro(<< warning);
-    }
+    vtkPolycubeSurfaceAdapter::EmitWarnings(this, report);
     this->UpdateProgress(0.1);
 
     polycube::LabelingOptions options;

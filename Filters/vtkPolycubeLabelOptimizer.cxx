@@ -61,10 +61,7 @@ int vtkPolycubeLabelOptimizer::RequestData(
     {
       return fail(error);
     }
-    for (const std::string& warning : validation.warnings)
-    {
-      vtkWarningMacro(<< warning);
-    }
+    vtkPolycubeSurfaceAdapter::EmitWarnings(this, validation);
 
     polycube::LabelOptimizer::Options options;
     options.validityMode = this->ValidityMode == TRADITIONAL ? polycube::LabelOptimizer::ValidityMode::Traditional

@@ -10,6 +10,7 @@
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
+#include <vtkObject.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
@@ -141,6 +142,14 @@ bool vtkPolycubeSurfaceAdapter::ReadLabels(vtkPolyData* input, const char* array
     return false;
   }
   return true;
+}
+
+void vtkPolycubeSurfaceAdapter::EmitWarnings(vtkObject* filter, const polycube::ValidationReport& report)
+{
+  for (const std::string& warning : report.warnings)
+  {
+    vtkWarningWithObjectMacro(filter, << warning);
+  }
 }
 
 bool vtkPolycubeSurfaceAdapter::PrepareLabeledSurface(vtkPolyData* input, const char* arrayName,

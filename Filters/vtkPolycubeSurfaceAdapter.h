@@ -16,6 +16,7 @@
 class vtkDataArray;
 class vtkFieldData;
 class vtkIntArray;
+class vtkObject;
 class vtkPolyData;
 
 class vtkPolycubeSurfaceAdapter
@@ -36,6 +37,10 @@ public:
   /// has one component, holds whole numbers, and that every value is a label 0..5.
   static bool ReadLabels(vtkPolyData* input, const char* arrayName, std::vector<int>& labels,
     std::string& error);
+
+  /// Emits the report's warnings (repaired orientation, unused points) as VTK warnings of
+  /// `filter`, as every filter does after accepting its input.
+  static void EmitWarnings(vtkObject* filter, const polycube::ValidationReport& report);
 
   /// PrepareSurface followed by ReadLabels: the input of every stage after the labeling.
   static bool PrepareLabeledSurface(vtkPolyData* input, const char* arrayName, polycube::TriangleMesh& mesh,

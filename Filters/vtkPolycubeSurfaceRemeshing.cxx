@@ -40,10 +40,7 @@ int vtkPolycubeSurfaceRemeshing::RequestData(
       output->Initialize();
       return 0;
     }
-    for (const std::string& warning : report.warnings)
-    {
-      vtkWarningMacro(<< warning);
-    }
+    vtkPolycubeSurfaceAdapter::EmitWarnings(this, report);
     this->UpdateProgress(0.05);
 
     polycube::RemeshOptions options;
