@@ -209,6 +209,7 @@ int vtkPolycubeDeformation::RequestData(
     A::SetField(fields, "MapValid", static_cast<int>(mapped));
     A::SetField(fields, "RelabeledTriangles", std::max(relabeled, 0));
     A::SetField(fields, "InsertedSurfacePoints", std::max(inserted, 0));
+    A::SetField(fields, "StraightenedEdges", map.straightenedEdges);
     // The labeled boundary travels with the tets so that hex extraction needs only this output:
     // points 0..n-1 are the surface vertices, BoundaryTriangles index them.
     vtkNew<vtkIntArray> boundaryTriangles;

@@ -82,6 +82,15 @@ struct Problem
   std::vector<std::array<int, 2>> faceAxes;  // the two in-plane axes, ordered so that det > 0 is right
   std::vector<Eigen::Matrix2d> faceInverse;  // inverse of the reference 2D edge matrix
   std::vector<double> faceWeights;           // area / total area x boundary weight
+  // Quadratic penalties weight * (sum_k coefficient[k] x[variable[k]])^2 that keep straightened
+  // polycube edges straight (see ChartEdgeChain).
+  struct LinearPenalty
+  {
+    std::array<int, 3> variable{};
+    std::array<double, 3> coefficient{};
+    double weight = 0.0;
+  };
+  std::vector<LinearPenalty> penalties;
 
   Eigen::Matrix2d FaceJacobian(const VecX& x, int f) const
   {
@@ -192,6 +201,22 @@ struct Problem
           (*g0)[this->index[tri[0]][ax[r]]] -= dS(r, 0) + dS(r, 1);
           (*g0)[this->index[tri[1]][ax[r]]] += dS(r, 0);
           (*g0)[this->index[tri[2]][ax[r]]] += dS(r, 1);
+        }
+      }
+    }
+    for (const LinearPenalty& penalty : this->penalties)
+    {
+      double r = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        r += penalty.coefficient[k] * x[penalty.variable[k]];
+      }
+      e += penalty.weight * r * r;
+      if (g0)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          (*g0)[penalty.variable[k]] += 2.0 * penalty.weight * r * penalty.coefficient[k];
         }
       }
     }
@@ -411,6 +436,139 @@ std::vector<int> FindDegenerateTriangles(
     }
   }
   return degenerate;
+}
+
+// A polycube edge: a maximal chain of surface edges between the same two charts. The map must
+// put its vertices, in order, on one segment along `axis` (the axis neither chart fixes).
+struct ChartEdgeChain
+{
+  int axis = 0;
+  std::vector<int> vertices;       // in order; the two ends are corners (3 or more charts)
+  std::vector<double> arcFraction; // arc length from the first vertex / total, 0 .. 1
+};
+
+// Every open chain of chart-boundary edges; closed chains (no corner) are skipped, they have
+// no segment to be straightened onto.
+std::vector<ChartEdgeChain> TraceChartEdgeChains(
+  const TriangleMesh& surface, const ChartSet& charts)
+{
+  const int nv = surface.NumberOfPoints();
+  const int ne = surface.NumberOfEdges();
+  std::vector<char> isBoundary(ne, 0);
+  std::vector<int> boundaryDegree(nv, 0);
+  for (int e = 0; e < ne; ++e)
+  {
+    if (surface.EdgeValence(e) == 2 &&
+      charts.triangleChart[surface.EdgeTriangle(e, 0)] != charts.triangleChart[surface.EdgeTriangle(e, 1)])
+    {
+      isBoundary[e] = 1;
+      for (int v : surface.EdgeVertices(e))
+      {
+        ++boundaryDegree[v];
+      }
+    }
+  }
+  std::vector<int> offsets(nv + 1, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    offsets[v + 1] = offsets[v] + boundaryDegree[v];
+  }
+  std::vector<int> incident(offsets[nv]);
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (int e = 0; e < ne; ++e)
+  {
+    if (isBoundary[e])
+    {
+      for (int v : surface.EdgeVertices(e))
+      {
+        incident[fill[v]++] = e;
+      }
+    }
+  }
+  // A chain passes through a vertex with exactly two boundary edges between the same charts.
+  auto chartPair = [&](int e) {
+    int a = charts.triangleChart[surface.EdgeTriangle(e, 0)];
+    int b = charts.triangleChart[surface.EdgeTriangle(e, 1)];
+    return std::make_pair(std::min(a, b), std::max(a, b));
+  };
+  auto passThrough = [&](int v, int e) {
+    if (boundaryDegree[v] != 2)
+    {
+      return -1;
+    }
+    const int other = incident[offsets[v]] == e ? incident[offsets[v] + 1] : incident[offsets[v]];
+    return chartPair(other) == chartPair(e) ? other : -1;
+  };
+  std::vector<char> visited(ne, 0);
+  std::vector<ChartEdgeChain> chains;
+  for (int e0 = 0; e0 < ne; ++e0)
+  {
+    if (!isBoundary[e0] || visited[e0])
+    {
+      continue;
+    }
+    visited[e0] = 1;
+    // Walk both ways from e0; `forward` ends at the far end of the chain from EdgeVertices[1].
+    std::deque<int> ordered = { surface.EdgeVertices(e0)[0], surface.EdgeVertices(e0)[1] };
+    bool closed = false;
+    for (int side = 0; side < 2 && !closed; ++side)
+    {
+      int e = e0;
+      int v = side == 0 ? ordered.back() : ordered.front();
+      while (true)
+      {
+        const int next = passThrough(v, e);
+        if (next < 0)
+        {
+          break;
+        }
+        if (visited[next])
+        {
+          closed = true;
+          break;
+        }
+        visited[next] = 1;
+        const auto& ends = surface.EdgeVertices(next);
+        v = ends[0] == v ? ends[1] : ends[0];
+        e = next;
+        if (side == 0)
+        {
+          ordered.push_back(v);
+        }
+        else
+        {
+          ordered.push_front(v);
+        }
+      }
+    }
+    const auto pair = chartPair(e0);
+    const int axisA = LabelAxis(charts.chartLabel[pair.first]);
+    const int axisB = LabelAxis(charts.chartLabel[pair.second]);
+    if (closed || axisA == axisB || ordered.size() < 3)
+    {
+      continue;
+    }
+    ChartEdgeChain chain;
+    chain.axis = 3 - axisA - axisB;
+    chain.vertices.assign(ordered.begin(), ordered.end());
+    chain.arcFraction.assign(chain.vertices.size(), 0.0);
+    for (size_t i = 1; i < chain.vertices.size(); ++i)
+    {
+      chain.arcFraction[i] = chain.arcFraction[i - 1] +
+        (surface.Point(chain.vertices[i]) - surface.Point(chain.vertices[i - 1])).norm();
+    }
+    const double total = chain.arcFraction.back();
+    if (!(total > 0.0))
+    {
+      continue;
+    }
+    for (double& s : chain.arcFraction)
+    {
+      s /= total;
+    }
+    chains.push_back(std::move(chain));
+  }
+  return chains;
 }
 
 uint64_t EdgeKey(int a, int b)
@@ -1016,12 +1174,20 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     const int pin = problem.pinned[d] - problem.offset[d];
     return local == pin ? -1 : (local > pin ? local - 1 : local);
   };
-  for (int d = 0; d < 3; ++d)
-  {
+  // Polycube edges that ARAP leaves non-monotone along their axis (a chart boundary that turns
+  // back, e.g. a hairpin beside a corner) fold the charts next to them, and the refinement
+  // rarely unfolds that. Such an edge is straightened: a penalty ties each of its vertices to its
+  // arc-length position between the edge's two ends, and ARAP runs again.
+  const std::vector<ChartEdgeChain> chains = TraceChartEdgeChains(surface, charts);
+  std::vector<char> straightened(chains.size(), 0);
+  const double straighteningWeight = 100.0;
+  std::array<std::vector<Problem::LinearPenalty>, 3> axisPenalties;
+  auto assemble = [&](int d) {
     const int n = problem.count[d] - 1;
     pinnedColumn[d] = VecX::Zero(n);
     std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(16 * problem.numberOfTets);
+    std::vector<double> diagonal(n, 0.0);
     for (int t = 0; t < problem.numberOfTets; ++t)
     {
       const Mat34& g = problem.gradients[t];
@@ -1044,6 +1210,52 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
           else
           {
             triplets.emplace_back(ra, rb, local(a, b));
+            if (ra == rb)
+            {
+              diagonal[ra] += local(a, b);
+            }
+          }
+        }
+      }
+    }
+    axisPenalties[d].clear();
+    const double meanDiagonal = n > 0 ? std::accumulate(diagonal.begin(), diagonal.end(), 0.0) / n : 1.0;
+    for (size_t c = 0; c < chains.size(); ++c)
+    {
+      if (!straightened[c] || chains[c].axis != d)
+      {
+        continue;
+      }
+      const ChartEdgeChain& chain = chains[c];
+      const int first = problem.index[chain.vertices.front()][d];
+      const int last = problem.index[chain.vertices.back()][d];
+      for (size_t i = 1; i + 1 < chain.vertices.size(); ++i)
+      {
+        // w (u_i - (1 - s) u_first - s u_last)^2, coefficients merged per variable.
+        const double s = chain.arcFraction[i];
+        const int own = problem.index[chain.vertices[i]][d];
+        std::array<std::pair<int, double>, 3> terms = { { { own, 1.0 }, { first, -(1.0 - s) }, { last, -s } } };
+        const int ro = reduced(d, own);
+        const double w = straighteningWeight * (ro >= 0 ? diagonal[ro] : meanDiagonal);
+        axisPenalties[d].push_back({ { own, first, last }, { 1.0, -(1.0 - s), -s }, w });
+        for (const auto& [xj, aj] : terms)
+        {
+          const int rj = reduced(d, xj);
+          if (rj < 0)
+          {
+            continue;
+          }
+          for (const auto& [xk, ak] : terms)
+          {
+            const int rk = reduced(d, xk);
+            if (rk < 0)
+            {
+              pinnedColumn[d][rj] += w * aj * ak;
+            }
+            else
+            {
+              triplets.emplace_back(rj, rk, w * aj * ak);
+            }
           }
         }
       }
@@ -1051,10 +1263,15 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     solvers[d].matrix.resize(n, n);
     solvers[d].matrix.setFromTriplets(triplets.begin(), triplets.end());
     solvers[d].direct = n <= this->directSolverLimit;
-  }
+  };
+  auto factorise = [&](std::array<bool, 3> axes) {
   ParallelFor(3, std::min(3, problem.threads), [&](int begin, int end, int) {
     for (int d = begin; d < end; ++d)
     {
+      if (!axes[d])
+      {
+        continue;
+      }
       AxisSolver& solver = solvers[d];
       if (solver.direct)
       {
@@ -1070,13 +1287,23 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       }
     }
   }, 1);
+    for (int d = 0; d < 3; ++d)
+    {
+      if (axes[d] && solvers[d].failed)
+      {
+        return d;
+      }
+    }
+    return -1;
+  };
   for (int d = 0; d < 3; ++d)
   {
-    if (solvers[d].failed)
-    {
-      return finish(false, "PolycubeDeformation: the Laplacian of axis " + std::to_string(d) +
-          " could not be factorised (disconnected tet mesh?).");
-    }
+    assemble(d);
+  }
+  if (const int failedAxis = factorise({ true, true, true }); failedAxis >= 0)
+  {
+    return finish(false, "PolycubeDeformation: the Laplacian of axis " + std::to_string(failedAxis) +
+        " could not be factorised (disconnected tet mesh?).");
   }
   if (!report(0.05))
   {
@@ -1087,8 +1314,9 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
   auto now = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   result.setupSeconds = now();
   std::vector<Mat3> rotations(problem.numberOfTets);
+  auto runArap = [&](int maxIterations, double progressBegin, double progressEnd) {
   double previousEnergy = std::numeric_limits<double>::infinity();
-  for (int iteration = 0; iteration < this->maxArapIterations; ++iteration)
+  for (int iteration = 0; iteration < maxIterations; ++iteration)
   {
     // Local step: the closest rotation to every tet's Jacobian.
     std::vector<double> partial(problem.threads, 0.0);
@@ -1108,7 +1336,6 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       }
     });
     const double energy = std::accumulate(partial.begin(), partial.end(), 0.0);
-    result.arapIterations = iteration;
     if (energy < 1e-24 || previousEnergy - energy < this->arapTolerance * previousEnergy)
     {
       break;
@@ -1153,14 +1380,69 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
         }
       }
     }, 1);
-    result.arapIterations = iteration + 1;
-    if (!report(0.05 + 0.25 * (iteration + 1) / std::max(1, this->maxArapIterations)))
+    ++result.arapIterations;
+    if (!report(progressBegin + (progressEnd - progressBegin) * (iteration + 1) / std::max(1, maxIterations)))
     {
       break;
     }
   }
+  };
+
+  runArap(this->maxArapIterations, 0.05, 0.2);
+  const double monotonicityTolerance = 1e-9 * surface.BoundingBoxDiagonal();
+  for (int round = 0; round < 3 && !aborted; ++round)
+  {
+    std::array<bool, 3> changed{};
+    for (size_t c = 0; c < chains.size(); ++c)
+    {
+      if (straightened[c])
+      {
+        continue;
+      }
+      const ChartEdgeChain& chain = chains[c];
+      const int d = chain.axis;
+      const double net = x[problem.index[chain.vertices.back()][d]] - x[problem.index[chain.vertices.front()][d]];
+      if (std::abs(net) <= monotonicityTolerance)
+      {
+        continue; // a collapsed edge: straightening would crush it to a point
+      }
+      double backward = 0.0;
+      for (size_t i = 1; i < chain.vertices.size(); ++i)
+      {
+        const double step = x[problem.index[chain.vertices[i]][d]] - x[problem.index[chain.vertices[i - 1]][d]];
+        backward += std::max(0.0, net > 0.0 ? -step : step);
+      }
+      if (backward > monotonicityTolerance)
+      {
+        straightened[c] = 1;
+        changed[d] = true;
+        ++result.straightenedEdges;
+      }
+    }
+    if (!changed[0] && !changed[1] && !changed[2])
+    {
+      break;
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+      if (changed[d])
+      {
+        assemble(d);
+      }
+    }
+    if (const int failedAxis = factorise(changed); failedAxis >= 0)
+    {
+      return finish(false, "PolycubeDeformation: the Laplacian of axis " + std::to_string(failedAxis) +
+          " could not be factorised after straightening its edges.");
+    }
+    runArap(this->maxArapIterations, 0.2 + 0.03 * round, 0.23 + 0.03 * round);
+  }
 
   result.arapSeconds = now() - result.setupSeconds;
+  for (const auto& penalties : axisPenalties)
+  {
+    problem.penalties.insert(problem.penalties.end(), penalties.begin(), penalties.end());
+  }
   // --- Foldover-free refinement -----------------------------------------------------------
   int inverted = 0;
   double minDet = problem.MinDeterminant(x, &inverted);

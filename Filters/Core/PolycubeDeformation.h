@@ -8,6 +8,11 @@
 // or folded across it), in two phases:
 //  1. As-rigid-as-possible local/global iterations (per-tet best rotation by SVD; per axis one
 //     sparse solve with the cotangent tet Laplacian on the merged variables, factorised once).
+//     Then every polycube edge (chain of chart-boundary edges between two corners) that came
+//     out non-monotone along its axis, e.g. a boundary that turns back in a hairpin next to a
+//     corner, gets a penalty tying each of its vertices to its arc-length position between the
+//     chain's ends, and ARAP runs again (up to 3 rounds); the penalties stay in phase 2. Without
+//     them such a chain folds the charts beside it and the refinement cannot unfold it.
 //  2. If any tet is inverted or flat: foldover-free refinement (Garanzha, Kaporin, Kudryavtseva,
 //     Protais, Ray, Sokolov 2021) minimising sum_t w_t ((1-theta) tr(J^T J)/chi(det J)^(2/3)
 //     + theta (det J^2 + 1)/chi(det J)), chi(D) = (D + sqrt(eps^2 + D^2))/2, by L-BFGS with a
@@ -75,6 +80,9 @@ struct PolycubeMapResult
   /// Charts found collapsed or next to inverted tets when ok is false.
   std::vector<int> collapsedCharts;
 
+  /// Polycube edges (chains of chart-boundary edges between two corners) that ARAP left
+  /// non-monotone along their axis and that were then straightened (arc-length positions).
+  int straightenedEdges = 0;
   int arapIterations = 0;
   int untangleIterations = 0;  ///< outer (eps) iterations of the refinement
   int lbfgsIterations = 0;     ///< total L-BFGS iterations of the refinement

@@ -246,5 +246,26 @@ TEST(EndToEnd, MamboHexMeshMeetsTargets)
   EXPECT_LT(d.relativeHausdorff, 0.01);
 }
 
+// rocker-arm (20,088 triangles) with its optimised labeling: ARAP leaves chart boundaries that
+// turn back beside corners; straightening them (PolycubeMapResult::straightenedEdges) is what
+// makes this map injective (without it 10 tets stay inverted).
+TEST(EndToEnd, RockerArmMapIsInjectiveAfterStraightening)
+{
+  TriangleMesh mesh = ReadModel("rocker-arm.obj");
+  std::vector<int> labels = OptimizedLabels(mesh);
+  ASSERT_GE(PolycubeDeformation::RelabelDegenerateTriangles(mesh, labels), 0);
+  ASSERT_GE(PolycubeDeformation::RefineDegenerateTriangles(mesh, labels), 0);
+  Tetrahedralizer tetrahedralizer;
+  tetrahedralizer.SetEdgeLengthFactor(2.5);
+  TetMesh tets;
+  ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets)) << tetrahedralizer.GetMessage();
+  PolycubeMapResult map;
+  EXPECT_TRUE(PolycubeDeformation().Map(mesh, labels, tets, map)) << map.message;
+  EXPECT_EQ(map.invertedTets, 0);
+  EXPECT_EQ(map.flippedBoundaryTriangles, 0);
+  EXPECT_LT(map.planarityError, 1e-9);
+  EXPECT_GT(map.straightenedEdges, 0);
+}
+
 } // namespace
 } // namespace polycube
