@@ -1,5 +1,7 @@
 """Runs inside the ParaView GUI (paraview --script=GUIPipeline.py): loads the plugin, applies the
-labeling + corner classifier pipeline as a user would, saves a screenshot and quits.
+labeling + corner classifier pipeline as a user would, checks that the labels show in the
+plugin's six-colour table without any colour call (the plugin's auto-start sets it), saves a
+screenshot and quits.
 
 The GUI's Python output goes to its own shell, so results go to a status file; the exit status
 is 0 only when every step succeeded. Inputs come from the environment (set by
@@ -13,9 +15,10 @@ code = 1
 try:
     from paraview.simple import (GetActiveViewOrCreate, Hide, LoadPlugin, OpenDataFile, OutputPort, Render,
                                  ResetCamera, SaveScreenshot, Show)
-    from polycube.colors import use_label_colors
+    from paraview.simple import GetColorTransferFunction
+    from polycube.colors import LABEL_COLORS, LABEL_NAMES
 
-    use_label_colors()
+    # No use_label_colors() here: the plugin's auto-start must give PolycubeLabel its table.
     LoadPlugin(os.environ["POLYCUBE_PLUGIN"], remote=False, ns=globals())
     status.write("plugin loaded\n")
     reader = OpenDataFile(os.path.join(os.environ["POLYCUBE_DATA"], "fandisk.obj"))
@@ -26,6 +29,13 @@ try:
     Hide(reader, view)
     loops = Show(OutputPort(classifier, 1), view)
     corners = Show(OutputPort(classifier, 2), view)
+    lut = GetColorTransferFunction("PolycubeLabel")
+    if not (lut.InterpretValuesAsCategories == 1 and list(lut.Annotations)[1::2] == LABEL_NAMES
+            and all(abs(a - b) < 1e-9 for a, b in zip(lut.IndexedColors, [c for rgb in LABEL_COLORS for c in rgb]))
+            and len(lut.IndexedColors) == 18):
+        raise RuntimeError("PolycubeLabel is not coloured by the plugin's label table: categorical %s, annotations %s"
+                           % (lut.InterpretValuesAsCategories, list(lut.Annotations)))
+    status.write("label colours: the six-colour table, set by the plugin\n")
     status.write("displays: " + ", ".join("%s %s" % (d.SMProxy.GetProperty("Representation").GetElement(0), d.ColorArrayName[1])
                                           for d in (surface, loops, corners)) + "\n")
     view.CameraPosition = [-1.0, 0.8, 1.6]
