@@ -27,4 +27,20 @@ ChartSet ComputeCharts(const TriangleMesh& mesh, const std::vector<int>& labels)
 /// Computes charts into an existing set, reusing its storage (for hot loops such as the I-GA).
 void ComputeCharts(const TriangleMesh& mesh, const std::vector<int>& labels, ChartSet& charts);
 
+/// A polycube edge of a labeling: a maximal chain of mesh edges between the same two charts.
+/// The polycube puts its vertices, in order, on one segment along `axis` (the axis neither
+/// chart's label fixes).
+struct ChartBoundaryChain
+{
+  int chartA = -1, chartB = -1; ///< the two charts, chartA < chartB
+  int axis = 0;                 ///< 0..2; -1 when both charts have the same axis
+  std::vector<int> vertices;    ///< in order; both ends are corners (3 or more charts)
+  std::vector<double> arcFraction; ///< arc length from vertices[0] over the total, 0 .. 1
+};
+
+/// Every open chain of chart-boundary edges (closed ones, without a corner, have no segment and
+/// are skipped; so are chains of one edge and chains of zero length). The mesh adjacency must
+/// be built; `charts` must belong to the mesh.
+std::vector<ChartBoundaryChain> TraceChartBoundaryChains(const TriangleMesh& mesh, const ChartSet& charts);
+
 } // namespace polycube

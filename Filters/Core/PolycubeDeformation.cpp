@@ -1,6 +1,7 @@
 #include "PolycubeDeformation.h"
 
 #include "Labels.h"
+#include "RealisabilityChecker.h"
 #include "ValidityChecker.h"
 
 #include <Eigen/Dense>
@@ -83,7 +84,7 @@ struct Problem
   std::vector<Eigen::Matrix2d> faceInverse;  // inverse of the reference 2D edge matrix
   std::vector<double> faceWeights;           // area / total area x boundary weight
   // Quadratic penalties weight * (sum_k coefficient[k] x[variable[k]])^2 that keep straightened
-  // polycube edges straight (see ChartEdgeChain).
+  // polycube edges straight (see ChartBoundaryChain).
   struct LinearPenalty
   {
     std::array<int, 3> variable{};
@@ -436,139 +437,6 @@ std::vector<int> FindDegenerateTriangles(
     }
   }
   return degenerate;
-}
-
-// A polycube edge: a maximal chain of surface edges between the same two charts. The map must
-// put its vertices, in order, on one segment along `axis` (the axis neither chart fixes).
-struct ChartEdgeChain
-{
-  int axis = 0;
-  std::vector<int> vertices;       // in order; the two ends are corners (3 or more charts)
-  std::vector<double> arcFraction; // arc length from the first vertex / total, 0 .. 1
-};
-
-// Every open chain of chart-boundary edges; closed chains (no corner) are skipped, they have
-// no segment to be straightened onto.
-std::vector<ChartEdgeChain> TraceChartEdgeChains(
-  const TriangleMesh& surface, const ChartSet& charts)
-{
-  const int nv = surface.NumberOfPoints();
-  const int ne = surface.NumberOfEdges();
-  std::vector<char> isBoundary(ne, 0);
-  std::vector<int> boundaryDegree(nv, 0);
-  for (int e = 0; e < ne; ++e)
-  {
-    if (surface.EdgeValence(e) == 2 &&
-      charts.triangleChart[surface.EdgeTriangle(e, 0)] != charts.triangleChart[surface.EdgeTriangle(e, 1)])
-    {
-      isBoundary[e] = 1;
-      for (int v : surface.EdgeVertices(e))
-      {
-        ++boundaryDegree[v];
-      }
-    }
-  }
-  std::vector<int> offsets(nv + 1, 0);
-  for (int v = 0; v < nv; ++v)
-  {
-    offsets[v + 1] = offsets[v] + boundaryDegree[v];
-  }
-  std::vector<int> incident(offsets[nv]);
-  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-  for (int e = 0; e < ne; ++e)
-  {
-    if (isBoundary[e])
-    {
-      for (int v : surface.EdgeVertices(e))
-      {
-        incident[fill[v]++] = e;
-      }
-    }
-  }
-  // A chain passes through a vertex with exactly two boundary edges between the same charts.
-  auto chartPair = [&](int e) {
-    int a = charts.triangleChart[surface.EdgeTriangle(e, 0)];
-    int b = charts.triangleChart[surface.EdgeTriangle(e, 1)];
-    return std::make_pair(std::min(a, b), std::max(a, b));
-  };
-  auto passThrough = [&](int v, int e) {
-    if (boundaryDegree[v] != 2)
-    {
-      return -1;
-    }
-    const int other = incident[offsets[v]] == e ? incident[offsets[v] + 1] : incident[offsets[v]];
-    return chartPair(other) == chartPair(e) ? other : -1;
-  };
-  std::vector<char> visited(ne, 0);
-  std::vector<ChartEdgeChain> chains;
-  for (int e0 = 0; e0 < ne; ++e0)
-  {
-    if (!isBoundary[e0] || visited[e0])
-    {
-      continue;
-    }
-    visited[e0] = 1;
-    // Walk both ways from e0; `forward` ends at the far end of the chain from EdgeVertices[1].
-    std::deque<int> ordered = { surface.EdgeVertices(e0)[0], surface.EdgeVertices(e0)[1] };
-    bool closed = false;
-    for (int side = 0; side < 2 && !closed; ++side)
-    {
-      int e = e0;
-      int v = side == 0 ? ordered.back() : ordered.front();
-      while (true)
-      {
-        const int next = passThrough(v, e);
-        if (next < 0)
-        {
-          break;
-        }
-        if (visited[next])
-        {
-          closed = true;
-          break;
-        }
-        visited[next] = 1;
-        const auto& ends = surface.EdgeVertices(next);
-        v = ends[0] == v ? ends[1] : ends[0];
-        e = next;
-        if (side == 0)
-        {
-          ordered.push_back(v);
-        }
-        else
-        {
-          ordered.push_front(v);
-        }
-      }
-    }
-    const auto pair = chartPair(e0);
-    const int axisA = LabelAxis(charts.chartLabel[pair.first]);
-    const int axisB = LabelAxis(charts.chartLabel[pair.second]);
-    if (closed || axisA == axisB || ordered.size() < 3)
-    {
-      continue;
-    }
-    ChartEdgeChain chain;
-    chain.axis = 3 - axisA - axisB;
-    chain.vertices.assign(ordered.begin(), ordered.end());
-    chain.arcFraction.assign(chain.vertices.size(), 0.0);
-    for (size_t i = 1; i < chain.vertices.size(); ++i)
-    {
-      chain.arcFraction[i] = chain.arcFraction[i - 1] +
-        (surface.Point(chain.vertices[i]) - surface.Point(chain.vertices[i - 1])).norm();
-    }
-    const double total = chain.arcFraction.back();
-    if (!(total > 0.0))
-    {
-      continue;
-    }
-    for (double& s : chain.arcFraction)
-    {
-      s /= total;
-    }
-    chains.push_back(std::move(chain));
-  }
-  return chains;
 }
 
 uint64_t EdgeKey(int a, int b)
@@ -1178,7 +1046,7 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
   // back, e.g. a hairpin beside a corner) fold the charts next to them, and the refinement
   // rarely unfolds that. Such an edge is straightened: a penalty ties each of its vertices to its
   // arc-length position between the edge's two ends, and ARAP runs again.
-  const std::vector<ChartEdgeChain> chains = TraceChartEdgeChains(surface, charts);
+  const std::vector<ChartBoundaryChain> chains = TraceChartBoundaryChains(surface, charts);
   std::vector<char> straightened(chains.size(), 0);
   const double straighteningWeight = 100.0;
   std::array<std::vector<Problem::LinearPenalty>, 3> axisPenalties;
@@ -1226,7 +1094,7 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       {
         continue;
       }
-      const ChartEdgeChain& chain = chains[c];
+      const ChartBoundaryChain& chain = chains[c];
       const int first = problem.index[chain.vertices.front()][d];
       const int last = problem.index[chain.vertices.back()][d];
       for (size_t i = 1; i + 1 < chain.vertices.size(); ++i)
@@ -1395,11 +1263,11 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     std::array<bool, 3> changed{};
     for (size_t c = 0; c < chains.size(); ++c)
     {
-      if (straightened[c])
+      if (straightened[c] || chains[c].axis < 0)
       {
         continue;
       }
-      const ChartEdgeChain& chain = chains[c];
+      const ChartBoundaryChain& chain = chains[c];
       const int d = chain.axis;
       const double net = x[problem.index[chain.vertices.back()][d]] - x[problem.index[chain.vertices.front()][d]];
       if (std::abs(net) <= monotonicityTolerance)
@@ -1613,6 +1481,19 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     if (!collapsed.empty())
     {
       summary << "; collapsed or affected charts: " << JoinIds(collapsed);
+    }
+    // Name the likely cause when the labeling has it: a polycube edge that turns back.
+    RealisabilityChecker checker;
+    const RealisabilityReport& realisability = checker.Evaluate(surface, labels, charts);
+    for (int i = 0; i < realisability.turningBoundaries && i < 4; ++i)
+    {
+      summary << (i == 0 ? "; the edge between charts " : ", between charts ") << realisability.turningCharts[i][0]
+              << " and " << realisability.turningCharts[i][1] << " turns back by " << realisability.turningRetreat[i]
+              << " at surface vertex " << realisability.turningVertexIds[i];
+      if (i + 1 == realisability.turningBoundaries || i == 3)
+      {
+        summary << " (relabel there so that the boundary runs one way along its axis)";
+      }
     }
     summary << ".";
     return finish(false, summary.str());

@@ -3,6 +3,7 @@
 #include "Labels.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace polycube
@@ -37,6 +38,10 @@ const RealisabilityReport& RealisabilityChecker::Run(
   const int nt = mesh.NumberOfTriangles();
   const int nv = mesh.NumberOfPoints();
   r.missingLabels = r.oppositeEdges = r.chartsMissingAxis = r.flattenedTriangles = r.invalidLabels = 0;
+  r.turningBoundaries = 0;
+  r.turningCharts.clear();
+  r.turningVertexIds.clear();
+  r.turningRetreat.clear();
   r.oppositeEdgeIds.clear();
   r.chartsMissingAxisIds.clear();
   r.flattenedTriangleIds.clear();
@@ -194,6 +199,45 @@ const RealisabilityReport& RealisabilityChecker::Run(
         r.flattenedTriangleAxis.push_back(d);
         break;
       }
+    }
+  }
+
+  // Polycube edges that turn back along their axis.
+  if (this->scaleMesh != &mesh || this->scalePoints != nv)
+  {
+    this->scaleMesh = &mesh;
+    this->scalePoints = nv;
+    this->meanEdgeLength = mesh.MeanEdgeLength();
+    this->diagonal = mesh.BoundingBoxDiagonal();
+  }
+  const double allowedRetreat = std::max(2.0 * this->meanEdgeLength, 0.005 * this->diagonal);
+  for (const ChartBoundaryChain& chain : TraceChartBoundaryChains(mesh, r.charts))
+  {
+    if (chain.axis < 0)
+    {
+      continue;
+    }
+    const int d = chain.axis;
+    const double sign = mesh.Point(chain.vertices.back())[d] >= mesh.Point(chain.vertices.front())[d] ? 1.0 : -1.0;
+    double furthest = -std::numeric_limits<double>::infinity();
+    double retreat = 0.0;
+    int where = -1;
+    for (int v : chain.vertices)
+    {
+      const double c = sign * mesh.Point(v)[d];
+      furthest = std::max(furthest, c);
+      if (furthest - c > retreat)
+      {
+        retreat = furthest - c;
+        where = v;
+      }
+    }
+    if (retreat > allowedRetreat)
+    {
+      ++r.turningBoundaries;
+      r.turningCharts.push_back({ chain.chartA, chain.chartB });
+      r.turningVertexIds.push_back(where);
+      r.turningRetreat.push_back(retreat);
     }
   }
   return r;

@@ -10,6 +10,16 @@
 //  - no triangle whose three vertices lie on one plane of another axis than its own: per axis
 //    d, the vertices of all triangles of axis d are merged (disjoint set) into plane sets, and
 //    such a triangle would be flattened to a segment.
+//  - no polycube edge that turns back: a chain of chart-boundary edges between two corners must
+//    become a straight segment along the axis neither chart fixes, so where the original curve
+//    retreats along that axis (a hairpin, typically beside a corner) by more than
+//    max(2 mean edge lengths, 0.5 % of the bounding-box diagonal) the map has to fold or crush
+//    the charts beside it. (Small retreats, a fraction of an edge on organic models, are what
+//    the map straightens itself.) These are reported for diagnosis (the deformation names them
+//    when it fails) but are not part of Total(): the I-GA's mutations could not remove the one
+//    on fandisk (a fillet beside a small chart) and lost validity on rocker-arm when they had to.
+//    fandisk's optimised labeling has one (retreat 4.7 mean edges), rocker-arm's one (4.6), spot
+//    and mambo_B0 none (largest 0.6 mean edges).
 // The checker counts each kind and lists where it occurs, so the I-GA can penalise and target
 // them and the VTK layer can report them. Buffers are kept between calls.
 #pragma once
@@ -35,6 +45,8 @@ struct RealisabilityReport
   int flattenedTriangles = 0;
   /// Triangles whose label is outside 0..5 (or missing from a too-short label vector).
   int invalidLabels = 0;
+  /// Polycube edges (chart-boundary chains) that turn back along their axis (see above).
+  int turningBoundaries = 0;
 
   /// Where: mesh edge ids, chart ids (in `charts`), triangle ids; all in increasing order.
   std::vector<int> oppositeEdgeIds;
@@ -42,10 +54,15 @@ struct RealisabilityReport
   std::vector<int> flattenedTriangleIds;
   /// Per entry of flattenedTriangleIds: the axis of the plane set holding its three vertices.
   std::vector<int> flattenedTriangleAxis;
+  /// Per turning boundary: its two charts, the vertex where it has retreated furthest, and the
+  /// retreat (model units).
+  std::vector<std::array<int, 2>> turningCharts;
+  std::vector<int> turningVertexIds;
+  std::vector<double> turningRetreat;
   /// The charts of the labeling.
   ChartSet charts;
 
-  /// Sum of the five counts.
+  /// Sum of the five counts above (turning boundaries are reported, not counted: see below).
   int Total() const
   {
     return this->missingLabels + this->oppositeEdges + this->chartsMissingAxis + this->flattenedTriangles +
@@ -80,6 +97,10 @@ private:
   std::vector<int> chartParent;
   std::array<std::vector<int>, 3> vertexChart;
   std::vector<unsigned char> chartAxes;
+  // Mean edge length and bounding-box diagonal of the last mesh (by its address and size).
+  const TriangleMesh* scaleMesh = nullptr;
+  int scalePoints = -1;
+  double meanEdgeLength = 0.0, diagonal = 0.0;
 };
 
 } // namespace polycube

@@ -1,11 +1,16 @@
 // RealisabilityChecker against an independent brute force (vertex-level disjoint sets, as
 // PolycubeDeformation builds its plane sets) and against PolycubeDeformation::Map's own
-// rejections.
+// rejections; the chart-boundary chains against the exact polycubes' edges; the turning
+// boundary of fandisk.
 #include "Charts.h"
+#include "InitialLabeling.h"
+#include "LabelOptimizer.h"
 #include "Labels.h"
+#include "MeshValidator.h"
 #include "PolycubeDeformation.h"
 #include "PolycubeGenerator.h"
 #include "RealisabilityChecker.h"
+#include "TestMeshIO.h"
 #include "Tetrahedralizer.h"
 
 #include <gtest/gtest.h>
@@ -219,3 +224,98 @@ TEST(RealisabilityChecker, DefectsAreWhatTheDeformationRejects)
   }
   EXPECT_GT(rejected, 20);
 }
+
+namespace polycube
+{
+namespace
+{
+// On exact polycubes the chart-boundary chains are the polycube edges: axis-parallel, corners at
+// both ends and nowhere inside, lengths summing to the crease length, and none turns back.
+TEST(ChartBoundaryChains, AreThePolycubeEdgesOfExactPolycubes)
+{
+  using namespace polycube::testing::shapes;
+  std::vector<std::vector<polycube::testing::Voxel>> shapes = { Cube(2), LShape(), Plus(), Staircase(), Ring(),
+    CubeWithTunnel(), SixConnectedV6(), FourConnectedV6() };
+  for (unsigned seed = 1; seed <= 10; ++seed)
+  {
+    shapes.push_back(polycube::testing::RandomVoxelUnion(seed, 8, 4));
+  }
+  int tested = 0;
+  for (const auto& voxels : shapes)
+  {
+    polycube::testing::ExactPolycube shape;
+    if (!polycube::testing::MakeVoxelPolycube(voxels, 2, shape))
+    {
+      continue; // non-manifold random union
+    }
+    ++tested;
+    const ChartSet charts = ComputeCharts(shape.mesh, shape.labels);
+    double total = 0.0;
+    for (const ChartBoundaryChain& chain : TraceChartBoundaryChains(shape.mesh, charts))
+    {
+      ASSERT_GE(chain.axis, 0);
+      EXPECT_NE(LabelAxis(charts.chartLabel[chain.chartA]), chain.axis);
+      EXPECT_NE(LabelAxis(charts.chartLabel[chain.chartB]), chain.axis);
+      EXPECT_GT(shape.truth.cornerType[chain.vertices.front()], 0);
+      EXPECT_GT(shape.truth.cornerType[chain.vertices.back()], 0);
+      const Vec3& first = shape.mesh.Point(chain.vertices.front());
+      for (size_t i = 1; i + 1 < chain.vertices.size(); ++i)
+      {
+        EXPECT_EQ(shape.truth.cornerType[chain.vertices[i]], 0);
+      }
+      for (size_t i = 0; i < chain.vertices.size(); ++i)
+      {
+        const Vec3& p = shape.mesh.Point(chain.vertices[i]);
+        for (int d = 0; d < 3; ++d)
+        {
+          if (d != chain.axis)
+          {
+            EXPECT_EQ(p[d], first[d]);
+          }
+        }
+        EXPECT_NEAR(chain.arcFraction[i],
+          std::abs(p[chain.axis] - first[chain.axis]) /
+            std::abs(shape.mesh.Point(chain.vertices.back())[chain.axis] - first[chain.axis]),
+          1e-12);
+      }
+      total += std::abs(shape.mesh.Point(chain.vertices.back())[chain.axis] - first[chain.axis]);
+    }
+    EXPECT_NEAR(total, shape.truth.numberOfCreaseEdges, 1e-9);
+    RealisabilityChecker checker;
+    EXPECT_EQ(checker.Evaluate(shape.mesh, shape.labels).turningBoundaries, 0);
+  }
+  EXPECT_GE(tested, 12);
+}
+
+// fandisk's optimised labeling keeps one polycube edge that turns back beside a small -X chart
+// (the hairpin that makes its map fold; see RealisabilityChecker.h); mambo_B0's has none.
+TEST(RealisabilityChecker, FindsTheTurningBoundaryOfFandisk)
+{
+  for (const std::string name : { "fandisk.obj", "mambo_B0.obj" })
+  {
+    TriangleMesh mesh;
+    ASSERT_TRUE(polycube::testing::ReadMesh(std::string(POLYCUBE_DATA_DIR) + "/" + name, mesh));
+    ASSERT_TRUE(MeshValidator().CheckAndOrient(mesh).IsValid());
+    LabelOptimizer::Options options;
+    options.numberOfThreads = 2;
+    const LabelOptimizer::Result result =
+      LabelOptimizer(options).Run(mesh, InitialLabeling::Compute(mesh, LabelingOptions()).labels);
+    ASSERT_TRUE(result.valid);
+    RealisabilityChecker checker;
+    const RealisabilityReport& r = checker.Evaluate(mesh, result.labels);
+    EXPECT_EQ(r.Total(), 0) << name;
+    if (name == "fandisk.obj")
+    {
+      ASSERT_EQ(r.turningBoundaries, 1);
+      EXPECT_NEAR(r.turningRetreat[0], 0.51, 0.05);
+      const Vec3& p = mesh.Point(r.turningVertexIds[0]);
+      EXPECT_LT((p - Vec3(1.5, 15.9, -0.8)).norm(), 0.5);
+    }
+    else
+    {
+      EXPECT_EQ(r.turningBoundaries, 0);
+    }
+  }
+}
+} // namespace
+} // namespace polycube
