@@ -89,6 +89,19 @@ if(PARAVIEW_GUI_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
       --output "${polycube_integration_out}")
   set_tests_properties(Integration.GUIScreenshot PROPERTIES
     LABELS integration TIMEOUT 150 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}")
+  # The README's new-user path in the GUI: fandisk.obj through the whole pipeline, defaults only.
+  add_test(NAME Integration.GUIMeshFandisk
+    COMMAND ${PVPYTHON_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/TestGUIScreenshot.py"
+      --paraview "${PARAVIEW_GUI_EXECUTABLE}"
+      --xvfb-run "${XVFB_RUN_EXECUTABLE}"
+      --gui-script "${CMAKE_CURRENT_SOURCE_DIR}/GUIMeshFandisk.py"
+      --plugin "${polycube_plugin}"
+      --data "${POLYCUBE_DATA_DIR}"
+      --pythonpath "${polycube_python_path}"
+      --output "${polycube_integration_out}"
+      --checks hexes)
+  set_tests_properties(Integration.GUIMeshFandisk PROPERTIES
+    LABELS integration TIMEOUT 270 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}")
 endif()
 
 # 5. The documented state file loads in pvpython with the bundled data, wherever the checkout is.
@@ -115,7 +128,7 @@ set_tests_properties(Integration.DisplayDefaults PROPERTIES
 
 # Tests that render share one X display (xvfb-run); two ParaView processes rendering at once
 # on it were seen to abort now and then, so they take turns.
-foreach(rendering_test IN ITEMS Integration.ClientServer Integration.GUIScreenshot Integration.LoadState
+foreach(rendering_test IN ITEMS Integration.ClientServer Integration.GUIScreenshot Integration.GUIMeshFandisk Integration.LoadState
     Integration.DisplayDefaults)
   if(TEST ${rendering_test})
     set_tests_properties(${rendering_test} PROPERTIES RESOURCE_LOCK x_display)

@@ -1,5 +1,7 @@
-"""Starts the ParaView GUI under a virtual X server with GUIPipeline.py, then checks that it
-exited in time and that its screenshot shows the labeled model in the label colours."""
+"""Starts the ParaView GUI under a virtual X server with a GUI script, then checks that it exited in
+time and what it reported and rendered: with --checks labels (GUIPipeline.py) the labeled model in
+the label colours; with --checks hexes (GUIMeshFandisk.py) the hex mesh of the whole pipeline
+coloured by ScaledJacobian."""
 import argparse
 import os
 import subprocess
@@ -8,7 +10,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
 from polycube_test_support import check  # noqa: E402
 
-GUI_TIMEOUT = 120  # seconds for the GUI to start, run the pipeline and quit
+GUI_TIMEOUT = 240  # seconds for the GUI to start, run the pipeline and quit
 
 
 def dominant_fractions(path):
@@ -48,10 +50,11 @@ def main():
     parser.add_argument("--data", required=True)
     parser.add_argument("--output", required=True)
     parser.add_argument("--pythonpath", required=True, help="folder holding the polycube Python package")
+    parser.add_argument("--checks", choices=("labels", "hexes"), default="labels")
     args = parser.parse_args()
 
-    screenshot = os.path.join(args.output, "gui_screenshot.png")
-    status_path = os.path.join(args.output, "gui_status.txt")
+    screenshot = os.path.join(args.output, "gui_screenshot.png" if args.checks == "labels" else "gui_hexes.png")
+    status_path = os.path.join(args.output, "gui_status.txt" if args.checks == "labels" else "gui_hexes_status.txt")
     for path in (screenshot, status_path):
         if os.path.exists(path):
             os.remove(path)
@@ -79,11 +82,18 @@ def main():
     print("GUI status:\n" + status)
     check(process.returncode == 0, "the GUI ran the pipeline and exited with 0 (got %d)\n%s"
           % (process.returncode, output[-3000:]))
-    check("Surface PolycubeLabel" in status and "Wireframe LoopResidual" in status and "CornerType" in status,
-          "GUI display defaults: labels coloured by PolycubeLabel, loops by LoopResidual, corners by CornerType")
+    if args.checks == "hexes":
+        check("display: Surface With Edges ScaledJacobian" in status,
+              "GUI display default: hexes as Surface With Edges coloured by ScaledJacobian")
+    else:
+        check("Surface PolycubeLabel" in status and "Wireframe LoopResidual" in status and "CornerType" in status,
+              "GUI display defaults: labels coloured by PolycubeLabel, loops by LoopResidual, corners by CornerType")
     check(os.path.exists(screenshot) and os.path.getsize(screenshot) > 0, "screenshot written: " + screenshot)
     covered, dominant = dominant_fractions(screenshot)
     check(covered > 0.05, "the model covers %.1f%% of the screenshot" % (100 * covered))
+    if args.checks == "hexes":
+        print("all checks passed")
+        return
     # The label table has red (+/-X), green (+/-Y) and blue (+/-Z) hues; ParaView's default map
     # (blue-white-red) has no green, so green pixels show the label colours were applied.
     check(min(dominant) > 0.02, "red, green and blue label colours visible (%.1f%%, %.1f%%, %.1f%% of the model)"
