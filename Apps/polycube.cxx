@@ -57,6 +57,7 @@ const char* Usage =
   "      --table RUN.csv             also write the run table (one row per generation)\n"
   "  deform LABELED -o OUT.vtu     tetrahedral polycube map (PolycubeCoordinates); valid labelings only\n"
   "      --edge-length-factor F      interior tet size / mean surface edge (default 2.5)\n"
+  "      --min-edge-fraction F       interior tet size at least F x bounding-box diagonal (default 0.02)\n"
   "      --polycube SURFACE.vtp      also write the polycube surface\n"
   "  extract TETS.vtu -o HEX.vtu   hexahedral mesh from a polycube map (ScaledJacobian)\n"
   "      --hexes N                   approximate hex count (default 3000)\n"
@@ -327,7 +328,7 @@ int Remesh(int argc, char** argv)
 
 // Options shared by the stage commands and `run`.
 const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table" };
-const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--polycube" };
+const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations" };
 const std::vector<std::string> ExtractFlags = { "--padding", "--no-smoothing" };
 
@@ -368,6 +369,7 @@ bool ConfigureDeformation(const Arguments& args, vtkPolycubeDeformation* deforma
 {
   bool ok = true;
   deformation->SetEdgeLengthFactor(args.GetNumber("--edge-length-factor", 2.5, ok));
+  deformation->SetMinimumEdgeFraction(args.GetNumber("--min-edge-fraction", 0.02, ok));
   return ok;
 }
 

@@ -106,6 +106,7 @@ int vtkPolycubeDeformation::RequestData(
     tetrahedralizer.SetQualityRatio(this->QualityRatio);
     tetrahedralizer.SetMaxVolume(this->MaximumTetVolume);
     tetrahedralizer.SetEdgeLengthFactor(this->EdgeLengthFactor);
+    tetrahedralizer.SetMinimumEdgeFraction(this->MinimumEdgeFraction);
     polycube::TetMesh tets;
     if (!tetrahedralizer.Tetrahedralize(mesh, tets))
     {
@@ -270,6 +271,7 @@ void vtkPolycubeDeformation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "QualityRatio: " << this->QualityRatio << "\n";
   os << indent << "MaximumTetVolume: " << this->MaximumTetVolume << "\n";
   os << indent << "EdgeLengthFactor: " << this->EdgeLengthFactor << "\n";
+  os << indent << "MinimumEdgeFraction: " << this->MinimumEdgeFraction << "\n";
   os << indent << "MaximumArapIterations: " << this->MaximumArapIterations << "\n";
   os << indent << "MaximumUntangleIterations: " << this->MaximumUntangleIterations << "\n";
   os << indent << "VolumeWeight: " << this->VolumeWeight << "\n";

@@ -64,6 +64,15 @@ public:
   ///@}
 
   ///@{
+  /// Lower bound of the automatic tet size as a fraction of the bounding-box diagonal (only when
+  /// MaximumTetVolume is 0; 0 switches it off). Default 0.02: no effect on the bundled models
+  /// (their 2.5 mean edges are larger), while a finely remeshed surface keeps a coarse interior,
+  /// so the tet count grows like the triangle count instead of its 3/2 power.
+  vtkSetClampMacro(MinimumEdgeFraction, double, 0.0, 1.0);
+  vtkGetMacro(MinimumEdgeFraction, double);
+  ///@}
+
+  ///@{
   /// As-rigid-as-possible iterations at most. Default 50.
   vtkSetClampMacro(MaximumArapIterations, int, 0, 10000);
   vtkGetMacro(MaximumArapIterations, int);
@@ -131,6 +140,7 @@ protected:
   double QualityRatio = 1.5;
   double MaximumTetVolume = 0.0;
   double EdgeLengthFactor = 2.5;
+  double MinimumEdgeFraction = 0.02;
   int MaximumArapIterations = 50;
   int MaximumUntangleIterations = 40;
   double VolumeWeight = 0.5;

@@ -32,6 +32,10 @@
         <DoubleRangeDomain name="range" min="0.05" max="100"/>
         <Documentation>Interior tet size as a multiple of the mean surface edge length (used when Maximum Tet Volume is 0). Default 2.5.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumEdgeFraction" command="SetMinimumEdgeFraction" number_of_elements="1" default_values="0.02" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Lower bound of the automatic tet size as a fraction of the bounding-box diagonal (used when Maximum Tet Volume is 0; 0 switches it off). Default 0.02: no effect on ordinary models, a coarse interior on finely remeshed ones.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumTetVolume" command="SetMaximumTetVolume" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Maximum tet volume; 0 (default) derives it from Edge Length Factor.</Documentation>

@@ -95,7 +95,8 @@ bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out
   double volume = this->maxVolume;
   if (volume <= 0.0)
   {
-    const double h = surface->MeanEdgeLength() * this->edgeLengthFactor;
+    const double h = std::max(surface->MeanEdgeLength() * this->edgeLengthFactor,
+      this->minimumEdgeFraction * surface->BoundingBoxDiagonal());
     volume = h * h * h / (6.0 * std::sqrt(2.0));
   }
   char buffer[128];

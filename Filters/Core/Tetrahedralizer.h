@@ -34,6 +34,13 @@ public:
   void SetEdgeLengthFactor(double factor) { this->edgeLengthFactor = factor; }
   double GetEdgeLengthFactor() const { return this->edgeLengthFactor; }
 
+  /// Lower bound of the automatic target edge length as a fraction of the bounding-box diagonal
+  /// (only when MaxVolume is 0; 0, the default, switches it off). On a finely triangulated
+  /// surface the interior then keeps its size and the tet count grows like the surface's
+  /// triangle count, not like its cube (TetGen grades from the surface inward).
+  void SetMinimumEdgeFraction(double fraction) { this->minimumEdgeFraction = fraction; }
+  double GetMinimumEdgeFraction() const { return this->minimumEdgeFraction; }
+
   /// Tetrahedralises a closed, outward-oriented, manifold surface. Returns false with a
   /// message (GetMessage) on bad input or TetGen failure; `out` is then cleared.
   bool Tetrahedralize(const TriangleMesh& surface, TetMesh& out);
@@ -49,6 +56,7 @@ private:
   double qualityRatio = 1.5;
   double maxVolume = 0.0;
   double edgeLengthFactor = 1.0;
+  double minimumEdgeFraction = 0.0;
   std::string message;
   std::string switches;
 };

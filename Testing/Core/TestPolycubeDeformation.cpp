@@ -178,6 +178,34 @@ TEST(Tetrahedralizer, FinerVolumeGivesMoreTets)
   EXPECT_NEAR(b.TotalVolume(), 1.0, 1e-9);
 }
 
+// A fine surface (unit cube, 24 x 24 squares per face) with a small edge factor: without the
+// lower bound the interior is as fine as the surface; with 0.2 of the diagonal it is graded, so
+// far fewer tets, and the boundary stays the input triangulation either way.
+TEST(Tetrahedralizer, MinimumEdgeFractionKeepsTheInteriorCoarse)
+{
+  LabeledSurface cube = testshapes::VoxelSurface(testshapes::CubeVoxels(), 24);
+  Tetrahedralizer uniform, graded;
+  uniform.SetEdgeLengthFactor(1.0);
+  graded.SetEdgeLengthFactor(1.0);
+  graded.SetMinimumEdgeFraction(0.2);
+  EXPECT_EQ(graded.GetMinimumEdgeFraction(), 0.2);
+  TetMesh a, b;
+  ASSERT_TRUE(uniform.Tetrahedralize(cube.mesh, a)) << uniform.GetMessage();
+  ASSERT_TRUE(graded.Tetrahedralize(cube.mesh, b)) << graded.GetMessage();
+  EXPECT_LT(2 * b.NumberOfTets(), a.NumberOfTets()) << b.NumberOfTets() << " vs " << a.NumberOfTets();
+  EXPECT_EQ(b.boundaryFaces.size(), cube.mesh.Triangles().size());
+  EXPECT_NEAR(b.TotalVolume(), 1.0, 1e-9);
+  // The fraction only raises the size: on a coarse surface it changes nothing.
+  LabeledSurface coarse = testshapes::VoxelSurface(testshapes::CubeVoxels(), 2);
+  TetMesh c, d;
+  Tetrahedralizer plain, bounded;
+  bounded.SetMinimumEdgeFraction(0.02);
+  ASSERT_TRUE(plain.Tetrahedralize(coarse.mesh, c));
+  ASSERT_TRUE(bounded.Tetrahedralize(coarse.mesh, d));
+  EXPECT_EQ(plain.GetSwitches(), bounded.GetSwitches());
+  EXPECT_EQ(c.NumberOfTets(), d.NumberOfTets());
+}
+
 TEST(Tetrahedralizer, RejectsBadInput)
 {
   Tetrahedralizer tetrahedralizer;
