@@ -22,6 +22,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <chrono>
 #include <exception>
 
 vtkStandardNewMacro(vtkPolycubeDeformation);
@@ -108,10 +109,12 @@ int vtkPolycubeDeformation::RequestData(
     tetrahedralizer.SetEdgeLengthFactor(this->EdgeLengthFactor);
     tetrahedralizer.SetMinimumEdgeFraction(this->MinimumEdgeFraction);
     polycube::TetMesh tets;
+    const auto tetStart = std::chrono::steady_clock::now();
     if (!tetrahedralizer.Tetrahedralize(mesh, tets))
     {
       return fail("tetrahedralisation failed: " + tetrahedralizer.GetMessage());
     }
+    const double tetSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tetStart).count();
     this->UpdateProgress(0.1);
 
     polycube::PolycubeDeformation deformation;
@@ -211,6 +214,11 @@ int vtkPolycubeDeformation::RequestData(
     A::SetField(fields, "RelabeledTriangles", std::max(relabeled, 0));
     A::SetField(fields, "InsertedSurfacePoints", std::max(inserted, 0));
     A::SetField(fields, "StraightenedEdges", map.straightenedEdges);
+    A::SetField(fields, "TetrahedralizationSeconds", tetSeconds);
+    A::SetField(fields, "ArapSeconds", map.arapSeconds);
+    A::SetField(fields, "UntangleSeconds", map.untangleSeconds);
+    A::SetField(fields, "ArapIterations", map.arapIterations);
+    A::SetField(fields, "LbfgsIterations", map.lbfgsIterations);
     // The labeled boundary travels with the tets so that hex extraction needs only this output:
     // points 0..n-1 are the surface vertices, BoundaryTriangles index them.
     vtkNew<vtkIntArray> boundaryTriangles;

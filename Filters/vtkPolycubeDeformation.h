@@ -17,7 +17,8 @@
  * `MeanConformalDistortion`, `MaxConformalDistortion`, `DeformationSeconds`, `MapValid` (1 when
  * no tet is inverted and no boundary triangle flipped), `RelabeledTriangles`,
  * `InsertedSurfacePoints` (repairs of triangles the map would flatten), `StraightenedEdges`
- * (polycube edges tied to their arc-length parametrisation), and the labeled
+ * (polycube edges tied to their arc-length parametrisation), `TetrahedralizationSeconds`,
+ * `ArapSeconds`, `UntangleSeconds`, `ArapIterations`, `LbfgsIterations`, and the labeled
  * boundary that hex extraction needs: `BoundaryTriangles` (3 point ids per surface triangle;
  * points 0..n-1 are the surface vertices) and `BoundaryLabels`.
  *

@@ -1,5 +1,7 @@
 #include "Tetrahedralizer.h"
 
+#include "SurfaceSelfIntersection.h"
+
 #include <tetgen.h>
 
 #include <cmath>
@@ -139,6 +141,9 @@ bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out
     // Debian's TetGen 1.5 frees its memory twice when it throws (terminatetetgen frees, then
     // the unwinding destructor frees again), so a self-intersection would crash the process
     // instead of throwing. The "d" pass only detects intersecting facets and returns normally.
+    // The exact detection pass is slow on large surfaces (n^1.65); a fast conservative screen
+    // skips it when the surface is certainly simple.
+    if (!SurfaceIsCertainlySimple(*surface, 1e-9 * surface->BoundingBoxDiagonal()))
     {
       tetgenio check;
       char detect[] = "pdzQ";

@@ -6,7 +6,9 @@
 // 3 self-intersection, 4 tiny feature, 5 close facets, 10 input error) and those are caught,
 // but Debian's libtet 1.5 then frees its pools twice and crashes while unwinding. So a first
 // "pdzQ" pass (detect intersecting facets only; it returns normally) rejects self-intersecting
-// surfaces before the real run. Other fatal TetGen errors (internal errors, out of memory,
+// surfaces before the real run; it is skipped when SurfaceIsCertainlySimple (a fast
+// conservative screen) clears the surface, since it costs more than the run itself on large
+// surfaces. Other fatal TetGen errors (internal errors, out of memory,
 // tiny features) still reach that double free; they cannot be intercepted from a library.
 #pragma once
 
