@@ -1148,7 +1148,9 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       }
       else
       {
-        solver.cg.setTolerance(1e-8);
+        // ARAP's outer iterations stop at a 1e-5 relative energy decrease; inner solves to 1e-6
+        // (warm-started) suffice: 16-30 CG iterations instead of 200-300 at 358k tets, same map.
+        solver.cg.setTolerance(1e-6);
         solver.cg.setMaxIterations(2000);
         solver.cg.compute(solver.matrix);
         solver.failed = solver.cg.info() != Eigen::Success;
