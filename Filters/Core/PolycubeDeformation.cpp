@@ -92,6 +92,8 @@ struct Problem
     double weight = 0.0;
   };
   std::vector<LinearPenalty> penalties;
+  // Variables held fixed besides the pinned ones (empty: none); set for a local refinement.
+  std::vector<char> frozen;
 
   Eigen::Matrix2d FaceJacobian(const VecX& x, int f) const
   {
@@ -236,6 +238,13 @@ struct Problem
       {
         (*grad)[this->pinned[d]] = 0.0;
       }
+      for (size_t i = 0; i < this->frozen.size(); ++i)
+      {
+        if (this->frozen[i])
+        {
+          (*grad)[i] = 0.0;
+        }
+      }
     }
     return std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
   }
@@ -267,6 +276,137 @@ struct Problem
     return minimum;
   }
 };
+
+// The part of `problem` around its bad elements: the vertices of tets with det J <= max(target,
+// 0) and of boundary faces with a non-positive in-plane det, grown by `rings` tet rings, keep
+// their free variables (chart plane variables stay fixed: moving one would change tets far
+// away); only the tets, faces and penalties touching them are kept. Empty when nothing is bad.
+Problem LocalProblem(const Problem& problem, const VecX& x, const std::vector<char>& planeVariable, double target, int rings)
+{
+  Problem local;
+  const int np = problem.numberOfPoints;
+  std::vector<char> inRegion(np, 0);
+  std::vector<int> frontier;
+  auto mark = [&](int v) {
+    if (!inRegion[v])
+    {
+      inRegion[v] = 1;
+      frontier.push_back(v);
+    }
+  };
+  const double threshold = std::max(target, 0.0);
+  for (int t = 0; t < problem.numberOfTets; ++t)
+  {
+    if (problem.Jacobian(x, t).determinant() <= threshold)
+    {
+      for (int v : problem.tets[t])
+      {
+        mark(v);
+      }
+    }
+  }
+  for (int f = 0; f < static_cast<int>(problem.faces.size()); ++f)
+  {
+    if (problem.FaceJacobian(x, f).determinant() <= 0.0)
+    {
+      for (int v : problem.faces[f])
+      {
+        mark(v);
+      }
+    }
+  }
+  if (frontier.empty())
+  {
+    return local;
+  }
+  std::vector<int> offsets(np + 1, 0);
+  for (const Tet& tet : problem.tets)
+  {
+    for (int v : tet)
+    {
+      ++offsets[v + 1];
+    }
+  }
+  for (int v = 0; v < np; ++v)
+  {
+    offsets[v + 1] += offsets[v];
+  }
+  std::vector<int> incident(offsets[np]);
+  {
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (int t = 0; t < problem.numberOfTets; ++t)
+    {
+      for (int v : problem.tets[t])
+      {
+        incident[fill[v]++] = t;
+      }
+    }
+  }
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    std::vector<int> current;
+    current.swap(frontier);
+    for (int v : current)
+    {
+      for (int i = offsets[v]; i < offsets[v + 1]; ++i)
+      {
+        for (int w : problem.tets[incident[i]])
+        {
+          mark(w);
+        }
+      }
+    }
+  }
+  local.numberOfPoints = np;
+  local.index = problem.index;
+  local.offset = problem.offset;
+  local.count = problem.count;
+  local.pinned = problem.pinned;
+  local.threads = problem.threads;
+  const size_t nx = planeVariable.size();
+  local.frozen.assign(nx, 1);
+  for (int v = 0; v < np; ++v)
+  {
+    if (inRegion[v])
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        const int xi = problem.index[v][d];
+        local.frozen[xi] = planeVariable[xi];
+      }
+    }
+  }
+  for (int t = 0; t < problem.numberOfTets; ++t)
+  {
+    const Tet& tet = problem.tets[t];
+    if (inRegion[tet[0]] || inRegion[tet[1]] || inRegion[tet[2]] || inRegion[tet[3]])
+    {
+      local.tets.push_back(tet);
+      local.gradients.push_back(problem.gradients[t]);
+      local.weights.push_back(problem.weights[t]);
+    }
+  }
+  local.numberOfTets = static_cast<int>(local.tets.size());
+  for (size_t f = 0; f < problem.faces.size(); ++f)
+  {
+    const std::array<int, 3>& tri = problem.faces[f];
+    if (inRegion[tri[0]] || inRegion[tri[1]] || inRegion[tri[2]])
+    {
+      local.faces.push_back(tri);
+      local.faceAxes.push_back(problem.faceAxes[f]);
+      local.faceInverse.push_back(problem.faceInverse[f]);
+      local.faceWeights.push_back(problem.faceWeights[f]);
+    }
+  }
+  for (const Problem::LinearPenalty& penalty : problem.penalties)
+  {
+    if (!local.frozen[penalty.variable[0]] || !local.frozen[penalty.variable[1]] || !local.frozen[penalty.variable[2]])
+    {
+      local.penalties.push_back(penalty);
+    }
+  }
+  return local;
+}
 
 // L-BFGS on a fixed eps with Armijo backtracking; returns the iterations used. Stops when the
 // energy decreased by less than 1e-5 (relative) over the last 10 iterations, or, with
@@ -938,6 +1078,17 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     offset += count;
   }
   const int nx = problem.offset[2] + problem.count[2];
+  std::vector<char> planeVariable(nx, 0);
+  for (int v = 0; v < nsv; ++v)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      if (setOf[d][v] >= 0)
+      {
+        planeVariable[problem.index[v][d]] = 1;
+      }
+    }
+  }
 
   // Reference geometry.
   problem.gradients.resize(problem.numberOfTets);
@@ -1322,16 +1473,17 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     // With a free boundary a large eps makes shrinking everything towards a point cheap (chi
     // stays ~eps/2 while tr(J^T J) -> 0), so eps is capped well below the reference det of 1.
     const double maxEps = 0.1;
-    double eps = std::min(maxEps, std::sqrt(1e-10 + 0.04 * std::pow(std::min(minDet, 0.0), 2)));
     std::vector<VecX> scratch;
-    for (int outer = 0; outer < this->maxUntangleIterations && !aborted; ++outer)
+    auto refine = [&](const Problem& active, int maxOuter, double progressBegin, double progressEnd) {
+    double eps = std::min(maxEps, std::sqrt(1e-10 + 0.04 * std::pow(std::min(minDet, 0.0), 2)));
+    for (int outer = 0; outer < maxOuter && !aborted; ++outer)
     {
-      const double before = problem.Energy(x, eps, theta, nullptr, scratch);
-      result.lbfgsIterations += MinimizeLbfgs(problem, x, eps, theta, this->maxLbfgsIterations, eps > 1e-10, [&]() { return !aborted; });
-      const double after = problem.Energy(x, eps, theta, nullptr, scratch);
-      minDet = problem.MinDeterminant(x, &inverted);
-      result.untangleIterations = outer + 1;
-      report(0.3 + 0.7 * (outer + 1) / this->maxUntangleIterations);
+      const double before = active.Energy(x, eps, theta, nullptr, scratch);
+      result.lbfgsIterations += MinimizeLbfgs(active, x, eps, theta, this->maxLbfgsIterations, eps > 1e-10, [&]() { return !aborted; });
+      const double after = active.Energy(x, eps, theta, nullptr, scratch);
+      minDet = active.MinDeterminant(x, &inverted);
+      ++result.untangleIterations;
+      report(progressBegin + (progressEnd - progressBegin) * (outer + 1) / maxOuter);
       const double sigma = std::max(1.0 - after / before, 0.1);
       const double mu = (1.0 - sigma) * Chi(minDet, eps);
       const bool stalled = std::abs(before - after) <= 1e-4 * std::abs(after);
@@ -1340,6 +1492,22 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
         break;
       }
       eps = minDet < mu ? std::min(maxEps, 2.0 * std::sqrt(mu * (mu - minDet))) : 1e-10;
+    }
+    };
+    // First locally: only the vertices within a few tet rings of the bad tets and faces move,
+    // chart planes fixed, and only the tets touching them are evaluated. On large meshes where
+    // ARAP leaves a handful of flat tets this costs a fraction of the global refinement; when it
+    // does not untangle everything, the global refinement continues from its result.
+    const Problem local = LocalProblem(problem, x, planeVariable, this->minDeterminantTarget, 3);
+    if (local.numberOfTets > 0 && local.numberOfTets * 4 < problem.numberOfTets)
+    {
+      refine(local, std::min(10, this->maxUntangleIterations), 0.3, 0.5);
+      minDet = problem.MinDeterminant(x, &inverted);
+      result.localRefinementTets = local.numberOfTets;
+    }
+    if (!aborted && (inverted > 0 || minDet < this->minDeterminantTarget))
+    {
+      refine(problem, this->maxUntangleIterations, 0.5, 1.0);
     }
   }
   result.untangleSeconds = now() - result.setupSeconds - result.arapSeconds;

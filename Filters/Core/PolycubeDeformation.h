@@ -17,7 +17,9 @@
 //     Protais, Ray, Sokolov 2021) minimising sum_t w_t ((1-theta) tr(J^T J)/chi(det J)^(2/3)
 //     + theta (det J^2 + 1)/chi(det J)), chi(D) = (D + sqrt(eps^2 + D^2))/2, by L-BFGS with a
 //     decreasing eps (capped at 0.1: with a free boundary a large eps makes collapsing the
-//     whole map cheap), until every det J > 0 and the energy stalls.
+//     whole map cheap), until every det J > 0 and the energy stalls. It runs first on the
+//     vertices within 3 tet rings of the bad tets (chart planes fixed, only nearby tets
+//     evaluated) and, when that leaves something inverted, on the whole mesh.
 // Labelings that cannot be realised are rejected up front where a cheap check suffices (missing
 // label, opposite labels across an edge, a chart not bordering both other axes, a triangle whose
 // vertices all lie on one plane of another axis); otherwise the solver gives up after its
@@ -84,7 +86,9 @@ struct PolycubeMapResult
   /// non-monotone along their axis and that were then straightened (arc-length positions).
   int straightenedEdges = 0;
   int arapIterations = 0;
-  int untangleIterations = 0;  ///< outer (eps) iterations of the refinement
+  int untangleIterations = 0;  ///< outer (eps) iterations of the refinement (local + global)
+  /// Tets of the local refinement around the bad elements (0 when it did not run).
+  int localRefinementTets = 0;
   int lbfgsIterations = 0;     ///< total L-BFGS iterations of the refinement
   double seconds = 0.0;          ///< total wall-clock time of Map
   double setupSeconds = 0.0;     ///< checks, splits, variables, Laplacian factorisation
