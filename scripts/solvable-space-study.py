@@ -10,7 +10,8 @@ and their T2/T4 corners (loops output) and opposite-label edges are counted here
     /usr/bin/python3 scripts/solvable-space-study.py [--build DIR] [--models a,b] [--output DIR]
         [--update-doc Documentation/results.md] [--from-json OUTPUT/solvable_space.json]
 
-Writes OUTPUT/solvable_space.json and .md; with --update-doc, replaces the section between
+Writes OUTPUT/solvable_space.json, .md and .png (Ev and hex quality per model and mode); with
+--update-doc, also the plot as images/results/solvable_space.png next to that file, and replaces the section between
 <!-- solvable-space-study:begin --> and <!-- solvable-space-study:end --> of that file.
 """
 import argparse
@@ -153,6 +154,59 @@ def table(entries, info):
     return "\n".join(lines) + "\n"
 
 
+def plot(entries, path):
+    """Two panels per model: the theorem's validity energy Ev of the graph cut and of each mode's
+    result (0 = valid; the traditional criterion's own score beside it), and min / mean scaled
+    Jacobian of the hex mesh where the mode meshed. Returns False without matplotlib."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return False
+    names = [e["model"] for e in entries]
+    keys = (("graph_cut", "graph cut", "0.6"), ("enhanced", "optimised, enhanced", "C0"),
+            ("traditional", "optimised, traditional", "C1"))
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
+    width = 0.26
+    for j, (key, title, color) in enumerate(keys):
+        xs = [i + (j - 1) * width for i in range(len(names))]
+        ev = [(e.get(key) or {}).get("ValidityEnergy") for e in entries]
+        top.bar(xs, [v if v is not None else 0 for v in ev], width, color=color, label=title)
+        for x, v in zip(xs, ev):
+            if v == 0:
+                top.text(x, 0.3, "valid", ha="center", va="bottom", rotation=90, fontsize=7)
+        if key != "graph_cut":
+            for x, e in zip(xs, entries):
+                r = e.get(key) or {}
+                if "min_sj" in r:
+                    bottom.plot([x, x], [r["min_sj"], r["mean_sj"]], color=color, linewidth=3)
+                    bottom.plot([x], [r["mean_sj"]], "o", color=color)
+                else:
+                    bottom.text(x, 0.05, "not meshed", ha="center", va="bottom", rotation=90, fontsize=7, color=color)
+    top.set_ylabel("Ev by the theorem (0 = valid)")
+    top.legend(fontsize=8)
+    top.set_title("Traditional criterion against the validity theorem")
+    bottom.axhline(0.0, color="black", linewidth=0.5)
+    bottom.set_ylabel("scaled Jacobian (min to mean)")
+    bottom.set_xticks(range(len(names)))
+    bottom.set_xticklabels(names)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return True
+
+
+def write_plots(entries, output, update_doc):
+    paths = [os.path.join(output, "solvable_space.png")]
+    if update_doc:
+        paths.append(os.path.join(os.path.dirname(os.path.abspath(update_doc)), "images", "results", "solvable_space.png"))
+    for path in paths:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        if plot(entries, path):
+            print("plot: " + path)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", default=bench.default_build())
@@ -170,6 +224,7 @@ def main():
         print(text)
         if args.update_doc:
             bench.replace_section(args.update_doc, "solvable-space-study", text)
+        write_plots(earlier["models"], args.output, args.update_doc)
         return
     polycube = os.path.join(args.build, "bin", "polycube")
     if not os.access(polycube, os.X_OK):
@@ -191,6 +246,7 @@ def main():
     if args.update_doc:
         bench.replace_section(args.update_doc, "solvable-space-study", text)
         print("updated " + args.update_doc)
+    write_plots(entries, args.output, args.update_doc)
 
 
 if __name__ == "__main__":
