@@ -2,7 +2,9 @@
 
 Each stage runs as its own `polycube` process under /usr/bin/time, so a stage's figures include
 process start-up and reading/writing its files (a `polycube run` keeps everything in memory;
-its in-process seconds are in its report). Median of N runs per model and stage.
+its in-process seconds are in its report). Median of N runs per model and stage. The hex
+extraction also runs a second time on the same map at 12,000 target hexes (stage extract_fine),
+so every model is measured at two scales.
 
     /usr/bin/python3 scripts/bench-pipeline.py [--build DIR] [--runs N] [--models a,b]
         [--output DIR] [--plots DIR] [--update-doc Documentation/results.md] [--from-json JSON]
@@ -109,6 +111,8 @@ def stage_commands(polycube, model, work, extra=None):
         ("classify", [polycube, "validate", p("optimized.vtp"), "--json"], (0, 3)),
         ("deform", [polycube, "deform", p("optimized.vtp"), "-o", p("tets.vtu")], (0,)),
         ("extract", [polycube, "extract", p("tets.vtu"), "-o", p("hexes.vtu")], (0,)),
+        # The same map at a second, finer scale (issue 6: each model at two scales).
+        ("extract_fine", [polycube, "extract", p("tets.vtu"), "-o", p("hexes_fine.vtu"), "--hexes", str(FINE_HEXES)], (0,)),
     ]
     return commands
 
@@ -127,6 +131,12 @@ def run_stages(polycube, model, work, extra=None, timeout=None, log=print):
         counted = re.search(r"labeled (\d+) triangles", out) if stage == "label" else None
         if counted:
             entry["triangles"] = int(counted.group(1))
+        quality = re.search(r"extracted (\d+) hexes: scaled Jacobian min (\S+) mean (\S+), (\d+) inverted, "
+                            r"Hausdorff (\S+)% of the diagonal", out) if stage.startswith("extract") else None
+        if quality:
+            entry.update({"hexes": int(quality.group(1)), "min_sj": float(quality.group(2)),
+                          "mean_sj": float(quality.group(3)), "inverted_hexes": int(quality.group(4)),
+                          "hausdorff_percent": float(quality.group(5))})
         results.append(entry)
         log("    %-8s %s %7.2f s %7.1f MiB%s" % (stage, "ok  " if ok else "FAIL", wall, rss,
                                                  "" if ok else "  " + entry["message"]))
@@ -203,6 +213,30 @@ def replace_section(path, key, text):
         doc = doc.rstrip("\n") + "\n\n" + block + "\n"
     with open(path, "w") as f:
         f.write(doc)
+
+
+FINE_HEXES = 12000
+
+
+def scales_table(report):
+    """Per model: the extraction at the default (3000) and the fine target hex count, as own
+    processes on the same map (median seconds and peak RSS; quality of the first run)."""
+    lines = ["| model | target hexes | hexes | min / mean SJ | inverted | Hausdorff / diag | extract wall, own process (s) | extract peak RSS (MiB) | whole pipeline to this scale (s) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for m in report["models"]:
+        by_stage = {r["stage"]: r for r in m["median"]}
+        before = sum(by_stage[s]["median_seconds"] for s in ("remesh", "label", "optimize", "classify", "deform") if s in by_stage)
+        for stage, target in (("extract", 3000), ("extract_fine", FINE_HEXES)):
+            r = by_stage.get(stage)
+            first = next((e for run in m["runs"] for e in run if e["stage"] == stage and "hexes" in e), None)
+            if r is None or first is None:
+                continue
+            lines.append("| %s | %d | %d | %.3f / %.3f | %d | %.2f %% | %.2f | %.0f | %.2f |" % (
+                m["model"], target, first["hexes"], first["min_sj"], first["mean_sj"], first["inverted_hexes"],
+                first["hausdorff_percent"], r["median_seconds"], r["median_peak_rss_mib"], before + r["median_seconds"]))
+    lines += ["", "Each stage as its own `polycube` process (includes reading and writing its files); the last column"
+              " adds the medians of the stages before extraction, also as own processes."]
+    return "\n".join(lines) + "\n"
 
 
 def summary_table(report):
@@ -302,10 +336,13 @@ def main():
     args = parser.parse_args()
     if args.from_json:
         with open(args.from_json) as f:
-            text = summary_table(json.load(f))
+            earlier = json.load(f)
+        text, scales = summary_table(earlier), scales_table(earlier)
         print(text)
+        print(scales)
         if args.update_doc:
             replace_section(args.update_doc, "pipeline-bench", text)
+            replace_section(args.update_doc, "pipeline-bench-scales", scales)
         return
     polycube = os.path.join(args.build, "bin", "polycube")
     if not os.access(polycube, os.X_OK):
@@ -386,12 +423,15 @@ def main():
             r["model"], r["ok_runs"], r["runs"], r["seconds"], r["peak_rss_mib"],
             "failed stage " + r["failed_stage"] if r["failed_stage"] else ""))
     text = summary_table(report)
+    scales = scales_table(report)
     with open(os.path.join(args.output, "pipeline_bench.md"), "w") as f:
-        f.write(text)
+        f.write(text + "\n" + scales)
     print()
     print(text)
+    print(scales)
     if args.update_doc:
         replace_section(args.update_doc, "pipeline-bench", text)
+        replace_section(args.update_doc, "pipeline-bench-scales", scales)
     print("\nwrote %s, pipeline_bench.json%s" % (csv_path, ", plots in " + plots if drawn else " (no matplotlib: no plots)"))
 
 
