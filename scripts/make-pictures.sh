@@ -12,12 +12,23 @@ if [ -z "$plugin" ]; then
   plugin="$(find "$build" -path "$build/install" -prune -o -name PolycubePlugin.so -print | head -n 1)"
 fi
 package="$(dirname "$(find "$build" -path "$build/install" -prune -o -path '*/polycube/__init__.py' -print | head -n 1)")"
-runner=()
-if [ -z "${DISPLAY:-}" ]; then
-  runner=(xvfb-run -a -s "-screen 0 1280x1024x24")
-fi
 export PYTHONPATH="$(dirname "$package")${PYTHONPATH:+:$PYTHONPATH}"
-"${runner[@]}" pvpython "$here/scripts/pictures.py" --plugin "$plugin" --data "$here/Data" \
-  --images "$here/Documentation/images" "$@"
-"${runner[@]}" pvpython "$here/scripts/pictures.py" --plugin "$plugin" --data "$here/Data" \
-  --state "$here/Documentation/polycube_pipeline.pvsm"
+export POLYCUBE_HERE="$here" POLYCUBE_PLUGIN="$plugin"
+# Each pvpython run is tried up to 3 times: on this kind of VM about 1 in 5 pvpython launches
+# fails to open the virtual display inside VTK ("bad X server connection"; a plain XOpenDisplay
+# from Python never does), and the pictures are idempotent.
+render='for attempt in 1 2 3; do
+    pvpython "$POLYCUBE_HERE/scripts/pictures.py" --plugin "$POLYCUBE_PLUGIN" --data "$POLYCUBE_HERE/Data" \
+      --images "$POLYCUBE_HERE/Documentation/images" "$@" && break
+    [ $attempt -lt 3 ] || exit 1
+  done
+  for attempt in 1 2 3; do
+    pvpython "$POLYCUBE_HERE/scripts/pictures.py" --plugin "$POLYCUBE_PLUGIN" --data "$POLYCUBE_HERE/Data" \
+      --state "$POLYCUBE_HERE/Documentation/polycube_pipeline.pvsm" && break
+    [ $attempt -lt 3 ] || exit 1
+  done'
+if [ -n "${DISPLAY:-}" ]; then
+  bash -c "$render" render "$@"
+else
+  xvfb-run -a -s "-screen 0 1280x1024x24" bash -c "$render" render "$@"
+fi

@@ -4,7 +4,9 @@
         [--model fandisk.obj] [--stages labels,corners]
     pvpython scripts/pictures.py --plugin PolycubePlugin.so --data Data --state Documentation/polycube_pipeline.pvsm
 
-Run through scripts/make-pictures.sh (xvfb-run, paths of the build). One picture per stage,
+Stages: labels, corners, loops (graph-cut labeling), polycube (deformation output 1, optimised
+labels) and hexes (hex mesh by scaled Jacobian); the last two run the whole pipeline with
+defaults. Run through scripts/make-pictures.sh (xvfb-run, paths of the build). One picture per stage,
 <model>_<stage>.png. To add a stage: write a function stage_<name>(pipeline, view) that shows
 what the picture needs (creating its filter with pipeline.filter(...)), and add it to STAGES.
 """
@@ -38,6 +40,12 @@ class Pipeline:
                 proxy = PolycubeInitialLabeling(Input=self.filter("reader"))  # noqa: F821 -- plugin
             elif name == "classifier":
                 proxy = PolycubeCornerClassifier(Input=self.filter("labeling"))  # noqa: F821
+            elif name == "optimizer":
+                proxy = PolycubeLabelOptimizer(Input=self.filter("labeling"))  # noqa: F821
+            elif name == "deformation":
+                proxy = PolycubeDeformation(Input=self.filter("optimizer"))  # noqa: F821
+            elif name == "hexes":
+                proxy = PolycubeHexExtraction(Input=OutputPort(self.filter("deformation"), 0))  # noqa: F821
             else:
                 raise KeyError("unknown filter " + name)
             proxy.UpdatePipeline()
@@ -94,7 +102,29 @@ def stage_loops(pipeline, view):
     legend(loops, view, "LoopResidual", "LoopResidual")
 
 
-STAGES = [("labels", stage_labels), ("corners", stage_corners), ("loops", stage_loops)]
+def stage_polycube(pipeline, view):
+    """The polycube: the deformation's second output (the boundary at its polycube coordinates),
+    coloured by the optimised labels."""
+    surface = Show(OutputPort(pipeline.filter("deformation"), 1), view)
+    surface.SetRepresentationType("Surface With Edges")
+    surface.EdgeColor = [0.25, 0.25, 0.25]
+    ColorBy(surface, ("CELLS", "PolycubeLabel"))
+    apply_label_colors(GetColorTransferFunction("PolycubeLabel"))
+    legend(surface, view, "PolycubeLabel", "PolycubeLabel")
+
+
+def stage_hexes(pipeline, view):
+    """The hex mesh (default settings) coloured by Verdict's scaled Jacobian, 0 to 1."""
+    hexes = Show(pipeline.filter("hexes"), view)
+    hexes.SetRepresentationType("Surface With Edges")
+    ColorBy(hexes, ("CELLS", "ScaledJacobian"))
+    lut = GetColorTransferFunction("ScaledJacobian")
+    lut.RescaleTransferFunction(0.0, 1.0)
+    legend(hexes, view, "ScaledJacobian", "ScaledJacobian")
+
+
+STAGES = [("labels", stage_labels), ("corners", stage_corners), ("loops", stage_loops),
+          ("polycube", stage_polycube), ("hexes", stage_hexes)]
 
 
 def new_view(size):

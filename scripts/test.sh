@@ -13,13 +13,14 @@ if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
   runner=(xvfb-run -a -s "-screen 0 1280x1024x24")
 fi
 # Two phases: everything that does not render, then the ParaView tests that draw on the virtual
-# display (labels python, integration). Those take turns on the display, and each may run a
-# second time when the first try fails: the X connection of Xvfb was seen to drop now and then
-# under load ("bad X server connection"), an infrastructure fault, not a product one. A real
-# failure fails twice.
+# display (labels python, integration). Those take turns on the display, and each may run up to
+# three times: on this kind of VM about 1 in 5 pvpython/paraview launches fails to open the
+# virtual display inside VTK ("bad X server connection", measured 2026-12-13: 7/10 sphere
+# renders on one Xvfb, 8/10 with a fresh Xvfb each; a plain XOpenDisplay from Python succeeded
+# 20/20), an infrastructure fault, not a product one. A real failure fails three times.
 "${runner[@]}" ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200 -LE "python|integration"
 "${runner[@]}" ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200 -L "python|integration" \
-  --repeat until-pass:2
+  --repeat until-pass:3
 if [ "${POLYCUBE_SKIP_SANITIZERS:-0}" != 1 ]; then
   bash "$here/scripts/sanitize.sh"
 fi
