@@ -17,16 +17,10 @@ export POLYCUBE_HERE="$here" POLYCUBE_PLUGIN="$plugin"
 # Each pvpython run is tried up to 3 times: on this kind of VM about 1 in 5 pvpython launches
 # fails to open the virtual display inside VTK ("bad X server connection"; a plain XOpenDisplay
 # from Python never does), and the pictures are idempotent.
-render='for attempt in 1 2 3; do
-    pvpython "$POLYCUBE_HERE/scripts/pictures.py" --plugin "$POLYCUBE_PLUGIN" --data "$POLYCUBE_HERE/Data" \
-      --images "$POLYCUBE_HERE/Documentation/images" "$@" && break
-    [ $attempt -lt 3 ] || exit 1
-  done
-  for attempt in 1 2 3; do
-    pvpython "$POLYCUBE_HERE/scripts/pictures.py" --plugin "$POLYCUBE_PLUGIN" --data "$POLYCUBE_HERE/Data" \
-      --state "$POLYCUBE_HERE/Documentation/polycube_pipeline.pvsm" && break
-    [ $attempt -lt 3 ] || exit 1
-  done'
+render='tries() { for attempt in 1 2 3; do "$@" && return 0; done; return 1; }
+  pictures() { pvpython "$POLYCUBE_HERE/scripts/pictures.py" --plugin "$POLYCUBE_PLUGIN" --data "$POLYCUBE_HERE/Data" "$@"; }
+  tries pictures --images "$POLYCUBE_HERE/Documentation/images" "$@" &&
+  tries pictures --state "$POLYCUBE_HERE/Documentation/polycube_pipeline.pvsm"'
 if [ -n "${DISPLAY:-}" ]; then
   bash -c "$render" render "$@"
 else

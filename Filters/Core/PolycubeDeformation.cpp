@@ -1654,6 +1654,7 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     }
     // Name the likely cause when the labeling has it: a polycube edge that turns back.
     RealisabilityChecker checker;
+    checker.SetReportTurningBoundaries(true);
     const RealisabilityReport& realisability = checker.Evaluate(surface, labels, charts);
     for (int i = 0; i < realisability.turningBoundaries && i < 4; ++i)
     {

@@ -202,15 +202,12 @@ const RealisabilityReport& RealisabilityChecker::Run(
     }
   }
 
-  // Polycube edges that turn back along their axis.
-  if (this->scaleMesh != &mesh || this->scalePoints != nv)
+  if (!this->reportTurningBoundaries)
   {
-    this->scaleMesh = &mesh;
-    this->scalePoints = nv;
-    this->meanEdgeLength = mesh.MeanEdgeLength();
-    this->diagonal = mesh.BoundingBoxDiagonal();
+    return r;
   }
-  const double allowedRetreat = std::max(2.0 * this->meanEdgeLength, 0.005 * this->diagonal);
+  // Polycube edges that turn back along their axis.
+  const double allowedRetreat = std::max(2.0 * mesh.MeanEdgeLength(), 0.005 * mesh.BoundingBoxDiagonal());
   for (const ChartBoundaryChain& chain : TraceChartBoundaryChains(mesh, r.charts))
   {
     if (chain.axis < 0)

@@ -15,8 +15,9 @@
 //    retreats along that axis (a hairpin, typically beside a corner) by more than
 //    max(2 mean edge lengths, 0.5 % of the bounding-box diagonal) the map has to fold or crush
 //    the charts beside it. (Small retreats, a fraction of an edge on organic models, are what
-//    the map straightens itself.) These are reported for diagnosis (the deformation names them
-//    when it fails) but are not part of Total(): the I-GA's mutations could not remove the one
+//    the map straightens itself.) These are looked for only with SetReportTurningBoundaries
+//    (off by default: the I-GA evaluates thousands of labelings and does not use them) and are
+//    reported for diagnosis (the deformation names them when it fails), not part of Total(): the I-GA's mutations could not remove the one
 //    on fandisk (a fillet beside a small chart) and lost validity on rocker-arm when they had to.
 //    fandisk's optimised labeling has one (retreat 4.7 mean edges), rocker-arm's one (4.6), spot
 //    and mambo_B0 none (largest 0.6 mean edges).
@@ -45,7 +46,8 @@ struct RealisabilityReport
   int flattenedTriangles = 0;
   /// Triangles whose label is outside 0..5 (or missing from a too-short label vector).
   int invalidLabels = 0;
-  /// Polycube edges (chart-boundary chains) that turn back along their axis (see above).
+  /// Polycube edges (chart-boundary chains) that turn back along their axis (see above; only
+  /// with RealisabilityChecker::SetReportTurningBoundaries).
   int turningBoundaries = 0;
 
   /// Where: mesh edge ids, chart ids (in `charts`), triangle ids; all in increasing order.
@@ -86,6 +88,11 @@ public:
   /// The report of the last Evaluate() call.
   const RealisabilityReport& GetReport() const { return this->report; }
 
+  /// Also trace the chart-boundary chains and report those that turn back (turningBoundaries
+  /// and its lists; default off, they then stay 0 and empty).
+  void SetReportTurningBoundaries(bool on) { this->reportTurningBoundaries = on; }
+  bool GetReportTurningBoundaries() const { return this->reportTurningBoundaries; }
+
 private:
   const RealisabilityReport& Run(const TriangleMesh& mesh, const std::vector<int>& labels, const ChartSet* charts);
   int Find(int c);
@@ -97,10 +104,7 @@ private:
   std::vector<int> chartParent;
   std::array<std::vector<int>, 3> vertexChart;
   std::vector<unsigned char> chartAxes;
-  // Mean edge length and bounding-box diagonal of the last mesh (by its address and size).
-  const TriangleMesh* scaleMesh = nullptr;
-  int scalePoints = -1;
-  double meanEdgeLength = 0.0, diagonal = 0.0;
+  bool reportTurningBoundaries = false;
 };
 
 } // namespace polycube

@@ -48,6 +48,19 @@ std::vector<int> OptimizedLabels(const TriangleMesh& mesh, bool requireRealisabl
   return result.labels;
 }
 
+// The model with its optimised labeling, degenerate triangles repaired, tetrahedralised as the
+// filter does (EdgeLengthFactor 2.5): what PolycubeDeformation::Map is given.
+void PrepareMap(const std::string& name, TriangleMesh& mesh, std::vector<int>& labels, TetMesh& tets)
+{
+  mesh = ReadModel(name);
+  labels = OptimizedLabels(mesh);
+  ASSERT_GE(PolycubeDeformation::RelabelDegenerateTriangles(mesh, labels), 0);
+  ASSERT_GE(PolycubeDeformation::RefineDegenerateTriangles(mesh, labels), 0);
+  Tetrahedralizer tetrahedralizer;
+  tetrahedralizer.SetEdgeLengthFactor(2.5);
+  ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets)) << tetrahedralizer.GetMessage();
+}
+
 // Independent count of triangles whose three vertices are joined, through triangles of one
 // other axis, into one plane: a flood fill per axis over the triangles of that axis.
 int CountDegenerateTriangles(const TriangleMesh& mesh, const std::vector<int>& labels)
@@ -219,14 +232,10 @@ TEST(EndToEnd, SmoothingRepairsInvertedHex)
 // Whole pipeline on mambo_B0 (19,964 triangles): the issue-6 targets.
 TEST(EndToEnd, MamboHexMeshMeetsTargets)
 {
-  TriangleMesh mesh = ReadModel("mambo_B0.obj");
-  std::vector<int> labels = OptimizedLabels(mesh);
-  ASSERT_GE(PolycubeDeformation::RelabelDegenerateTriangles(mesh, labels), 0);
-  ASSERT_GE(PolycubeDeformation::RefineDegenerateTriangles(mesh, labels), 0);
-  Tetrahedralizer tetrahedralizer;
-  tetrahedralizer.SetEdgeLengthFactor(2.5);
+  TriangleMesh mesh;
+  std::vector<int> labels;
   TetMesh tets;
-  ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets)) << tetrahedralizer.GetMessage();
+  ASSERT_NO_FATAL_FAILURE(PrepareMap("mambo_B0.obj", mesh, labels, tets));
   PolycubeMapResult map;
   ASSERT_TRUE(PolycubeDeformation().Map(mesh, labels, tets, map)) << map.message;
   EXPECT_EQ(map.invertedTets, 0);
@@ -251,14 +260,10 @@ TEST(EndToEnd, MamboHexMeshMeetsTargets)
 // makes this map injective (without it 10 tets stay inverted).
 TEST(EndToEnd, RockerArmMapIsInjectiveAfterStraightening)
 {
-  TriangleMesh mesh = ReadModel("rocker-arm.obj");
-  std::vector<int> labels = OptimizedLabels(mesh);
-  ASSERT_GE(PolycubeDeformation::RelabelDegenerateTriangles(mesh, labels), 0);
-  ASSERT_GE(PolycubeDeformation::RefineDegenerateTriangles(mesh, labels), 0);
-  Tetrahedralizer tetrahedralizer;
-  tetrahedralizer.SetEdgeLengthFactor(2.5);
+  TriangleMesh mesh;
+  std::vector<int> labels;
   TetMesh tets;
-  ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets)) << tetrahedralizer.GetMessage();
+  ASSERT_NO_FATAL_FAILURE(PrepareMap("rocker-arm.obj", mesh, labels, tets));
   PolycubeMapResult map;
   EXPECT_TRUE(PolycubeDeformation().Map(mesh, labels, tets, map)) << map.message;
   EXPECT_EQ(map.invertedTets, 0);

@@ -282,6 +282,7 @@ TEST(ChartBoundaryChains, AreThePolycubeEdgesOfExactPolycubes)
     }
     EXPECT_NEAR(total, shape.truth.numberOfCreaseEdges, 1e-9);
     RealisabilityChecker checker;
+    checker.SetReportTurningBoundaries(true);
     EXPECT_EQ(checker.Evaluate(shape.mesh, shape.labels).turningBoundaries, 0);
   }
   EXPECT_GE(tested, 12);
@@ -302,6 +303,7 @@ TEST(RealisabilityChecker, FindsTheTurningBoundaryOfFandisk)
       LabelOptimizer(options).Run(mesh, InitialLabeling::Compute(mesh, LabelingOptions()).labels);
     ASSERT_TRUE(result.valid);
     RealisabilityChecker checker;
+    checker.SetReportTurningBoundaries(true);
     const RealisabilityReport& r = checker.Evaluate(mesh, result.labels);
     EXPECT_EQ(r.Total(), 0) << name;
     if (name == "fandisk.obj")
