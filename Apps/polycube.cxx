@@ -3,7 +3,7 @@
 //   polycube label INPUT -o OUTPUT.vtp [--method graphcut|closest] [--fidelity F] [--compactness C]
 //   polycube optimize LABELED -o OUT.vtp [--seed N] [--generations T] [--mode enhanced|traditional]
 //   polycube deform LABELED -o OUT.vtu [--edge-length-factor F] [--polycube SURFACE.vtp]
-//   polycube extract TETS.vtu -o HEX.vtu [--hexes N] [--scale S] [--padding] [--no-smoothing]
+//   polycube extract TETS.vtu -o HEX.vtu [--hexes N] [--scale S] [--padding auto|on|off] [--no-smoothing]
 //   polycube run INPUT -o OUTDIR [--remesh] [stage options]
 //   polycube validate LABELED.vtp [--json] [--general-valence] [--labels NAME]
 //   polycube remesh INPUT -o OUTPUT.vtp [--edge-length L] [--feature-angle DEG] [--iterations N]
@@ -62,7 +62,9 @@ const char* Usage =
   "  extract TETS.vtu -o HEX.vtu   hexahedral mesh from a polycube map (ScaledJacobian)\n"
   "      --hexes N                   approximate hex count (default 3000)\n"
   "      --scale S                   hexes per model unit (overrides --hexes)\n"
-  "      --padding / --no-smoothing  padding layer on / smoothing off\n"
+  "      --padding auto|on|off       padding layer; auto (default) keeps it when it is better\n"
+  "      --padding-thickness T       padding layer thickness in grid cells (default 0.3)\n"
+  "      --no-smoothing              smoothing off\n"
   "      --smoothing-iterations K    smoothing sweeps (default 10)\n"
   "      --optimization-iterations K worst-hex optimisation sweeps (default 30)\n"
   "  run INPUT -o OUTDIR           the whole pipeline: label, optimise, classify, deform, extract;\n"
@@ -329,8 +331,9 @@ int Remesh(int argc, char** argv)
 // Options shared by the stage commands and `run`.
 const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
-const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations" };
-const std::vector<std::string> ExtractFlags = { "--padding", "--no-smoothing" };
+const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
+  "--padding", "--padding-thickness" };
+const std::vector<std::string> ExtractFlags = { "--no-smoothing" };
 
 std::vector<std::string> Concat(std::initializer_list<std::vector<std::string>> lists)
 {
@@ -378,7 +381,17 @@ bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extrac
   bool ok = true;
   extraction->SetTargetHexCount(static_cast<int>(args.GetNumber("--hexes", 3000, ok)));
   extraction->SetScale(args.GetNumber("--scale", 0.0, ok));
-  extraction->SetPadding(args.Has("--padding"));
+  const std::string padding = args.Get("--padding", "auto");
+  if (padding == "auto" || padding == "on" || padding == "off")
+  {
+    extraction->SetPaddingMode(padding == "off" ? 0 : (padding == "on" ? 1 : 2));
+  }
+  else
+  {
+    std::cerr << "polycube: error: --padding must be auto, on or off, not '" << padding << "'\n";
+    ok = false;
+  }
+  extraction->SetPaddingThickness(args.GetNumber("--padding-thickness", 0.3, ok));
   extraction->SetSmoothing(!args.Has("--no-smoothing"));
   extraction->SetSmoothingIterations(static_cast<int>(args.GetNumber("--smoothing-iterations", 10, ok)));
   extraction->SetOptimizationIterations(static_cast<int>(args.GetNumber("--optimization-iterations", 30, ok)));
@@ -542,7 +555,8 @@ int Extract(int argc, char** argv)
   std::cout << "extracted " << FieldValue(hexes, "NumberOfHexes") << " hexes: scaled Jacobian min "
             << FieldValue(hexes, "MinScaledJacobian") << " mean " << FieldValue(hexes, "MeanScaledJacobian") << ", "
             << FieldValue(hexes, "InvertedHexes") << " inverted, Hausdorff "
-            << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal -> " << output << "\n";
+            << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal"
+            << (FieldValue(hexes, "Padded") > 0 ? ", padded" : "") << " -> " << output << "\n";
   return 0;
 }
 
@@ -695,11 +709,14 @@ int Run(int argc, char** argv)
   hexReport << ",\n  \"hexes\": {\"count\": " << JsonNumber(FieldValue(hexes, "NumberOfHexes")) << ", \"min_scaled_jacobian\": "
             << JsonNumber(FieldValue(hexes, "MinScaledJacobian")) << ", \"mean_scaled_jacobian\": " << JsonNumber(FieldValue(hexes, "MeanScaledJacobian"))
             << ", \"inverted\": " << JsonNumber(FieldValue(hexes, "InvertedHexes")) << ", \"relative_hausdorff\": "
-            << JsonNumber(FieldValue(hexes, "RelativeHausdorffDistance")) << ", \"scale\": " << JsonNumber(FieldValue(hexes, "HexScale")) << "}";
+            << JsonNumber(FieldValue(hexes, "RelativeHausdorffDistance")) << ", \"scale\": " << JsonNumber(FieldValue(hexes, "HexScale"))
+            << ", \"padded\": " << (FieldValue(hexes, "Padded") > 0 ? "true" : "false") << ", \"padding_hexes\": "
+            << JsonNumber(FieldValue(hexes, "PaddingHexes")) << "}";
   writeReport(labelingReport.str() + mapReport.str() + hexReport.str());
   std::cout << "hexes " << FieldValue(hexes, "NumberOfHexes") << ", scaled Jacobian min " << FieldValue(hexes, "MinScaledJacobian")
             << " mean " << FieldValue(hexes, "MeanScaledJacobian") << ", inverted " << FieldValue(hexes, "InvertedHexes")
-            << ", Hausdorff " << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal; total "
+            << ", Hausdorff " << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal"
+            << (FieldValue(hexes, "Padded") > 0 ? ", padded" : "") << "; total "
             << totalSeconds << " s; report " << path("report.json") << "\n";
   return 0;
 }

@@ -2,7 +2,7 @@
 
 #include "Charts.h"
 #include "HexExtraction.h"
-#include "HexPadding.h"
+#include "HexMeshBuilder.h"
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
 #include "PolycubeQuantization.h"
@@ -169,47 +169,30 @@ int vtkPolycubeHexExtraction::RequestData(
     }
     this->UpdateProgress(0.1);
 
-    polycube::HexExtraction extraction;
-    polycube::HexExtractionResult extracted;
-    if (!extraction.Extract(tets, polycubePoints, quantized, extracted))
+    polycube::HexMeshBuilder builder;
+    builder.SetPaddingMode(static_cast<polycube::PaddingMode>(this->PaddingMode));
+    builder.SetPaddingThickness(this->PaddingThickness);
+    builder.SetSmoothing(this->Smoothing && this->SmoothingIterations > 0);
+    builder.Smoother().SetIterations(this->SmoothingIterations);
+    builder.Smoother().SetOptimizationIterations(this->OptimizationIterations);
+    builder.Smoother().SetOptimizationThreshold(this->OptimizationThreshold);
+    polycube::HexMeshBuilderResult built;
+    if (!builder.Build(tets, polycubePoints, quantized, surface, labels, built))
     {
-      return fail("hex extraction failed: " + extracted.message);
+      return fail("hex extraction failed: " + built.message);
     }
     if (this->GetAbortExecute())
     {
       return fail("hex extraction aborted");
     }
-    this->UpdateProgress(0.4);
-    polycube::HexMesh& hexes = extracted.mesh;
-    if (this->Padding)
-    {
-      polycube::HexPadding padding;
-      padding.SetThickness(this->PaddingThickness);
-      if (!padding.Pad(hexes))
-      {
-        return fail("padding failed: the hex boundary is not a closed manifold");
-      }
-    }
-    this->UpdateProgress(0.5);
-    if (this->Smoothing && this->SmoothingIterations > 0)
-    {
-      polycube::HexSmoothing smoothing;
-      smoothing.SetIterations(this->SmoothingIterations);
-      smoothing.SetOptimizationIterations(this->OptimizationIterations);
-      smoothing.SetOptimizationThreshold(this->OptimizationThreshold);
-      smoothing.Smooth(hexes, surface, labels);
-    }
-    if (this->GetAbortExecute())
-    {
-      return fail("hex extraction aborted");
-    }
+    polycube::HexMesh& hexes = built.extraction.mesh;
     this->UpdateProgress(0.8);
 
     // Output: hexahedra in VTK node order.
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     points->SetNumberOfPoints(hexes.NumberOfPoints());
-    vtkNew<vtkIntArray> grid;
+    vtkNew<vtkDoubleArray> grid;
     grid->SetName("PolycubeGridCoordinates");
     grid->SetNumberOfComponents(3);
     grid->SetNumberOfTuples(hexes.NumberOfPoints());
@@ -219,7 +202,7 @@ int vtkPolycubeHexExtraction::RequestData(
       points->SetPoint(i, p.x(), p.y(), p.z());
       for (int d = 0; d < 3; ++d)
       {
-        grid->SetTypedComponent(i, d, static_cast<int>(std::lround(hexes.polycubePoints[i][d])));
+        grid->SetTypedComponent(i, d, hexes.polycubePoints[i][d]);
       }
     }
     vtkNew<vtkCellArray> cells;
@@ -280,6 +263,8 @@ int vtkPolycubeHexExtraction::RequestData(
       extents->InsertNextValue(e);
     }
     fields->AddArray(extents);
+    A::SetField(fields, "Padded", built.padded ? 1 : 0);
+    A::SetField(fields, "PaddingHexes", built.extraction.paddingHexes);
     this->UpdateProgress(1.0);
     return 1;
   }
@@ -296,7 +281,8 @@ void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "TargetHexSize: " << this->TargetHexSize << "\n";
   os << indent << "KeepExtents: " << (this->KeepExtents ? "On" : "Off") << "\n";
-  os << indent << "Padding: " << (this->Padding ? "On" : "Off") << "\n";
+  static const char* const paddingModes[] = { "Off", "On", "Automatic" };
+  os << indent << "PaddingMode: " << paddingModes[this->PaddingMode] << "\n";
   os << indent << "PaddingThickness: " << this->PaddingThickness << "\n";
   os << indent << "Smoothing: " << (this->Smoothing ? "On" : "Off") << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";

@@ -7,16 +7,18 @@
  * integer grid (distinct planes stay distinct and in order, every chart keeps a positive
  * extent), every grid cell inside the integer polycube becomes a hexahedron, and its corners are
  * mapped back to the model by point location in the polycube-domain tets and barycentric
- * interpolation. Shared corners are merged, so the mesh is conforming. Optional: a padding
- * (pillow) layer at the boundary and smoothing that keeps the boundary on the input surface and
- * never lowers the minimum quality.
+ * interpolation. Shared corners are merged, so the mesh is conforming. A padding (pillow) layer
+ * at the boundary (off, on, or kept when it is better: the default) and smoothing that keeps the
+ * boundary on the input surface and never lowers the minimum quality.
  *
  * Output (vtkUnstructuredGrid of VTK_HEXAHEDRON): cell array `ScaledJacobian` (VTK's
  * Verdict-based vtkMeshQuality; a value above 1, Verdict's 1e30 for a collapsed edge, counts as
- * invalid), point array `PolycubeGridCoordinates`; field data `NumberOfHexes`,
+ * invalid), point array `PolycubeGridCoordinates` (integer grid point; fractional for the inner
+ * vertices of the padding layer); field data `NumberOfHexes`,
  * `MinScaledJacobian`, `MeanScaledJacobian`, `MaxScaledJacobian`, `InvertedHexes` (scaled
  * Jacobian <= 0 or invalid), `HausdorffDistance`, `RelativeHausdorffDistance` (over the
- * bounding-box diagonal), `HexScale` (hexes per model unit), `GridExtents`.
+ * bounding-box diagonal), `HexScale` (hexes per model unit), `GridExtents`, `Padded` (1 when
+ * the mesh has the padding layer), `PaddingHexes`.
  */
 #ifndef vtkPolycubeHexExtraction_h
 #define vtkPolycubeHexExtraction_h
@@ -60,16 +62,23 @@ public:
   ///@}
 
   ///@{
-  /// Add a padding (pillow) layer of hexes at the boundary. Default off (on the shapes measured
-  /// it lowers the minimum scaled Jacobian; it helps where hexes have several faces on a feature).
-  vtkSetMacro(Padding, bool);
-  vtkGetMacro(Padding, bool);
-  vtkBooleanMacro(Padding, bool);
+  /// Padding (pillow) layer at the boundary, built in the polycube domain: 0 Off, 1 On,
+  /// 2 Automatic (default): build the mesh with and without the layer and keep the better one
+  /// (fewer inverted hexes, then the higher minimum scaled Jacobian). The layer helps where a
+  /// polycube edge lies on a smooth part of the surface (hexes with two faces there are flat) and
+  /// costs quality where polycube edges follow sharp features. Field data `Padded` says which
+  /// was kept.
+  vtkSetClampMacro(PaddingMode, int, 0, 2);
+  vtkGetMacro(PaddingMode, int);
+  void SetPaddingModeToOff() { this->SetPaddingMode(0); }
+  void SetPaddingModeToOn() { this->SetPaddingMode(1); }
+  void SetPaddingModeToAutomatic() { this->SetPaddingMode(2); }
   ///@}
 
   ///@{
-  /// Padding layer thickness as a fraction of the mean incident edge length. Default 0.3.
-  vtkSetClampMacro(PaddingThickness, double, 0.01, 0.9);
+  /// Padding layer thickness in grid cells (the boundary of the integer polycube is offset inward
+  /// by it). Default 0.3; above 1/3 the cell at a concave polycube corner flattens.
+  vtkSetClampMacro(PaddingThickness, double, 0.05, 0.45);
   vtkGetMacro(PaddingThickness, double);
   ///@}
 
@@ -111,7 +120,7 @@ protected:
   double Scale = 0.0;
   double TargetHexSize = 0.0;
   bool KeepExtents = false;
-  bool Padding = false;
+  int PaddingMode = 2;
   double PaddingThickness = 0.3;
   bool Smoothing = true;
   int SmoothingIterations = 10;

@@ -39,14 +39,18 @@
         <BooleanDomain name="bool"/>
         <Documentation>Keep each axis' extent at round(scale x length); fails, naming the charts and a finer scale, when a chart cannot be realised. Default off.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="0">
-        <BooleanDomain name="bool"/>
-        <Documentation>Add a padding (pillow) layer of hexes at the boundary. Default off.</Documentation>
+      <IntVectorProperty name="PaddingMode" command="SetPaddingMode" number_of_elements="1" default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off"/>
+          <Entry value="1" text="On"/>
+          <Entry value="2" text="Automatic"/>
+        </EnumerationDomain>
+        <Documentation>Padding (pillow) layer at the boundary, built in the polycube domain. Automatic (default): build the mesh with and without it and keep the better (fewer inverted hexes, then the higher minimum scaled Jacobian); field data Padded says which. The layer helps where a polycube edge lies on a smooth part of the surface.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="PaddingThickness" command="SetPaddingThickness" number_of_elements="1" default_values="0.3" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0.01" max="0.9"/>
-        <Documentation>Padding layer thickness as a fraction of the mean incident edge length. Default 0.3.</Documentation>
-        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Padding" value="1"/></Hints>
+        <DoubleRangeDomain name="range" min="0.05" max="0.45"/>
+        <Documentation>Padding layer thickness in grid cells. Default 0.3; above 1/3 the cell at a concave polycube corner flattens.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PaddingMode" value="0" inverse="1"/></Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="Smoothing" command="SetSmoothing" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

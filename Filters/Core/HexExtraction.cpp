@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <sstream>
 
 namespace polycube
@@ -63,6 +64,31 @@ bool HexExtraction::Extract(const TetMesh& mesh, const std::vector<Eigen::Vector
   std::array<double, 4> bary;
   const double tolerance = this->locateTolerance;
 
+  // The original position of the polycube point q (in the domain of the tets), or false.
+  auto mapBack = [&](const Eigen::Vector3d& q, Eigen::Vector3d& p) {
+    int t = locator.Locate(q, tolerance, bary);
+    if (t < 0)
+    {
+      t = locator.Locate(q, 1e-3, bary);
+      ++(t < 0 ? out.unlocatedCorners : out.relaxedCorners);
+    }
+    p.setZero();
+    if (t < 0)
+    {
+      return false;
+    }
+    double sum = 0.0;
+    for (double& b : bary)
+    {
+      b = std::clamp(b, 0.0, 1.0);
+      sum += b;
+    }
+    for (int k4 = 0; k4 < 4; ++k4)
+    {
+      p += (bary[k4] / sum) * mesh.points[mesh.tets[t][k4]];
+    }
+    return true;
+  };
   // Returns the vertex of grid point (i,j,k), creating it.
   auto corner = [&](int i, int j, int k) {
     int& v = vertexOfGrid[gridIndex(i, j, k)];
@@ -70,27 +96,8 @@ bool HexExtraction::Extract(const TetMesh& mesh, const std::vector<Eigen::Vector
     {
       return v;
     }
-    const Eigen::Vector3d q(atInteger[0][i], atInteger[1][j], atInteger[2][k]);
-    int t = locator.Locate(q, tolerance, bary);
-    if (t < 0)
-    {
-      t = locator.Locate(q, 1e-3, bary);
-      ++(t < 0 ? out.unlocatedCorners : out.relaxedCorners);
-    }
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    if (t >= 0)
-    {
-      double sum = 0.0;
-      for (double& b : bary)
-      {
-        b = std::clamp(b, 0.0, 1.0);
-        sum += b;
-      }
-      for (int k4 = 0; k4 < 4; ++k4)
-      {
-        p += (bary[k4] / sum) * mesh.points[mesh.tets[t][k4]];
-      }
-    }
+    Eigen::Vector3d p;
+    mapBack(Eigen::Vector3d(atInteger[0][i], atInteger[1][j], atInteger[2][k]), p);
     v = static_cast<int>(out.mesh.points.size());
     out.mesh.points.push_back(p);
     out.mesh.polycubePoints.emplace_back(low[0] + i, low[1] + j, low[2] + k);
@@ -122,6 +129,23 @@ bool HexExtraction::Extract(const TetMesh& mesh, const std::vector<Eigen::Vector
       }
     }
   }
+  if (this->paddingThickness > 0.0 && !out.mesh.hexes.empty())
+  {
+    std::string problem;
+    auto toPolycubeDomain = [&](const Eigen::Vector3d& g) {
+      Eigen::Vector3d q;
+      for (int d = 0; d < 3; ++d)
+      {
+        q[d] = quantized.FromInteger(d, g[d]);
+      }
+      return q;
+    };
+    if (!this->Pad(out, [&](const Eigen::Vector3d& g, Eigen::Vector3d& p) { return mapBack(toPolycubeDomain(g), p); },
+          problem))
+    {
+      return finish(false, "padding: " + problem);
+    }
+  }
   std::ostringstream summary;
   summary << out.mesh.NumberOfHexes() << " hexes, " << out.mesh.NumberOfPoints() << " vertices from " << out.gridCells
           << " grid cells";
@@ -139,6 +163,81 @@ bool HexExtraction::Extract(const TetMesh& mesh, const std::vector<Eigen::Vector
     return finish(false, "no grid cell lies inside the polycube");
   }
   return finish(true, summary.str());
+}
+
+bool HexExtraction::Pad(HexExtractionResult& out,
+  const std::function<bool(const Eigen::Vector3d&, Eigen::Vector3d&)>& mapBack, std::string& problem) const
+{
+  HexMesh& mesh = out.mesh;
+  const std::vector<Quad> quads = mesh.BoundaryQuads();
+  const int n = mesh.NumberOfPoints();
+  // Per boundary vertex: the outward axis directions of its quads (bit 2d for +d, 2d+1 for -d).
+  std::vector<int> directions(n, 0);
+  for (const Quad& q : quads)
+  {
+    const Eigen::Vector3d a =
+      (mesh.polycubePoints[q[2]] - mesh.polycubePoints[q[0]]).cross(mesh.polycubePoints[q[3]] - mesh.polycubePoints[q[1]]);
+    int axis = 0;
+    a.cwiseAbs().maxCoeff(&axis);
+    const int bit = 1 << (2 * axis + (a[axis] > 0 ? 0 : 1));
+    for (int v : q)
+    {
+      directions[v] |= bit;
+    }
+  }
+  std::vector<int> copy(n, -1);
+  int nonManifold = 0;
+  for (int v = 0; v < n; ++v)
+  {
+    if (directions[v] == 0)
+    {
+      continue;
+    }
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    for (int d = 0; d < 3; ++d)
+    {
+      const bool plus = directions[v] & (1 << (2 * d)), minus = directions[v] & (1 << (2 * d + 1));
+      if (plus && minus)
+      {
+        ++nonManifold;
+      }
+      offset[d] = plus ? 1.0 : (minus ? -1.0 : 0.0);
+    }
+    const Eigen::Vector3d inner = mesh.polycubePoints[v] - this->paddingThickness * offset;
+    Eigen::Vector3d p;
+    mapBack(inner, p);
+    copy[v] = static_cast<int>(mesh.points.size());
+    mesh.points.push_back(p);
+    mesh.polycubePoints.push_back(inner);
+  }
+  if (nonManifold > 0)
+  {
+    problem = std::to_string(nonManifold) + " boundary grid vertices where the quantised polycube is thinner than " +
+      "one cell (opposite faces meet); no padding layer is possible there: use a finer scale or no padding";
+    return false;
+  }
+  if (out.unlocatedCorners > 0)
+  {
+    problem = std::to_string(out.unlocatedCorners) + " padding vertices lie outside the polycube domain";
+    return false;
+  }
+  // The grid cells keep the inner copies; each boundary quad (outward) spans a hex to them.
+  for (Hex& h : mesh.hexes)
+  {
+    for (int& v : h)
+    {
+      if (copy[v] >= 0)
+      {
+        v = copy[v];
+      }
+    }
+  }
+  for (const Quad& q : quads)
+  {
+    mesh.hexes.push_back({ copy[q[0]], copy[q[1]], copy[q[2]], copy[q[3]], q[0], q[1], q[2], q[3] });
+  }
+  out.paddingHexes = static_cast<int>(quads.size());
+  return true;
 }
 
 } // namespace polycube

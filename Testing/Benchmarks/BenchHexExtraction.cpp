@@ -6,7 +6,6 @@
 
 #include "Charts.h"
 #include "HexExtraction.h"
-#include "HexPadding.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
@@ -52,7 +51,9 @@ int main()
     PolycubeQuantization quantization;
     quantization.SetTargetHexCount(target);
     QuantizedPolycube q;
-    HexExtractionResult hexes;
+    HexExtractionResult hexes, paddedHexes;
+    HexExtraction paddedExtraction;
+    paddedExtraction.SetPaddingThickness(0.3);
     HexMesh padded, smoothed;
     double tq = 0, te = 0, tp = 0, ts = 0;
     const double total = testing::MedianSeconds(3, [&]() {
@@ -61,8 +62,8 @@ int main()
       auto t1 = std::chrono::steady_clock::now();
       HexExtraction().Extract(map, q, hexes);
       auto t2 = std::chrono::steady_clock::now();
-      padded = hexes.mesh;
-      HexPadding().Pad(padded);
+      paddedExtraction.Extract(map, q, paddedHexes);
+      padded = paddedHexes.mesh;
       auto t3 = std::chrono::steady_clock::now();
       smoothed = padded;
       HexSmoothing().Smooth(smoothed, shape.mesh, shape.labels);

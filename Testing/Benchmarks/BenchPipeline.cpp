@@ -1,10 +1,9 @@
 // Whole pipeline per real model at the default settings: graph cut -> LabelOptimizer ->
 // Tetrahedralizer -> PolycubeDeformation::Map -> PolycubeQuantization -> HexExtraction ->
-// HexSmoothing (with and without HexPadding) -> scaled Jacobian and Hausdorff distance.
+// HexSmoothing (without and with the padding layer) -> scaled Jacobian and Hausdorff distance.
 // Prints sizes, quality and wall-clock seconds per stage on 2 threads.
 // Usage: BenchPipeline [targetHexCount [edgeLengthFactor [model ...]]]
 #include "HexExtraction.h"
-#include "HexPadding.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
@@ -128,11 +127,19 @@ int main(int argc, char** argv)
     polycube::HexSmoothing().Smooth(smoothed, mesh, labels);
     PrintHexes("smoothed", smoothed, mesh, Since(start));
 
-    polycube::HexMesh padded = extracted.mesh;
     start = std::chrono::steady_clock::now();
-    polycube::HexPadding().Pad(padded);
-    polycube::HexSmoothing().Smooth(padded, mesh, labels);
-    PrintHexes("padded+smooth", padded, mesh, Since(start));
+    polycube::HexExtraction paddedExtraction;
+    paddedExtraction.SetPaddingThickness(0.3);
+    polycube::HexExtractionResult padded;
+    if (paddedExtraction.Extract(map, quantized, padded))
+    {
+      polycube::HexSmoothing().Smooth(padded.mesh, mesh, labels);
+      PrintHexes("padded+smooth", padded.mesh, mesh, Since(start));
+    }
+    else
+    {
+      std::printf("  padding failed: %s\n", padded.message.c_str());
+    }
     std::printf("  total %.2f s\n", Since(total));
     std::fflush(stdout);
   }

@@ -1,8 +1,9 @@
 // End-to-end tests on the real models: graph cut -> LabelOptimizer -> degenerate-triangle
 // repair -> Tetrahedralizer -> PolycubeDeformation::Map -> PolycubeQuantization ->
-// HexExtraction -> HexSmoothing -> scaled Jacobian and Hausdorff distance; plus the repair of
+// HexMeshBuilder (extraction, padding, smoothing) -> scaled Jacobian and Hausdorff distance; plus the repair of
 // degenerate triangles and the worst-hex optimisation on their own.
 #include "HexExtraction.h"
+#include "HexMeshBuilder.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
@@ -20,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -243,15 +245,53 @@ TEST(EndToEnd, MamboHexMeshMeetsTargets)
   PolycubeQuantization quantization;
   quantization.SetTargetHexCount(2000);
   ASSERT_TRUE(quantization.Quantize(mesh, map, quantized)) << quantized.message;
-  HexExtractionResult hexes;
-  ASSERT_TRUE(HexExtraction().Extract(map, quantized, hexes)) << hexes.message;
-  EXPECT_GT(hexes.mesh.NumberOfHexes(), 1000);
-  HexSmoothing().Smooth(hexes.mesh, mesh, labels);
-  const HexQualityStatistics q = ComputeHexQuality(hexes.mesh);
+  HexMeshBuilderResult built;
+  ASSERT_TRUE(HexMeshBuilder().Build(map.mesh, map.points, quantized, mesh, labels, built)) << built.message;
+  const HexMesh& hexes = built.extraction.mesh;
+  EXPECT_GT(hexes.NumberOfHexes(), 1000);
+  const HexQualityStatistics q = ComputeHexQuality(hexes);
   EXPECT_EQ(q.inverted, 0);
   EXPECT_GT(q.minimum, 0.5);
   EXPECT_GE(q.mean, 0.85);
-  const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(hexes.mesh, mesh);
+  const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(hexes, mesh);
+  EXPECT_LT(d.relativeHausdorff, 0.01);
+  // The polycube edges follow mambo's sharp edges: the padding layer would only cost quality
+  // (measured: minimum 0.04 with it), so the automatic mode leaves it out.
+  EXPECT_FALSE(built.padded);
+  EXPECT_TRUE(built.paddedBuilt);
+  EXPECT_LT(built.paddedQuality.minimum, built.unpaddedQuality.minimum);
+}
+
+// fandisk (12,946 triangles) at the default scale: the polycube edge along the fillet below the
+// fin lies on a smooth part of the surface, where a hex with two faces on it is flat. The
+// padding layer gives those hexes one face each, and the automatic mode keeps it. The map itself
+// has inverted tets here (the turning boundary of open problem 1, issue 5); the targets of
+// issue 6 still hold.
+TEST(EndToEnd, FandiskHexMeshMeetsTargetsWithPadding)
+{
+  TriangleMesh mesh;
+  std::vector<int> labels;
+  TetMesh tets;
+  ASSERT_NO_FATAL_FAILURE(PrepareMap("fandisk.obj", mesh, labels, tets));
+  PolycubeMapResult map;
+  PolycubeDeformation().Map(mesh, labels, tets, map);
+  ASSERT_FALSE(map.points.empty()) << map.message;
+  QuantizedPolycube quantized;
+  PolycubeQuantization quantization;
+  quantization.SetTargetHexCount(3000);
+  ASSERT_TRUE(quantization.Quantize(mesh, map, quantized)) << quantized.message;
+  HexMeshBuilderResult built;
+  ASSERT_TRUE(HexMeshBuilder().Build(map.mesh, map.points, quantized, mesh, labels, built)) << built.message;
+  const HexMesh& hexes = built.extraction.mesh;
+  const HexQualityStatistics q = ComputeHexQuality(hexes);
+  const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(hexes, mesh);
+  std::cout << "  fandisk: " << hexes.NumberOfHexes() << " hexes, SJ min " << q.minimum << " mean " << q.mean
+            << ", Hausdorff " << d.relativeHausdorff << "; without padding: " << built.unpaddedQuality.inverted
+            << " inverted, min " << built.unpaddedQuality.minimum << std::endl;
+  EXPECT_TRUE(built.padded);
+  EXPECT_EQ(q.inverted, 0);
+  EXPECT_GT(q.minimum, 0.0);
+  EXPECT_GE(q.mean, 0.85);
   EXPECT_LT(d.relativeHausdorff, 0.01);
 }
 

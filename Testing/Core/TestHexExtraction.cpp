@@ -4,8 +4,8 @@
 
 #include "Charts.h"
 #include "HexExtraction.h"
+#include "HexMeshBuilder.h"
 #include "HexMesh.h"
-#include "HexPadding.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
@@ -359,7 +359,6 @@ TEST(HexPipeline, DisplacedLShape)
 
   // Post-processing: smoothing alone, padding alone, padding then smoothing.
   HexSmoothing smoothing;
-  HexPadding padding;
   auto report = [&](const char* what, const HexMesh& mesh) {
     const HexQualityStatistics s = ComputeHexQuality(mesh);
     const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(mesh, shape.mesh);
@@ -377,11 +376,13 @@ TEST(HexPipeline, DisplacedLShape)
   EXPECT_GE(a.minimum, stats.minimum);
   EXPECT_EQ(smoothed.minimumBefore, stats.minimum);
   EXPECT_GT(smoothed.acceptedMoves, 0);
-  HexMesh padded = hexes.mesh;
-  HexPaddingResult padInfo;
-  ASSERT_TRUE(padding.Pad(padded, &padInfo));
+  HexExtraction paddedExtraction;
+  paddedExtraction.SetPaddingThickness(0.3);
+  HexExtractionResult paddedHexes;
+  ASSERT_TRUE(paddedExtraction.Extract(map, q, paddedHexes)) << paddedHexes.message;
+  HexMesh& padded = paddedHexes.mesh;
   const HexQualityStatistics b = report("padded", padded);
-  EXPECT_EQ(padded.NumberOfHexes(), hexes.mesh.NumberOfHexes() + padInfo.addedHexes);
+  EXPECT_EQ(padded.NumberOfHexes(), hexes.mesh.NumberOfHexes() + paddedHexes.paddingHexes);
   smoothing.Smooth(padded, shape.mesh, shape.labels, &smoothed);
   const HexQualityStatistics c = report("padded + smoothed", padded);
   EXPECT_GE(c.minimum, b.minimum);
@@ -413,16 +414,86 @@ TEST(HexPostProcessing, ExactShapesStayPerfect)
   for (int v : truth.cornerVertices) cornerDegrees += truth.cornerConnectivity[v];
   const int passing = (2 * truth.numberOfCreaseEdges - cornerDegrees) / 2;
   EXPECT_EQ(smoothed.creaseVertices, truth.numberOfCreaseEdges * (2 - 1) + passing);
-  // Padding adds one hex per boundary quad; the surface stays where it was.
-  HexPadding padding;
-  HexPaddingResult padded;
-  ASSERT_TRUE(padding.Pad(mesh, &padded));
-  EXPECT_EQ(padded.addedHexes, boundaryQuads);
+}
+
+// Padding in the polycube domain of an exact L (identity map, scale 2): one hex per boundary
+// quad, the surface unchanged, every inner vertex at its grid point offset inward by the
+// thickness along each outward normal of its quads, and no hex with more than one boundary face.
+TEST(HexPostProcessing, PaddingLayerOfAnExactShape)
+{
+  IdentityRun run;
+  RunIdentity(polycube::testing::shapes::LShape(), 2.0, run);
+  const int boundaryQuads = CheckConforming(run.hexes.mesh);
+  HexExtraction extraction;
+  extraction.SetPaddingThickness(0.3);
+  HexExtractionResult padded;
+  ASSERT_TRUE(extraction.Extract(run.tets, run.tets.points, run.quantized, padded)) << padded.message;
+  const HexMesh& mesh = padded.mesh;
+  EXPECT_EQ(padded.paddingHexes, boundaryQuads);
   EXPECT_EQ(mesh.NumberOfHexes(), run.hexes.mesh.NumberOfHexes() + boundaryQuads);
   EXPECT_EQ(CheckConforming(mesh), boundaryQuads);
+  EXPECT_LT(ComputeHexSurfaceDistance(mesh, run.shape.mesh, 2).hausdorff, 1e-9);
+  // Boundary faces per hex.
+  std::vector<int> owner;
+  const std::vector<Quad> quads = mesh.BoundaryQuads(&owner);
+  std::vector<int> faces(mesh.NumberOfHexes(), 0);
+  for (int h : owner) ++faces[h];
+  EXPECT_EQ(*std::max_element(faces.begin(), faces.end()), 1);
+  // The identity map: positions are the polycube points (grid units of 1/2), and the inner
+  // vertices sit 0.3 grid cells inside every face they belong to.
+  int inner = 0;
+  for (int v = run.hexes.mesh.NumberOfPoints(); v < mesh.NumberOfPoints(); ++v, ++inner)
+  {
+    const Eigen::Vector3d g = mesh.polycubePoints[v];
+    EXPECT_LT((mesh.points[v] - 0.5 * g).norm(), 1e-9);
+    for (int d = 0; d < 3; ++d)
+    {
+      const double fraction = std::abs(g[d] - std::round(g[d]));
+      EXPECT_TRUE(fraction < 1e-12 || std::abs(fraction - 0.3) < 1e-12) << v;
+    }
+  }
+  EXPECT_GT(inner, 0);
+  // The layer's prisms at edges and corners: no hex inverted, the worst at a convex corner
+  // (1/sqrt(3) at its outer corner) or at the concave edge.
   const HexQualityStatistics stats = ComputeHexQuality(mesh);
   EXPECT_EQ(stats.inverted, 0);
-  EXPECT_LT(ComputeHexSurfaceDistance(mesh, run.shape.mesh, 2).hausdorff, 1e-9);
-  std::cout << "  padded L at scale 2: SJ min " << stats.minimum << " mean " << stats.mean << ", reduced pushes "
-            << padded.reducedPushes << std::endl;
+  EXPECT_GT(stats.minimum, 0.3);
+  std::cout << "  padded L at scale 2: " << mesh.NumberOfHexes() << " hexes, SJ min " << stats.minimum << " mean "
+            << stats.mean << std::endl;
+}
+
+// Automatic padding keeps the better mesh: on an exact L (perfect cubes) that is the unpadded
+// one; On and Off force the choice.
+TEST(HexMeshBuilder, AutomaticPaddingKeepsTheBetterMesh)
+{
+  IdentityRun run;
+  RunIdentity(polycube::testing::shapes::LShape(), 2.0, run);
+  HexMeshBuilder builder;
+  HexMeshBuilderResult automatic, on, off;
+  ASSERT_TRUE(builder.Build(run.tets, run.tets.points, run.quantized, run.shape.mesh, run.shape.labels, automatic))
+    << automatic.message;
+  EXPECT_TRUE(automatic.unpaddedBuilt && automatic.paddedBuilt);
+  EXPECT_FALSE(automatic.padded);
+  EXPECT_NEAR(automatic.unpaddedQuality.minimum, 1.0, 1e-9);
+  EXPECT_LT(automatic.paddedQuality.minimum, 0.9);
+  EXPECT_EQ(automatic.extraction.mesh.NumberOfHexes(), run.hexes.mesh.NumberOfHexes());
+  builder.SetPaddingMode(PaddingMode::On);
+  ASSERT_TRUE(builder.Build(run.tets, run.tets.points, run.quantized, run.shape.mesh, run.shape.labels, on));
+  EXPECT_TRUE(on.padded);
+  EXPECT_FALSE(on.unpaddedBuilt);
+  EXPECT_EQ(on.extraction.mesh.NumberOfHexes(), run.hexes.mesh.NumberOfHexes() + on.extraction.paddingHexes);
+  builder.SetPaddingMode(PaddingMode::Off);
+  ASSERT_TRUE(builder.Build(run.tets, run.tets.points, run.quantized, run.shape.mesh, run.shape.labels, off));
+  EXPECT_FALSE(off.padded);
+  EXPECT_FALSE(off.paddedBuilt);
+  // Fewer inverted hexes win over a higher minimum.
+  HexQualityStatistics a, b;
+  a.inverted = 0;
+  a.minimum = 0.01;
+  b.inverted = 1;
+  b.minimum = -0.001;
+  EXPECT_TRUE(HexMeshBuilder::IsBetter(a, b));
+  b.inverted = 0;
+  b.minimum = 0.5;
+  EXPECT_FALSE(HexMeshBuilder::IsBetter(a, b));
 }

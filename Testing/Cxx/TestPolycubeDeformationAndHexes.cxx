@@ -72,6 +72,19 @@ TEST(vtkPolycubeHexExtraction, ExactLShapeGivesPerfectCubes)
   }
   EXPECT_EQ(Field(mesh, "InvertedHexes"), 0);
   EXPECT_LT(Field(mesh, "RelativeHausdorffDistance"), 1e-9);
+  // Automatic padding (the default) left out the layer: the cubes are perfect without it.
+  EXPECT_EQ(hexes->GetPaddingMode(), 2);
+  EXPECT_EQ(Field(mesh, "Padded"), 0);
+  EXPECT_EQ(Field(mesh, "PaddingHexes"), 0);
+  // Forced on: one hex per boundary quad of the 24 cubes (3 voxels' boundary: 14 unit squares
+  // of 4 quads), the surface unchanged.
+  hexes->SetPaddingModeToOn();
+  hexes->Update();
+  EXPECT_EQ(Field(mesh, "Padded"), 1);
+  EXPECT_EQ(Field(mesh, "NumberOfHexes"), 24 + 14 * 4);
+  EXPECT_EQ(Field(mesh, "PaddingHexes"), 14 * 4);
+  EXPECT_EQ(Field(mesh, "InvertedHexes"), 0);
+  EXPECT_LT(Field(mesh, "RelativeHausdorffDistance"), 1e-9);
 }
 
 TEST(vtkPolycubeHexExtraction, DisplacedStaircaseHasNoInvertedHex)

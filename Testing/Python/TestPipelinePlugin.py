@@ -40,8 +40,10 @@ polycube_surface = servermanager.Fetch(deformation, idx=1)
 check(polycube_surface.GetNumberOfCells() == optimized.GetNumberOfCells(), "polycube surface has every triangle")
 
 hexes = PolycubeHexExtraction(Input=OutputPort(deformation, 0), TargetHexCount=1500)
+check(hexes.PaddingMode == 2, "hex extraction default padding mode Automatic")
 hexes.UpdatePipeline()
 mesh = servermanager.Fetch(hexes)
+check(field(mesh, "Padded") in (0, 1), "field Padded present")
 check(mesh.GetNumberOfCells() > 500, "%d hexes" % mesh.GetNumberOfCells())
 check(mesh.GetCellData().GetArray("ScaledJacobian") is not None, "ScaledJacobian cell array")
 check(field(mesh, "InvertedHexes") == 0 and field(mesh, "MinScaledJacobian") > 0,

@@ -1,0 +1,76 @@
+// HexMeshBuilder: the hex stage after quantisation: extraction, optional padding, smoothing.
+//
+// Padding (HexExtraction::SetPaddingThickness) is what turns a hex with two faces on a polycube
+// edge that lies on a smooth part of the surface (flat there, scaled Jacobian ~0) into two hexes
+// with one face each; on models whose polycube edges follow sharp features it only costs quality
+// (mambo_B0: minimum 0.84 without, 0.04 with). Automatic mode therefore builds both meshes and
+// keeps the better: fewer inverted hexes first, then the higher minimum scaled Jacobian.
+#pragma once
+
+#include "HexExtraction.h"
+#include "HexQuality.h"
+#include "HexSmoothing.h"
+#include "TriangleMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+
+enum class PaddingMode
+{
+  Off = 0,
+  On = 1,
+  Automatic = 2,
+};
+
+struct HexMeshBuilderResult
+{
+  bool ok = false;
+  std::string message;
+  /// The chosen mesh and its extraction record (counts, located corners).
+  HexExtractionResult extraction;
+  /// Whether the chosen mesh has the padding layer.
+  bool padded = false;
+  /// Quality of the candidates built (both in automatic mode; `unpaddedBuilt`/`paddedBuilt` say
+  /// which exist). A padded candidate that failed (non-manifold grid boundary) is not built.
+  HexQualityStatistics unpaddedQuality, paddedQuality;
+  bool unpaddedBuilt = false, paddedBuilt = false;
+  double seconds = 0.0;
+};
+
+class HexMeshBuilder
+{
+public:
+  /// Off, On or Automatic (default Automatic).
+  void SetPaddingMode(PaddingMode mode) { this->paddingMode = mode; }
+  PaddingMode GetPaddingMode() const { return this->paddingMode; }
+  /// Padding thickness in grid cells (default 0.3; keep it below 1/3, where the cell at a concave
+  /// polycube corner flattens).
+  void SetPaddingThickness(double thickness) { this->paddingThickness = thickness; }
+  double GetPaddingThickness() const { return this->paddingThickness; }
+  /// Smoothing after extraction (default on) and its settings.
+  void SetSmoothing(bool on) { this->smoothing = on; }
+  bool GetSmoothing() const { return this->smoothing; }
+  HexSmoothing& Smoother() { return this->smoother; }
+  const HexSmoothing& Smoother() const { return this->smoother; }
+
+  /// Builds the hex mesh from the tets (original positions), their polycube positions and the
+  /// quantisation; `surface` and `labels` (one per triangle) are the input surface, the smoothing
+  /// keeps the boundary on it. Returns out.ok.
+  bool Build(const TetMesh& tets, const std::vector<Eigen::Vector3d>& polycubePoints,
+    const QuantizedPolycube& quantized, const TriangleMesh& surface, const std::vector<int>& labels,
+    HexMeshBuilderResult& out) const;
+
+  /// Whether quality a is better than b: fewer inverted hexes, then a higher minimum.
+  static bool IsBetter(const HexQualityStatistics& a, const HexQualityStatistics& b);
+
+private:
+  PaddingMode paddingMode = PaddingMode::Automatic;
+  double paddingThickness = 0.3;
+  bool smoothing = true;
+  HexSmoothing smoother;
+};
+
+} // namespace polycube
