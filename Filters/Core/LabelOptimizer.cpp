@@ -1,5 +1,7 @@
 #include "LabelOptimizer.h"
 
+#include "TurningBoundaryRepair.h"
+
 #include "Charts.h"
 #include "Labels.h"
 #include "LocalGraphCut.h"
@@ -1212,6 +1214,30 @@ LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::
   result.fitness = chosen->fitness;
   result.valid = chosen->fitness.valid;
   result.evaluations = evaluations;
+  if (this->options.repairTurningBoundaries && this->options.requireRealisable && result.valid)
+  {
+    TurningBoundaryRepair repair;
+    repair.SetEnhancedValidity(this->options.validityMode == ValidityMode::Enhanced);
+    TurningBoundaryRepairResult repaired;
+    std::vector<int> labels = result.labels;
+    repair.Repair(mesh, labels, &repaired);
+    result.turningBoundariesBefore = repaired.turningBefore;
+    result.turningBoundariesAfter = repaired.turningAfter;
+    if (repaired.repairs > 0)
+    {
+      const Fitness fitness = this->Evaluate(mesh, labels);
+      if (fitness.valid)
+      {
+        result.labels = std::move(labels);
+        result.fitness = fitness;
+        result.repairedTriangles = repaired.changedTriangles;
+      }
+      else
+      {
+        result.turningBoundariesAfter = repaired.turningBefore;
+      }
+    }
+  }
   for (int t = 0; t < nt; ++t)
   {
     result.changedTriangles += result.labels[t] != start[t];

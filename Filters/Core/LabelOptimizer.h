@@ -105,6 +105,9 @@ public:
     /// triangles relabeled to the plane they lie on. Off: the theorem alone decides (its expanded
     /// solvable space allows opposite labels side by side, which the map cannot realise yet).
     bool requireRealisable = true;
+    /// With requireRealisable: afterwards, relabel next to polycube edges that turn back along
+    /// their axis (TurningBoundaryRepair), keeping the labeling valid and realisable.
+    bool repairTurningBoundaries = true;
   };
 
   /// The terms of one labeling's fitness.
@@ -160,6 +163,9 @@ public:
     double seconds = 0.0;
     /// The progress callback asked to stop.
     bool aborted = false;
+    /// TurningBoundaryRepair: turning polycube edges before / after, triangles it relabeled.
+    int turningBoundariesBefore = 0, turningBoundariesAfter = 0;
+    int repairedTriangles = 0;
   };
 
   /// Called after every generation with the fraction of maximumGenerations done; return false

@@ -42,6 +42,8 @@ const RealisabilityReport& RealisabilityChecker::Run(
   r.turningCharts.clear();
   r.turningVertexIds.clear();
   r.turningRetreat.clear();
+  r.maximumRetreat = 0.0;
+  r.retreatSum = 0.0;
   r.oppositeEdgeIds.clear();
   r.chartsMissingAxisIds.clear();
   r.flattenedTriangleIds.clear();
@@ -229,6 +231,8 @@ const RealisabilityReport& RealisabilityChecker::Run(
         where = v;
       }
     }
+    r.maximumRetreat = std::max(r.maximumRetreat, retreat);
+    r.retreatSum += retreat;
     if (retreat > allowedRetreat)
     {
       ++r.turningBoundaries;

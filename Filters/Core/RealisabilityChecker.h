@@ -61,6 +61,11 @@ struct RealisabilityReport
   std::vector<std::array<int, 2>> turningCharts;
   std::vector<int> turningVertexIds;
   std::vector<double> turningRetreat;
+  /// Over every polycube edge, turning or not: the largest retreat and the sum of the retreats
+  /// (model units; with SetReportTurningBoundaries). How far a labeling is from edges that run
+  /// one way, below the reporting threshold too.
+  double maximumRetreat = 0.0;
+  double retreatSum = 0.0;
   /// The charts of the labeling.
   ChartSet charts;
 

@@ -10,8 +10,10 @@
 #include "PolycubeDeformation.h"
 #include "PolycubeGenerator.h"
 #include "RealisabilityChecker.h"
+#include "TurningBoundaryRepair.h"
 #include "TestMeshIO.h"
 #include "Tetrahedralizer.h"
+#include "ValidityChecker.h"
 
 #include <gtest/gtest.h>
 
@@ -288,9 +290,11 @@ TEST(ChartBoundaryChains, AreThePolycubeEdgesOfExactPolycubes)
   EXPECT_GE(tested, 12);
 }
 
-// fandisk's optimised labeling keeps one polycube edge that turns back beside a small -X chart
-// (the hairpin that makes its map fold; see RealisabilityChecker.h); mambo_B0's has none.
-TEST(RealisabilityChecker, FindsTheTurningBoundaryOfFandisk)
+// The I-GA alone leaves fandisk one polycube edge that turns back beside a small -X chart (the
+// hairpin that made its map fold: 20 inverted tets); mambo_B0's has none. TurningBoundaryRepair
+// (on by default in the optimiser) grows the -X chart along the hairpin: no edge turns back any
+// more, the labeling stays valid and realisable, and fewer than 200 triangles change.
+TEST(RealisabilityChecker, FindsAndRepairsTheTurningBoundaryOfFandisk)
 {
   for (const std::string name : { "fandisk.obj", "mambo_B0.obj" })
   {
@@ -299,23 +303,53 @@ TEST(RealisabilityChecker, FindsTheTurningBoundaryOfFandisk)
     ASSERT_TRUE(MeshValidator().CheckAndOrient(mesh).IsValid());
     LabelOptimizer::Options options;
     options.numberOfThreads = 2;
-    const LabelOptimizer::Result result =
-      LabelOptimizer(options).Run(mesh, InitialLabeling::Compute(mesh, LabelingOptions()).labels);
+    options.repairTurningBoundaries = false;
+    const std::vector<int> start = InitialLabeling::Compute(mesh, LabelingOptions()).labels;
+    const LabelOptimizer::Result result = LabelOptimizer(options).Run(mesh, start);
     ASSERT_TRUE(result.valid);
     RealisabilityChecker checker;
     checker.SetReportTurningBoundaries(true);
     const RealisabilityReport& r = checker.Evaluate(mesh, result.labels);
     EXPECT_EQ(r.Total(), 0) << name;
+    EXPECT_LE(r.maximumRetreat, r.retreatSum);
     if (name == "fandisk.obj")
     {
       ASSERT_EQ(r.turningBoundaries, 1);
       EXPECT_NEAR(r.turningRetreat[0], 0.51, 0.05);
+      EXPECT_NEAR(r.maximumRetreat, r.turningRetreat[0], 1e-12);
       const Vec3& p = mesh.Point(r.turningVertexIds[0]);
       EXPECT_LT((p - Vec3(1.5, 15.9, -0.8)).norm(), 0.5);
     }
     else
     {
       EXPECT_EQ(r.turningBoundaries, 0);
+    }
+    // The repair, on its own and inside the optimiser (same labeling: the run is deterministic).
+    std::vector<int> labels = result.labels;
+    TurningBoundaryRepairResult repaired;
+    const int repairs = TurningBoundaryRepair().Repair(mesh, labels, &repaired);
+    options.repairTurningBoundaries = true;
+    const LabelOptimizer::Result withRepair = LabelOptimizer(options).Run(mesh, start);
+    EXPECT_TRUE(withRepair.valid);
+    EXPECT_EQ(withRepair.labels, labels);
+    EXPECT_EQ(withRepair.turningBoundariesAfter, repaired.turningAfter);
+    EXPECT_EQ(withRepair.repairedTriangles, repaired.changedTriangles);
+    const RealisabilityReport& after = checker.Evaluate(mesh, labels);
+    EXPECT_EQ(after.Total(), 0) << name;
+    EXPECT_EQ(after.turningBoundaries, 0) << name;
+    EXPECT_TRUE(ValidityChecker().Evaluate(mesh, labels).enhancedValid) << name;
+    if (name == "fandisk.obj")
+    {
+      EXPECT_EQ(repairs, 1);
+      EXPECT_EQ(repaired.turningBefore, 1);
+      EXPECT_GT(repaired.changedTriangles, 0);
+      EXPECT_LT(repaired.changedTriangles, 200);
+      EXPECT_LE(after.maximumRetreat, mesh.MeanEdgeLength());
+    }
+    else
+    {
+      EXPECT_EQ(repairs, 0);
+      EXPECT_EQ(labels, result.labels);
     }
   }
 }
