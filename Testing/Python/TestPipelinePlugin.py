@@ -40,7 +40,7 @@ polycube_surface = servermanager.Fetch(deformation, idx=1)
 check(polycube_surface.GetNumberOfCells() == optimized.GetNumberOfCells(), "polycube surface has every triangle")
 
 hexes = PolycubeHexExtraction(Input=OutputPort(deformation, 0), TargetHexCount=1500)
-check(hexes.PaddingMode == 2, "hex extraction default padding mode Automatic")
+check(hexes.PaddingMode == "Automatic", "hex extraction default padding mode Automatic")
 hexes.UpdatePipeline()
 mesh = servermanager.Fetch(hexes)
 check(field(mesh, "Padded") in (0, 1), "field Padded present")
