@@ -81,6 +81,7 @@ int vtkPolycubeLabelOptimizer::RequestData(
     options.seed = static_cast<std::uint64_t>(static_cast<unsigned int>(this->Seed));
     options.numberOfThreads = this->NumberOfThreads;
     options.generalValence = this->GeneralValence;
+    options.repairTurningBoundaries = this->RepairTurningBoundaries;
     polycube::LabelOptimizer optimizer(options);
     optimizer.SetProgressCallback([this](double progress) {
       this->UpdateProgress(progress);
@@ -110,6 +111,8 @@ int vtkPolycubeLabelOptimizer::RequestData(
     A::SetField(fields, "OptimizerGenerations", result.generations);
     A::SetField(fields, "OptimizerEvaluations", static_cast<double>(result.evaluations));
     A::SetField(fields, "OptimizerChangedTriangles", result.changedTriangles);
+    A::SetField(fields, "OptimizerTurningBoundaries", result.turningBoundariesAfter);
+    A::SetField(fields, "OptimizerRepairedTriangles", result.repairedTriangles);
     A::SetField(fields, "OptimizerSeconds", result.seconds);
     A::SetField(fields, "OptimizerValid", static_cast<int>(result.valid));
 
@@ -171,5 +174,6 @@ void vtkPolycubeLabelOptimizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "GeneralValence: " << (this->GeneralValence ? "On" : "Off") << "\n";
+  os << indent << "RepairTurningBoundaries: " << (this->RepairTurningBoundaries ? "On" : "Off") << "\n";
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
 }

@@ -13,7 +13,7 @@
  * data (`ChartId`, `CornerType`, ..., `EnhancedValid`, `ValidityEnergy`, ...), plus field data
  * `OptimizerFitness`, `OptimizerDistortion`, `OptimizerFidelity`, `OptimizerCompactness`,
  * `OptimizerGenerations`, `OptimizerEvaluations`, `OptimizerChangedTriangles`,
- * `OptimizerSeconds`, `OptimizerValid`. Output 1 (vtkTable): one row per generation with columns
+ * `OptimizerSeconds`, `OptimizerValid`, `OptimizerTurningBoundaries`, `OptimizerRepairedTriangles`. Output 1 (vtkTable): one row per generation with columns
  * Generation, BestFitness, ValidityEnergy, Distortion, Fidelity, Compactness, Charts, Seconds.
  */
 #ifndef vtkPolycubeLabelOptimizer_h
@@ -110,6 +110,16 @@ public:
   ///@}
 
   ///@{
+  /// After the I-GA, relabel next to polycube edges that turn back along their axis (a hairpin
+  /// beside a corner, which any map must fold: fandisk), keeping the labeling valid and
+  /// realisable. Default on. Field data `OptimizerTurningBoundaries` (left) and
+  /// `OptimizerRepairedTriangles`.
+  vtkSetMacro(RepairTurningBoundaries, bool);
+  vtkGetMacro(RepairTurningBoundaries, bool);
+  vtkBooleanMacro(RepairTurningBoundaries, bool);
+  ///@}
+
+  ///@{
   /// Name of the cell array holding the start labels. Default "PolycubeLabel".
   vtkSetStdStringFromCharMacro(LabelArrayName);
   vtkGetCharFromStdStringMacro(LabelArrayName);
@@ -141,6 +151,7 @@ protected:
   int Seed = 1;
   int NumberOfThreads = 0;
   bool GeneralValence = false;
+  bool RepairTurningBoundaries = true;
   std::string LabelArrayName = "PolycubeLabel";
 
 private:

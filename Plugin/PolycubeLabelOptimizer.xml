@@ -90,6 +90,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Use the general-valence form of the theorem. Default off.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RepairTurningBoundaries" command="SetRepairTurningBoundaries" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>After the I-GA, relabel next to polycube edges that turn back along their axis (a hairpin beside a corner, which any map must fold), keeping the labeling valid and realisable. Default on.</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="LabelArrayName" command="SetLabelArrayName" number_of_elements="1" default_values="PolycubeLabel" panel_visibility="advanced">
         <Documentation>Cell array holding the start labels (default PolycubeLabel).</Documentation>
       </StringVectorProperty>
