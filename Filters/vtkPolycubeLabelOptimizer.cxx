@@ -82,6 +82,7 @@ int vtkPolycubeLabelOptimizer::RequestData(
     options.numberOfThreads = this->NumberOfThreads;
     options.generalValence = this->GeneralValence;
     options.repairTurningBoundaries = this->RepairTurningBoundaries;
+    options.repairFacingAway = this->RepairFacingAway;
     polycube::LabelOptimizer optimizer(options);
     optimizer.SetProgressCallback([this](double progress) {
       this->UpdateProgress(progress);
@@ -113,6 +114,7 @@ int vtkPolycubeLabelOptimizer::RequestData(
     A::SetField(fields, "OptimizerChangedTriangles", result.changedTriangles);
     A::SetField(fields, "OptimizerTurningBoundaries", result.turningBoundariesAfter);
     A::SetField(fields, "OptimizerRepairedTriangles", result.repairedTriangles);
+    A::SetField(fields, "OptimizerFacingAwayRepairs", result.facingAwayClustersRepaired);
     A::SetField(fields, "OptimizerSeconds", result.seconds);
     A::SetField(fields, "OptimizerValid", static_cast<int>(result.valid));
 
@@ -175,5 +177,6 @@ void vtkPolycubeLabelOptimizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "GeneralValence: " << (this->GeneralValence ? "On" : "Off") << "\n";
   os << indent << "RepairTurningBoundaries: " << (this->RepairTurningBoundaries ? "On" : "Off") << "\n";
+  os << indent << "RepairFacingAway: " << (this->RepairFacingAway ? "On" : "Off") << "\n";
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
 }

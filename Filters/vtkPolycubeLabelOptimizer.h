@@ -13,7 +13,8 @@
  * data (`ChartId`, `CornerType`, ..., `EnhancedValid`, `ValidityEnergy`, ...), plus field data
  * `OptimizerFitness`, `OptimizerDistortion`, `OptimizerFidelity`, `OptimizerCompactness`,
  * `OptimizerGenerations`, `OptimizerEvaluations`, `OptimizerChangedTriangles`,
- * `OptimizerSeconds`, `OptimizerValid`, `OptimizerTurningBoundaries`, `OptimizerRepairedTriangles`. Output 1 (vtkTable): one row per generation with columns
+ * `OptimizerSeconds`, `OptimizerValid`, `OptimizerTurningBoundaries`, `OptimizerRepairedTriangles`,
+ * `OptimizerFacingAwayRepairs`. Output 1 (vtkTable): one row per generation with columns
  * Generation, BestFitness, ValidityEnergy, Distortion, Fidelity, Compactness, Charts, Seconds.
  */
 #ifndef vtkPolycubeLabelOptimizer_h
@@ -120,6 +121,15 @@ public:
   ///@}
 
   ///@{
+  /// Then relabel clusters of at least 5 triangles whose label faces away from their normal to
+  /// the closest direction, where that keeps the labeling valid and realisable (spot). Default
+  /// on. Field data `OptimizerFacingAwayRepairs`.
+  vtkSetMacro(RepairFacingAway, bool);
+  vtkGetMacro(RepairFacingAway, bool);
+  vtkBooleanMacro(RepairFacingAway, bool);
+  ///@}
+
+  ///@{
   /// Name of the cell array holding the start labels. Default "PolycubeLabel".
   vtkSetStdStringFromCharMacro(LabelArrayName);
   vtkGetCharFromStdStringMacro(LabelArrayName);
@@ -152,6 +162,7 @@ protected:
   int NumberOfThreads = 0;
   bool GeneralValence = false;
   bool RepairTurningBoundaries = true;
+  bool RepairFacingAway = true;
   std::string LabelArrayName = "PolycubeLabel";
 
 private:

@@ -94,6 +94,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>After the I-GA, relabel next to polycube edges that turn back along their axis (a hairpin beside a corner, which any map must fold), keeping the labeling valid and realisable. Default on.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RepairFacingAway" command="SetRepairFacingAway" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Then relabel clusters of at least 5 triangles whose label faces away from their normal to the closest direction, where that keeps the labeling valid and realisable. Default on.</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="LabelArrayName" command="SetLabelArrayName" number_of_elements="1" default_values="PolycubeLabel" panel_visibility="advanced">
         <Documentation>Cell array holding the start labels (default PolycubeLabel).</Documentation>
       </StringVectorProperty>

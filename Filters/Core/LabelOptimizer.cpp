@@ -1,5 +1,6 @@
 #include "LabelOptimizer.h"
 
+#include "FacingAwayRepair.h"
 #include "TurningBoundaryRepair.h"
 
 #include "Charts.h"
@@ -1214,27 +1215,44 @@ LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::
   result.fitness = chosen->fitness;
   result.valid = chosen->fitness.valid;
   result.evaluations = evaluations;
-  if (this->options.repairTurningBoundaries && this->options.requireRealisable && result.valid)
+  if (this->options.requireRealisable && result.valid &&
+    (this->options.repairTurningBoundaries || this->options.repairFacingAway))
   {
-    TurningBoundaryRepair repair;
-    repair.SetEnhancedValidity(this->options.validityMode == ValidityMode::Enhanced);
-    TurningBoundaryRepairResult repaired;
     std::vector<int> labels = result.labels;
-    repair.Repair(mesh, labels, &repaired);
-    result.turningBoundariesBefore = repaired.turningBefore;
-    result.turningBoundariesAfter = repaired.turningAfter;
-    if (repaired.repairs > 0)
+    int repairs = 0;
+    if (this->options.repairTurningBoundaries)
+    {
+      TurningBoundaryRepair repair;
+      repair.SetEnhancedValidity(this->options.validityMode == ValidityMode::Enhanced);
+      TurningBoundaryRepairResult repaired;
+      repairs += repair.Repair(mesh, labels, &repaired);
+      result.turningBoundariesBefore = repaired.turningBefore;
+      result.turningBoundariesAfter = repaired.turningAfter;
+    }
+    int facingAway = 0;
+    if (this->options.repairFacingAway)
+    {
+      FacingAwayRepair repair;
+      repair.SetEnhancedValidity(this->options.validityMode == ValidityMode::Enhanced);
+      facingAway = repair.Repair(mesh, labels);
+      repairs += facingAway;
+    }
+    if (repairs > 0)
     {
       const Fitness fitness = this->Evaluate(mesh, labels);
       if (fitness.valid)
       {
+        for (int t = 0; t < nt; ++t)
+        {
+          result.repairedTriangles += labels[t] != result.labels[t];
+        }
         result.labels = std::move(labels);
         result.fitness = fitness;
-        result.repairedTriangles = repaired.changedTriangles;
+        result.facingAwayClustersRepaired = facingAway;
       }
       else
       {
-        result.turningBoundariesAfter = repaired.turningBefore;
+        result.turningBoundariesAfter = result.turningBoundariesBefore;
       }
     }
   }

@@ -108,6 +108,9 @@ public:
     /// With requireRealisable: afterwards, relabel next to polycube edges that turn back along
     /// their axis (TurningBoundaryRepair), keeping the labeling valid and realisable.
     bool repairTurningBoundaries = true;
+    /// With requireRealisable: then relabel clusters of triangles whose label faces away from
+    /// their normal (FacingAwayRepair), keeping the labeling valid and realisable.
+    bool repairFacingAway = true;
   };
 
   /// The terms of one labeling's fitness.
@@ -163,9 +166,12 @@ public:
     double seconds = 0.0;
     /// The progress callback asked to stop.
     bool aborted = false;
-    /// TurningBoundaryRepair: turning polycube edges before / after, triangles it relabeled.
+    /// TurningBoundaryRepair: turning polycube edges before / after; triangles relabeled by it
+    /// and FacingAwayRepair.
     int turningBoundariesBefore = 0, turningBoundariesAfter = 0;
     int repairedTriangles = 0;
+    /// FacingAwayRepair: clusters relabeled.
+    int facingAwayClustersRepaired = 0;
   };
 
   /// Called after every generation with the fraction of maximumGenerations done; return false

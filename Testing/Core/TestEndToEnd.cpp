@@ -51,7 +51,8 @@ std::vector<int> OptimizedLabels(const TriangleMesh& mesh, bool requireRealisabl
 }
 
 // The model with its optimised labeling, degenerate triangles repaired, tetrahedralised as the
-// filter does (EdgeLengthFactor 2.5): what PolycubeDeformation::Map is given.
+// filter does (EdgeLengthFactor 2.5, MinimumEdgeFraction 0.02): what PolycubeDeformation::Map is
+// given.
 void PrepareMap(const std::string& name, TriangleMesh& mesh, std::vector<int>& labels, TetMesh& tets)
 {
   mesh = ReadModel(name);
@@ -60,6 +61,7 @@ void PrepareMap(const std::string& name, TriangleMesh& mesh, std::vector<int>& l
   ASSERT_GE(PolycubeDeformation::RefineDegenerateTriangles(mesh, labels), 0);
   Tetrahedralizer tetrahedralizer;
   tetrahedralizer.SetEdgeLengthFactor(2.5);
+  tetrahedralizer.SetMinimumEdgeFraction(0.02);
   ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets)) << tetrahedralizer.GetMessage();
 }
 
@@ -302,6 +304,36 @@ TEST(EndToEnd, FandiskMapIsInjectiveAndHexesHaveNoInversion)
     EXPECT_GE(q.mean, 0.85);
     EXPECT_LT(d.relativeHausdorff, target == 3000 ? 0.015 : 0.01);
   }
+}
+
+// spot (5,856 triangles) at the default 3000 hexes: after the facing-away repair of its
+// labeling no hex is inverted (before it: 1 to 2, crease hexes). The map still
+// has inverted tets at the corners of tiny charts (issue 5) and the Hausdorff distance is at
+// the snout, whose underside stays in the +Z chart.
+TEST(EndToEnd, SpotHexMeshHasNoInvertedHex)
+{
+  TriangleMesh mesh;
+  std::vector<int> labels;
+  TetMesh tets;
+  ASSERT_NO_FATAL_FAILURE(PrepareMap("spot.obj", mesh, labels, tets));
+  PolycubeMapResult map;
+  PolycubeDeformation().Map(mesh, labels, tets, map);
+  ASSERT_FALSE(map.points.empty()) << map.message;
+  QuantizedPolycube quantized;
+  PolycubeQuantization quantization;
+  quantization.SetTargetHexCount(3000);
+  ASSERT_TRUE(quantization.Quantize(mesh, map, quantized)) << quantized.message;
+  HexMeshBuilderResult built;
+  ASSERT_TRUE(HexMeshBuilder().Build(map.mesh, map.points, quantized, mesh, labels, built)) << built.message;
+  const HexQualityStatistics q = ComputeHexQuality(built.extraction.mesh);
+  const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(built.extraction.mesh, mesh);
+  std::cout << "  spot: map " << map.invertedTets << " inverted tets; " << built.extraction.mesh.NumberOfHexes()
+            << " hexes, SJ min " << q.minimum << " mean " << q.mean << ", Hausdorff " << d.relativeHausdorff
+            << ", padded " << built.padded << std::endl;
+  EXPECT_EQ(q.inverted, 0);
+  EXPECT_GT(q.minimum, 0.0);
+  EXPECT_GT(q.mean, 0.8);
+  EXPECT_LT(d.relativeHausdorff, 0.03);
 }
 
 // rocker-arm (20,088 triangles) with its optimised labeling: ARAP leaves chart boundaries that

@@ -1,3 +1,4 @@
+#include "FacingAwayRepair.h"
 #include "InitialLabeling.h"
 #include "LabelOptimizer.h"
 #include "MeshValidator.h"
@@ -223,3 +224,51 @@ TEST(LabelOptimizer, WrongSizedStartIsReturnedAsIs)
   EXPECT_FALSE(result.valid);
   EXPECT_EQ(result.evaluations, 0);
 }
+
+namespace polycube
+{
+namespace
+{
+// spot's I-GA labeling keeps a cluster of -Z triangles facing -Y near (0, 0.11, -0.36) (and one of +Z
+// triangles under the chin that no valid relabeling removes). FacingAwayRepair relabels the
+// first, the labeling stays valid and realisable, and the optimiser does the same by default.
+TEST(FacingAwayRepair, RelabelsSpotsFacingAwayCluster)
+{
+  const Model& spot = LoadModel("spot.obj");
+  LabelOptimizer::Options options;
+  options.numberOfThreads = 2;
+  options.repairFacingAway = false;
+  const LabelOptimizer::Result without = LabelOptimizer(options).Run(spot.mesh, spot.start);
+  ASSERT_TRUE(without.valid);
+  std::vector<int> labels = without.labels;
+  FacingAwayRepairResult repaired;
+  EXPECT_GE(FacingAwayRepair().Repair(spot.mesh, labels, &repaired), 1);
+  EXPECT_GE(repaired.clusters, 2);
+  EXPECT_GE(repaired.repaired, 1);
+  EXPECT_LT(repaired.facingAwayAfter, repaired.facingAwayBefore);
+  EXPECT_GT(repaired.changedTriangles, 0);
+  EXPECT_TRUE(ValidityChecker().Evaluate(spot.mesh, labels).enhancedValid);
+  EXPECT_TRUE(RealisabilityChecker().Evaluate(spot.mesh, labels).IsRealisable());
+  options.repairFacingAway = true;
+  const LabelOptimizer::Result with = LabelOptimizer(options).Run(spot.mesh, spot.start);
+  EXPECT_TRUE(with.valid);
+  EXPECT_EQ(with.labels, labels);
+  EXPECT_EQ(with.facingAwayClustersRepaired, repaired.repaired);
+  std::printf("spot: %d facing-away triangles before, %d after; %d of %d clusters relabeled (%d triangles)\n",
+    repaired.facingAwayBefore, repaired.facingAwayAfter, repaired.repaired, repaired.clusters,
+    repaired.changedTriangles);
+}
+
+// No facing-away cluster on an exact polycube: nothing changes.
+TEST(FacingAwayRepair, ExactPolycubeIsUnchanged)
+{
+  polycube::testing::ExactPolycube exact;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::LShape(), 2, exact));
+  std::vector<int> labels = exact.labels;
+  FacingAwayRepairResult repaired;
+  EXPECT_EQ(FacingAwayRepair().Repair(exact.mesh, labels, &repaired), 0);
+  EXPECT_EQ(repaired.facingAwayBefore, 0);
+  EXPECT_EQ(labels, exact.labels);
+}
+} // namespace
+} // namespace polycube
