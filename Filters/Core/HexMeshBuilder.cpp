@@ -1,6 +1,7 @@
 #include "HexMeshBuilder.h"
 
 #include <chrono>
+#include <future>
 
 namespace polycube
 {
@@ -36,24 +37,32 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   };
   HexExtractionResult unpadded, padded;
   std::string paddedMessage;
+  // Automatic mode: the two candidates share only read-only inputs, so the padded one is built
+  // on a second thread.
+  std::future<bool> paddedBuild;
+  if (this->paddingMode != PaddingMode::Off)
+  {
+    paddedBuild = std::async(this->paddingMode == PaddingMode::Automatic ? std::launch::async : std::launch::deferred,
+      [&]() { return build(this->paddingThickness, padded, out.paddedQuality); });
+  }
   if (this->paddingMode != PaddingMode::On)
   {
     out.unpaddedBuilt = build(0.0, unpadded, out.unpaddedQuality);
-    if (!out.unpaddedBuilt)
-    {
-      out.message = unpadded.message;
-      return false;
-    }
   }
-  if (this->paddingMode != PaddingMode::Off)
+  if (paddedBuild.valid())
   {
-    out.paddedBuilt = build(this->paddingThickness, padded, out.paddedQuality);
+    out.paddedBuilt = paddedBuild.get();
     paddedMessage = padded.message;
-    if (!out.paddedBuilt && this->paddingMode == PaddingMode::On)
-    {
-      out.message = paddedMessage;
-      return false;
-    }
+  }
+  if (this->paddingMode != PaddingMode::On && !out.unpaddedBuilt)
+  {
+    out.message = unpadded.message;
+    return false;
+  }
+  if (this->paddingMode == PaddingMode::On && !out.paddedBuilt)
+  {
+    out.message = paddedMessage;
+    return false;
   }
   out.padded = out.paddedBuilt && (!out.unpaddedBuilt || IsBetter(out.paddedQuality, out.unpaddedQuality));
   out.extraction = std::move(out.padded ? padded : unpadded);
