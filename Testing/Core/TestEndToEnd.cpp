@@ -65,6 +65,18 @@ void PrepareMap(const std::string& name, TriangleMesh& mesh, std::vector<int>& l
   ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets)) << tetrahedralizer.GetMessage();
 }
 
+// Quantises the map to about `target` hexes and builds the hex mesh with HexMeshBuilder's
+// defaults (automatic padding, smoothing), as the filter does.
+void BuildHexes(const TriangleMesh& mesh, const std::vector<int>& labels, const PolycubeMapResult& map, int target,
+  HexMeshBuilderResult& built)
+{
+  QuantizedPolycube quantized;
+  PolycubeQuantization quantization;
+  quantization.SetTargetHexCount(target);
+  ASSERT_TRUE(quantization.Quantize(mesh, map, quantized)) << quantized.message;
+  ASSERT_TRUE(HexMeshBuilder().Build(map.mesh, map.points, quantized, mesh, labels, built)) << built.message;
+}
+
 // Independent count of triangles whose three vertices are joined, through triangles of one
 // other axis, into one plane: a flood fill per axis over the triangles of that axis.
 int CountDegenerateTriangles(const TriangleMesh& mesh, const std::vector<int>& labels)
@@ -243,12 +255,8 @@ TEST(EndToEnd, MamboHexMeshMeetsTargets)
   PolycubeMapResult map;
   ASSERT_TRUE(PolycubeDeformation().Map(mesh, labels, tets, map)) << map.message;
   EXPECT_EQ(map.invertedTets, 0);
-  QuantizedPolycube quantized;
-  PolycubeQuantization quantization;
-  quantization.SetTargetHexCount(2000);
-  ASSERT_TRUE(quantization.Quantize(mesh, map, quantized)) << quantized.message;
   HexMeshBuilderResult built;
-  ASSERT_TRUE(HexMeshBuilder().Build(map.mesh, map.points, quantized, mesh, labels, built)) << built.message;
+  ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, 2000, built));
   const HexMesh& hexes = built.extraction.mesh;
   EXPECT_GT(hexes.NumberOfHexes(), 1000);
   const HexQualityStatistics q = ComputeHexQuality(hexes);
@@ -286,12 +294,8 @@ TEST(EndToEnd, FandiskMapIsInjectiveAndHexesHaveNoInversion)
   for (int target : { 3000, 12000 })
   {
     SCOPED_TRACE(target);
-    QuantizedPolycube quantized;
-    PolycubeQuantization quantization;
-    quantization.SetTargetHexCount(target);
-    ASSERT_TRUE(quantization.Quantize(mesh, map, quantized)) << quantized.message;
     HexMeshBuilderResult built;
-    ASSERT_TRUE(HexMeshBuilder().Build(map.mesh, map.points, quantized, mesh, labels, built)) << built.message;
+    ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, target, built));
     const HexMesh& hexes = built.extraction.mesh;
     const HexQualityStatistics q = ComputeHexQuality(hexes);
     const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(hexes, mesh);
@@ -319,12 +323,8 @@ TEST(EndToEnd, SpotHexMeshHasNoInvertedHex)
   PolycubeMapResult map;
   PolycubeDeformation().Map(mesh, labels, tets, map);
   ASSERT_FALSE(map.points.empty()) << map.message;
-  QuantizedPolycube quantized;
-  PolycubeQuantization quantization;
-  quantization.SetTargetHexCount(3000);
-  ASSERT_TRUE(quantization.Quantize(mesh, map, quantized)) << quantized.message;
   HexMeshBuilderResult built;
-  ASSERT_TRUE(HexMeshBuilder().Build(map.mesh, map.points, quantized, mesh, labels, built)) << built.message;
+  ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, 3000, built));
   const HexQualityStatistics q = ComputeHexQuality(built.extraction.mesh);
   const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(built.extraction.mesh, mesh);
   std::cout << "  spot: map " << map.invertedTets << " inverted tets; " << built.extraction.mesh.NumberOfHexes()
