@@ -108,30 +108,72 @@ int vtkPolycubeDeformation::RequestData(
     tetrahedralizer.SetMaxVolume(this->MaximumTetVolume);
     tetrahedralizer.SetEdgeLengthFactor(this->EdgeLengthFactor);
     tetrahedralizer.SetMinimumEdgeFraction(this->MinimumEdgeFraction);
-    polycube::TetMesh tets;
-    const auto tetStart = std::chrono::steady_clock::now();
-    if (!tetrahedralizer.Tetrahedralize(mesh, tets))
-    {
-      return fail("tetrahedralisation failed: " + tetrahedralizer.GetMessage());
-    }
-    const double tetSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tetStart).count();
-    this->UpdateProgress(0.1);
-
     polycube::PolycubeDeformation deformation;
     deformation.SetMaxArapIterations(this->MaximumArapIterations);
     deformation.SetMaxUntangleIterations(this->MaximumUntangleIterations);
     deformation.SetVolumeWeight(this->VolumeWeight);
     deformation.SetNumberOfThreads(this->NumberOfThreads);
     deformation.SetBoundaryWeight(this->BoundaryWeight);
-    deformation.SetProgressCallback([this](double progress) {
-      this->UpdateProgress(0.1 + 0.85 * progress);
+    double progressStart = 0.1, progressSpan = 0.85;
+    deformation.SetProgressCallback([this, &progressStart, &progressSpan](double progress) {
+      this->UpdateProgress(progressStart + progressSpan * progress);
       return !this->GetAbortExecute();
     });
+    double tetSeconds = 0.0;
+    // Tetrahedralises `surface` and maps it; false (with `problem` set) when TetGen fails.
+    auto tetrahedralizeAndMap = [&](const polycube::TriangleMesh& surface, const std::vector<int>& surfaceLabels,
+                                  polycube::PolycubeMapResult& result, std::string& problem) {
+      polycube::TetMesh tets;
+      const auto tetStart = std::chrono::steady_clock::now();
+      if (!tetrahedralizer.Tetrahedralize(surface, tets))
+      {
+        problem = "tetrahedralisation failed: " + tetrahedralizer.GetMessage();
+        return false;
+      }
+      tetSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tetStart).count();
+      deformation.Map(surface, surfaceLabels, tets, result);
+      return true;
+    };
     polycube::PolycubeMapResult map;
-    const bool mapped = deformation.Map(mesh, labels, tets, map);
+    std::string problem;
+    if (!tetrahedralizeAndMap(mesh, labels, map, problem))
+    {
+      return fail(problem);
+    }
+    bool mapped = map.ok;
     if (map.aborted)
     {
       return fail("deformation aborted");
+    }
+    // Inverted tets or flipped boundary triangles often sit under a triangle that alone spans a
+    // chart corner: split those and map once more, keeping the better map.
+    int cornerSplits = 0;
+    if (!mapped && !map.points.empty() && map.invertedTets + map.flippedBoundaryTriangles > 0)
+    {
+      polycube::TriangleMesh refined = mesh;
+      std::vector<int> refinedLabels = labels;
+      const int inserted = polycube::PolycubeDeformation::SplitCornerSpanningTriangles(refined, refinedLabels);
+      polycube::PolycubeMapResult second;
+      progressStart = 0.5;
+      progressSpan = 0.45;
+      if (inserted > 0 && tetrahedralizeAndMap(refined, refinedLabels, second, problem) && !second.aborted &&
+        !second.points.empty() &&
+        (second.ok || second.invertedTets + second.flippedBoundaryTriangles < map.invertedTets + map.flippedBoundaryTriangles))
+      {
+        vtkWarningMacro(<< "the first map had " << map.invertedTets << " inverted tets and " << map.flippedBoundaryTriangles
+                        << " flipped boundary triangles; split " << inserted
+                        << " triangles spanning chart corners and mapped again: " << second.invertedTets << " and "
+                        << second.flippedBoundaryTriangles);
+        mesh = std::move(refined);
+        labels = std::move(refinedLabels);
+        map = std::move(second);
+        mapped = map.ok;
+        cornerSplits = inserted;
+      }
+      if (this->GetAbortExecute())
+      {
+        return fail("deformation aborted");
+      }
     }
     const int defects = map.invertedTets + map.flippedBoundaryTriangles;
     const bool nearlyInjective = !mapped && !map.points.empty() && defects > 0 &&
@@ -214,6 +256,7 @@ int vtkPolycubeDeformation::RequestData(
     A::SetField(fields, "RelabeledTriangles", std::max(relabeled, 0));
     A::SetField(fields, "InsertedSurfacePoints", std::max(inserted, 0));
     A::SetField(fields, "StraightenedEdges", map.straightenedEdges);
+    A::SetField(fields, "CornerSplits", cornerSplits);
     A::SetField(fields, "TetrahedralizationSeconds", tetSeconds);
     A::SetField(fields, "ArapSeconds", map.arapSeconds);
     A::SetField(fields, "UntangleSeconds", map.untangleSeconds);

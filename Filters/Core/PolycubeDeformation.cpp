@@ -558,6 +558,65 @@ std::array<std::vector<int>, 3> ComputePlaneSets(const TriangleMesh& surface, co
   return setOf;
 }
 
+// Triangles that alone cover their chart's angle at a chart corner (a vertex with three or more
+// labels around it) while both other vertices lie on the chart's boundary: the triangle is then
+// fixed by the two polycube edges it spans and flips where the chart's angle there is reflex in
+// the polycube (spot: two such triangles beside the ears, 2 inverted tets). Splitting its edge
+// opposite the corner gives the chart an interior vertex there.
+std::vector<int> FindCornerSpanningTriangles(const TriangleMesh& surface, const std::vector<int>& labels)
+{
+  const int nv = surface.NumberOfPoints();
+  auto labelsAround = [&](int v, int& count, int& sameAsFirst, int label) {
+    unsigned mask = 0;
+    sameAsFirst = 0;
+    for (const int* t = surface.VertexTrianglesBegin(v); t != surface.VertexTrianglesEnd(v); ++t)
+    {
+      mask |= 1u << labels[*t];
+      sameAsFirst += labels[*t] == label;
+    }
+    count = __builtin_popcount(mask);
+  };
+  std::vector<char> marked(surface.NumberOfTriangles(), 0);
+  std::vector<int> found;
+  for (int v = 0; v < nv; ++v)
+  {
+    int count = 0, same = 0;
+    labelsAround(v, count, same, -1);
+    if (count < 3)
+    {
+      continue;
+    }
+    for (const int* tp = surface.VertexTrianglesBegin(v); tp != surface.VertexTrianglesEnd(v); ++tp)
+    {
+      const int t = *tp;
+      int sameAtCorner = 0;
+      labelsAround(v, count, sameAtCorner, labels[t]);
+      if (sameAtCorner != 1 || marked[t])
+      {
+        continue;
+      }
+      bool bothOnBoundary = true;
+      for (int w : surface.Tri(t))
+      {
+        if (w == v)
+        {
+          continue;
+        }
+        int labelsAtW = 0, unused = 0;
+        labelsAround(w, labelsAtW, unused, -1);
+        bothOnBoundary = bothOnBoundary && labelsAtW >= 2;
+      }
+      if (bothOnBoundary)
+      {
+        marked[t] = 1;
+        found.push_back(t);
+      }
+    }
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 // Triangles whose three vertices lie in one plane set of an axis other than their label's.
 std::vector<int> FindDegenerateTriangles(
   const TriangleMesh& surface, const std::vector<int>& labels, const std::array<std::vector<int>, 3>& setOf)
@@ -814,6 +873,70 @@ int PolycubeDeformation::RelabelDegenerateTriangles(const TriangleMesh& surface,
   return relabeled;
 }
 
+// Splits each listed triangle (and, for an edge split, its neighbour) once: at the midpoint of
+// its longest edge shared with a same-label neighbour, else at its centroid. Returns the points
+// inserted.
+static int SplitTriangles(TriangleMesh& surface, std::vector<int>& labels, const std::vector<int>& degenerate)
+{
+  int inserted = 0;
+  std::vector<Vec3> points = surface.Points();
+  std::vector<Triangle> triangles = surface.Triangles();
+  std::vector<char> touched(triangles.size(), 0);
+  for (int t : degenerate)
+  {
+    if (touched[t])
+    {
+      continue;
+    }
+    // Longest edge shared with a same-label neighbour: its midpoint is interior to the chart.
+    int bestEdge = -1;
+    double bestLength = -1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int n = surface.TriangleNeighbor(t, k);
+      const double length = surface.EdgeLength(surface.TriangleEdge(t, k));
+      if (n >= 0 && !touched[n] && labels[n] == labels[t] && length > bestLength)
+      {
+        bestEdge = k;
+        bestLength = length;
+      }
+    }
+    const Triangle tri = triangles[t];
+    const int m = static_cast<int>(points.size());
+    touched[t] = 1;
+    if (bestEdge >= 0)
+    {
+      const int a = tri[bestEdge], b = tri[(bestEdge + 1) % 3], c = tri[(bestEdge + 2) % 3];
+      const int n = surface.TriangleNeighbor(t, bestEdge);
+      const Triangle other = triangles[n];
+      const int j = surface.LocalIndex(n, b); // other = (b, a, d) from j
+      const int d = other[(j + 2) % 3];
+      points.push_back(0.5 * (points[a] + points[b]));
+      triangles[t] = { a, m, c };
+      triangles.push_back({ m, b, c });
+      labels.push_back(labels[t]);
+      triangles[n] = { b, m, d };
+      triangles.push_back({ m, a, d });
+      labels.push_back(labels[n]);
+      touched[n] = 1;
+    }
+    else
+    {
+      points.push_back((points[tri[0]] + points[tri[1]] + points[tri[2]]) / 3.0);
+      triangles[t] = { tri[0], tri[1], m };
+      triangles.push_back({ tri[1], tri[2], m });
+      triangles.push_back({ tri[2], tri[0], m });
+      labels.push_back(labels[t]);
+      labels.push_back(labels[t]);
+    }
+    touched.resize(triangles.size(), 1);
+    ++inserted;
+  }
+  surface.SetGeometry(std::move(points), std::move(triangles));
+  surface.BuildAdjacency();
+  return inserted;
+}
+
 int PolycubeDeformation::RefineDegenerateTriangles(TriangleMesh& surface, std::vector<int>& labels)
 {
   if (!surface.HasAdjacency() || static_cast<int>(labels.size()) != surface.NumberOfTriangles())
@@ -830,61 +953,26 @@ int PolycubeDeformation::RefineDegenerateTriangles(TriangleMesh& surface, std::v
     {
       break;
     }
-    std::vector<Vec3> points = surface.Points();
-    std::vector<Triangle> triangles = surface.Triangles();
-    std::vector<char> touched(triangles.size(), 0);
-    for (int t : degenerate)
+    inserted += SplitTriangles(surface, labels, degenerate);
+  }
+  return inserted;
+}
+
+int PolycubeDeformation::SplitCornerSpanningTriangles(TriangleMesh& surface, std::vector<int>& labels)
+{
+  if (!surface.HasAdjacency() || static_cast<int>(labels.size()) != surface.NumberOfTriangles())
+  {
+    return -1;
+  }
+  int inserted = 0;
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    const std::vector<int> spanning = FindCornerSpanningTriangles(surface, labels);
+    if (spanning.empty())
     {
-      if (touched[t])
-      {
-        continue;
-      }
-      // Longest edge shared with a same-label neighbour: its midpoint is interior to the chart.
-      int bestEdge = -1;
-      double bestLength = -1.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        const int n = surface.TriangleNeighbor(t, k);
-        const double length = surface.EdgeLength(surface.TriangleEdge(t, k));
-        if (n >= 0 && !touched[n] && labels[n] == labels[t] && length > bestLength)
-        {
-          bestEdge = k;
-          bestLength = length;
-        }
-      }
-      const Triangle tri = triangles[t];
-      const int m = static_cast<int>(points.size());
-      touched[t] = 1;
-      if (bestEdge >= 0)
-      {
-        const int a = tri[bestEdge], b = tri[(bestEdge + 1) % 3], c = tri[(bestEdge + 2) % 3];
-        const int n = surface.TriangleNeighbor(t, bestEdge);
-        const Triangle other = triangles[n];
-        const int j = surface.LocalIndex(n, b); // other = (b, a, d) from j
-        const int d = other[(j + 2) % 3];
-        points.push_back(0.5 * (points[a] + points[b]));
-        triangles[t] = { a, m, c };
-        triangles.push_back({ m, b, c });
-        labels.push_back(labels[t]);
-        triangles[n] = { b, m, d };
-        triangles.push_back({ m, a, d });
-        labels.push_back(labels[n]);
-        touched[n] = 1;
-      }
-      else
-      {
-        points.push_back((points[tri[0]] + points[tri[1]] + points[tri[2]]) / 3.0);
-        triangles[t] = { tri[0], tri[1], m };
-        triangles.push_back({ tri[1], tri[2], m });
-        triangles.push_back({ tri[2], tri[0], m });
-        labels.push_back(labels[t]);
-        labels.push_back(labels[t]);
-      }
-      touched.resize(triangles.size(), 1);
-      ++inserted;
+      break;
     }
-    surface.SetGeometry(std::move(points), std::move(triangles));
-    surface.BuildAdjacency();
+    inserted += SplitTriangles(surface, labels, spanning);
   }
   return inserted;
 }

@@ -162,6 +162,16 @@ public:
   /// points (-1 on bad input: no adjacency or a label count that does not match).
   static int RefineDegenerateTriangles(TriangleMesh& surface, std::vector<int>& labels);
 
+  /// Splits, as RefineDegenerateTriangles does, every triangle that alone covers its chart's
+  /// angle at a chart corner (a vertex with three or more labels around it) while both its other
+  /// vertices lie on the chart boundary. Such a triangle is fixed by the two polycube edges it
+  /// spans, and it flips (with the tets under it) where the map makes the chart's angle there
+  /// reflex; the split gives the chart an interior vertex at the corner. The deformation filter
+  /// calls it and maps again only when a map has inverted tets or flipped boundary triangles
+  /// (spot: 2 + 2 before, an injective map after); on maps that succeed it would only add
+  /// vertices (an exact cube: 12). Returns the inserted points (-1 on bad input).
+  static int SplitCornerSpanningTriangles(TriangleMesh& surface, std::vector<int>& labels);
+
   /// Maps the solid (see PolycubeMapResult::mesh for the refined tet mesh). `surface` is the closed, outward triangle surface (adjacency built) that
   /// `tets` was made from (TetMesh::numberOfSurfacePoints == surface points, one boundary face per
   /// triangle); `labels` has one label 0..5 per triangle. Returns result.ok.

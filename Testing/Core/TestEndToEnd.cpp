@@ -336,6 +336,40 @@ TEST(EndToEnd, SpotHexMeshHasNoInvertedHex)
   EXPECT_LT(d.relativeHausdorff, 0.03);
 }
 
+// spot's first map folds triangles that alone span a chart corner (beside the ears);
+// SplitCornerSpanningTriangles, as the deformation filter applies it after a failed map, gives
+// those charts interior vertices there. With this set-up 4 + 4 defects become 1 + 0; through the
+// filter (CLI.RunSpotMapIsInjective) 2 + 2 become 0 + 0.
+TEST(EndToEnd, SpotCornerSplitsReduceTheMapDefects)
+{
+  TriangleMesh mesh;
+  std::vector<int> labels;
+  TetMesh tets;
+  ASSERT_NO_FATAL_FAILURE(PrepareMap("spot.obj", mesh, labels, tets));
+  PolycubeMapResult first;
+  EXPECT_FALSE(PolycubeDeformation().Map(mesh, labels, tets, first));
+  EXPECT_GT(first.invertedTets + first.flippedBoundaryTriangles, 0);
+  const int triangles = mesh.NumberOfTriangles();
+  const int inserted = PolycubeDeformation::SplitCornerSpanningTriangles(mesh, labels);
+  EXPECT_GT(inserted, 0);
+  EXPECT_GT(mesh.NumberOfTriangles(), triangles);
+  EXPECT_TRUE(MeshValidator().CheckAndOrient(mesh).IsValid());
+  EXPECT_TRUE(ValidityChecker().Evaluate(mesh, labels).enhancedValid);
+  Tetrahedralizer tetrahedralizer;
+  tetrahedralizer.SetEdgeLengthFactor(2.5);
+  tetrahedralizer.SetMinimumEdgeFraction(0.02);
+  ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets)) << tetrahedralizer.GetMessage();
+  PolycubeMapResult second;
+  PolycubeDeformation().Map(mesh, labels, tets, second);
+  EXPECT_LT(second.invertedTets + second.flippedBoundaryTriangles, first.invertedTets + first.flippedBoundaryTriangles);
+  EXPECT_EQ(second.flippedBoundaryTriangles, 0);
+  EXPECT_LT(second.planarityError, 1e-9);
+  std::cout << "  spot: first map " << first.invertedTets << " inverted tets + " << first.flippedBoundaryTriangles
+            << " flipped; " << inserted << " corner splits; second map " << second.invertedTets << " + "
+            << second.flippedBoundaryTriangles << ", mean / max stretch " << second.meanStretch << " / "
+            << second.maxStretch << std::endl;
+}
+
 // rocker-arm (20,088 triangles) with its optimised labeling: ARAP leaves chart boundaries that
 // turn back beside corners; straightening them (PolycubeMapResult::straightenedEdges) is what
 // makes this map injective (without it 10 tets stay inverted).

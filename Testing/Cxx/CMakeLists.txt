@@ -74,7 +74,13 @@ set_tests_properties(CLI.DeformRejectsUnlabeled CLI.ExtractRejectsSurface PROPER
 add_test(NAME CLI.RunFandisk COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/fandisk.obj" -o "${out}/run_fandisk" --hexes 1500)
 set_tests_properties(CLI.RunFandisk PROPERTIES LABELS cli TIMEOUT 600 PASS_REGULAR_EXPRESSION "inverted 0, Hausdorff"
   FIXTURES_SETUP fandisk_run)
-# report.json must be strict JSON (fandisk's map has infinite stretch at its few inverted tets).
+# spot's first map has inverted tets under triangles that alone span chart corners; the
+# deformation splits them and maps again, and the second map is injective.
+add_test(NAME CLI.RunSpotMapIsInjective COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/spot.obj" -o "${out}/run_spot")
+set_tests_properties(CLI.RunSpotMapIsInjective PROPERTIES LABELS cli TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "spanning chart corners and mapped again: 0 and 0"
+  FAIL_REGULAR_EXPRESSION "MapValid = 0;inverted [1-9][0-9]*, Hausdorff")
+# report.json must be strict JSON (a map with inverted tets has infinite stretch: null).
 find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SYSTEM_PYTHON3)
   add_test(NAME CLI.RunReportIsJson COMMAND ${SYSTEM_PYTHON3} -c
