@@ -22,7 +22,6 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
-#include <chrono>
 #include <exception>
 
 vtkStandardNewMacro(vtkPolycubeDeformation);
@@ -114,66 +113,30 @@ int vtkPolycubeDeformation::RequestData(
     deformation.SetVolumeWeight(this->VolumeWeight);
     deformation.SetNumberOfThreads(this->NumberOfThreads);
     deformation.SetBoundaryWeight(this->BoundaryWeight);
-    double progressStart = 0.1, progressSpan = 0.85;
-    deformation.SetProgressCallback([this, &progressStart, &progressSpan](double progress) {
-      this->UpdateProgress(progressStart + progressSpan * progress);
+    deformation.SetProgressCallback([this](double progress) {
+      this->UpdateProgress(0.1 + 0.85 * progress);
       return !this->GetAbortExecute();
     });
-    double tetSeconds = 0.0;
-    // Tetrahedralises `surface` and maps it; false (with `problem` set) when TetGen fails.
-    auto tetrahedralizeAndMap = [&](const polycube::TriangleMesh& surface, const std::vector<int>& surfaceLabels,
-                                  polycube::PolycubeMapResult& result, std::string& problem) {
-      polycube::TetMesh tets;
-      const auto tetStart = std::chrono::steady_clock::now();
-      if (!tetrahedralizer.Tetrahedralize(surface, tets))
-      {
-        problem = "tetrahedralisation failed: " + tetrahedralizer.GetMessage();
-        return false;
-      }
-      tetSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tetStart).count();
-      deformation.Map(surface, surfaceLabels, tets, result);
-      return true;
-    };
     polycube::PolycubeMapResult map;
+    polycube::TetrahedralizeAndMapRecord record;
     std::string problem;
-    if (!tetrahedralizeAndMap(mesh, labels, map, problem))
+    if (!deformation.TetrahedralizeAndMap(tetrahedralizer, mesh, labels, map, &record, &problem))
     {
       return fail(problem);
     }
-    bool mapped = map.ok;
-    if (map.aborted)
+    if (map.aborted || this->GetAbortExecute())
     {
       return fail("deformation aborted");
     }
-    // Inverted tets or flipped boundary triangles often sit under a triangle that alone spans a
-    // chart corner: split those and map once more, keeping the better map.
-    int cornerSplits = 0;
-    if (!mapped && !map.points.empty() && map.invertedTets + map.flippedBoundaryTriangles > 0)
+    const bool mapped = map.ok;
+    const int cornerSplits = record.cornerSplits;
+    const double tetSeconds = record.tetrahedralizationSeconds;
+    if (cornerSplits > 0)
     {
-      polycube::TriangleMesh refined = mesh;
-      std::vector<int> refinedLabels = labels;
-      const int inserted = polycube::PolycubeDeformation::SplitCornerSpanningTriangles(refined, refinedLabels);
-      polycube::PolycubeMapResult second;
-      progressStart = 0.5;
-      progressSpan = 0.45;
-      if (inserted > 0 && tetrahedralizeAndMap(refined, refinedLabels, second, problem) && !second.aborted &&
-        !second.points.empty() &&
-        (second.ok || second.invertedTets + second.flippedBoundaryTriangles < map.invertedTets + map.flippedBoundaryTriangles))
-      {
-        vtkWarningMacro(<< "the first map had " << map.invertedTets << " inverted tets and " << map.flippedBoundaryTriangles
-                        << " flipped boundary triangles; split " << inserted
-                        << " triangles spanning chart corners and mapped again: " << second.invertedTets << " and "
-                        << second.flippedBoundaryTriangles);
-        mesh = std::move(refined);
-        labels = std::move(refinedLabels);
-        map = std::move(second);
-        mapped = map.ok;
-        cornerSplits = inserted;
-      }
-      if (this->GetAbortExecute())
-      {
-        return fail("deformation aborted");
-      }
+      vtkWarningMacro(<< "the first map had " << record.firstInvertedTets << " inverted tets and "
+                      << record.firstFlippedBoundaryTriangles << " flipped boundary triangles; split " << cornerSplits
+                      << " triangles spanning chart corners and mapped again: " << map.invertedTets << " and "
+                      << map.flippedBoundaryTriangles);
     }
     const int defects = map.invertedTets + map.flippedBoundaryTriangles;
     const bool nearlyInjective = !mapped && !map.points.empty() && defects > 0 &&

@@ -1,9 +1,7 @@
 #include "vtkPolycubeHexExtraction.h"
 
 #include "Charts.h"
-#include "HexExtraction.h"
 #include "HexMeshBuilder.h"
-#include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
 #include "PolycubeQuantization.h"
 #include "TetMesh.h"

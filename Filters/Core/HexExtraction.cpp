@@ -1,5 +1,6 @@
 #include "HexExtraction.h"
 
+#include "Labels.h"
 #include "PolycubeDeformation.h"
 #include "TetLocator.h"
 
@@ -171,18 +172,15 @@ bool HexExtraction::Pad(HexExtractionResult& out,
   HexMesh& mesh = out.mesh;
   const std::vector<Quad> quads = mesh.BoundaryQuads();
   const int n = mesh.NumberOfPoints();
-  // Per boundary vertex: the outward axis directions of its quads (bit 2d for +d, 2d+1 for -d).
+  // Per boundary vertex: the labels (outward axis directions) of its quads, one bit each.
   std::vector<int> directions(n, 0);
   for (const Quad& q : quads)
   {
-    const Eigen::Vector3d a =
-      (mesh.polycubePoints[q[2]] - mesh.polycubePoints[q[0]]).cross(mesh.polycubePoints[q[3]] - mesh.polycubePoints[q[1]]);
-    int axis = 0;
-    a.cwiseAbs().maxCoeff(&axis);
-    const int bit = 1 << (2 * axis + (a[axis] > 0 ? 0 : 1));
+    const int label = ClosestLabel(
+      (mesh.polycubePoints[q[2]] - mesh.polycubePoints[q[0]]).cross(mesh.polycubePoints[q[3]] - mesh.polycubePoints[q[1]]));
     for (int v : q)
     {
-      directions[v] |= bit;
+      directions[v] |= 1 << label;
     }
   }
   std::vector<int> copy(n, -1);
@@ -194,15 +192,15 @@ bool HexExtraction::Pad(HexExtractionResult& out,
       continue;
     }
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-    for (int d = 0; d < 3; ++d)
+    for (int label = 0; label < 6; ++label)
     {
-      const bool plus = directions[v] & (1 << (2 * d)), minus = directions[v] & (1 << (2 * d + 1));
-      if (plus && minus)
+      if (directions[v] & (1 << label))
       {
-        ++nonManifold;
+        offset += LabelDirection(label);
       }
-      offset[d] = plus ? 1.0 : (minus ? -1.0 : 0.0);
     }
+    // Opposite faces at one vertex (+d and -d, labels 2d and 2d+1).
+    nonManifold += (directions[v] & (directions[v] >> 1) & 0b010101) != 0;
     const Eigen::Vector3d inner = mesh.polycubePoints[v] - this->paddingThickness * offset;
     Eigen::Vector3d p;
     mapBack(inner, p);

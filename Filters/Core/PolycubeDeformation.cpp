@@ -1,5 +1,7 @@
 #include "PolycubeDeformation.h"
 
+#include "Tetrahedralizer.h"
+
 #include "Labels.h"
 #include "RealisabilityChecker.h"
 #include "ValidityChecker.h"
@@ -566,54 +568,39 @@ std::array<std::vector<int>, 3> ComputePlaneSets(const TriangleMesh& surface, co
 std::vector<int> FindCornerSpanningTriangles(const TriangleMesh& surface, const std::vector<int>& labels)
 {
   const int nv = surface.NumberOfPoints();
-  auto labelsAround = [&](int v, int& count, int& sameAsFirst, int label) {
-    unsigned mask = 0;
-    sameAsFirst = 0;
-    for (const int* t = surface.VertexTrianglesBegin(v); t != surface.VertexTrianglesEnd(v); ++t)
-    {
-      mask |= 1u << labels[*t];
-      sameAsFirst += labels[*t] == label;
-    }
-    count = __builtin_popcount(mask);
-  };
-  std::vector<char> marked(surface.NumberOfTriangles(), 0);
-  std::vector<int> found;
-  for (int v = 0; v < nv; ++v)
+  // Labels around each vertex, one bit each.
+  std::vector<unsigned> labelMask(nv, 0);
+  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
   {
-    int count = 0, same = 0;
-    labelsAround(v, count, same, -1);
-    if (count < 3)
+    for (int v : surface.Tri(t))
     {
-      continue;
+      labelMask[v] |= 1u << labels[t];
     }
-    for (const int* tp = surface.VertexTrianglesBegin(v); tp != surface.VertexTrianglesEnd(v); ++tp)
+  }
+  auto labelCount = [&](int v) { return __builtin_popcount(labelMask[v]); };
+  std::vector<int> found;
+  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
+  {
+    const Triangle& tri = surface.Tri(t);
+    for (int k = 0; k < 3; ++k)
     {
-      const int t = *tp;
-      int sameAtCorner = 0;
-      labelsAround(v, count, sameAtCorner, labels[t]);
-      if (sameAtCorner != 1 || marked[t])
+      const int corner = tri[k];
+      if (labelCount(corner) < 3 || labelCount(tri[(k + 1) % 3]) < 2 || labelCount(tri[(k + 2) % 3]) < 2)
       {
         continue;
       }
-      bool bothOnBoundary = true;
-      for (int w : surface.Tri(t))
+      int sameLabel = 0;
+      for (const int* n = surface.VertexTrianglesBegin(corner); n != surface.VertexTrianglesEnd(corner); ++n)
       {
-        if (w == v)
-        {
-          continue;
-        }
-        int labelsAtW = 0, unused = 0;
-        labelsAround(w, labelsAtW, unused, -1);
-        bothOnBoundary = bothOnBoundary && labelsAtW >= 2;
+        sameLabel += labels[*n] == labels[t];
       }
-      if (bothOnBoundary)
+      if (sameLabel == 1)
       {
-        marked[t] = 1;
         found.push_back(t);
+        break;
       }
     }
   }
-  std::sort(found.begin(), found.end());
   return found;
 }
 
@@ -937,44 +924,96 @@ static int SplitTriangles(TriangleMesh& surface, std::vector<int>& labels, const
   return inserted;
 }
 
-int PolycubeDeformation::RefineDegenerateTriangles(TriangleMesh& surface, std::vector<int>& labels)
+// Splits what `find` reports until it reports nothing (a split can take a neighbour's edge, which
+// a later pass handles), at most `passes` times. Returns the points inserted, -1 on bad input.
+static int SplitInPasses(TriangleMesh& surface, std::vector<int>& labels, int passes,
+  const std::function<std::vector<int>(const TriangleMesh&, const std::vector<int>&)>& find)
 {
   if (!surface.HasAdjacency() || static_cast<int>(labels.size()) != surface.NumberOfTriangles())
   {
     return -1;
   }
   int inserted = 0;
-  // One pass fixes every triangle it splits (the new vertex belongs to charts of the triangle's
-  // own axis only); a later pass handles triangles whose split edge was taken by a neighbour.
-  for (int pass = 0; pass < 8; ++pass)
+  for (int pass = 0; pass < passes; ++pass)
   {
-    const std::vector<int> degenerate = FindDegenerateTriangles(surface, labels, ComputePlaneSets(surface, labels));
-    if (degenerate.empty())
+    const std::vector<int> triangles = find(surface, labels);
+    if (triangles.empty())
     {
       break;
     }
-    inserted += SplitTriangles(surface, labels, degenerate);
+    inserted += SplitTriangles(surface, labels, triangles);
   }
   return inserted;
 }
 
+int PolycubeDeformation::RefineDegenerateTriangles(TriangleMesh& surface, std::vector<int>& labels)
+{
+  // The new vertex of a split belongs to charts of the triangle's own axis only.
+  return SplitInPasses(surface, labels, 8, [](const TriangleMesh& mesh, const std::vector<int>& l) {
+    return FindDegenerateTriangles(mesh, l, ComputePlaneSets(mesh, l));
+  });
+}
+
 int PolycubeDeformation::SplitCornerSpanningTriangles(TriangleMesh& surface, std::vector<int>& labels)
 {
-  if (!surface.HasAdjacency() || static_cast<int>(labels.size()) != surface.NumberOfTriangles())
-  {
-    return -1;
-  }
-  int inserted = 0;
-  for (int pass = 0; pass < 4; ++pass)
-  {
-    const std::vector<int> spanning = FindCornerSpanningTriangles(surface, labels);
-    if (spanning.empty())
+  return SplitInPasses(surface, labels, 4, FindCornerSpanningTriangles);
+}
+
+bool PolycubeDeformation::TetrahedralizeAndMap(Tetrahedralizer& tetrahedralizer, TriangleMesh& surface,
+  std::vector<int>& labels, PolycubeMapResult& result, TetrahedralizeAndMapRecord* record, std::string* problem) const
+{
+  TetrahedralizeAndMapRecord info;
+  auto tetrahedralizeAndMap = [&](const TriangleMesh& mesh, const std::vector<int>& meshLabels,
+                                const PolycubeDeformation& deformation, PolycubeMapResult& map) {
+    TetMesh tets;
+    const auto start = std::chrono::steady_clock::now();
+    const bool ok = tetrahedralizer.Tetrahedralize(mesh, tets);
+    info.tetrahedralizationSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (ok)
     {
-      break;
+      deformation.Map(mesh, meshLabels, tets, map);
     }
-    inserted += SplitTriangles(surface, labels, spanning);
+    return ok;
+  };
+  if (!tetrahedralizeAndMap(surface, labels, *this, result))
+  {
+    if (problem)
+    {
+      *problem = "tetrahedralisation failed: " + tetrahedralizer.GetMessage();
+    }
+    return false;
   }
-  return inserted;
+  info.firstInvertedTets = result.invertedTets;
+  info.firstFlippedBoundaryTriangles = result.flippedBoundaryTriangles;
+  const int defects = result.invertedTets + result.flippedBoundaryTriangles;
+  // Inverted tets or flipped boundary triangles often sit under a triangle that alone spans a
+  // chart corner: split those and map once more.
+  if (!result.ok && !result.aborted && !result.points.empty() && defects > 0)
+  {
+    TriangleMesh refined = surface;
+    std::vector<int> refinedLabels = labels;
+    const int inserted = SplitCornerSpanningTriangles(refined, refinedLabels);
+    PolycubeDeformation second = *this;
+    second.SetProgressCallback([this](double fraction) { return !this->progress || this->progress(0.5 + 0.5 * fraction); });
+    PolycubeMapResult map;
+    if (inserted > 0 && tetrahedralizeAndMap(refined, refinedLabels, second, map) && !map.aborted &&
+      !map.points.empty() && (map.ok || map.invertedTets + map.flippedBoundaryTriangles < defects))
+    {
+      surface = std::move(refined);
+      labels = std::move(refinedLabels);
+      result = std::move(map);
+      info.cornerSplits = inserted;
+    }
+    else if (map.aborted)
+    {
+      result.aborted = true;
+    }
+  }
+  if (record)
+  {
+    *record = info;
+  }
+  return true;
 }
 
 bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int>& labels, const TetMesh& inputMesh,

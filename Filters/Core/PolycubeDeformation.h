@@ -96,6 +96,18 @@ struct PolycubeMapResult
   double untangleSeconds = 0.0;  ///< foldover-free refinement
 };
 
+class Tetrahedralizer;
+
+/// What PolycubeDeformation::TetrahedralizeAndMap did besides the map.
+struct TetrahedralizeAndMapRecord
+{
+  /// Defects of the first map (equal to the result's when no second map was kept).
+  int firstInvertedTets = 0, firstFlippedBoundaryTriangles = 0;
+  /// Points inserted by SplitCornerSpanningTriangles when the second map was kept, else 0.
+  int cornerSplits = 0;
+  double tetrahedralizationSeconds = 0.0; ///< both TetGen runs
+};
+
 class PolycubeDeformation
 {
 public:
@@ -166,11 +178,22 @@ public:
   /// angle at a chart corner (a vertex with three or more labels around it) while both its other
   /// vertices lie on the chart boundary. Such a triangle is fixed by the two polycube edges it
   /// spans, and it flips (with the tets under it) where the map makes the chart's angle there
-  /// reflex; the split gives the chart an interior vertex at the corner. The deformation filter
-  /// calls it and maps again only when a map has inverted tets or flipped boundary triangles
+  /// reflex; the split gives the chart an interior vertex at the corner. TetrahedralizeAndMap
+  /// (used by the deformation filter) calls it and maps again only when a map has inverted tets
+  /// or flipped boundary triangles
   /// (spot: 2 + 2 before, an injective map after); on maps that succeed it would only add
   /// vertices (an exact cube: 12). Returns the inserted points (-1 on bad input).
   static int SplitCornerSpanningTriangles(TriangleMesh& surface, std::vector<int>& labels);
+
+  /// Tetrahedralises `surface` and maps it (Map). When that map has inverted tets or flipped
+  /// boundary triangles, splits the triangles spanning chart corners
+  /// (SplitCornerSpanningTriangles), tetrahedralises and maps once more, and keeps the second map
+  /// when it is valid or has fewer defects; `surface` and `labels` are then the refined ones.
+  /// The progress callback sees [0,1] for the first map and [0.5,1] for a second one. Returns
+  /// false, with `problem` set, only when the first tetrahedralisation fails; the map's own
+  /// outcome is in `result` (ok, aborted, defects).
+  bool TetrahedralizeAndMap(Tetrahedralizer& tetrahedralizer, TriangleMesh& surface, std::vector<int>& labels,
+    PolycubeMapResult& result, TetrahedralizeAndMapRecord* record = nullptr, std::string* problem = nullptr) const;
 
   /// Maps the solid (see PolycubeMapResult::mesh for the refined tet mesh). `surface` is the closed, outward triangle surface (adjacency built) that
   /// `tets` was made from (TetMesh::numberOfSurfacePoints == surface points, one boundary face per

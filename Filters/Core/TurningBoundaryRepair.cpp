@@ -17,24 +17,17 @@ int TurningBoundaryRepair::Repair(const TriangleMesh& mesh, std::vector<int>& la
   RealisabilityChecker realisability;
   realisability.SetReportTurningBoundaries(true);
   ValidityChecker validity;
-  std::vector<std::vector<int>> vertexTriangles(mesh.NumberOfPoints());
-  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
-  {
-    for (int v : mesh.Tri(t))
-    {
-      vertexTriangles[v].push_back(t);
-    }
-  }
   const std::vector<int> original = labels;
   const double meanEdge = mesh.MeanEdgeLength();
-  {
-    const RealisabilityReport& r = realisability.Evaluate(mesh, labels);
-    info.turningBefore = info.turningAfter = r.turningBoundaries;
-    info.retreatSumBefore = info.retreatSumAfter = r.retreatSum;
-  }
+  RealisabilityReport current = realisability.Evaluate(mesh, labels);
+  info.turningBefore = info.turningAfter = current.turningBoundaries;
+  info.retreatSumBefore = info.retreatSumAfter = current.retreatSum;
   for (int round = 0; round < this->maximumRepairs && info.turningAfter > 0; ++round)
   {
-    const RealisabilityReport current = realisability.Evaluate(mesh, labels);
+    if (round > 0)
+    {
+      current = realisability.Evaluate(mesh, labels);
+    }
     const ChartSet& charts = current.charts;
     const std::vector<ChartBoundaryChain> chains = TraceChartBoundaryChains(mesh, charts);
     // Best candidate: (turning boundaries, retreat sum, changed triangles), where every edge
@@ -62,9 +55,10 @@ int TurningBoundaryRepair::Repair(const TriangleMesh& mesh, std::vector<int>& la
         for (int end = 0; end < 2; ++end)
         {
           std::set<int> cornerLabels;
-          for (int t : vertexTriangles[end == 0 ? chain.vertices.front() : chain.vertices.back()])
+          const int corner = end == 0 ? chain.vertices.front() : chain.vertices.back();
+          for (const int* t = mesh.VertexTrianglesBegin(corner); t != mesh.VertexTrianglesEnd(corner); ++t)
           {
-            const int c = charts.triangleChart[t];
+            const int c = charts.triangleChart[*t];
             if (c != chain.chartA && c != chain.chartB)
             {
               cornerLabels.insert(charts.chartLabel[c]);
@@ -90,10 +84,10 @@ int TurningBoundaryRepair::Repair(const TriangleMesh& mesh, std::vector<int>& la
                 std::vector<int> next;
                 for (int v : ring)
                 {
-                  for (int t : vertexTriangles[v])
+                  for (const int* t = mesh.VertexTrianglesBegin(v); t != mesh.VertexTrianglesEnd(v); ++t)
                   {
-                    trial[t] = label;
-                    for (int w : mesh.Tri(t))
+                    trial[*t] = label;
+                    for (int w : mesh.Tri(*t))
                     {
                       if (!inStrip[w])
                       {

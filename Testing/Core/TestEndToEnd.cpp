@@ -50,19 +50,38 @@ std::vector<int> OptimizedLabels(const TriangleMesh& mesh, bool requireRealisabl
   return result.labels;
 }
 
-// The model with its optimised labeling, degenerate triangles repaired, tetrahedralised as the
-// filter does (EdgeLengthFactor 2.5, MinimumEdgeFraction 0.02): what PolycubeDeformation::Map is
-// given.
-void PrepareMap(const std::string& name, TriangleMesh& mesh, std::vector<int>& labels, TetMesh& tets)
+// The tetrahedraliser as the filter sets it up (EdgeLengthFactor 2.5, MinimumEdgeFraction 0.02).
+Tetrahedralizer FilterTetrahedralizer()
+{
+  Tetrahedralizer tetrahedralizer;
+  tetrahedralizer.SetEdgeLengthFactor(2.5);
+  tetrahedralizer.SetMinimumEdgeFraction(0.02);
+  return tetrahedralizer;
+}
+
+// The model with its optimised labeling and degenerate triangles repaired.
+void PrepareLabels(const std::string& name, TriangleMesh& mesh, std::vector<int>& labels)
 {
   mesh = ReadModel(name);
   labels = OptimizedLabels(mesh);
   ASSERT_GE(PolycubeDeformation::RelabelDegenerateTriangles(mesh, labels), 0);
   ASSERT_GE(PolycubeDeformation::RefineDegenerateTriangles(mesh, labels), 0);
-  Tetrahedralizer tetrahedralizer;
-  tetrahedralizer.SetEdgeLengthFactor(2.5);
-  tetrahedralizer.SetMinimumEdgeFraction(0.02);
+}
+
+// The same, tetrahedralised as the filter does: what PolycubeDeformation::Map is given.
+void PrepareMap(const std::string& name, TriangleMesh& mesh, std::vector<int>& labels, TetMesh& tets)
+{
+  ASSERT_NO_FATAL_FAILURE(PrepareLabels(name, mesh, labels));
+  Tetrahedralizer tetrahedralizer = FilterTetrahedralizer();
   ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets)) << tetrahedralizer.GetMessage();
+}
+
+// An injective map with planar charts.
+void ExpectInjective(const PolycubeMapResult& map)
+{
+  EXPECT_EQ(map.invertedTets, 0);
+  EXPECT_EQ(map.flippedBoundaryTriangles, 0);
+  EXPECT_LT(map.planarityError, 1e-9);
 }
 
 // Quantises the map to about `target` hexes and builds the hex mesh with HexMeshBuilder's
@@ -287,9 +306,7 @@ TEST(EndToEnd, FandiskMapIsInjectiveAndHexesHaveNoInversion)
   ASSERT_NO_FATAL_FAILURE(PrepareMap("fandisk.obj", mesh, labels, tets));
   PolycubeMapResult map;
   EXPECT_TRUE(PolycubeDeformation().Map(mesh, labels, tets, map)) << map.message;
-  EXPECT_EQ(map.invertedTets, 0);
-  EXPECT_EQ(map.flippedBoundaryTriangles, 0);
-  EXPECT_LT(map.planarityError, 1e-9);
+  ExpectInjective(map);
   ASSERT_FALSE(map.points.empty()) << map.message;
   for (int target : { 3000, 12000 })
   {
@@ -344,30 +361,25 @@ TEST(EndToEnd, SpotCornerSplitsReduceTheMapDefects)
 {
   TriangleMesh mesh;
   std::vector<int> labels;
-  TetMesh tets;
-  ASSERT_NO_FATAL_FAILURE(PrepareMap("spot.obj", mesh, labels, tets));
-  PolycubeMapResult first;
-  EXPECT_FALSE(PolycubeDeformation().Map(mesh, labels, tets, first));
-  EXPECT_GT(first.invertedTets + first.flippedBoundaryTriangles, 0);
+  ASSERT_NO_FATAL_FAILURE(PrepareLabels("spot.obj", mesh, labels));
   const int triangles = mesh.NumberOfTriangles();
-  const int inserted = PolycubeDeformation::SplitCornerSpanningTriangles(mesh, labels);
-  EXPECT_GT(inserted, 0);
+  Tetrahedralizer tetrahedralizer = FilterTetrahedralizer();
+  PolycubeMapResult map;
+  TetrahedralizeAndMapRecord record;
+  ASSERT_TRUE(PolycubeDeformation().TetrahedralizeAndMap(tetrahedralizer, mesh, labels, map, &record));
+  EXPECT_GT(record.firstInvertedTets + record.firstFlippedBoundaryTriangles, 0);
+  EXPECT_GT(record.cornerSplits, 0);
   EXPECT_GT(mesh.NumberOfTriangles(), triangles);
   EXPECT_TRUE(MeshValidator().CheckAndOrient(mesh).IsValid());
   EXPECT_TRUE(ValidityChecker().Evaluate(mesh, labels).enhancedValid);
-  Tetrahedralizer tetrahedralizer;
-  tetrahedralizer.SetEdgeLengthFactor(2.5);
-  tetrahedralizer.SetMinimumEdgeFraction(0.02);
-  ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets)) << tetrahedralizer.GetMessage();
-  PolycubeMapResult second;
-  PolycubeDeformation().Map(mesh, labels, tets, second);
-  EXPECT_LT(second.invertedTets + second.flippedBoundaryTriangles, first.invertedTets + first.flippedBoundaryTriangles);
-  EXPECT_EQ(second.flippedBoundaryTriangles, 0);
-  EXPECT_LT(second.planarityError, 1e-9);
-  std::cout << "  spot: first map " << first.invertedTets << " inverted tets + " << first.flippedBoundaryTriangles
-            << " flipped; " << inserted << " corner splits; second map " << second.invertedTets << " + "
-            << second.flippedBoundaryTriangles << ", mean / max stretch " << second.meanStretch << " / "
-            << second.maxStretch << std::endl;
+  EXPECT_LT(map.invertedTets + map.flippedBoundaryTriangles,
+    record.firstInvertedTets + record.firstFlippedBoundaryTriangles);
+  EXPECT_EQ(map.flippedBoundaryTriangles, 0);
+  EXPECT_LT(map.planarityError, 1e-9);
+  std::cout << "  spot: first map " << record.firstInvertedTets << " inverted tets + "
+            << record.firstFlippedBoundaryTriangles << " flipped; " << record.cornerSplits
+            << " corner splits; second map " << map.invertedTets << " + " << map.flippedBoundaryTriangles
+            << ", mean / max stretch " << map.meanStretch << " / " << map.maxStretch << std::endl;
 }
 
 // rocker-arm (20,088 triangles) with its optimised labeling: ARAP leaves chart boundaries that
@@ -381,9 +393,7 @@ TEST(EndToEnd, RockerArmMapIsInjectiveAfterStraightening)
   ASSERT_NO_FATAL_FAILURE(PrepareMap("rocker-arm.obj", mesh, labels, tets));
   PolycubeMapResult map;
   EXPECT_TRUE(PolycubeDeformation().Map(mesh, labels, tets, map)) << map.message;
-  EXPECT_EQ(map.invertedTets, 0);
-  EXPECT_EQ(map.flippedBoundaryTriangles, 0);
-  EXPECT_LT(map.planarityError, 1e-9);
+  ExpectInjective(map);
   EXPECT_GT(map.straightenedEdges, 0);
 }
 
