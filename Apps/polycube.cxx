@@ -67,6 +67,9 @@ const char* Usage =
   "      --no-smoothing              smoothing off\n"
   "      --smoothing-iterations K    smoothing sweeps (default 10)\n"
   "      --optimization-iterations K worst-hex optimisation sweeps (default 30)\n"
+  "      --optimization-threshold Q  optimise hexes whose scaled Jacobian is below Q (default 1)\n"
+  "      --fitting-tolerance T       surface fidelity tolerance / diagonal (default 0.004; 0: off)\n"
+  "      --fitting-iterations K      surface fitting sweeps (default 20)\n"
   "  run INPUT -o OUTDIR           the whole pipeline: label, optimise, classify, deform, extract;\n"
   "                                writes every stage's output and report.json\n"
   "      --remesh                    remesh the surface first (CAD exports with long thin triangles)\n"
@@ -332,7 +335,8 @@ int Remesh(int argc, char** argv)
 const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
-  "--padding", "--padding-thickness" };
+  "--padding", "--padding-thickness", "--fitting-tolerance", "--fitting-iterations",
+  "--optimization-threshold" };
 const std::vector<std::string> ExtractFlags = { "--no-smoothing" };
 
 std::vector<std::string> Concat(std::initializer_list<std::vector<std::string>> lists)
@@ -395,6 +399,9 @@ bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extrac
   extraction->SetSmoothing(!args.Has("--no-smoothing"));
   extraction->SetSmoothingIterations(static_cast<int>(args.GetNumber("--smoothing-iterations", 10, ok)));
   extraction->SetOptimizationIterations(static_cast<int>(args.GetNumber("--optimization-iterations", 30, ok)));
+  extraction->SetOptimizationThreshold(args.GetNumber("--optimization-threshold", 1.0, ok));
+  extraction->SetFittingTolerance(args.GetNumber("--fitting-tolerance", 0.004, ok));
+  extraction->SetFittingIterations(static_cast<int>(args.GetNumber("--fitting-iterations", 20, ok)));
   return ok;
 }
 

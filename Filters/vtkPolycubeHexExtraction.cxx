@@ -174,6 +174,8 @@ int vtkPolycubeHexExtraction::RequestData(
     builder.Smoother().SetIterations(this->SmoothingIterations);
     builder.Smoother().SetOptimizationIterations(this->OptimizationIterations);
     builder.Smoother().SetOptimizationThreshold(this->OptimizationThreshold);
+    builder.Smoother().SetFittingTolerance(this->FittingTolerance);
+    builder.Smoother().SetFittingIterations(this->FittingIterations);
     polycube::HexMeshBuilderResult built;
     if (!builder.Build(tets, polycubePoints, quantized, surface, labels, built))
     {
@@ -286,4 +288,6 @@ void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "OptimizationIterations: " << this->OptimizationIterations << "\n";
   os << indent << "OptimizationThreshold: " << this->OptimizationThreshold << "\n";
+  os << indent << "FittingTolerance: " << this->FittingTolerance << "\n";
+  os << indent << "FittingIterations: " << this->FittingIterations << "\n";
 }

@@ -105,9 +105,28 @@ public:
   ///@}
 
   ///@{
-  /// Hexes whose scaled Jacobian is below this are optimised. Default 0.5.
+  /// Hexes whose scaled Jacobian is below this are optimised. Default 1: every hex (above 0.5
+  /// the pass raises the mean; it costs time, 0.5 is the faster choice).
   vtkSetClampMacro(OptimizationThreshold, double, 0.0, 1.0);
   vtkGetMacro(OptimizationThreshold, double);
+  ///@}
+
+  ///@{
+  /// Surface fidelity tolerance, relative to the bounding-box diagonal of the input surface.
+  /// Smoothing moves of boundary vertices may not let the deviation of their quads from the
+  /// surface (two-sided: quad points to the surface and surface samples to their closest quad)
+  /// grow past max(before, tolerance), and the fitting sweeps lower it where it is above.
+  /// Default 0.004 (0.4 %); 0 turns the guard and the fitting off.
+  vtkSetClampMacro(FittingTolerance, double, 0.0, 1.0);
+  vtkGetMacro(FittingTolerance, double);
+  ///@}
+
+  ///@{
+  /// Sweeps of the surface fitting (boundary vertex moves that lower the deviation of their quads
+  /// while no incident hex drops below a scaled Jacobian of 0.2, or below its value before when
+  /// that is lower). Default 20; 0 keeps only the guard.
+  vtkSetClampMacro(FittingIterations, int, 0, 1000);
+  vtkGetMacro(FittingIterations, int);
   ///@}
 
 protected:
@@ -125,7 +144,9 @@ protected:
   bool Smoothing = true;
   int SmoothingIterations = 10;
   int OptimizationIterations = 30;
-  double OptimizationThreshold = 0.5;
+  double OptimizationThreshold = 1.0;
+  double FittingTolerance = 0.004;
+  int FittingIterations = 20;
 
 private:
   vtkPolycubeHexExtraction(const vtkPolycubeHexExtraction&) = delete;

@@ -66,11 +66,21 @@
         <Documentation>Sweeps of the worst-hex optimisation after smoothing (moves that raise the minimum scaled Jacobian of the incident hexes; repairs inverted hexes). Default 30.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
       </IntVectorProperty>
-      <DoubleVectorProperty name="OptimizationThreshold" command="SetOptimizationThreshold" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+      <DoubleVectorProperty name="OptimizationThreshold" command="SetOptimizationThreshold" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Hexes whose scaled Jacobian is below this are optimised. Default 0.5.</Documentation>
+        <Documentation>Hexes whose scaled Jacobian is below this are optimised. Default 1: every hex (above 0.5 the pass raises the mean; 0.5 is faster).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="FittingTolerance" command="SetFittingTolerance" number_of_elements="1" default_values="0.004" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Surface fidelity tolerance relative to the bounding-box diagonal: smoothing may not let the two-sided deviation of the boundary quads from the input surface grow past max(before, tolerance), and the fitting lowers it where it is above. Default 0.004; 0 turns guard and fitting off.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FittingIterations" command="SetFittingIterations" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Sweeps of the surface fitting (boundary moves that lower the deviation while no hex drops below a scaled Jacobian of 0.2, or its value before when lower). Default 20.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Polycube"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>

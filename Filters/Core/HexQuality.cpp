@@ -16,7 +16,11 @@ double HexScaledJacobian(const std::array<Eigen::Vector3d, 8>& corners)
     const Eigen::Vector3d b = corners[HexCornerNeighbors[c][1]] - corners[c];
     const Eigen::Vector3d e = corners[HexCornerNeighbors[c][2]] - corners[c];
     const double la = a.norm(), lb = b.norm(), le = e.norm();
-    if (!(la > 0.0) || !(lb > 0.0) || !(le > 0.0))
+    // Collapsed edge: Verdict's limit (squared length 1e-30), and one relative to the corner's
+    // longest edge, since two vertices projected onto the same surface point can end a few ulps
+    // apart and give a meaningless direction.
+    const double longest = std::max({ la, lb, le });
+    if (!(std::min({ la, lb, le }) > std::max(1e-15, 1e-9 * longest)))
     {
       return 0.0;
     }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 
 namespace polycube
@@ -162,6 +163,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       for (int v : mesh.hexes[h]) incident[fill[v]++] = h;
   }
 
+  const bool snapCreases = this->fittingTolerance > 0.0 && this->smoothBoundary;
   // Boundary vertices stay on the input surface: face vertices on the triangles of their label,
   // crease vertices on their initial crease polyline.
   auto project = [&](int v, const Eigen::Vector3d& target) -> Eigen::Vector3d {
@@ -179,7 +181,13 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       const int a = creaseIds[creaseOffsets[v]], b = creaseIds[creaseOffsets[v] + 1];
       const Eigen::Vector3d pa = ClosestOnSegment(target, initial[a], initial[v]);
       const Eigen::Vector3d pb = ClosestOnSegment(target, initial[v], initial[b]);
-      return (pa - target).squaredNorm() < (pb - target).squaredNorm() ? pa : pb;
+      const Eigen::Vector3d& onLine = (pa - target).squaredNorm() < (pb - target).squaredNorm() ? pa : pb;
+      if (!snapCreases) return onLine;
+      // The polyline is a chord of the surface where the crease is curved: back onto it.
+      Eigen::Vector3d closest;
+      int triangle = 0;
+      all.Closest(onLine, closest, triangle);
+      return closest;
     }
     return target;
   };
@@ -196,6 +204,178 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     }
     mean /= std::max(1, incidentOffsets[v + 1] - incidentOffsets[v]);
     return q;
+  };
+
+  // Surface fidelity. The deviation of a boundary quad is the larger of (a) the distance from its
+  // centre and edge midpoints to the surface (the corners lie on it) and (b) the distance to the
+  // quad of the surface samples (vertices and triangle centroids) whose closest boundary quad it
+  // is. Every boundary move below keeps the largest deviation of the vertex's quads at or below
+  // max(its value before, tolerance), so that smoothing for quality cannot pull the boundary
+  // across a fillet or off a thin feature; the fitting pass reduces it where it is above.
+  const double tolerance = this->fittingTolerance * surface.BoundingBoxDiagonal();
+  std::vector<int> quadOffsets(n + 1, 0), vertexQuads;
+  for (const Quad& q : quads)
+    for (int v : q) ++quadOffsets[v + 1];
+  for (int v = 0; v < n; ++v) quadOffsets[v + 1] += quadOffsets[v];
+  vertexQuads.resize(quadOffsets[n]);
+  {
+    std::vector<int> fill(quadOffsets.begin(), quadOffsets.end() - 1);
+    for (size_t i = 0; i < quads.size(); ++i)
+      for (int v : quads[i]) vertexQuads[fill[v]++] = static_cast<int>(i);
+  }
+  std::vector<Eigen::Vector3d> samples(surface.Points().begin(), surface.Points().end());
+  for (const Triangle& t : surface.Triangles())
+    samples.push_back((surface.Point(t[0]) + surface.Point(t[1]) + surface.Point(t[2])) / 3.0);
+  // Samples farther than half the tolerance from the boundary, per closest quad (CSR).
+  std::vector<int> farOffsets(quads.size() + 1, 0), farSamples;
+  auto assignSamples = [&]() {
+    // The quads as fans of four triangles around their centres, as HexSurfaceDistance measures.
+    std::vector<Eigen::Vector3d> points = mesh.points;
+    std::vector<std::array<int, 3>> fan;
+    fan.reserve(4 * quads.size());
+    for (const Quad& q : quads)
+    {
+      const int centre = static_cast<int>(points.size());
+      points.push_back(0.25 * (mesh.points[q[0]] + mesh.points[q[1]] + mesh.points[q[2]] + mesh.points[q[3]]));
+      for (int k = 0; k < 4; ++k) fan.push_back({ q[k], q[(k + 1) % 4], centre });
+    }
+    TriangleClosestPoint boundary;
+    boundary.Build(points, fan);
+    std::vector<int> owner(samples.size(), -1);
+    std::fill(farOffsets.begin(), farOffsets.end(), 0);
+    Eigen::Vector3d closest;
+    int triangle = 0;
+    for (size_t s = 0; s < samples.size(); ++s)
+    {
+      if (boundary.Closest(samples[s], closest, triangle) > 0.0625 * tolerance * tolerance)
+      {
+        owner[s] = triangle / 4;
+        ++farOffsets[owner[s] + 1];
+      }
+    }
+    for (size_t i = 0; i < quads.size(); ++i) farOffsets[i + 1] += farOffsets[i];
+    farSamples.resize(farOffsets[quads.size()]);
+    std::vector<int> fill(farOffsets.begin(), farOffsets.end() - 1);
+    for (size_t s = 0; s < samples.size(); ++s)
+      if (owner[s] >= 0) farSamples[fill[owner[s]]++] = static_cast<int>(s);
+  };
+  // Deviation of quad i; `from`/`to` receive the worst pair (hex point, surface point).
+  auto quadDeviation = [&](int i, Eigen::Vector3d* from = nullptr, Eigen::Vector3d* to = nullptr) {
+    const Quad& q = quads[i];
+    const Eigen::Vector3d& a = mesh.points[q[0]];
+    const Eigen::Vector3d& b = mesh.points[q[1]];
+    const Eigen::Vector3d& c = mesh.points[q[2]];
+    const Eigen::Vector3d& d = mesh.points[q[3]];
+    double worst = 0.0;
+    Eigen::Vector3d closest;
+    int triangle = 0;
+    // The 4 x 4 parameter grid without its corners, as HexSurfaceDistance samples a face.
+    for (int u = 0; u <= 3; ++u)
+    {
+      for (int w = 0; w <= 3; ++w)
+      {
+        if ((u == 0 || u == 3) && (w == 0 || w == 3)) continue;
+        const double s = u / 3.0, t = w / 3.0;
+        const Eigen::Vector3d p = (1 - s) * (1 - t) * a + s * (1 - t) * b + s * t * c + (1 - s) * t * d;
+        const double distance = std::sqrt(all.Closest(p, closest, triangle));
+        if (distance > worst)
+        {
+          worst = distance;
+          if (from) *from = p;
+          if (to) *to = closest;
+        }
+      }
+    }
+    const Eigen::Vector3d centre = 0.25 * (a + b + c + d);
+    for (int k = farOffsets[i]; k < farOffsets[i + 1]; ++k)
+    {
+      const Eigen::Vector3d& s = samples[farSamples[k]];
+      Eigen::Vector3d p = centre;
+      double squared = 1e300;
+      for (int e = 0; e < 4; ++e)
+      {
+        const Eigen::Vector3d onFan =
+          TriangleClosestPoint::ClosestOnTriangle(s, mesh.points[q[e]], mesh.points[q[(e + 1) % 4]], centre);
+        if ((onFan - s).squaredNorm() < squared)
+        {
+          squared = (onFan - s).squaredNorm();
+          p = onFan;
+        }
+      }
+      const double distance = std::sqrt(squared);
+      if (distance > worst)
+      {
+        worst = distance;
+        if (from) *from = p;
+        if (to) *to = s;
+      }
+    }
+    return worst;
+  };
+  // Largest and mean deviation of the quads around boundary vertex v.
+  auto vertexDeviation = [&](int v, double* mean = nullptr) {
+    double worst = 0.0, sum = 0.0;
+    for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k)
+    {
+      const double deviation = quadDeviation(vertexQuads[k]);
+      worst = std::max(worst, deviation);
+      sum += deviation;
+    }
+    if (mean) *mean = sum / std::max(1, quadOffsets[v + 1] - quadOffsets[v]);
+    return worst;
+  };
+  const bool guard = this->fittingTolerance > 0.0 && this->smoothBoundary;
+  if (guard)
+  {
+    // Corners stay where the map put them, which is off the surface where the map is coarse:
+    // move each to its closest surface point unless an incident hex would drop below
+    // min(its worst before, the quality floor).
+    for (int v = 0; v < n; ++v)
+    {
+      if (kind[v] != Corner) continue;
+      const Eigen::Vector3d old = mesh.points[v];
+      double mean = 0.0;
+      const double floor = std::min(incidentQuality(v, mean), this->fittingQualityFloor);
+      int triangle = 0;
+      all.Closest(old, mesh.points[v], triangle);
+      const double q = incidentQuality(v, mean);
+      if (q > 0.0 && q >= floor)
+        ++info.snappedCorners;
+      else
+        mesh.points[v] = old;
+    }
+  }
+
+  // Deviation of every boundary quad, kept current by every boundary move below and recomputed
+  // when the surface samples are reassigned (after each sweep).
+  std::vector<double> quadCache(quads.size(), 0.0);
+  auto refreshFidelity = [&]() {
+    assignSamples();
+    for (size_t i = 0; i < quads.size(); ++i) quadCache[i] = quadDeviation(static_cast<int>(i));
+  };
+  auto cachedDeviation = [&](int v) {
+    double worst = 0.0;
+    for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k) worst = std::max(worst, quadCache[vertexQuads[k]]);
+    return worst;
+  };
+  auto updateCache = [&](int v) {
+    for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k) quadCache[vertexQuads[k]] = quadDeviation(vertexQuads[k]);
+  };
+  // Whether boundary vertex v, moved from `old` to where it is now, keeps the deviation of its
+  // quads within `allowed`. Moving one corner by d moves every point of its quads by at most d,
+  // so no deviation changes by more than d: short moves need no distance queries.
+  auto withinDeviation = [&](int v, const Eigen::Vector3d& old, double before, double allowed) {
+    if (before + (mesh.points[v] - old).norm() <= allowed) return true;
+    return vertexDeviation(v) <= allowed;
+  };
+  if (guard) refreshFidelity();
+  // Active sets of the optimisation passes: a vertex is tried again only if it or one of its hex
+  // neighbours moved in the previous sweep.
+  auto isActive = [&](int v, const std::vector<char>& moved) {
+    if (moved[v]) return true;
+    for (int i = hexOffsets[v]; i < hexOffsets[v + 1]; ++i)
+      if (moved[hexIds[i]]) return true;
+    return false;
   };
 
   double threshold = before.minimum;
@@ -217,6 +397,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       average /= double(off[v + 1] - off[v]);
       const Eigen::Vector3d target = project(v, mesh.points[v] + this->relaxation * (average - mesh.points[v]));
       const Eigen::Vector3d old = mesh.points[v];
+      const bool guarded = guard && k != Interior;
       double oldMin = 1e300, oldSum = 0.0;
       for (int i = incidentOffsets[v]; i < incidentOffsets[v + 1]; ++i)
       {
@@ -235,10 +416,15 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       // Keep the move if no incident hex drops below the sweep's minimum (nor to <= 0): every
       // hex is >= threshold already, so the mesh minimum cannot decrease. And only if it helps
       // locally: a better worst incident hex or a better incident sum (plain Laplacian moves
-      // lower the mean on an already good grid).
-      if (newMin > 0.0 && newMin >= threshold && (newMin > oldMin || newSum >= oldSum))
+      // lower the mean on an already good grid). And, for boundary vertices, if it keeps the
+      // surface fidelity.
+      double oldDeviation = 0.0;
+      if (newMin > 0.0 && newMin >= threshold && (newMin > oldMin || newSum >= oldSum) &&
+        (!guarded ||
+          withinDeviation(v, old, oldDeviation = cachedDeviation(v), std::max(oldDeviation, tolerance))))
       {
         ++accepted;
+        if (guarded) updateCache(v);
       }
       else
       {
@@ -249,7 +435,103 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     info.acceptedMoves += accepted;
     ++info.sweeps;
     threshold = ComputeHexQuality(mesh).minimum;
+    if (guard) refreshFidelity();
     if (accepted == 0) break;
+  }
+
+  // Fitting: the boundary vertices of quads that deviate more than the tolerance try moves along
+  // the worst gap of their quads (scaled, since a corner moves a quad point by its bilinear
+  // weight only) and along the lattice directions, projected as above; each keeps the move that
+  // best lowers the largest (then the mean) deviation of its quads while no incident hex drops
+  // below min(its worst before, the quality floor) or to <= 0. Corners too may slide on the
+  // surface here: where the map put them is no better than their neighbourhood, and the
+  // deviation keeps them at sharp corners.
+  std::vector<Eigen::Vector3d> directions;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz)
+        if (dx || dy || dz) directions.push_back(Eigen::Vector3d(dx, dy, dz).normalized());
+  auto meanEdge = [&](int v) {
+    double edge = 0.0;
+    for (int i = hexOffsets[v]; i < hexOffsets[v + 1]; ++i) edge += (mesh.points[hexIds[i]] - mesh.points[v]).norm();
+    return edge / std::max(1, hexOffsets[v + 1] - hexOffsets[v]);
+  };
+  std::vector<char> movedBefore(n, 1), movedNow(n, 0);
+  for (int sweep = 0; guard && sweep < this->fittingIterations; ++sweep)
+  {
+    std::vector<char> far(n, 0);
+    for (size_t i = 0; i < quads.size(); ++i)
+    {
+      if (quadCache[i] > tolerance)
+        for (int v : quads[i]) far[v] = kind[v] != Interior;
+    }
+    std::fill(movedNow.begin(), movedNow.end(), 0);
+    int improved = 0;
+    for (int v = 0; v < n; ++v)
+    {
+      if (!far[v] || !isActive(v, movedBefore)) continue;
+      const Eigen::Vector3d old = mesh.points[v];
+      double oldMeanDeviation = 0.0, unused = 0.0;
+      const double oldDeviation = vertexDeviation(v, &oldMeanDeviation);
+      if (oldDeviation <= tolerance) continue;
+      const double floor = std::min(incidentQuality(v, unused), this->fittingQualityFloor);
+      Eigen::Vector3d gapFrom = old, gapTo = old;
+      double worstQuad = -1.0;
+      for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k)
+      {
+        Eigen::Vector3d from = old, to = old;
+        const double deviation = quadDeviation(vertexQuads[k], &from, &to);
+        if (deviation > worstQuad)
+        {
+          worstQuad = deviation;
+          gapFrom = from;
+          gapTo = to;
+        }
+      }
+      double bestScore = oldDeviation + 0.25 * oldMeanDeviation;
+      Eigen::Vector3d best = old;
+      auto tryPosition = [&](const Eigen::Vector3d& p) {
+        if (kind[v] == Corner)
+        {
+          int triangle = 0;
+          all.Closest(p, mesh.points[v], triangle);
+        }
+        else
+        {
+          mesh.points[v] = project(v, p);
+        }
+        double mean = 0.0;
+        const double q = incidentQuality(v, mean);
+        if (!(q > 0.0 && q >= floor)) return;
+        double meanDeviation = 0.0;
+        const double deviation = vertexDeviation(v, &meanDeviation);
+        const double score = deviation + 0.25 * meanDeviation;
+        if (score < bestScore - 1e-12 * tolerance && deviation <= oldDeviation)
+        {
+          bestScore = score;
+          best = mesh.points[v];
+        }
+      };
+      const Eigen::Vector3d gap = gapTo - gapFrom;
+      for (double f : { 0.5, 1.0, 2.0, 4.0 }) tryPosition(old + f * gap);
+      const double edge = meanEdge(v);
+      for (double step : { 0.3, 0.1, 0.03 })
+      {
+        for (const Eigen::Vector3d& d : directions) tryPosition(old + step * edge * d);
+      }
+      mesh.points[v] = best;
+      if (best != old)
+      {
+        updateCache(v);
+        movedNow[v] = 1;
+        ++improved;
+        ++info.fittedMoves;
+      }
+    }
+    ++info.fittingSweeps;
+    refreshFidelity();
+    std::swap(movedBefore, movedNow);
+    if (improved == 0) break;
   }
 
   // Worst-hex optimisation: every movable vertex of a hex below the quality threshold tries
@@ -257,12 +539,10 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   // one that best raises the minimum (then the mean) scaled Jacobian of its incident hexes.
   // Only those hexes change and their minimum does not drop, so the mesh minimum never
   // decreases; inverted hexes can be repaired (the Laplacian pass above never moves them).
-  std::vector<Eigen::Vector3d> directions;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz)
-        if (dx || dy || dz) directions.push_back(Eigen::Vector3d(dx, dy, dz).normalized());
   std::vector<double> quality;
+  std::vector<Eigen::Vector3d> candidateBuffer;
+  std::vector<std::pair<double, int>> ranked;
+  std::fill(movedBefore.begin(), movedBefore.end(), 1);
   for (int sweep = 0; sweep < this->optimizationIterations; ++sweep)
   {
     ComputeHexQuality(mesh, &quality);
@@ -272,35 +552,46 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       if (quality[h] < this->optimizationThreshold)
         for (int v : mesh.hexes[h]) bad[v] = 1;
     }
+    std::fill(movedNow.begin(), movedNow.end(), 0);
     int improved = 0;
     for (int v = 0; v < n; ++v)
     {
       if (!bad[v] || kind[v] == Corner || (kind[v] == Interior && !this->smoothInterior) ||
-        (kind[v] != Interior && !this->smoothBoundary))
+        (kind[v] != Interior && !this->smoothBoundary) || !isActive(v, movedBefore))
       {
         continue;
       }
-      double edge = 0.0;
-      for (int i = hexOffsets[v]; i < hexOffsets[v + 1]; ++i) edge += (mesh.points[hexIds[i]] - mesh.points[v]).norm();
-      edge /= std::max(1, hexOffsets[v + 1] - hexOffsets[v]);
+      const double edge = meanEdge(v);
       const Eigen::Vector3d old = mesh.points[v];
       double oldMean = 0.0;
       const double oldMin = incidentQuality(v, oldMean);
+      // Repairing an inverted hex comes before fidelity.
+      const bool boundary = guard && kind[v] != Interior;
+      const bool guarded = boundary && oldMin > 0.0;
+      const double oldDeviation = guarded ? cachedDeviation(v) : 0.0;
+      const double allowedDeviation = std::max(oldDeviation, tolerance);
       // Score: the incident minimum, then (weighted 0.2) the incident mean, so that raising the
       // worst hex does not flatten its neighbours more than needed; the minimum may not drop.
       double bestScore = oldMin + 0.2 * oldMean;
       Eigen::Vector3d best = old;
+      // Around hexes that are only fair (none below 0.5) it is the mean that moves, and the
+      // middle step alone does as well there as all three (measured) at a third of the cost.
+      const bool fair = oldMin >= 0.5;
       auto tryPosition = [&](const Eigen::Vector3d& p) {
         mesh.points[v] = project(v, p);
         double mean = 0.0;
         const double q = incidentQuality(v, mean);
-        if (q >= oldMin && q + 0.2 * mean > bestScore + 1e-9)
+        if (q >= oldMin && q + 0.2 * mean > bestScore + 1e-9 &&
+          (!guarded || withinDeviation(v, old, oldDeviation, allowedDeviation)))
         {
           bestScore = q + 0.2 * mean;
           best = mesh.points[v];
         }
       };
-      // Towards the neighbour average (the way out of a fold), then the lattice directions.
+      // Candidates: towards the neighbour average (the way out of a fold), then the lattice
+      // directions.
+      std::vector<Eigen::Vector3d>& candidates = candidateBuffer;
+      candidates.clear();
       const std::vector<int>& off = kind[v] == Interior ? hexOffsets : (kind[v] == Face ? boundaryOffsets : creaseOffsets);
       const std::vector<int>& ids = kind[v] == Interior ? hexIds : (kind[v] == Face ? boundaryIds : creaseIds);
       if (off[v + 1] > off[v])
@@ -308,20 +599,48 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
         Eigen::Vector3d average = Eigen::Vector3d::Zero();
         for (int i = off[v]; i < off[v + 1]; ++i) average += mesh.points[ids[i]];
         average /= double(off[v + 1] - off[v]);
-        for (double f : { 1.0, 0.5, 0.25 }) tryPosition(old + f * (average - old));
+        for (double f : { 1.0, 0.5, 0.25 }) candidates.push_back(old + f * (average - old));
       }
       for (double step : { 0.2, 0.05, 0.01 })
       {
-        for (const Eigen::Vector3d& d : directions) tryPosition(old + step * edge * d);
+        if (fair && step != 0.05) continue;
+        for (const Eigen::Vector3d& d : directions) candidates.push_back(old + step * edge * d);
+      }
+      if (kind[v] == Interior || !fair)
+      {
+        for (const Eigen::Vector3d& c : candidates) tryPosition(c);
+      }
+      else
+      {
+        // A boundary candidate costs a projection onto the surface (and maybe a deviation
+        // check). Around fair hexes, rank them unprojected (the projection moves a short step
+        // by a second-order amount) and project the best few; near poor or inverted hexes,
+        // where the ranking can mislead, all are projected.
+        ranked.clear();
+        for (size_t c = 0; c < candidates.size(); ++c)
+        {
+          mesh.points[v] = candidates[c];
+          double mean = 0.0;
+          const double q = incidentQuality(v, mean);
+          ranked.push_back({ q + 0.2 * mean, static_cast<int>(c) });
+        }
+        const size_t keep = std::min<size_t>(ranked.size(), 4);
+        std::partial_sort(ranked.begin(), ranked.begin() + keep, ranked.end(),
+          [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return a.first > b.first; });
+        for (size_t r = 0; r < keep; ++r) tryPosition(candidates[ranked[r].second]);
       }
       mesh.points[v] = best;
       if (best != old)
       {
+        if (boundary) updateCache(v);
+        movedNow[v] = 1;
         ++improved;
         ++info.optimizedMoves;
       }
     }
     ++info.optimizationSweeps;
+    if (guard) refreshFidelity();
+    std::swap(movedBefore, movedNow);
     if (improved == 0) break;
   }
 

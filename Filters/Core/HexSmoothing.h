@@ -16,6 +16,19 @@
 // 0.2, 0.05 and 0.01 of its mean edge length), projected as above, and keeps the one that best
 // raises the minimum scaled Jacobian of its incident hexes (plus 0.2 x their mean; the minimum
 // never drops). This also repairs inverted hexes, which the Laplacian pass cannot move.
+//
+// Surface fidelity (fitting tolerance > 0, default 0.4 % of the surface's bounding-box diagonal).
+// The deviation of a boundary quad is the larger of the distances from its 4 x 4 parameter grid
+// to the surface and from the surface samples (vertices, triangle centroids) whose closest quad
+// it is to the quad (a fan of four triangles around its centre). No boundary move of the passes
+// above may raise the largest deviation of the vertex's quads past max(before, tolerance), except
+// a move that repairs an inverted hex. Before them, corners go to their closest surface point and
+// crease vertices are projected back onto the surface after their polyline. Between them, the
+// fitting pass moves the boundary vertices (corners included) of quads above the tolerance along
+// their worst gap and the lattice directions, keeping the move that most lowers the deviation
+// while no incident hex drops below min(its value before, the quality floor 0.2). Without this
+// guard the Laplacian moves slide quads across fillets and off thin parts (rocker-arm's
+// Hausdorff distance 1.2 % before smoothing, 1.7 % after).
 #pragma once
 
 #include "HexMesh.h"
@@ -35,6 +48,9 @@ struct HexSmoothingResult
   int sweeps = 0;
   int optimizedMoves = 0;     ///< accepted moves of the worst-hex optimisation
   int optimizationSweeps = 0; ///< its sweeps
+  int fittedMoves = 0;        ///< accepted moves of the surface fitting
+  int fittingSweeps = 0;      ///< its sweeps
+  int snappedCorners = 0;     ///< corner vertices moved onto the surface
 };
 
 class HexSmoothing
@@ -55,9 +71,25 @@ public:
   /// Sweeps of the worst-hex optimisation run after the Laplacian sweeps (default 30, 0: off).
   void SetOptimizationIterations(int n) { this->optimizationIterations = n; }
   int GetOptimizationIterations() const { return this->optimizationIterations; }
-  /// Hexes with a scaled Jacobian below this have their vertices optimised (default 0.5).
+  /// Hexes with a scaled Jacobian below this have their vertices optimised (default 1: every
+  /// hex; above 0.5 the pass raises the mean: with 0.5 rocker-arm 0.836, spot 0.824, with 1 0.874,
+  /// 0.857).
   void SetOptimizationThreshold(double q) { this->optimizationThreshold = q; }
   double GetOptimizationThreshold() const { return this->optimizationThreshold; }
+
+  /// Surface fidelity tolerance relative to the bounding-box diagonal of the surface (default
+  /// 0.004; 0 turns the fidelity guard and the fitting off). No boundary move lets the deviation
+  /// of its quads from the surface grow past max(before, tolerance).
+  void SetFittingTolerance(double t) { this->fittingTolerance = t; }
+  double GetFittingTolerance() const { return this->fittingTolerance; }
+  /// Sweeps of the surface fitting, which lowers the deviation where it exceeds the tolerance
+  /// (default 20, 0: off).
+  void SetFittingIterations(int n) { this->fittingIterations = n; }
+  int GetFittingIterations() const { return this->fittingIterations; }
+  /// A fitting move may lower an incident hex's scaled Jacobian down to this floor, never below
+  /// it (nor below the hex's value before, when that is lower) (default 0.2).
+  void SetFittingQualityFloor(double q) { this->fittingQualityFloor = q; }
+  double GetFittingQualityFloor() const { return this->fittingQualityFloor; }
 
   /// Smooths `mesh` in place. `surface` is the input surface; `labels` (one per triangle, or
   /// empty) restricts each face vertex's projection to the triangles of its label.
@@ -70,7 +102,10 @@ private:
   bool smoothInterior = true;
   bool smoothBoundary = true;
   int optimizationIterations = 30;
-  double optimizationThreshold = 0.5;
+  double optimizationThreshold = 1.0;
+  double fittingTolerance = 0.004;
+  int fittingIterations = 20;
+  double fittingQualityFloor = 0.2;
 };
 
 } // namespace polycube

@@ -19,14 +19,19 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(const HexMesh& hexes, const T
   }
   TriangleClosestPoint toSurface;
   toSurface.Build(surface.Points(), surface.Triangles());
-  std::vector<std::array<int, 3>> split;
+  // Each bilinear face as the fan of four triangles around its centre: exact at its corners,
+  // edge midpoints and centre, and independent of a diagonal choice (on a twisted face the two
+  // diagonal splits differ by far more than the fan differs from the patch).
+  std::vector<Eigen::Vector3d> points = hexes.points;
+  std::vector<std::array<int, 3>> fan;
   for (const Quad& q : quads)
   {
-    split.push_back({ q[0], q[1], q[2] });
-    split.push_back({ q[0], q[2], q[3] });
+    const int centre = static_cast<int>(points.size());
+    points.push_back(0.25 * (hexes.points[q[0]] + hexes.points[q[1]] + hexes.points[q[2]] + hexes.points[q[3]]));
+    for (int k = 0; k < 4; ++k) fan.push_back({ q[k], q[(k + 1) % 4], centre });
   }
   TriangleClosestPoint toHex;
-  toHex.Build(hexes.points, split);
+  toHex.Build(points, fan);
 
   Eigen::Vector3d closest;
   int triangle = 0;

@@ -3,8 +3,8 @@
 //
 // Hex -> surface: points of a regular (n+1) x (n+1) parameter grid on each boundary quad's
 // bilinear patch, to their closest point on the surface triangles. Surface -> hex: barycentric
-// grid points (n per edge) of each triangle to the closest point of the quads split into two
-// triangles each. Both use an AABB tree (TriangleClosestPoint).
+// grid points (n per edge) of each triangle to the closest point of the quads, each as the fan of
+// four triangles around its centre (the bilinear patch to second order, whatever its twist). Both use an AABB tree (TriangleClosestPoint).
 #pragma once
 
 #include "HexMesh.h"

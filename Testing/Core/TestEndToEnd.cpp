@@ -84,16 +84,16 @@ void ExpectInjective(const PolycubeMapResult& map)
   EXPECT_LT(map.planarityError, 1e-9);
 }
 
-// Quantises the map to about `target` hexes and builds the hex mesh with HexMeshBuilder's
-// defaults (automatic padding, smoothing), as the filter does.
+// Quantises the map to about `target` hexes and builds the hex mesh with `builder` (by default
+// HexMeshBuilder's defaults: automatic padding, smoothing with surface fitting, as the filter).
 void BuildHexes(const TriangleMesh& mesh, const std::vector<int>& labels, const PolycubeMapResult& map, int target,
-  HexMeshBuilderResult& built)
+  HexMeshBuilderResult& built, const HexMeshBuilder& builder = HexMeshBuilder())
 {
   QuantizedPolycube quantized;
   PolycubeQuantization quantization;
   quantization.SetTargetHexCount(target);
   ASSERT_TRUE(quantization.Quantize(mesh, map, quantized)) << quantized.message;
-  ASSERT_TRUE(HexMeshBuilder().Build(map.mesh, map.points, quantized, mesh, labels, built)) << built.message;
+  ASSERT_TRUE(builder.Build(map.mesh, map.points, quantized, mesh, labels, built)) << built.message;
 }
 
 // Independent count of triangles whose three vertices are joined, through triangles of one
@@ -295,9 +295,9 @@ TEST(EndToEnd, MamboHexMeshMeetsTargets)
 // below the fin); TurningBoundaryRepair relabels it, and the map is injective (without the
 // repair: 20 inverted tets). Hexes: the polycube edges along the fillet lie on a smooth part of
 // the surface, where a hex with two faces on it is flat; the padding layer gives those hexes one
-// face each and the automatic mode keeps it. At the default 3000 hexes the grown -X chart costs
-// Hausdorff distance (1.2 % of the diagonal, a thin strip one cell resolves badly); at 12,000
-// it is under 1 %.
+// face each and the automatic mode keeps it. The grown -X chart is a thin strip that 3000 hexes
+// resolve coarsely: without the surface fitting of the smoothing the Hausdorff distance is
+// 1.2 % of the diagonal there, with it 0.8 %.
 TEST(EndToEnd, FandiskMapIsInjectiveAndHexesHaveNoInversion)
 {
   TriangleMesh mesh;
@@ -323,14 +323,26 @@ TEST(EndToEnd, FandiskMapIsInjectiveAndHexesHaveNoInversion)
     EXPECT_EQ(q.inverted, 0);
     EXPECT_GT(q.minimum, 0.0);
     EXPECT_GE(q.mean, 0.85);
-    EXPECT_LT(d.relativeHausdorff, target == 3000 ? 0.015 : 0.01);
+    EXPECT_LT(d.relativeHausdorff, 0.01);
+    if (target == 3000)
+    {
+      // The same map without the fidelity guard and fitting: the smoothing alone is farther off.
+      HexMeshBuilder unfitted;
+      unfitted.Smoother().SetFittingTolerance(0.0);
+      HexMeshBuilderResult plain;
+      ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, target, plain, unfitted));
+      const double plainHausdorff = ComputeHexSurfaceDistance(plain.extraction.mesh, mesh).relativeHausdorff;
+      std::cout << "  fandisk, target 3000 without fitting: Hausdorff " << plainHausdorff << std::endl;
+      EXPECT_GT(plainHausdorff, d.relativeHausdorff + 0.002);
+    }
   }
 }
 
 // spot (5,856 triangles) at the default 3000 hexes: after the facing-away repair of its
-// labeling no hex is inverted (before it: 1 to 2, crease hexes). The map still
-// has inverted tets at the corners of tiny charts (issue 5) and the Hausdorff distance is at
-// the snout, whose underside stays in the +Z chart.
+// labeling no hex is inverted (before it: 1 to 2, crease hexes). This set-up's map still has
+// inverted tets at the corners of tiny charts (the filter's corner-split retry removes them on
+// the product path, CLI.HexTargetsSpot). Without the surface fitting the Hausdorff distance is
+// 2.1 %, at the tail (thinner than a hex), which the fitting reaches.
 TEST(EndToEnd, SpotHexMeshHasNoInvertedHex)
 {
   TriangleMesh mesh;
@@ -349,8 +361,8 @@ TEST(EndToEnd, SpotHexMeshHasNoInvertedHex)
             << ", padded " << built.padded << std::endl;
   EXPECT_EQ(q.inverted, 0);
   EXPECT_GT(q.minimum, 0.0);
-  EXPECT_GT(q.mean, 0.8);
-  EXPECT_LT(d.relativeHausdorff, 0.03);
+  EXPECT_GE(q.mean, 0.85);
+  EXPECT_LT(d.relativeHausdorff, 0.0125);
 }
 
 // spot's first map folds triangles that alone span a chart corner (beside the ears);

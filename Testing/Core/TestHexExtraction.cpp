@@ -164,6 +164,11 @@ TEST(HexQuality, UnitCubeNodeOrder)
   std::array<Eigen::Vector3d, 8> collapsed = cube;
   collapsed[1] = collapsed[0];
   EXPECT_LE(HexScaledJacobian(collapsed), 0.0);
+  // So is one a few ulps long (two vertices projected onto one surface point), which Verdict
+  // reports as degenerate (squared length below 1e-30) although its direction may look valid.
+  collapsed[1] = cube[0];
+  collapsed[1].z() = std::nextafter(collapsed[1].z(), 1.0);
+  EXPECT_EQ(HexScaledJacobian(collapsed), 0.0);
   // Extraction produces the VTK order: a unit cube at scale 1 is exactly `cube`.
   IdentityRun run;
   RunIdentity(polycube::testing::shapes::Cube(1), 1.0, run);
@@ -172,6 +177,42 @@ TEST(HexQuality, UnitCubeNodeOrder)
   {
     EXPECT_LT((run.hexes.mesh.points[run.hexes.mesh.hexes[0][k]] - cube[k]).norm(), 1e-12) << k;
   }
+}
+
+// A twisted face is measured as the fan of four triangles around its centre: the distance does
+// not depend on which diagonal a split would take, i.e. on where the face's vertex list starts.
+TEST(HexSurfaceDistance, TwistedFaceIndependentOfVertexOrder)
+{
+  HexMesh hex;
+  hex.points = { Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(0, 1, 0),
+    Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 1), Eigen::Vector3d(1, 1, 1.6), Eigen::Vector3d(0, 1, 1) };
+  hex.hexes = { { 0, 1, 2, 3, 4, 5, 6, 7 } };
+  HexMesh rotated = hex;
+  rotated.hexes = { { 1, 2, 3, 0, 5, 6, 7, 4 } }; // the same hex, a quarter turn about z
+  // The surface: the flat square z = 1 over the top face, finely triangulated.
+  std::vector<Vec3> points;
+  std::vector<Triangle> triangles;
+  const int n = 8;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) points.push_back(Vec3(double(i) / n, double(j) / n, 1.0));
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const int a = j * (n + 1) + i;
+      triangles.push_back({ a, a + 1, a + n + 2 });
+      triangles.push_back({ a, a + n + 2, a + n + 1 });
+    }
+  }
+  const TriangleMesh square(points, triangles);
+  const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(hex, square);
+  const HexSurfaceDistanceResult r = ComputeHexSurfaceDistance(rotated, square);
+  EXPECT_NEAR(d.surfaceToHexMax, r.surfaceToHexMax, 1e-12);
+  EXPECT_NEAR(d.hexToSurfaceMax, r.hexToSurfaceMax, 1e-12);
+  // The far corner of the square is 0.6 below the raised corner's face; the fan's centre is at
+  // height 1.15, so the surface-to-hex distance is positive but well below the raised 0.6.
+  EXPECT_GT(d.surfaceToHexMax, 0.05);
+  EXPECT_LT(d.surfaceToHexMax, 0.3);
 }
 
 TEST(HexExtraction, ExactCube) { CheckExactShape("cube", polycube::testing::shapes::Cube(2)); }

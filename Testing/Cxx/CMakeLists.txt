@@ -79,7 +79,7 @@ set_tests_properties(CLI.RunFandisk PROPERTIES LABELS cli TIMEOUT 600 PASS_REGUL
 add_test(NAME CLI.RunSpotMapIsInjective COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/spot.obj" -o "${out}/run_spot")
 set_tests_properties(CLI.RunSpotMapIsInjective PROPERTIES LABELS cli TIMEOUT 600
   PASS_REGULAR_EXPRESSION "spanning chart corners and mapped again: 0 and 0"
-  FAIL_REGULAR_EXPRESSION "MapValid = 0;inverted [1-9][0-9]*, Hausdorff")
+  FAIL_REGULAR_EXPRESSION "MapValid = 0;inverted [1-9][0-9]*, Hausdorff" FIXTURES_SETUP spot_run)
 # report.json must be strict JSON (a map with inverted tets has infinite stretch: null).
 find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SYSTEM_PYTHON3)
@@ -87,4 +87,17 @@ if(SYSTEM_PYTHON3)
     "import json,sys; r=json.load(open(sys.argv[1])); assert r['ok'] and r['hexes']['count'] > 0, r"
     "${out}/run_fandisk/fandisk_report.json")
   set_tests_properties(CLI.RunReportIsJson PROPERTIES LABELS cli FIXTURES_REQUIRED fandisk_run)
+  # Issue 6's targets with every default (3000 target hexes): no inverted hex, mean scaled
+  # Jacobian >= 0.85, Hausdorff distance < 1 % of the diagonal (rocker-arm misses the last one:
+  # Documentation/results.md).
+  set(check_targets "import json,sys; h=json.load(open(sys.argv[1]))['hexes']; print(h); assert h['inverted'] == 0 and h['min_scaled_jacobian'] > 0 and h['mean_scaled_jacobian'] >= 0.85 and h['relative_hausdorff'] < 0.01, h")
+  add_test(NAME CLI.HexTargetsSpot COMMAND ${SYSTEM_PYTHON3} -c "${check_targets}" "${out}/run_spot/spot_report.json")
+  set_tests_properties(CLI.HexTargetsSpot PROPERTIES LABELS cli FIXTURES_REQUIRED spot_run)
+  foreach(model fandisk mambo_B0)
+    add_test(NAME CLI.RunDefault_${model} COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/${model}.obj" -o "${out}/default_${model}")
+    set_tests_properties(CLI.RunDefault_${model} PROPERTIES LABELS cli TIMEOUT 600 FIXTURES_SETUP default_${model})
+    add_test(NAME CLI.HexTargets_${model} COMMAND ${SYSTEM_PYTHON3} -c "${check_targets}"
+      "${out}/default_${model}/${model}_report.json")
+    set_tests_properties(CLI.HexTargets_${model} PROPERTIES LABELS cli FIXTURES_REQUIRED default_${model})
+  endforeach()
 endif()
