@@ -346,8 +346,10 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     }
   }
 
-  // Deviation of every boundary quad, kept current by every boundary move below and recomputed
-  // when the surface samples are reassigned (after each sweep).
+  // An upper bound of the deviation of every boundary quad: exact after the surface samples are
+  // (re)assigned, raised by the length of every later move of one of its corners (a corner
+  // moving by d moves every point of its quads by at most d, so no deviation changes by more),
+  // and recomputed where a bound above the tolerance would decide a move.
   std::vector<double> quadCache(quads.size(), 0.0);
   auto refreshFidelity = [&]() {
     assignSamples();
@@ -358,15 +360,32 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k) worst = std::max(worst, quadCache[vertexQuads[k]]);
     return worst;
   };
-  auto updateCache = [&](int v) {
-    for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k) quadCache[vertexQuads[k]] = quadDeviation(vertexQuads[k]);
+  // Exact deviations of v's quads (stored), and their maximum.
+  auto exactDeviation = [&](int v) {
+    double worst = 0.0;
+    for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k)
+    {
+      quadCache[vertexQuads[k]] = quadDeviation(vertexQuads[k]);
+      worst = std::max(worst, quadCache[vertexQuads[k]]);
+    }
+    return worst;
+  };
+  // The deviation of v's quads before a move, for the guard: the bound when it is within the
+  // tolerance (then the allowance is the tolerance either way), else exact.
+  auto deviationBefore = [&](int v) {
+    const double bound = cachedDeviation(v);
+    return bound <= tolerance ? bound : exactDeviation(v);
   };
   // Whether boundary vertex v, moved from `old` to where it is now, keeps the deviation of its
-  // quads within `allowed`. Moving one corner by d moves every point of its quads by at most d,
-  // so no deviation changes by more than d: short moves need no distance queries.
+  // quads within `allowed`; short moves need no distance queries.
   auto withinDeviation = [&](int v, const Eigen::Vector3d& old, double before, double allowed) {
     if (before + (mesh.points[v] - old).norm() <= allowed) return true;
     return vertexDeviation(v) <= allowed;
+  };
+  // Records the move of boundary vertex v from `old` in the bounds.
+  auto recordMove = [&](int v, const Eigen::Vector3d& old) {
+    const double d = (mesh.points[v] - old).norm();
+    for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k) quadCache[vertexQuads[k]] += d;
   };
   if (guard) refreshFidelity();
   // Active sets of the optimisation passes: a vertex is tried again only if it or one of its hex
@@ -418,13 +437,15 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       // locally: a better worst incident hex or a better incident sum (plain Laplacian moves
       // lower the mean on an already good grid). And, for boundary vertices, if it keeps the
       // surface fidelity.
-      double oldDeviation = 0.0;
-      if (newMin > 0.0 && newMin >= threshold && (newMin > oldMin || newSum >= oldSum) &&
-        (!guarded ||
-          withinDeviation(v, old, oldDeviation = cachedDeviation(v), std::max(oldDeviation, tolerance))))
+      bool keep = newMin > 0.0 && newMin >= threshold && (newMin > oldMin || newSum >= oldSum);
+      // The Laplacian moves are for quality only: their quads must end within the tolerance
+      // (allowing max(before, tolerance), as the optimisation below does, leaves spot at 1.03 %
+      // instead of 0.76 %: quads already off the surface drift further).
+      if (keep && guarded) keep = withinDeviation(v, old, cachedDeviation(v), tolerance);
+      if (keep)
       {
         ++accepted;
-        if (guarded) updateCache(v);
+        if (guarded) recordMove(v, old);
       }
       else
       {
@@ -522,7 +543,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       mesh.points[v] = best;
       if (best != old)
       {
-        updateCache(v);
+        exactDeviation(v);
         movedNow[v] = 1;
         ++improved;
         ++info.fittedMoves;
@@ -568,7 +589,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       // Repairing an inverted hex comes before fidelity.
       const bool boundary = guard && kind[v] != Interior;
       const bool guarded = boundary && oldMin > 0.0;
-      const double oldDeviation = guarded ? cachedDeviation(v) : 0.0;
+      const double oldDeviation = guarded ? deviationBefore(v) : 0.0;
       const double allowedDeviation = std::max(oldDeviation, tolerance);
       // Score: the incident minimum, then (weighted 0.2) the incident mean, so that raising the
       // worst hex does not flatten its neighbours more than needed; the minimum may not drop.
@@ -632,14 +653,16 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       mesh.points[v] = best;
       if (best != old)
       {
-        if (boundary) updateCache(v);
+        if (boundary) recordMove(v, old);
         movedNow[v] = 1;
         ++improved;
         ++info.optimizedMoves;
       }
     }
     ++info.optimizationSweeps;
-    if (guard) refreshFidelity();
+    // Reassigning the surface samples costs a query per sample: every few sweeps (the cached
+    // deviations stay exact for the assignment in between).
+    if (guard && sweep % 5 == 4) refreshFidelity();
     std::swap(movedBefore, movedNow);
     if (improved == 0) break;
   }

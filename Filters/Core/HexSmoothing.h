@@ -28,7 +28,7 @@
 // their worst gap and the lattice directions, keeping the move that most lowers the deviation
 // while no incident hex drops below min(its value before, the quality floor 0.2). Without this
 // guard the Laplacian moves slide quads across fillets and off thin parts (rocker-arm's
-// Hausdorff distance 1.2 % before smoothing, 1.7 % after).
+// Hausdorff distance 1.27 % before smoothing, 1.69 % after, 1.30 % with the guard and fitting).
 #pragma once
 
 #include "HexMesh.h"
