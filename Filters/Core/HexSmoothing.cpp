@@ -226,7 +226,17 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   std::vector<Eigen::Vector3d> samples(surface.Points().begin(), surface.Points().end());
   for (const Triangle& t : surface.Triangles())
     samples.push_back((surface.Point(t[0]) + surface.Point(t[1]) + surface.Point(t[2])) / 3.0);
-  // Samples farther than half the tolerance from the boundary, per closest quad (CSR).
+  // A surface much finer than the hexes needs no more than ~64 samples per boundary quad (each
+  // reassignment queries every sample): keep every k-th. The bundled models stay below that.
+  const size_t sampleCap = std::max<size_t>(20000, 64 * quads.size());
+  if (samples.size() > sampleCap)
+  {
+    const size_t stride = (samples.size() + sampleCap - 1) / sampleCap;
+    size_t kept = 0;
+    for (size_t i = 0; i < samples.size(); i += stride) samples[kept++] = samples[i];
+    samples.resize(kept);
+  }
+  // Samples farther than a quarter of the tolerance from the boundary, per closest quad (CSR).
   std::vector<int> farOffsets(quads.size() + 1, 0), farSamples;
   auto assignSamples = [&]() {
     // The quads as fans of four triangles around their centres, as HexSurfaceDistance measures.
