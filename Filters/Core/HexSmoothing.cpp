@@ -1,6 +1,7 @@
 #include "HexSmoothing.h"
 
 #include "HexQuality.h"
+#include "HexSurfaceDistance.h"
 #include "Labels.h"
 #include "TriangleClosestPoint.h"
 
@@ -239,18 +240,9 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   // Samples farther than a quarter of the tolerance from the boundary, per closest quad (CSR).
   std::vector<int> farOffsets(quads.size() + 1, 0), farSamples;
   auto assignSamples = [&]() {
-    // The quads as fans of four triangles around their centres, as HexSurfaceDistance measures.
-    std::vector<Eigen::Vector3d> points = mesh.points;
-    std::vector<std::array<int, 3>> fan;
-    fan.reserve(4 * quads.size());
-    for (const Quad& q : quads)
-    {
-      const int centre = static_cast<int>(points.size());
-      points.push_back(0.25 * (mesh.points[q[0]] + mesh.points[q[1]] + mesh.points[q[2]] + mesh.points[q[3]]));
-      for (int k = 0; k < 4; ++k) fan.push_back({ q[k], q[(k + 1) % 4], centre });
-    }
+    // The quads as HexSurfaceDistance measures them.
     TriangleClosestPoint boundary;
-    boundary.Build(points, fan);
+    BuildQuadFans(mesh.points, quads, boundary);
     std::vector<int> owner(samples.size(), -1);
     std::fill(farOffsets.begin(), farOffsets.end(), 0);
     Eigen::Vector3d closest;

@@ -8,6 +8,23 @@
 namespace polycube
 {
 
+// Each bilinear face as the fan of four triangles around its centre: exact at its corners, edge
+// midpoints and centre, and independent of a diagonal choice (on a twisted face the two diagonal
+// splits differ by far more than the fan differs from the patch).
+void BuildQuadFans(const std::vector<Eigen::Vector3d>& points, const std::vector<Quad>& quads, TriangleClosestPoint& fans)
+{
+  std::vector<Eigen::Vector3d> withCentres = points;
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(4 * quads.size());
+  for (const Quad& q : quads)
+  {
+    const int centre = static_cast<int>(withCentres.size());
+    withCentres.push_back(0.25 * (points[q[0]] + points[q[1]] + points[q[2]] + points[q[3]]));
+    for (int k = 0; k < 4; ++k) triangles.push_back({ q[k], q[(k + 1) % 4], centre });
+  }
+  fans.Build(withCentres, triangles);
+}
+
 HexSurfaceDistanceResult ComputeHexSurfaceDistance(const HexMesh& hexes, const TriangleMesh& surface, int n)
 {
   n = std::max(1, n);
@@ -19,19 +36,8 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(const HexMesh& hexes, const T
   }
   TriangleClosestPoint toSurface;
   toSurface.Build(surface.Points(), surface.Triangles());
-  // Each bilinear face as the fan of four triangles around its centre: exact at its corners,
-  // edge midpoints and centre, and independent of a diagonal choice (on a twisted face the two
-  // diagonal splits differ by far more than the fan differs from the patch).
-  std::vector<Eigen::Vector3d> points = hexes.points;
-  std::vector<std::array<int, 3>> fan;
-  for (const Quad& q : quads)
-  {
-    const int centre = static_cast<int>(points.size());
-    points.push_back(0.25 * (hexes.points[q[0]] + hexes.points[q[1]] + hexes.points[q[2]] + hexes.points[q[3]]));
-    for (int k = 0; k < 4; ++k) fan.push_back({ q[k], q[(k + 1) % 4], centre });
-  }
   TriangleClosestPoint toHex;
-  toHex.Build(points, fan);
+  BuildQuadFans(hexes.points, quads, toHex);
 
   Eigen::Vector3d closest;
   int triangle = 0;

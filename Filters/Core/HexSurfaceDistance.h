@@ -8,6 +8,7 @@
 #pragma once
 
 #include "HexMesh.h"
+#include "TriangleClosestPoint.h"
 #include "TriangleMesh.h"
 
 namespace polycube
@@ -22,6 +23,10 @@ struct HexSurfaceDistanceResult
   /// hausdorff / bounding-box diagonal of the surface
   double relativeHausdorff = 0.0;
 };
+
+/// Indexes each quad as the fan of four triangles around its centre, for the closest point on
+/// the quads; triangle k of quad i's fan is triangle 4 i + k.
+void BuildQuadFans(const std::vector<Eigen::Vector3d>& points, const std::vector<Quad>& quads, TriangleClosestPoint& fans);
 
 /// Samples n subdivisions per quad / triangle edge (n >= 1).
 HexSurfaceDistanceResult ComputeHexSurfaceDistance(const HexMesh& hexes, const TriangleMesh& surface, int n = 3);
