@@ -208,11 +208,12 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   };
 
   // Surface fidelity. The deviation of a boundary quad is the larger of (a) the distance from its
-  // centre and edge midpoints to the surface (the corners lie on it) and (b) the distance to the
-  // quad of the surface samples (vertices and triangle centroids) whose closest boundary quad it
-  // is. Every boundary move below keeps the largest deviation of the vertex's quads at or below
-  // max(its value before, tolerance), so that smoothing for quality cannot pull the boundary
-  // across a fillet or off a thin feature; the fitting pass reduces it where it is above.
+  // 4 x 4 parameter grid to the surface and (b) the distance to the quad of the surface samples
+  // (vertices and triangle centroids) that were farther than a quarter of the tolerance from the
+  // boundary at the last assignment and whose closest quad it is (samples closer than that are
+  // picked up at the next assignment). Boundary moves of the quality passes are guarded by it
+  // (header), so that smoothing for quality cannot pull the boundary across a fillet or off a
+  // thin feature; the fitting pass lowers it where it is above the tolerance.
   const double tolerance = this->fittingTolerance * surface.BoundingBoxDiagonal();
   std::vector<int> quadOffsets(n + 1, 0), vertexQuads;
   for (const Quad& q : quads)
