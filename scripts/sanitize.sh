@@ -19,7 +19,7 @@ built=$(date +%s)
 # the first UBSan report fails the test (the code is also built with -fno-sanitize-recover).
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-slow='SurfaceRemesher\.FandiskStaysCloseAndWellShaped|ValidityFuzz\.|SurfaceRemesher\.GenusOneOrganicModel'
+slow='SurfaceRemesher\.FandiskStaysCloseAndWellShaped|ValidityFuzz\.|SurfaceRemesher\.GenusOneOrganicModel|EndToEnd\.FandiskHexesAt12000|EndToEnd\.FandiskMapIsInjective|EndToEnd\.SpotHexMesh'
 ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 900 -E "$slow"
 end=$(date +%s)
 echo "sanitizer stage: build $((built - start)) s, tests $((end - built)) s"

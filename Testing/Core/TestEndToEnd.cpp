@@ -298,44 +298,63 @@ TEST(EndToEnd, MamboHexMeshMeetsTargets)
 // face each and the automatic mode keeps it. The grown -X chart is a thin strip that 3000 hexes
 // resolve coarsely: without the surface fitting of the smoothing the Hausdorff distance is
 // 1.2 % of the diagonal there, with it 0.8 %.
+// The fandisk map of the I-GA labeling after the turning-boundary repair.
+void PrepareFandiskMap(TriangleMesh& mesh, std::vector<int>& labels, PolycubeMapResult& map)
+{
+  TetMesh tets;
+  ASSERT_NO_FATAL_FAILURE(PrepareMap("fandisk.obj", mesh, labels, tets));
+  EXPECT_TRUE(PolycubeDeformation().Map(mesh, labels, tets, map)) << map.message;
+  ExpectInjective(map);
+  ASSERT_FALSE(map.points.empty()) << map.message;
+}
+
+void ExpectFandiskHexes(const TriangleMesh& mesh, const std::vector<int>& labels, const PolycubeMapResult& map,
+  int target, double* hausdorff)
+{
+  HexMeshBuilderResult built;
+  ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, target, built));
+  const HexMesh& hexes = built.extraction.mesh;
+  const HexQualityStatistics q = ComputeHexQuality(hexes);
+  const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(hexes, mesh);
+  std::cout << "  fandisk, target " << target << ": " << hexes.NumberOfHexes() << " hexes, SJ min " << q.minimum
+            << " mean " << q.mean << ", Hausdorff " << d.relativeHausdorff << ", padded " << built.padded
+            << "; without padding: " << built.unpaddedQuality.inverted << " inverted, min "
+            << built.unpaddedQuality.minimum << std::endl;
+  EXPECT_EQ(q.inverted, 0);
+  EXPECT_GT(q.minimum, 0.0);
+  EXPECT_GE(q.mean, 0.85);
+  EXPECT_LT(d.relativeHausdorff, 0.01);
+  *hausdorff = d.relativeHausdorff;
+}
+
 TEST(EndToEnd, FandiskMapIsInjectiveAndHexesHaveNoInversion)
 {
   TriangleMesh mesh;
   std::vector<int> labels;
-  TetMesh tets;
-  ASSERT_NO_FATAL_FAILURE(PrepareMap("fandisk.obj", mesh, labels, tets));
   PolycubeMapResult map;
-  EXPECT_TRUE(PolycubeDeformation().Map(mesh, labels, tets, map)) << map.message;
-  ExpectInjective(map);
-  ASSERT_FALSE(map.points.empty()) << map.message;
-  for (int target : { 3000, 12000 })
-  {
-    SCOPED_TRACE(target);
-    HexMeshBuilderResult built;
-    ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, target, built));
-    const HexMesh& hexes = built.extraction.mesh;
-    const HexQualityStatistics q = ComputeHexQuality(hexes);
-    const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(hexes, mesh);
-    std::cout << "  fandisk, target " << target << ": " << hexes.NumberOfHexes() << " hexes, SJ min " << q.minimum
-              << " mean " << q.mean << ", Hausdorff " << d.relativeHausdorff << ", padded " << built.padded
-              << "; without padding: " << built.unpaddedQuality.inverted << " inverted, min "
-              << built.unpaddedQuality.minimum << std::endl;
-    EXPECT_EQ(q.inverted, 0);
-    EXPECT_GT(q.minimum, 0.0);
-    EXPECT_GE(q.mean, 0.85);
-    EXPECT_LT(d.relativeHausdorff, 0.01);
-    if (target == 3000)
-    {
-      // The same map without the fidelity guard and fitting: the smoothing alone is farther off.
-      HexMeshBuilder unfitted;
-      unfitted.Smoother().SetFittingTolerance(0.0);
-      HexMeshBuilderResult plain;
-      ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, target, plain, unfitted));
-      const double plainHausdorff = ComputeHexSurfaceDistance(plain.extraction.mesh, mesh).relativeHausdorff;
-      std::cout << "  fandisk, target 3000 without fitting: Hausdorff " << plainHausdorff << std::endl;
-      EXPECT_GT(plainHausdorff, d.relativeHausdorff + 0.002);
-    }
-  }
+  ASSERT_NO_FATAL_FAILURE(PrepareFandiskMap(mesh, labels, map));
+  double hausdorff = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectFandiskHexes(mesh, labels, map, 3000, &hausdorff));
+  // The same map without the fidelity guard and fitting: the smoothing alone is farther off.
+  HexMeshBuilder unfitted;
+  unfitted.Smoother().SetFittingTolerance(0.0);
+  HexMeshBuilderResult plain;
+  ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, 3000, plain, unfitted));
+  const double plainHausdorff = ComputeHexSurfaceDistance(plain.extraction.mesh, mesh).relativeHausdorff;
+  std::cout << "  fandisk, target 3000 without fitting: Hausdorff " << plainHausdorff << std::endl;
+  EXPECT_GT(plainHausdorff, hausdorff + 0.002);
+}
+
+// The same at 12,000 target hexes. (This, the 3000-hex test and spot's are skipped by the
+// sanitizer stage, over 13 min each under ASan; Documentation/Reliability.md.)
+TEST(EndToEnd, FandiskHexesAt12000)
+{
+  TriangleMesh mesh;
+  std::vector<int> labels;
+  PolycubeMapResult map;
+  ASSERT_NO_FATAL_FAILURE(PrepareFandiskMap(mesh, labels, map));
+  double hausdorff = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectFandiskHexes(mesh, labels, map, 12000, &hausdorff));
 }
 
 // spot (5,856 triangles) at the default 3000 hexes: after the facing-away repair of its
