@@ -495,23 +495,25 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     {
       if (!far[v] || !isActive(v, movedBefore)) continue;
       const Eigen::Vector3d old = mesh.points[v];
-      double oldMeanDeviation = 0.0, unused = 0.0;
-      const double oldDeviation = vertexDeviation(v, &oldMeanDeviation);
-      if (oldDeviation <= tolerance) continue;
-      const double floor = std::min(incidentQuality(v, unused), this->fittingQualityFloor);
+      // The largest and mean deviation of v's quads, and the worst gap, in one pass.
       Eigen::Vector3d gapFrom = old, gapTo = old;
-      double worstQuad = -1.0;
+      double oldDeviation = 0.0, deviationSum = 0.0;
       for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k)
       {
         Eigen::Vector3d from = old, to = old;
         const double deviation = quadDeviation(vertexQuads[k], &from, &to);
-        if (deviation > worstQuad)
+        deviationSum += deviation;
+        if (deviation > oldDeviation)
         {
-          worstQuad = deviation;
+          oldDeviation = deviation;
           gapFrom = from;
           gapTo = to;
         }
       }
+      if (oldDeviation <= tolerance) continue;
+      const double oldMeanDeviation = deviationSum / std::max(1, quadOffsets[v + 1] - quadOffsets[v]);
+      double unused = 0.0;
+      const double floor = std::min(incidentQuality(v, unused), this->fittingQualityFloor);
       double bestScore = oldDeviation + 0.25 * oldMeanDeviation;
       Eigen::Vector3d best = old;
       auto tryPosition = [&](const Eigen::Vector3d& p) {

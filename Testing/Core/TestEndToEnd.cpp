@@ -308,22 +308,24 @@ void PrepareFandiskMap(TriangleMesh& mesh, std::vector<int>& labels, PolycubeMap
   ASSERT_FALSE(map.points.empty()) << map.message;
 }
 
-void ExpectFandiskHexes(const TriangleMesh& mesh, const std::vector<int>& labels, const PolycubeMapResult& map,
-  int target, double* hausdorff)
+// Builds the hexes of `map` at `target` and checks issue 6's targets (no inverted hex, mean
+// scaled Jacobian >= 0.85, relative Hausdorff distance below `maxHausdorff`); returns the distance.
+void ExpectHexTargets(const char* model, const TriangleMesh& mesh, const std::vector<int>& labels,
+  const PolycubeMapResult& map, int target, double maxHausdorff, double* hausdorff)
 {
   HexMeshBuilderResult built;
   ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, target, built));
   const HexMesh& hexes = built.extraction.mesh;
   const HexQualityStatistics q = ComputeHexQuality(hexes);
   const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(hexes, mesh);
-  std::cout << "  fandisk, target " << target << ": " << hexes.NumberOfHexes() << " hexes, SJ min " << q.minimum
-            << " mean " << q.mean << ", Hausdorff " << d.relativeHausdorff << ", padded " << built.padded
-            << "; without padding: " << built.unpaddedQuality.inverted << " inverted, min "
-            << built.unpaddedQuality.minimum << std::endl;
+  std::cout << "  " << model << ", target " << target << ": map " << map.invertedTets << " inverted tets; "
+            << hexes.NumberOfHexes() << " hexes, SJ min " << q.minimum << " mean " << q.mean << ", Hausdorff "
+            << d.relativeHausdorff << ", padded " << built.padded << "; without padding: "
+            << built.unpaddedQuality.inverted << " inverted, min " << built.unpaddedQuality.minimum << std::endl;
   EXPECT_EQ(q.inverted, 0);
   EXPECT_GT(q.minimum, 0.0);
   EXPECT_GE(q.mean, 0.85);
-  EXPECT_LT(d.relativeHausdorff, 0.01);
+  EXPECT_LT(d.relativeHausdorff, maxHausdorff);
   *hausdorff = d.relativeHausdorff;
 }
 
@@ -334,7 +336,7 @@ TEST(EndToEnd, FandiskMapIsInjectiveAndHexesHaveNoInversion)
   PolycubeMapResult map;
   ASSERT_NO_FATAL_FAILURE(PrepareFandiskMap(mesh, labels, map));
   double hausdorff = 0.0;
-  ASSERT_NO_FATAL_FAILURE(ExpectFandiskHexes(mesh, labels, map, 3000, &hausdorff));
+  ASSERT_NO_FATAL_FAILURE(ExpectHexTargets("fandisk", mesh, labels, map, 3000, 0.01, &hausdorff));
   // The same map without the fidelity guard and fitting: the smoothing alone is farther off.
   HexMeshBuilder unfitted;
   unfitted.Smoother().SetFittingTolerance(0.0);
@@ -354,7 +356,7 @@ TEST(EndToEnd, FandiskHexesAt12000)
   PolycubeMapResult map;
   ASSERT_NO_FATAL_FAILURE(PrepareFandiskMap(mesh, labels, map));
   double hausdorff = 0.0;
-  ASSERT_NO_FATAL_FAILURE(ExpectFandiskHexes(mesh, labels, map, 12000, &hausdorff));
+  ASSERT_NO_FATAL_FAILURE(ExpectHexTargets("fandisk", mesh, labels, map, 12000, 0.01, &hausdorff));
 }
 
 // spot (5,856 triangles) at the default 3000 hexes: after the facing-away repair of its
@@ -371,17 +373,8 @@ TEST(EndToEnd, SpotHexMeshHasNoInvertedHex)
   PolycubeMapResult map;
   PolycubeDeformation().Map(mesh, labels, tets, map);
   ASSERT_FALSE(map.points.empty()) << map.message;
-  HexMeshBuilderResult built;
-  ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, 3000, built));
-  const HexQualityStatistics q = ComputeHexQuality(built.extraction.mesh);
-  const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(built.extraction.mesh, mesh);
-  std::cout << "  spot: map " << map.invertedTets << " inverted tets; " << built.extraction.mesh.NumberOfHexes()
-            << " hexes, SJ min " << q.minimum << " mean " << q.mean << ", Hausdorff " << d.relativeHausdorff
-            << ", padded " << built.padded << std::endl;
-  EXPECT_EQ(q.inverted, 0);
-  EXPECT_GT(q.minimum, 0.0);
-  EXPECT_GE(q.mean, 0.85);
-  EXPECT_LT(d.relativeHausdorff, 0.0125);
+  double hausdorff = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectHexTargets("spot", mesh, labels, map, 3000, 0.0125, &hausdorff));
 }
 
 // spot's first map folds triangles that alone span a chart corner (beside the ears);
