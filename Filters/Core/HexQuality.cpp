@@ -7,15 +7,52 @@
 namespace polycube
 {
 
+namespace
+{
+// The 12 edges (i < j) and, per corner and neighbour slot of HexCornerNeighbors, the edge and
+// the sign that turns x[j] - x[i] into x[neighbour] - x[corner]. Each edge vector and length is
+// computed once instead of once per end; negation is exact, so the result is bit for bit that
+// of the per-corner formula.
+struct HexEdgeTable
+{
+  std::array<std::array<int, 2>, 12> ends{};
+  int edge[8][3] = {};
+  double sign[8][3] = {};
+  HexEdgeTable()
+  {
+    int count = 0;
+    for (int c = 0; c < 8; ++c)
+    {
+      for (int m = 0; m < 3; ++m)
+      {
+        const int n = HexCornerNeighbors[c][m];
+        const std::array<int, 2> key = { std::min(c, n), std::max(c, n) };
+        int k = 0;
+        while (k < count && this->ends[k] != key) ++k;
+        if (k == count) this->ends[count++] = key;
+        this->edge[c][m] = k;
+        this->sign[c][m] = c < n ? 1.0 : -1.0;
+      }
+    }
+  }
+};
+const HexEdgeTable hexEdges;
+}
+
 double HexScaledJacobian(const std::array<Eigen::Vector3d, 8>& corners)
 {
+  std::array<Eigen::Vector3d, 12> edge;
+  std::array<double, 12> length;
+  for (int k = 0; k < 12; ++k)
+  {
+    edge[k] = corners[hexEdges.ends[k][1]] - corners[hexEdges.ends[k][0]];
+    length[k] = edge[k].norm();
+  }
   double worst = 1.0;
   for (int c = 0; c < 8; ++c)
   {
-    const Eigen::Vector3d a = corners[HexCornerNeighbors[c][0]] - corners[c];
-    const Eigen::Vector3d b = corners[HexCornerNeighbors[c][1]] - corners[c];
-    const Eigen::Vector3d e = corners[HexCornerNeighbors[c][2]] - corners[c];
-    const double la = a.norm(), lb = b.norm(), le = e.norm();
+    const int* e = hexEdges.edge[c];
+    const double la = length[e[0]], lb = length[e[1]], le = length[e[2]];
     // Collapsed edge: Verdict's limit (squared length 1e-30), and one relative to the corner's
     // longest edge, since two vertices projected onto the same surface point can end a few ulps
     // apart and give a meaningless direction.
@@ -24,7 +61,9 @@ double HexScaledJacobian(const std::array<Eigen::Vector3d, 8>& corners)
     {
       return 0.0;
     }
-    worst = std::min(worst, a.dot(b.cross(e)) / (la * lb * le));
+    const double* s = hexEdges.sign[c];
+    const double triple = s[0] * s[1] * s[2] * edge[e[0]].dot(edge[e[1]].cross(edge[e[2]]));
+    worst = std::min(worst, triple / (la * lb * le));
   }
   // The centre, from the principal axes (sums of the four parallel edges), as Verdict does.
   const auto& x = corners;

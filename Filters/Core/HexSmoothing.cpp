@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace polycube
@@ -262,8 +263,10 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     for (size_t s = 0; s < samples.size(); ++s)
       if (owner[s] >= 0) farSamples[fill[owner[s]]++] = static_cast<int>(s);
   };
-  // Deviation of quad i; `from`/`to` receive the worst pair (hex point, surface point).
-  auto quadDeviation = [&](int i, Eigen::Vector3d* from = nullptr, Eigen::Vector3d* to = nullptr) {
+  // Deviation of quad i; `from`/`to` receive the worst pair (hex point, surface point). Stops
+  // as soon as it exceeds `limit` (the value returned is then a lower bound above the limit).
+  auto quadDeviation = [&](int i, Eigen::Vector3d* from = nullptr, Eigen::Vector3d* to = nullptr,
+                         double limit = std::numeric_limits<double>::infinity()) {
     const Quad& q = quads[i];
     const Eigen::Vector3d& a = mesh.points[q[0]];
     const Eigen::Vector3d& b = mesh.points[q[1]];
@@ -286,6 +289,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
           worst = distance;
           if (from) *from = p;
           if (to) *to = closest;
+          if (worst > limit) return worst;
         }
       }
     }
@@ -311,21 +315,16 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
         worst = distance;
         if (from) *from = p;
         if (to) *to = s;
+        if (worst > limit) return worst;
       }
     }
     return worst;
   };
-  // Largest and mean deviation of the quads around boundary vertex v.
-  auto vertexDeviation = [&](int v, double* mean = nullptr) {
-    double worst = 0.0, sum = 0.0;
+  // Whether no quad around boundary vertex v deviates more than `allowed` (stops at the first).
+  auto deviationWithin = [&](int v, double allowed) {
     for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k)
-    {
-      const double deviation = quadDeviation(vertexQuads[k]);
-      worst = std::max(worst, deviation);
-      sum += deviation;
-    }
-    if (mean) *mean = sum / std::max(1, quadOffsets[v + 1] - quadOffsets[v]);
-    return worst;
+      if (quadDeviation(vertexQuads[k], nullptr, nullptr, allowed) > allowed) return false;
+    return true;
   };
   const bool guard = this->fittingTolerance > 0.0 && this->smoothBoundary;
   if (guard)
@@ -383,7 +382,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   // quads within `allowed`; short moves need no distance queries.
   auto withinDeviation = [&](int v, const Eigen::Vector3d& old, double before, double allowed) {
     if (before + (mesh.points[v] - old).norm() <= allowed) return true;
-    return vertexDeviation(v) <= allowed;
+    return deviationWithin(v, allowed);
   };
   // Records the move of boundary vertex v from `old` in the bounds.
   auto recordMove = [&](int v, const Eigen::Vector3d& old) {
@@ -529,10 +528,28 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
         double mean = 0.0;
         const double q = incidentQuality(v, mean);
         if (!(q > 0.0 && q >= floor)) return;
-        double meanDeviation = 0.0;
-        const double deviation = vertexDeviation(v, &meanDeviation);
-        const double score = deviation + 0.25 * meanDeviation;
-        if (score < bestScore - 1e-12 * tolerance && deviation <= oldDeviation)
+        // The move is kept if its quads' largest deviation stays <= oldDeviation and the score
+        // (largest + a quarter of the mean) drops below `target`. Each quad's computation stops
+        // once it exceeds what the quads before it leave for it (with a margin far above the
+        // rounding, so the decisions are those of the full computation).
+        const int m = std::max(1, quadOffsets[v + 1] - quadOffsets[v]);
+        const double target = bestScore - 1e-12 * tolerance;
+        const double margin = 1e-9 * tolerance;
+        double deviation = 0.0, sum = 0.0;
+        for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k)
+        {
+          // Smallest d with max(deviation, d) + 0.25 (sum + d) / m >= target.
+          const double atCurrent = deviation + 0.25 * (sum + deviation) / m;
+          const double scoreLimit = atCurrent >= target ? 4.0 * m * (target - deviation) - sum
+                                                        : (target - 0.25 * sum / m) / (1.0 + 0.25 / m);
+          const double limit = std::min(oldDeviation, scoreLimit + margin);
+          const double d = quadDeviation(vertexQuads[k], nullptr, nullptr, limit);
+          if (d > limit) return;
+          deviation = std::max(deviation, d);
+          sum += d;
+        }
+        const double score = deviation + 0.25 * (sum / m);
+        if (score < target && deviation <= oldDeviation)
         {
           bestScore = score;
           best = mesh.points[v];

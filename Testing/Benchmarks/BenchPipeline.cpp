@@ -96,6 +96,8 @@ int main(int argc, char** argv)
     std::printf("  tets %d (+%d split points)  tet %.2f s  map %.2f s (setup %.2f arap %.2f untangle %.2f)  %s\n",
       tets.NumberOfTets(), map.insertedPoints, tetSeconds, mapSeconds, map.setupSeconds, map.arapSeconds,
       map.untangleSeconds, map.message.c_str());
+    std::printf("  arap iterations %d (straightened edges %d)  refinement: outer %d, L-BFGS %d, local tets %d\n",
+      map.arapIterations, map.straightenedEdges, map.untangleIterations, map.lbfgsIterations, map.localRefinementTets);
     std::fflush(stdout);
     if (!mapped && (map.invertedTets > 100 || map.points.empty()))
     {
