@@ -148,6 +148,9 @@ public:
 
   /// Axes with at most this many free variables are solved by a sparse Cholesky factorisation
   /// (exact, factorised once), larger ones by warm-started preconditioned conjugate gradients.
+  /// Default 20000: rocker-arm's axes (10.7k-15k variables) factorise in 0.3 s and its ARAP takes
+  /// 5 s instead of 11 s with CG (150-250 iterations per solve); at 45k variables Eigen's
+  /// simplicial factorisation takes 22 s and 0.6 GB, so large meshes keep CG.
   void SetDirectSolverLimit(int n) { this->directSolverLimit = n; }
   int GetDirectSolverLimit() const { return this->directSolverLimit; }
 
@@ -210,7 +213,7 @@ private:
   double minDeterminantTarget = 0.0;
   double boundaryWeight = 0.5;
   int numberOfThreads = 2;
-  int directSolverLimit = 8000;
+  int directSolverLimit = 20000;
   std::function<bool(double)> progress;
 };
 
