@@ -150,8 +150,9 @@ struct Problem
         C.row(2) = J.row(0).cross(J.row(1));
         const double det = J.row(0).dot(C.row(0));
         negative[thread] += det <= 0.0 ? 1 : 0;
-        const double c = Chi(det, eps);
-        const double cp = ChiDerivative(det, eps);
+        // Chi and its derivative share the square root (same values as Chi / ChiDerivative).
+        const double root = std::sqrt(eps * eps + det * det);
+        const double c = 0.5 * (det + root);
         const double tr = J.squaredNorm();
         const double c23 = std::cbrt(c * c);
         const double f = tr / c23;
@@ -160,6 +161,7 @@ struct Problem
         e += w * ((1.0 - theta) * f + theta * gv);
         if (g)
         {
+          const double cp = 0.5 * (1.0 + det / root);
           const Mat3 P = w * ((1.0 - theta) * (2.0 / c23 * J - (2.0 / 3.0) * f / c * cp * C) +
                                  theta * (2.0 * det / c - gv / c * cp) * C);
           const Mat34 dU = P * this->gradients[t];
