@@ -265,6 +265,13 @@ int vtkPolycubeHexExtraction::RequestData(
     fields->AddArray(extents);
     A::SetField(fields, "Padded", built.padded ? 1 : 0);
     A::SetField(fields, "PaddingHexes", built.extraction.paddingHexes);
+    // What the smoothing did (0 when it is off), to see where the hex stage's time went.
+    A::SetField(fields, "SmoothingSweeps", built.smoothing.sweeps);
+    A::SetField(fields, "FittingSweeps", built.smoothing.fittingSweeps);
+    A::SetField(fields, "FittedMoves", built.smoothing.fittedMoves);
+    A::SetField(fields, "OptimizationSweeps", built.smoothing.optimizationSweeps);
+    A::SetField(fields, "OptimizedMoves", built.smoothing.optimizedMoves);
+    A::SetField(fields, "ExtractionSeconds", built.seconds);
     this->UpdateProgress(1.0);
     return 1;
   }

@@ -21,7 +21,8 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
 {
   const auto start = std::chrono::steady_clock::now();
   out = HexMeshBuilderResult();
-  auto build = [&](double thickness, HexExtractionResult& extracted, HexQualityStatistics& quality) {
+  auto build = [&](double thickness, HexExtractionResult& extracted, HexQualityStatistics& quality,
+                 HexSmoothingResult& smoothed) {
     HexExtraction extraction;
     extraction.SetPaddingThickness(thickness);
     if (!extraction.Extract(tets, polycubePoints, quantized, extracted))
@@ -30,12 +31,13 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     }
     if (this->smoothing)
     {
-      this->smoother.Smooth(extracted.mesh, surface, labels);
+      this->smoother.Smooth(extracted.mesh, surface, labels, &smoothed);
     }
     quality = ComputeHexQuality(extracted.mesh);
     return true;
   };
   HexExtractionResult unpadded, padded;
+  HexSmoothingResult unpaddedSmoothing, paddedSmoothing;
   std::string paddedMessage;
   // Automatic mode: the two candidates share only read-only inputs, so the padded one is built
   // on a second thread.
@@ -43,11 +45,11 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   if (this->paddingMode != PaddingMode::Off)
   {
     paddedBuild = std::async(this->paddingMode == PaddingMode::Automatic ? std::launch::async : std::launch::deferred,
-      [&]() { return build(this->paddingThickness, padded, out.paddedQuality); });
+      [&]() { return build(this->paddingThickness, padded, out.paddedQuality, paddedSmoothing); });
   }
   if (this->paddingMode != PaddingMode::On)
   {
-    out.unpaddedBuilt = build(0.0, unpadded, out.unpaddedQuality);
+    out.unpaddedBuilt = build(0.0, unpadded, out.unpaddedQuality, unpaddedSmoothing);
   }
   if (paddedBuild.valid())
   {
@@ -66,6 +68,7 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   }
   out.padded = out.paddedBuilt && (!out.unpaddedBuilt || IsBetter(out.paddedQuality, out.unpaddedQuality));
   out.extraction = std::move(out.padded ? padded : unpadded);
+  out.smoothing = out.padded ? paddedSmoothing : unpaddedSmoothing;
   out.message = out.extraction.message;
   if (this->paddingMode == PaddingMode::Automatic)
   {

@@ -37,6 +37,8 @@ struct HexMeshBuilderResult
   /// which exist). A padded candidate that failed (non-manifold grid boundary) is not built.
   HexQualityStatistics unpaddedQuality, paddedQuality;
   bool unpaddedBuilt = false, paddedBuilt = false;
+  /// What the smoothing did to the chosen mesh (all zero when smoothing is off).
+  HexSmoothingResult smoothing;
   double seconds = 0.0;
 };
 

@@ -72,6 +72,10 @@ TEST(vtkPolycubeHexExtraction, ExactLShapeGivesPerfectCubes)
   }
   EXPECT_EQ(Field(mesh, "InvertedHexes"), 0);
   EXPECT_LT(Field(mesh, "RelativeHausdorffDistance"), 1e-9);
+  // Smoothing off: its counters are zero.
+  EXPECT_EQ(Field(mesh, "SmoothingSweeps"), 0);
+  EXPECT_EQ(Field(mesh, "OptimizationSweeps"), 0);
+  EXPECT_GE(Field(mesh, "ExtractionSeconds"), 0.0);
   // Automatic padding (the default) left out the layer: the cubes are perfect without it.
   EXPECT_EQ(hexes->GetPaddingMode(), 2);
   EXPECT_EQ(Field(mesh, "Padded"), 0);
@@ -85,6 +89,16 @@ TEST(vtkPolycubeHexExtraction, ExactLShapeGivesPerfectCubes)
   EXPECT_EQ(Field(mesh, "PaddingHexes"), 14 * 4);
   EXPECT_EQ(Field(mesh, "InvertedHexes"), 0);
   EXPECT_LT(Field(mesh, "RelativeHausdorffDistance"), 1e-9);
+  // Smoothing on: the perfect grid has nothing to move, but every pass ran its first sweep and
+  // nothing was fitted (no quad is off the surface).
+  hexes->SmoothingOn();
+  hexes->SetPaddingModeToOff();
+  hexes->Update();
+  EXPECT_EQ(Field(mesh, "NumberOfHexes"), 24);
+  EXPECT_GE(Field(mesh, "SmoothingSweeps"), 1);
+  EXPECT_GE(Field(mesh, "OptimizationSweeps"), 1);
+  EXPECT_EQ(Field(mesh, "FittedMoves"), 0);
+  EXPECT_GE(Field(mesh, "FittingSweeps"), 1);
 }
 
 TEST(vtkPolycubeHexExtraction, DisplacedStaircaseHasNoInvertedHex)
