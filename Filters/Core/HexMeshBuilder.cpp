@@ -21,35 +21,50 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
 {
   const auto start = std::chrono::steady_clock::now();
   out = HexMeshBuilderResult();
-  auto build = [&](double thickness, HexExtractionResult& extracted, HexQualityStatistics& quality,
-                 HexSmoothingResult& smoothed) {
+  auto extract = [&](double thickness, HexExtractionResult& extracted) {
     HexExtraction extraction;
     extraction.SetPaddingThickness(thickness);
-    if (!extraction.Extract(tets, polycubePoints, quantized, extracted))
-    {
-      return false;
-    }
+    return extraction.Extract(tets, polycubePoints, quantized, extracted);
+  };
+  auto finish = [&](HexExtractionResult& extracted, HexQualityStatistics& quality, HexSmoothingResult& smoothed) {
     if (this->smoothing)
     {
       this->smoother.Smooth(extracted.mesh, surface, labels, &smoothed);
     }
     quality = ComputeHexQuality(extracted.mesh);
-    return true;
   };
   HexExtractionResult unpadded, padded;
   HexSmoothingResult unpaddedSmoothing, paddedSmoothing;
   std::string paddedMessage;
+  // The unpadded grid first (a fraction of the stage): when its hexes are all perfect (an exact
+  // polycube), no padded mesh can be better, and automatic mode does not build one.
+  bool unpaddedExtracted = false, perfect = false;
+  if (this->paddingMode != PaddingMode::On)
+  {
+    unpaddedExtracted = extract(0.0, unpadded);
+    if (unpaddedExtracted)
+    {
+      const HexQualityStatistics raw = ComputeHexQuality(unpadded.mesh);
+      perfect = raw.inverted == 0 && raw.minimum >= 1.0 - 1e-9;
+    }
+  }
+  const bool skipPadding = this->paddingMode == PaddingMode::Automatic && perfect;
   // Automatic mode: the two candidates share only read-only inputs, so the padded one is built
   // on a second thread.
   std::future<bool> paddedBuild;
-  if (this->paddingMode != PaddingMode::Off)
+  if (this->paddingMode != PaddingMode::Off && !skipPadding)
   {
     paddedBuild = std::async(this->paddingMode == PaddingMode::Automatic ? std::launch::async : std::launch::deferred,
-      [&]() { return build(this->paddingThickness, padded, out.paddedQuality, paddedSmoothing); });
+      [&]() {
+        if (!extract(this->paddingThickness, padded)) return false;
+        finish(padded, out.paddedQuality, paddedSmoothing);
+        return true;
+      });
   }
-  if (this->paddingMode != PaddingMode::On)
+  if (unpaddedExtracted)
   {
-    out.unpaddedBuilt = build(0.0, unpadded, out.unpaddedQuality, unpaddedSmoothing);
+    finish(unpadded, out.unpaddedQuality, unpaddedSmoothing);
+    out.unpaddedBuilt = true;
   }
   if (paddedBuild.valid())
   {
@@ -73,8 +88,8 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   if (this->paddingMode == PaddingMode::Automatic)
   {
     out.message += out.padded ? "; padded (better than without)"
-                              : (out.paddedBuilt ? "; not padded (padding was not better)"
-                                                 : "; not padded (" + paddedMessage + ")");
+      : (out.paddedBuilt ? "; not padded (padding was not better)"
+                         : (skipPadding ? "; not padded (every hex already perfect)" : "; not padded (" + paddedMessage + ")"));
   }
   out.ok = true;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -427,6 +427,13 @@ TEST(HexPipeline, DisplacedLShape)
   smoothing.Smooth(padded, shape.mesh, shape.labels, &smoothed);
   const HexQualityStatistics c = report("padded + smoothed", padded);
   EXPECT_GE(c.minimum, b.minimum);
+
+  // Automatic padding on hexes that are not perfect builds both candidates and keeps the better.
+  HexMeshBuilderResult automatic;
+  ASSERT_TRUE(HexMeshBuilder().Build(map.mesh, map.points, q, shape.mesh, shape.labels, automatic)) << automatic.message;
+  EXPECT_TRUE(automatic.unpaddedBuilt && automatic.paddedBuilt) << automatic.message;
+  EXPECT_EQ(automatic.padded, HexMeshBuilder::IsBetter(automatic.paddedQuality, automatic.unpaddedQuality));
+  EXPECT_GT(automatic.smoothing.sweeps, 0);
 }
 
 TEST(HexPostProcessing, ExactShapesStayPerfect)
@@ -504,7 +511,8 @@ TEST(HexPostProcessing, PaddingLayerOfAnExactShape)
 }
 
 // Automatic padding keeps the better mesh: on an exact L (perfect cubes) that is the unpadded
-// one; On and Off force the choice.
+// one, and the padded one is not even built (nothing beats perfect; the forced padded mesh is
+// worse); On and Off force the choice.
 TEST(HexMeshBuilder, AutomaticPaddingKeepsTheBetterMesh)
 {
   IdentityRun run;
@@ -513,15 +521,17 @@ TEST(HexMeshBuilder, AutomaticPaddingKeepsTheBetterMesh)
   HexMeshBuilderResult automatic, on, off;
   ASSERT_TRUE(builder.Build(run.tets, run.tets.points, run.quantized, run.shape.mesh, run.shape.labels, automatic))
     << automatic.message;
-  EXPECT_TRUE(automatic.unpaddedBuilt && automatic.paddedBuilt);
+  EXPECT_TRUE(automatic.unpaddedBuilt);
+  EXPECT_FALSE(automatic.paddedBuilt);
   EXPECT_FALSE(automatic.padded);
+  EXPECT_NE(automatic.message.find("already perfect"), std::string::npos) << automatic.message;
   EXPECT_NEAR(automatic.unpaddedQuality.minimum, 1.0, 1e-9);
-  EXPECT_LT(automatic.paddedQuality.minimum, 0.9);
   EXPECT_EQ(automatic.extraction.mesh.NumberOfHexes(), run.hexes.mesh.NumberOfHexes());
   builder.SetPaddingMode(PaddingMode::On);
   ASSERT_TRUE(builder.Build(run.tets, run.tets.points, run.quantized, run.shape.mesh, run.shape.labels, on));
   EXPECT_TRUE(on.padded);
   EXPECT_FALSE(on.unpaddedBuilt);
+  EXPECT_LT(on.paddedQuality.minimum, 0.9);
   EXPECT_EQ(on.extraction.mesh.NumberOfHexes(), run.hexes.mesh.NumberOfHexes() + on.extraction.paddingHexes);
   builder.SetPaddingMode(PaddingMode::Off);
   ASSERT_TRUE(builder.Build(run.tets, run.tets.points, run.quantized, run.shape.mesh, run.shape.labels, off));
