@@ -176,14 +176,19 @@ int vtkPolycubeHexExtraction::RequestData(
     builder.Smoother().SetOptimizationThreshold(this->OptimizationThreshold);
     builder.Smoother().SetFittingTolerance(this->FittingTolerance);
     builder.Smoother().SetFittingIterations(this->FittingIterations);
+    builder.SetProgressCallback([this](double progress) {
+      this->UpdateProgress(0.1 + 0.7 * progress);
+      return !this->GetAbortExecute();
+    });
     polycube::HexMeshBuilderResult built;
-    if (!builder.Build(tets, polycubePoints, quantized, surface, labels, built))
-    {
-      return fail("hex extraction failed: " + built.message);
-    }
-    if (this->GetAbortExecute())
+    const bool builtOk = builder.Build(tets, polycubePoints, quantized, surface, labels, built);
+    if (built.aborted || this->GetAbortExecute())
     {
       return fail("hex extraction aborted");
+    }
+    if (!builtOk)
+    {
+      return fail("hex extraction failed: " + built.message);
     }
     polycube::HexMesh& hexes = built.extraction.mesh;
     this->UpdateProgress(0.8);

@@ -1,5 +1,6 @@
 #include "HexMeshBuilder.h"
 
+#include <atomic>
 #include <chrono>
 #include <future>
 
@@ -26,10 +27,23 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     extraction.SetPaddingThickness(thickness);
     return extraction.Extract(tets, polycubePoints, quantized, extracted);
   };
-  auto finish = [&](HexExtractionResult& extracted, HexQualityStatistics& quality, HexSmoothingResult& smoothed) {
+  // Stop requests reach the other thread's candidate through `stop`; only the calling thread
+  // calls the user's callback.
+  std::atomic<bool> stop{ false };
+  double reported = 0.0;
+  auto ask = [&](double fraction) {
+    reported = fraction;
+    if (this->progress && !stop && !this->progress(fraction)) stop = true;
+    return !stop;
+  };
+  HexSmoothing here = this->smoother, other = this->smoother;
+  here.SetProgressCallback(ask);
+  other.SetProgressCallback([&](double) { return !stop; });
+  auto finish = [&](HexExtractionResult& extracted, HexQualityStatistics& quality, HexSmoothingResult& smoothed,
+                  const HexSmoothing& smoother) {
     if (this->smoothing)
     {
-      this->smoother.Smooth(extracted.mesh, surface, labels, &smoothed);
+      smoother.Smooth(extracted.mesh, surface, labels, &smoothed);
     }
     quality = ComputeHexQuality(extracted.mesh);
   };
@@ -52,24 +66,35 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   // Automatic mode: the two candidates share only read-only inputs, so the padded one is built
   // on a second thread.
   std::future<bool> paddedBuild;
+  const bool paddedElsewhere = this->paddingMode == PaddingMode::Automatic;
   if (this->paddingMode != PaddingMode::Off && !skipPadding)
   {
-    paddedBuild = std::async(this->paddingMode == PaddingMode::Automatic ? std::launch::async : std::launch::deferred,
-      [&]() {
-        if (!extract(this->paddingThickness, padded)) return false;
-        finish(padded, out.paddedQuality, paddedSmoothing);
-        return true;
-      });
+    paddedBuild = std::async(paddedElsewhere ? std::launch::async : std::launch::deferred, [&]() {
+      if (!extract(this->paddingThickness, padded)) return false;
+      finish(padded, out.paddedQuality, paddedSmoothing, paddedElsewhere ? other : here);
+      return true;
+    });
   }
   if (unpaddedExtracted)
   {
-    finish(unpadded, out.unpaddedQuality, unpaddedSmoothing);
+    finish(unpadded, out.unpaddedQuality, unpaddedSmoothing, here);
     out.unpaddedBuilt = true;
   }
   if (paddedBuild.valid())
   {
+    // Keep asking while the other thread finishes, so that a stop request is not held up.
+    while (paddedElsewhere && paddedBuild.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
+    {
+      ask(reported);
+    }
     out.paddedBuilt = paddedBuild.get();
     paddedMessage = padded.message;
+  }
+  if (stop)
+  {
+    out.aborted = true;
+    out.message = "HexMeshBuilder: aborted";
+    return false;
   }
   if (this->paddingMode != PaddingMode::On && !out.unpaddedBuilt)
   {

@@ -14,6 +14,7 @@
 #include "HexSmoothing.h"
 #include "TriangleMesh.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct HexMeshBuilderResult
   bool unpaddedBuilt = false, paddedBuilt = false;
   /// What the smoothing did to the chosen mesh (all zero when smoothing is off).
   HexSmoothingResult smoothing;
+  /// The progress callback asked to stop (ok is then false).
+  bool aborted = false;
   double seconds = 0.0;
 };
 
@@ -59,6 +62,11 @@ public:
   bool GetSmoothing() const { return this->smoothing; }
   HexSmoothing& Smoother() { return this->smoother; }
   const HexSmoothing& Smoother() const { return this->smoother; }
+  /// Called from the calling thread with the progress in [0,1] (that of the candidate built on
+  /// it, then every 0.1 s while it waits for the other); returning false stops both candidates
+  /// after their current sweep and Build returns false with result.aborted. Replaces the
+  /// smoother's own callback during Build.
+  void SetProgressCallback(std::function<bool(double)> callback) { this->progress = std::move(callback); }
 
   /// Builds the hex mesh from the tets (original positions), their polycube positions and the
   /// quantisation; `surface` and `labels` (one per triangle) are the input surface, the smoothing
@@ -75,6 +83,7 @@ private:
   double paddingThickness = 0.3;
   bool smoothing = true;
   HexSmoothing smoother;
+  std::function<bool(double)> progress;
 };
 
 } // namespace polycube

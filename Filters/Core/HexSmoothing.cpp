@@ -64,6 +64,11 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   HexSmoothingResult* result) const
 {
   HexSmoothingResult info;
+  // Progress after a sweep; false (and result.aborted) when the callback asks to stop.
+  auto keepGoing = [&](double fraction) {
+    if (this->progress && !info.aborted && !this->progress(std::min(1.0, fraction))) info.aborted = true;
+    return !info.aborted;
+  };
   const HexQualityStatistics before = ComputeHexQuality(mesh);
   info.minimumBefore = before.minimum;
   info.meanBefore = before.mean;
@@ -459,6 +464,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     ++info.sweeps;
     threshold = ComputeHexQuality(mesh).minimum;
     if (guard) refreshFidelity();
+    if (!keepGoing(0.15 * (sweep + 1) / this->iterations)) break;
     if (accepted == 0) break;
   }
 
@@ -480,7 +486,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     return edge / std::max(1, hexOffsets[v + 1] - hexOffsets[v]);
   };
   std::vector<char> movedBefore(n, 1), movedNow(n, 0);
-  for (int sweep = 0; guard && sweep < this->fittingIterations; ++sweep)
+  for (int sweep = 0; guard && !info.aborted && sweep < this->fittingIterations; ++sweep)
   {
     std::vector<char> far(n, 0);
     for (size_t i = 0; i < quads.size(); ++i)
@@ -574,6 +580,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     ++info.fittingSweeps;
     refreshFidelity();
     std::swap(movedBefore, movedNow);
+    if (!keepGoing(0.15 + 0.15 * (sweep + 1) / this->fittingIterations)) break;
     if (improved == 0) break;
   }
 
@@ -586,7 +593,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   std::vector<Eigen::Vector3d> candidateBuffer;
   std::vector<std::pair<double, int>> ranked;
   std::fill(movedBefore.begin(), movedBefore.end(), 1);
-  for (int sweep = 0; sweep < this->optimizationIterations; ++sweep)
+  for (int sweep = 0; !info.aborted && sweep < this->optimizationIterations; ++sweep)
   {
     ComputeHexQuality(mesh, &quality);
     std::vector<char> bad(n, 0);
@@ -686,9 +693,11 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     // deviations stay exact for the assignment in between).
     if (guard && sweep % 5 == 4) refreshFidelity();
     std::swap(movedBefore, movedNow);
+    if (!keepGoing(0.3 + 0.7 * (sweep + 1) / this->optimizationIterations)) break;
     if (improved == 0) break;
   }
 
+  keepGoing(1.0);
   const HexQualityStatistics after = ComputeHexQuality(mesh);
   info.minimumAfter = after.minimum;
   info.meanAfter = after.mean;

@@ -34,6 +34,7 @@
 #include "HexMesh.h"
 #include "TriangleMesh.h"
 
+#include <functional>
 #include <vector>
 
 namespace polycube
@@ -51,6 +52,7 @@ struct HexSmoothingResult
   int fittedMoves = 0;        ///< accepted moves of the surface fitting
   int fittingSweeps = 0;      ///< its sweeps
   int snappedCorners = 0;     ///< corner vertices moved onto the surface
+  bool aborted = false;       ///< the progress callback asked to stop
 };
 
 class HexSmoothing
@@ -91,6 +93,12 @@ public:
   void SetFittingQualityFloor(double q) { this->fittingQualityFloor = q; }
   double GetFittingQualityFloor() const { return this->fittingQualityFloor; }
 
+  /// Called after every sweep of every pass with the progress in [0,1] (Laplacian sweeps up to
+  /// 0.15, fitting up to 0.3, optimisation up to 1); returning false stops the smoothing there
+  /// (result.aborted). The moves made so far stay: each passed the quality guards, so the mesh
+  /// is no worse than before. None by default.
+  void SetProgressCallback(std::function<bool(double)> callback) { this->progress = std::move(callback); }
+
   /// Smooths `mesh` in place. `surface` is the input surface; `labels` (one per triangle, or
   /// empty) restricts each face vertex's projection to the triangles of its label.
   void Smooth(HexMesh& mesh, const TriangleMesh& surface, const std::vector<int>& labels,
@@ -106,6 +114,7 @@ private:
   double fittingTolerance = 0.004;
   int fittingIterations = 20;
   double fittingQualityFloor = 0.2;
+  std::function<bool(double)> progress;
 };
 
 } // namespace polycube

@@ -22,6 +22,8 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <thread>
+#include <vector>
 
 using namespace polycube;
 using polycube::testing::ExactPolycube;
@@ -428,12 +430,74 @@ TEST(HexPipeline, DisplacedLShape)
   const HexQualityStatistics c = report("padded + smoothed", padded);
   EXPECT_GE(c.minimum, b.minimum);
 
-  // Automatic padding on hexes that are not perfect builds both candidates and keeps the better.
+  // Automatic padding on hexes that are not perfect builds both candidates and keeps the better;
+  // the progress runs from 0 to 1 on the calling thread.
+  HexMeshBuilder builder;
+  std::vector<double> fractions;
+  const std::thread::id caller = std::this_thread::get_id();
+  bool otherThread = false;
+  builder.SetProgressCallback([&](double f) {
+    fractions.push_back(f);
+    otherThread = otherThread || std::this_thread::get_id() != caller;
+    return true;
+  });
   HexMeshBuilderResult automatic;
-  ASSERT_TRUE(HexMeshBuilder().Build(map.mesh, map.points, q, shape.mesh, shape.labels, automatic)) << automatic.message;
+  ASSERT_TRUE(builder.Build(map.mesh, map.points, q, shape.mesh, shape.labels, automatic)) << automatic.message;
   EXPECT_TRUE(automatic.unpaddedBuilt && automatic.paddedBuilt) << automatic.message;
   EXPECT_EQ(automatic.padded, HexMeshBuilder::IsBetter(automatic.paddedQuality, automatic.unpaddedQuality));
   EXPECT_GT(automatic.smoothing.sweeps, 0);
+  ASSERT_FALSE(fractions.empty());
+  EXPECT_FALSE(otherThread);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_GE(fractions.front(), 0.0);
+  EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
+  // Stopped at the first report: both candidates stop after their sweep, Build fails.
+  builder.SetProgressCallback([](double) { return false; });
+  HexMeshBuilderResult stopped;
+  EXPECT_FALSE(builder.Build(map.mesh, map.points, q, shape.mesh, shape.labels, stopped));
+  EXPECT_TRUE(stopped.aborted);
+  EXPECT_NE(stopped.message.find("aborted"), std::string::npos) << stopped.message;
+}
+
+// A progress callback that says stop ends the smoothing after the sweep it reports; the moves
+// made stay (guarded), the later passes do not run.
+TEST(HexSmoothing, StopsWhenTheProgressCallbackSaysSo)
+{
+  testshapes::LabeledSurface shape = testshapes::VoxelSurface(testshapes::LVoxels(), 4);
+  testshapes::Displace(shape.mesh, 1.0);
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  PolycubeMapResult map;
+  ASSERT_TRUE(PolycubeDeformation().Map(shape.mesh, shape.labels, tets, map)) << map.message;
+  PolycubeQuantization quantization;
+  quantization.SetTargetHexCount(500);
+  QuantizedPolycube q;
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, map, q)) << q.message;
+  HexExtractionResult hexes;
+  ASSERT_TRUE(HexExtraction().Extract(map, q, hexes)) << hexes.message;
+  const HexQualityStatistics before = ComputeHexQuality(hexes.mesh);
+
+  HexSmoothing smoothing;
+  int calls = 0;
+  smoothing.SetProgressCallback([&](double) {
+    ++calls;
+    return false;
+  });
+  HexMesh mesh = hexes.mesh;
+  HexSmoothingResult result;
+  smoothing.Smooth(mesh, shape.mesh, shape.labels, &result);
+  EXPECT_TRUE(result.aborted);
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(result.sweeps, 1);
+  EXPECT_EQ(result.fittingSweeps, 0);
+  EXPECT_EQ(result.optimizationSweeps, 0);
+  EXPECT_GE(ComputeHexQuality(mesh).minimum, before.minimum);
+
+  // Without a callback (or one that never says stop) every pass runs.
+  HexMesh full = hexes.mesh;
+  HexSmoothingResult complete;
+  HexSmoothing().Smooth(full, shape.mesh, shape.labels, &complete);
+  EXPECT_FALSE(complete.aborted);
+  EXPECT_GT(complete.optimizationSweeps, 0);
 }
 
 TEST(HexPostProcessing, ExactShapesStayPerfect)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
@@ -14,7 +15,9 @@
 #include <vtkPointData.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using polycube_test::MessageCapture;
 
@@ -124,6 +127,39 @@ TEST(vtkPolycubeHexExtraction, DisplacedStaircaseHasNoInvertedHex)
   std::printf("displaced staircase: %g hexes, scaled Jacobian min %.3f mean %.3f, Hausdorff %.2e of the diagonal\n",
     Field(mesh, "NumberOfHexes"), Field(mesh, "MinScaledJacobian"), Field(mesh, "MeanScaledJacobian"),
     Field(mesh, "RelativeHausdorffDistance"));
+}
+
+// An abort request during the smoothing (ParaView's stop button sets AbortExecute from a
+// progress observer) ends the filter after the current sweep with an error and no output.
+TEST(vtkPolycubeHexExtraction, AbortDuringSmoothingStopsWithAnError)
+{
+  polycube::testing::ExactPolycube exact;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Staircase(), 3, exact));
+  polycube::testing::DisplaceSmoothly(exact.mesh, 0.3, 5);
+  vtkNew<vtkPolycubeDeformation> deformation;
+  deformation->SetInputData(Labeled(exact));
+  deformation->Update();
+  vtkNew<vtkPolycubeHexExtraction> hexes;
+  hexes->SetInputConnection(deformation->GetOutputPort(0));
+  hexes->SetTargetHexCount(1500);
+  std::vector<double> seen;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&seen);
+  observer->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void* callData) {
+    const double progress = *static_cast<double*>(callData);
+    static_cast<std::vector<double>*>(clientData)->push_back(progress);
+    if (progress > 0.12)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  });
+  hexes->AddObserver(vtkCommand::ProgressEvent, observer);
+  MessageCapture hexMessages(hexes);
+  hexes->Update();
+  EXPECT_NE(hexMessages.errors.find("aborted"), std::string::npos) << hexMessages.errors;
+  EXPECT_EQ(hexes->GetOutput()->GetNumberOfCells(), 0);
+  // Progress was reported inside the smoothing (between 0.1 and 0.8), not only at its ends.
+  EXPECT_TRUE(std::any_of(seen.begin(), seen.end(), [](double p) { return p > 0.1 && p < 0.8; }));
 }
 
 TEST(vtkPolycubeDeformation, RefusesInvalidLabelingWithReasons)
