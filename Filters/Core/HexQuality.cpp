@@ -9,34 +9,35 @@ namespace polycube
 
 namespace
 {
-// The 12 edges (i < j) and, per corner and neighbour slot of HexCornerNeighbors, the edge and
-// the sign that turns x[j] - x[i] into x[neighbour] - x[corner]. Each edge vector and length is
-// computed once instead of once per end; negation is exact, so the result is bit for bit that
-// of the per-corner formula.
-struct HexEdgeTable
+// Per corner and neighbour slot of HexCornerNeighbors: the HexMesh::EdgeCorners edge and the
+// sign that turns its vector x[b] - x[a] into x[neighbour] - x[corner]. Each edge vector and
+// length is computed once instead of once per end; negation is exact, so the result is bit for
+// bit that of the per-corner formula.
+struct CornerEdges
 {
-  std::array<std::array<int, 2>, 12> ends{};
   int edge[8][3] = {};
   double sign[8][3] = {};
-  HexEdgeTable()
+  CornerEdges()
   {
-    int count = 0;
     for (int c = 0; c < 8; ++c)
     {
       for (int m = 0; m < 3; ++m)
       {
         const int n = HexCornerNeighbors[c][m];
-        const std::array<int, 2> key = { std::min(c, n), std::max(c, n) };
-        int k = 0;
-        while (k < count && this->ends[k] != key) ++k;
-        if (k == count) this->ends[count++] = key;
-        this->edge[c][m] = k;
-        this->sign[c][m] = c < n ? 1.0 : -1.0;
+        for (int k = 0; k < 12; ++k)
+        {
+          const int a = HexMesh::EdgeCorners[k][0], b = HexMesh::EdgeCorners[k][1];
+          if ((a == c && b == n) || (a == n && b == c))
+          {
+            this->edge[c][m] = k;
+            this->sign[c][m] = a == c ? 1.0 : -1.0;
+          }
+        }
       }
     }
   }
 };
-const HexEdgeTable hexEdges;
+const CornerEdges cornerEdges;
 }
 
 double HexScaledJacobian(const std::array<Eigen::Vector3d, 8>& corners)
@@ -45,13 +46,13 @@ double HexScaledJacobian(const std::array<Eigen::Vector3d, 8>& corners)
   std::array<double, 12> length;
   for (int k = 0; k < 12; ++k)
   {
-    edge[k] = corners[hexEdges.ends[k][1]] - corners[hexEdges.ends[k][0]];
+    edge[k] = corners[HexMesh::EdgeCorners[k][1]] - corners[HexMesh::EdgeCorners[k][0]];
     length[k] = edge[k].norm();
   }
   double worst = 1.0;
   for (int c = 0; c < 8; ++c)
   {
-    const int* e = hexEdges.edge[c];
+    const int* e = cornerEdges.edge[c];
     const double la = length[e[0]], lb = length[e[1]], le = length[e[2]];
     // Collapsed edge: Verdict's limit (squared length 1e-30), and one relative to the corner's
     // longest edge, since two vertices projected onto the same surface point can end a few ulps
@@ -61,7 +62,7 @@ double HexScaledJacobian(const std::array<Eigen::Vector3d, 8>& corners)
     {
       return 0.0;
     }
-    const double* s = hexEdges.sign[c];
+    const double* s = cornerEdges.sign[c];
     const double triple = s[0] * s[1] * s[2] * edge[e[0]].dot(edge[e[1]].cross(edge[e[2]]));
     worst = std::min(worst, triple / (la * lb * le));
   }

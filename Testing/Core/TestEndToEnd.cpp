@@ -329,14 +329,28 @@ void ExpectHexTargets(const char* model, const TriangleMesh& mesh, const std::ve
   *hausdorff = d.relativeHausdorff;
 }
 
-TEST(EndToEnd, FandiskMapIsInjectiveAndHexesHaveNoInversion)
+// fandisk's map (PrepareFandiskMap) and its hexes at `target` against issue 6's targets (< 1 %).
+struct FandiskRun
 {
   TriangleMesh mesh;
   std::vector<int> labels;
   PolycubeMapResult map;
-  ASSERT_NO_FATAL_FAILURE(PrepareFandiskMap(mesh, labels, map));
   double hausdorff = 0.0;
-  ASSERT_NO_FATAL_FAILURE(ExpectHexTargets("fandisk", mesh, labels, map, 3000, 0.01, &hausdorff));
+};
+void ExpectFandiskHexTargets(int target, FandiskRun& run)
+{
+  ASSERT_NO_FATAL_FAILURE(PrepareFandiskMap(run.mesh, run.labels, run.map));
+  ASSERT_NO_FATAL_FAILURE(ExpectHexTargets("fandisk", run.mesh, run.labels, run.map, target, 0.01, &run.hausdorff));
+}
+
+TEST(EndToEnd, FandiskMapIsInjectiveAndHexesHaveNoInversion)
+{
+  FandiskRun run;
+  ASSERT_NO_FATAL_FAILURE(ExpectFandiskHexTargets(3000, run));
+  const TriangleMesh& mesh = run.mesh;
+  const std::vector<int>& labels = run.labels;
+  const PolycubeMapResult& map = run.map;
+  const double hausdorff = run.hausdorff;
   // The same map without the fidelity guard and fitting: the smoothing alone is farther off.
   HexMeshBuilder unfitted;
   unfitted.Smoother().SetFittingTolerance(0.0);
@@ -351,12 +365,8 @@ TEST(EndToEnd, FandiskMapIsInjectiveAndHexesHaveNoInversion)
 // sanitizer stage, over 13 min each under ASan; Documentation/Reliability.md.)
 TEST(EndToEnd, FandiskHexesAt12000)
 {
-  TriangleMesh mesh;
-  std::vector<int> labels;
-  PolycubeMapResult map;
-  ASSERT_NO_FATAL_FAILURE(PrepareFandiskMap(mesh, labels, map));
-  double hausdorff = 0.0;
-  ASSERT_NO_FATAL_FAILURE(ExpectHexTargets("fandisk", mesh, labels, map, 12000, 0.01, &hausdorff));
+  FandiskRun run;
+  ASSERT_NO_FATAL_FAILURE(ExpectFandiskHexTargets(12000, run));
 }
 
 // spot (5,856 triangles) at the default 3000 hexes: after the facing-away repair of its

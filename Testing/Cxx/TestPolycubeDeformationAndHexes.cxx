@@ -33,6 +33,21 @@ vtkSmartPointer<vtkPolyData> Labeled(const polycube::testing::ExactPolycube& exa
 {
   return polycube_test::ToLabeledPolyData(exact.mesh, exact.labels);
 }
+
+// A voxel staircase at scale 3, smoothly displaced, and hex extraction of its map at 1500
+// target hexes (the deformation filter stays alive through the pipeline connection).
+vtkSmartPointer<vtkPolycubeHexExtraction> DisplacedStaircaseHexes()
+{
+  polycube::testing::ExactPolycube exact;
+  EXPECT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Staircase(), 3, exact));
+  polycube::testing::DisplaceSmoothly(exact.mesh, 0.3, 5);
+  vtkNew<vtkPolycubeDeformation> deformation;
+  deformation->SetInputData(Labeled(exact));
+  auto hexes = vtkSmartPointer<vtkPolycubeHexExtraction>::New();
+  hexes->SetInputConnection(deformation->GetOutputPort(0));
+  hexes->SetTargetHexCount(1500);
+  return hexes;
+}
 } // namespace
 
 TEST(vtkPolycubeHexExtraction, ExactLShapeGivesPerfectCubes)
@@ -106,14 +121,7 @@ TEST(vtkPolycubeHexExtraction, ExactLShapeGivesPerfectCubes)
 
 TEST(vtkPolycubeHexExtraction, DisplacedStaircaseHasNoInvertedHex)
 {
-  polycube::testing::ExactPolycube exact;
-  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Staircase(), 3, exact));
-  polycube::testing::DisplaceSmoothly(exact.mesh, 0.3, 5);
-  vtkNew<vtkPolycubeDeformation> deformation;
-  deformation->SetInputData(Labeled(exact));
-  vtkNew<vtkPolycubeHexExtraction> hexes;
-  hexes->SetInputConnection(deformation->GetOutputPort(0));
-  hexes->SetTargetHexCount(1500);
+  vtkSmartPointer<vtkPolycubeHexExtraction> hexes = DisplacedStaircaseHexes();
   MessageCapture hexMessages(hexes);
   hexes->Update();
   ASSERT_TRUE(hexMessages.errors.empty()) << hexMessages.errors;
@@ -133,15 +141,7 @@ TEST(vtkPolycubeHexExtraction, DisplacedStaircaseHasNoInvertedHex)
 // progress observer) ends the filter after the current sweep with an error and no output.
 TEST(vtkPolycubeHexExtraction, AbortDuringSmoothingStopsWithAnError)
 {
-  polycube::testing::ExactPolycube exact;
-  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Staircase(), 3, exact));
-  polycube::testing::DisplaceSmoothly(exact.mesh, 0.3, 5);
-  vtkNew<vtkPolycubeDeformation> deformation;
-  deformation->SetInputData(Labeled(exact));
-  deformation->Update();
-  vtkNew<vtkPolycubeHexExtraction> hexes;
-  hexes->SetInputConnection(deformation->GetOutputPort(0));
-  hexes->SetTargetHexCount(1500);
+  vtkSmartPointer<vtkPolycubeHexExtraction> hexes = DisplacedStaircaseHexes();
   std::vector<double> seen;
   vtkNew<vtkCallbackCommand> observer;
   observer->SetClientData(&seen);
