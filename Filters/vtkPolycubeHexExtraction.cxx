@@ -260,6 +260,11 @@ int vtkPolycubeHexExtraction::RequestData(
     A::SetField(fields, "InvertedHexes", inverted);
     A::SetField(fields, "HausdorffDistance", distance.hausdorff);
     A::SetField(fields, "RelativeHausdorffDistance", distance.relativeHausdorff);
+    vtkNew<vtkDoubleArray> where;
+    where->SetName("HausdorffPoint");
+    where->SetNumberOfComponents(3);
+    where->InsertNextTuple(distance.hausdorffPoint.data());
+    fields->AddArray(where);
     A::SetField(fields, "HexScale", quantized.scale);
     vtkNew<vtkIntArray> extents;
     extents->SetName("GridExtents");

@@ -17,7 +17,8 @@
  * vertices of the padding layer); field data `NumberOfHexes`,
  * `MinScaledJacobian`, `MeanScaledJacobian`, `MaxScaledJacobian`, `InvertedHexes` (scaled
  * Jacobian <= 0 or invalid), `HausdorffDistance`, `RelativeHausdorffDistance` (over the
- * bounding-box diagonal), `HexScale` (hexes per model unit), `GridExtents`, `Padded` (1 when
+ * bounding-box diagonal; two-sided, certified to 0.01 % of the diagonal), `HausdorffPoint` (where
+ * it is attained: on the hex boundary or on the input surface), `HexScale` (hexes per model unit), `GridExtents`, `Padded` (1 when
  * the mesh has the padding layer), `PaddingHexes`.
  */
 #ifndef vtkPolycubeHexExtraction_h

@@ -10,7 +10,8 @@
         order), takes every grid cell inside the polycube as a hexahedron and maps its corners
         back through the tetrahedral map. Optional padding layer and smoothing. Output: cell array
         ScaledJacobian (vtkMeshQuality) and field data NumberOfHexes, Min/Mean/MaxScaledJacobian,
-        InvertedHexes, HausdorffDistance, RelativeHausdorffDistance, HexScale, GridExtents.
+        InvertedHexes, HausdorffDistance, RelativeHausdorffDistance (two-sided, certified to
+        0.01 % of the diagonal), HausdorffPoint (where it is attained), HexScale, GridExtents.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
 
 namespace polycube
 {
@@ -25,7 +26,81 @@ void BuildQuadFans(const std::vector<Eigen::Vector3d>& points, const std::vector
   fans.Build(withCentres, triangles);
 }
 
-HexSurfaceDistanceResult ComputeHexSurfaceDistance(const HexMesh& hexes, const TriangleMesh& surface, int n)
+namespace
+{
+// Upper bound of the distance to a triangle set over the convex hull of `count` points with
+// distances `values` and closest triangles `nearest` (`triangle(k, a, b, c)` gives the corners of
+// triangle k). Two bounds, the smaller wins. The distance is 1-Lipschitz: at p = sum w_i c_i,
+// d(p) <= min_j (d(c_j) + |p - c_j|) <= sum_j w_j d(c_j) + sum_ij w_i w_j |c_i - c_j| <= max d +
+// (1 - 1/count) x the largest pairwise distance. And d(p) <= dist(p, T) for every triangle T,
+// which is convex in p, so <= max_j dist(c_j, T): tight where the corners share a closest triangle
+// (a flat offset, where the first bound would subdivide without end).
+template <typename TriangleCorners>
+double HullBound(
+  const Eigen::Vector3d* corners, const double* values, const int* nearest, int count, TriangleCorners triangle)
+{
+  double value = 0.0, diameter = 0.0;
+  for (int i = 0; i < count; ++i)
+  {
+    value = std::max(value, values[i]);
+    for (int j = i + 1; j < count; ++j) diameter = std::max(diameter, (corners[i] - corners[j]).norm());
+  }
+  double bound = value + (1.0 - 1.0 / count) * diameter;
+  Eigen::Vector3d a, b, c;
+  for (int k = 0; k < count && bound > value; ++k)
+  {
+    if (k > 0 && nearest[k] == nearest[k - 1]) continue;
+    triangle(nearest[k], a, b, c);
+    double farthest = 0.0;
+    for (int j = 0; j < count && farthest < bound; ++j)
+      farthest = std::max(farthest, (TriangleClosestPoint::ClosestOnTriangle(corners[j], a, b, c) - corners[j]).norm());
+    bound = std::min(bound, farthest);
+  }
+  return bound;
+}
+
+// A piece of a quad's parameter square or of a triangle, with its corners' distances.
+struct Piece
+{
+  double bound = 0.0; // upper bound of the distance over the piece
+  int element = 0;    // quad or triangle
+  double a[4] = { 0, 0, 0, 0 }; // quads: u0 v0 u1 v1; triangles: unused
+  Eigen::Vector3d corner[4];
+  double value[4] = { 0, 0, 0, 0 };
+  int nearest[4] = { 0, 0, 0, 0 }; // the closest triangle of every corner
+  bool operator<(const Piece& other) const { return this->bound < other.bound; }
+};
+
+// Refines the pieces whose bound exceeds the largest value found so far (`maximum`, raised as
+// pieces are split) by more than `tolerance`; afterwards no point of any piece is farther than
+// maximum + tolerance. `split` makes the children of a piece (evaluating their new corners).
+template <typename Split>
+void Certify(std::priority_queue<Piece>& pieces, double& maximum, Eigen::Vector3d& where, double tolerance, Split split)
+{
+  std::vector<Piece> children;
+  while (!pieces.empty() && pieces.top().bound > maximum + tolerance)
+  {
+    const Piece piece = pieces.top();
+    pieces.pop();
+    children.clear();
+    split(piece, children);
+    for (const Piece& child : children)
+      for (int k = 0; k < 4; ++k)
+      {
+        if (child.value[k] > maximum)
+        {
+          maximum = child.value[k];
+          where = child.corner[k];
+        }
+      }
+    for (Piece& child : children)
+      if (child.bound > maximum + tolerance) pieces.push(std::move(child));
+  }
+}
+} // namespace
+
+HexSurfaceDistanceResult ComputeHexSurfaceDistance(
+  const HexMesh& hexes, const TriangleMesh& surface, int n, double relativeTolerance)
 {
   n = std::max(1, n);
   HexSurfaceDistanceResult r;
@@ -34,6 +109,8 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(const HexMesh& hexes, const T
   {
     return r;
   }
+  const double diagonal = surface.BoundingBoxDiagonal();
+  const double tolerance = relativeTolerance > 0.0 ? relativeTolerance * diagonal : 0.0;
   TriangleClosestPoint toSurface;
   toSurface.Build(surface.Points(), surface.Triangles());
   TriangleClosestPoint toHex;
@@ -41,28 +118,137 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(const HexMesh& hexes, const T
 
   Eigen::Vector3d closest;
   int triangle = 0;
+  auto surfaceDistance = [&](const Eigen::Vector3d& p) { return std::sqrt(toSurface.Closest(p, closest, triangle)); };
+  auto hexDistance = [&](const Eigen::Vector3d& p) { return std::sqrt(toHex.Closest(p, closest, triangle)); };
+  auto surfaceTriangle = [&](int k, Eigen::Vector3d& a, Eigen::Vector3d& b, Eigen::Vector3d& c) {
+    const Triangle& t = surface.Tri(k);
+    a = surface.Point(t[0]);
+    b = surface.Point(t[1]);
+    c = surface.Point(t[2]);
+  };
+  auto fanTriangle = [&](int k, Eigen::Vector3d& a, Eigen::Vector3d& b, Eigen::Vector3d& c) {
+    const Quad& q = quads[k / 4];
+    a = hexes.points[q[k % 4]];
+    b = hexes.points[q[(k + 1) % 4]];
+    c = 0.25 * (hexes.points[q[0]] + hexes.points[q[1]] + hexes.points[q[2]] + hexes.points[q[3]]);
+  };
+
+  // Hex -> surface: the (n+1) x (n+1) grid of every quad's bilinear patch, its cells kept as
+  // pieces for the certification.
+  std::priority_queue<Piece> pieces;
+  auto patchPoint = [&](int quad, double u, double v) {
+    const Quad& q = quads[quad];
+    return Eigen::Vector3d((1 - u) * (1 - v) * hexes.points[q[0]] + u * (1 - v) * hexes.points[q[1]] +
+      u * v * hexes.points[q[2]] + (1 - u) * v * hexes.points[q[3]]);
+  };
+  auto patchPiece = [&](int quad, double u0, double v0, double u1, double v1, const double* values, const int* nearest) {
+    Piece piece;
+    piece.element = quad;
+    piece.a[0] = u0;
+    piece.a[1] = v0;
+    piece.a[2] = u1;
+    piece.a[3] = v1;
+    const double us[4] = { u0, u1, u1, u0 }, vs[4] = { v0, v0, v1, v1 };
+    for (int k = 0; k < 4; ++k)
+    {
+      piece.corner[k] = patchPoint(quad, us[k], vs[k]);
+      piece.value[k] = values[k];
+      piece.nearest[k] = nearest[k];
+    }
+    piece.bound = HullBound(piece.corner, piece.value, piece.nearest, 4, surfaceTriangle);
+    return piece;
+  };
   double sum = 0.0;
   long long count = 0;
-  for (const Quad& q : quads)
+  std::vector<double> grid((n + 1) * (n + 1));
+  std::vector<int> gridNearest((n + 1) * (n + 1));
+  for (int quad = 0; quad < static_cast<int>(quads.size()); ++quad)
   {
-    const Eigen::Vector3d& a = hexes.points[q[0]];
-    const Eigen::Vector3d& b = hexes.points[q[1]];
-    const Eigen::Vector3d& c = hexes.points[q[2]];
-    const Eigen::Vector3d& d = hexes.points[q[3]];
     for (int i = 0; i <= n; ++i)
     {
       for (int j = 0; j <= n; ++j)
       {
-        const double u = double(i) / n, v = double(j) / n;
-        const Eigen::Vector3d p = (1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d;
-        const double dist = std::sqrt(toSurface.Closest(p, closest, triangle));
-        r.hexToSurfaceMax = std::max(r.hexToSurfaceMax, dist);
+        const Eigen::Vector3d p = patchPoint(quad, double(i) / n, double(j) / n);
+        const double dist = surfaceDistance(p);
+        grid[i * (n + 1) + j] = dist;
+        gridNearest[i * (n + 1) + j] = triangle;
+        if (dist > r.hexToSurfaceMax)
+        {
+          r.hexToSurfaceMax = dist;
+          r.hexToSurfaceWorst = p;
+        }
         sum += dist;
         ++count;
       }
     }
+    if (tolerance <= 0.0) continue;
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = 0; j < n; ++j)
+      {
+        const int at[4] = { i * (n + 1) + j, (i + 1) * (n + 1) + j, (i + 1) * (n + 1) + j + 1, i * (n + 1) + j + 1 };
+        const double values[4] = { grid[at[0]], grid[at[1]], grid[at[2]], grid[at[3]] };
+        const int nearest[4] = { gridNearest[at[0]], gridNearest[at[1]], gridNearest[at[2]], gridNearest[at[3]] };
+        Piece piece =
+          patchPiece(quad, double(i) / n, double(j) / n, double(i + 1) / n, double(j + 1) / n, values, nearest);
+        if (piece.bound > r.hexToSurfaceMax + tolerance) pieces.push(std::move(piece));
+      }
+    }
   }
   r.hexToSurfaceMean = sum / count;
+  if (tolerance > 0.0)
+  {
+    Certify(pieces, r.hexToSurfaceMax, r.hexToSurfaceWorst, tolerance, [&](const Piece& piece, std::vector<Piece>& children) {
+      const double u0 = piece.a[0], v0 = piece.a[1], u1 = piece.a[2], v1 = piece.a[3];
+      const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
+      // New points: 0 bottom (um v0), 1 right (u1 vm), 2 top (um v1), 3 left (u0 vm), 4 centre.
+      const double us[5] = { um, u1, um, u0, um }, vs[5] = { v0, vm, v1, vm, vm };
+      double m[5];
+      int t[5];
+      for (int k = 0; k < 5; ++k)
+      {
+        m[k] = surfaceDistance(patchPoint(piece.element, us[k], vs[k]));
+        t[k] = triangle;
+      }
+      const double* d = piece.value; // corners (u0 v0) (u1 v0) (u1 v1) (u0 v1)
+      const int* c = piece.nearest;
+      const double va[4] = { d[0], m[0], m[4], m[3] }, vb[4] = { m[0], d[1], m[1], m[4] },
+                   vc[4] = { m[4], m[1], d[2], m[2] }, vd[4] = { m[3], m[4], m[2], d[3] };
+      const int ta[4] = { c[0], t[0], t[4], t[3] }, tb[4] = { t[0], c[1], t[1], t[4] }, tc[4] = { t[4], t[1], c[2], t[2] },
+                td[4] = { t[3], t[4], t[2], c[3] };
+      children.push_back(patchPiece(piece.element, u0, v0, um, vm, va, ta));
+      children.push_back(patchPiece(piece.element, um, v0, u1, vm, vb, tb));
+      children.push_back(patchPiece(piece.element, um, vm, u1, v1, vc, tc));
+      children.push_back(patchPiece(piece.element, u0, vm, um, v1, vd, td));
+    });
+    r.certifiedTolerance = tolerance;
+  }
+
+  // Surface -> hex: barycentric grid points of every triangle; the sub-triangles are the pieces.
+  pieces = std::priority_queue<Piece>();
+  // Corners (3D point, distance, closest fan triangle).
+  struct Corner
+  {
+    Eigen::Vector3d point;
+    double value;
+    int nearest;
+  };
+  auto trianglePiece = [&](const Corner& a, const Corner& b, const Corner& c) {
+    Piece piece;
+    const Corner* corners[3] = { &a, &b, &c };
+    for (int k = 0; k < 3; ++k)
+    {
+      piece.corner[k] = corners[k]->point;
+      piece.value[k] = corners[k]->value;
+      piece.nearest[k] = corners[k]->nearest;
+    }
+    piece.bound = HullBound(piece.corner, piece.value, piece.nearest, 3, fanTriangle);
+    return piece;
+  };
+  auto cornerAt = [&](const Eigen::Vector3d& p) {
+    const double value = hexDistance(p);
+    return Corner{ p, value, triangle };
+  };
   sum = 0.0;
   count = 0;
   for (const Triangle& t : surface.Triangles())
@@ -70,21 +256,56 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(const HexMesh& hexes, const T
     const Vec3& a = surface.Point(t[0]);
     const Vec3& b = surface.Point(t[1]);
     const Vec3& c = surface.Point(t[2]);
+    auto at = [&](int i, int j) { return Vec3(a + (double(i) / n) * (b - a) + (double(j) / n) * (c - a)); };
     for (int i = 0; i <= n; ++i)
     {
       for (int j = 0; i + j <= n; ++j)
       {
-        const Vec3 p = a + (double(i) / n) * (b - a) + (double(j) / n) * (c - a);
-        const double dist = std::sqrt(toHex.Closest(p, closest, triangle));
-        r.surfaceToHexMax = std::max(r.surfaceToHexMax, dist);
+        const double dist = hexDistance(at(i, j));
+        grid[i * (n + 1) + j] = dist;
+        gridNearest[i * (n + 1) + j] = triangle;
+        if (dist > r.surfaceToHexMax)
+        {
+          r.surfaceToHexMax = dist;
+          r.surfaceToHexWorst = at(i, j);
+        }
         sum += dist;
         ++count;
       }
     }
+    if (tolerance <= 0.0) continue;
+    // The n^2 sub-triangles: (i,j) (i+1,j) (i,j+1) and, where it exists, (i+1,j) (i+1,j+1) (i,j+1).
+    auto corner = [&](int i, int j) { return Corner{ at(i, j), grid[i * (n + 1) + j], gridNearest[i * (n + 1) + j] }; };
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = 0; i + j < n; ++j)
+      {
+        Piece up = trianglePiece(corner(i, j), corner(i + 1, j), corner(i, j + 1));
+        if (up.bound > r.surfaceToHexMax + tolerance) pieces.push(std::move(up));
+        if (i + j + 2 <= n)
+        {
+          Piece down = trianglePiece(corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1));
+          if (down.bound > r.surfaceToHexMax + tolerance) pieces.push(std::move(down));
+        }
+      }
+    }
   }
   r.surfaceToHexMean = sum / count;
+  if (tolerance > 0.0)
+  {
+    Certify(pieces, r.surfaceToHexMax, r.surfaceToHexWorst, tolerance, [&](const Piece& piece, std::vector<Piece>& children) {
+      Corner p[3];
+      for (int k = 0; k < 3; ++k) p[k] = Corner{ piece.corner[k], piece.value[k], piece.nearest[k] };
+      const Corner ab = cornerAt(0.5 * (p[0].point + p[1].point)), bc = cornerAt(0.5 * (p[1].point + p[2].point)),
+                   ca = cornerAt(0.5 * (p[2].point + p[0].point));
+      children.push_back(trianglePiece(p[0], ab, ca));
+      children.push_back(trianglePiece(ab, p[1], bc));
+      children.push_back(trianglePiece(ca, bc, p[2]));
+      children.push_back(trianglePiece(ab, bc, ca));
+    });
+  }
   r.hausdorff = std::max(r.hexToSurfaceMax, r.surfaceToHexMax);
-  const double diagonal = surface.BoundingBoxDiagonal();
+  r.hausdorffPoint = r.hexToSurfaceMax >= r.surfaceToHexMax ? r.hexToSurfaceWorst : r.surfaceToHexWorst;
   r.relativeHausdorff = diagonal > 0.0 ? r.hausdorff / diagonal : 0.0;
   return r;
 }

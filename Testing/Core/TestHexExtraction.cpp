@@ -217,6 +217,78 @@ TEST(HexSurfaceDistance, TwistedFaceIndependentOfVertexOrder)
   EXPECT_LT(d.surfaceToHexMax, 0.3);
 }
 
+TEST(HexSurfaceDistance, CertifiedMaximaFindWhatTheSamplesMiss)
+{
+  // Hex -> surface: a unit cube hex against its own boundary with a square hole [0.375, 0.625]^2
+  // in the top face. The top quad's centre is 0.125 from the surface; every sample of the plain
+  // 4 x 4 grid (at thirds) lies on the surface.
+  HexMesh cube;
+  cube.points = { Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(0, 1, 0),
+    Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 1), Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(0, 1, 1) };
+  cube.hexes = { { 0, 1, 2, 3, 4, 5, 6, 7 } };
+  std::vector<Vec3> points;
+  std::vector<Triangle> triangles;
+  const int n = 8;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const int first = static_cast<int>(points.size());
+      for (int j = 0; j <= n; ++j)
+      {
+        for (int i = 0; i <= n; ++i)
+        {
+          Vec3 p;
+          p[axis] = side;
+          p[(axis + 1) % 3] = double(i) / n;
+          p[(axis + 2) % 3] = double(j) / n;
+          points.push_back(p);
+        }
+      }
+      for (int j = 0; j < n; ++j)
+      {
+        for (int i = 0; i < n; ++i)
+        {
+          if (axis == 2 && side == 1 && i >= 3 && i < 5 && j >= 3 && j < 5) continue; // the hole
+          const int a = first + j * (n + 1) + i;
+          triangles.push_back({ a, a + 1, a + n + 2 });
+          triangles.push_back({ a, a + n + 2, a + n + 1 });
+        }
+      }
+    }
+  }
+  const TriangleMesh holed(points, triangles);
+  const double tolerance = 1e-4 * holed.BoundingBoxDiagonal();
+  const HexSurfaceDistanceResult sampled = ComputeHexSurfaceDistance(cube, holed, 3, 0.0);
+  EXPECT_LT(sampled.hexToSurfaceMax, 1e-12);
+  EXPECT_EQ(sampled.certifiedTolerance, 0.0);
+  const HexSurfaceDistanceResult certified = ComputeHexSurfaceDistance(cube, holed);
+  EXPECT_NEAR(certified.certifiedTolerance, tolerance, 1e-15);
+  EXPECT_LE(certified.hexToSurfaceMax, 0.125 + 1e-12); // a distance found, so at most the true one
+  EXPECT_GE(certified.hexToSurfaceMax, 0.125 - tolerance);
+  EXPECT_LT(certified.surfaceToHexMax, 1e-12);
+
+  // Surface -> hex: an L of three unit hexes (the notch [1,2] x [1,2] x [0,1] is outside) and one
+  // skinny triangle across the notch, its corners on the L's faces. Its edge's midpoint
+  // (1.45, 1.45, 0.5) is 0.45 from the L; the plain samples at thirds of the edge see 0.3.
+  HexMesh l;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) l.points.push_back(Eigen::Vector3d(i, j, k));
+  auto id = [](int i, int j, int k) { return k * 9 + j * 3 + i; };
+  for (const auto& [i, j] : { std::pair<int, int>{ 0, 0 }, std::pair<int, int>{ 1, 0 }, std::pair<int, int>{ 0, 1 } })
+  {
+    l.hexes.push_back({ id(i, j, 0), id(i + 1, j, 0), id(i + 1, j + 1, 0), id(i, j + 1, 0), id(i, j, 1), id(i + 1, j, 1),
+      id(i + 1, j + 1, 1), id(i, j + 1, 1) });
+  }
+  const TriangleMesh across({ Vec3(1.9, 1, 0.5), Vec3(1, 1.9, 0.5), Vec3(1.9, 1, 0.6) }, { { 0, 1, 2 } });
+  const double edgeMidpoint = 0.45;
+  EXPECT_NEAR(ComputeHexSurfaceDistance(l, across, 3, 0.0).surfaceToHexMax, 0.3, 1e-9);
+  const HexSurfaceDistanceResult notch = ComputeHexSurfaceDistance(l, across);
+  EXPECT_LE(notch.surfaceToHexMax, edgeMidpoint + 1e-12);
+  EXPECT_GE(notch.surfaceToHexMax, edgeMidpoint - 1e-4 * across.BoundingBoxDiagonal());
+}
+
 TEST(HexExtraction, ExactCube) { CheckExactShape("cube", polycube::testing::shapes::Cube(2)); }
 TEST(HexExtraction, ExactLShape) { CheckExactShape("L", polycube::testing::shapes::LShape()); }
 TEST(HexExtraction, ExactPlus) { CheckExactShape("plus", polycube::testing::shapes::Plus()); }

@@ -51,4 +51,11 @@ check(field(mesh, "InvertedHexes") == 0 and field(mesh, "MinScaledJacobian") > 0
                                                                  field(mesh, "MeanScaledJacobian")))
 check(field(mesh, "RelativeHausdorffDistance") < 0.01,
       "Hausdorff %.3f%% of the diagonal" % (100 * field(mesh, "RelativeHausdorffDistance")))
+# Where the Hausdorff distance is attained: on the hex boundary or on the input surface, so within
+# the hex mesh's bounds grown by that distance.
+where = mesh.GetFieldData().GetArray("HausdorffPoint")
+check(where is not None and where.GetNumberOfComponents() == 3, "field HausdorffPoint (3 components)")
+bounds, reach = mesh.GetBounds(), field(mesh, "HausdorffDistance") + 1e-9
+check(all(bounds[2 * k] - reach <= where.GetComponent(0, k) <= bounds[2 * k + 1] + reach for k in range(3)),
+      "HausdorffPoint %s near the mesh" % (where.GetTuple3(0),))
 print("all checks passed")
