@@ -214,7 +214,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   };
 
   // Surface fidelity. The deviation of a boundary quad is the larger of (a) the distance from its
-  // 4 x 4 parameter grid to the surface and (b) the distance to the quad of the surface samples
+  // 4 x 4 parameter grid, centre and edge midpoints to the surface and (b) the distance to the quad of the surface samples
   // (vertices and triangle centroids) that were farther than a quarter of the tolerance from the
   // boundary at the last assignment and whose closest quad it is (samples closer than that are
   // picked up at the next assignment). Boundary moves of the quality passes are guarded by it
@@ -268,6 +268,16 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     for (size_t s = 0; s < samples.size(); ++s)
       if (owner[s] >= 0) farSamples[fill[owner[s]]++] = static_cast<int>(s);
   };
+  // The points of a quad's bilinear patch that the deviation measures: the 4 x 4 parameter grid
+  // without its corners (HexSurfaceDistance's first samples), the centre and the edge midpoints,
+  // where a face bulges most and which that grid misses (the certified distance finds them:
+  // rocker-arm's hub had a quad at 0.96 % on the grid and 1.35 % near its middle).
+  std::vector<std::pair<double, double>> facePoints;
+  for (int u = 0; u <= 3; ++u)
+    for (int w = 0; w <= 3; ++w)
+      if (!((u == 0 || u == 3) && (w == 0 || w == 3))) facePoints.emplace_back(u / 3.0, w / 3.0);
+  for (const auto& middle : { std::pair<double, double>{ 0.5, 0.5 }, { 0.5, 0.0 }, { 1.0, 0.5 }, { 0.5, 1.0 }, { 0.0, 0.5 } })
+    facePoints.push_back(middle);
   // Deviation of quad i; `from`/`to` receive the worst pair (hex point, surface point). Stops
   // as soon as it exceeds `limit` (the value returned is then a lower bound above the limit).
   auto quadDeviation = [&](int i, Eigen::Vector3d* from = nullptr, Eigen::Vector3d* to = nullptr,
@@ -280,22 +290,16 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     double worst = 0.0;
     Eigen::Vector3d closest;
     int triangle = 0;
-    // The 4 x 4 parameter grid without its corners, as HexSurfaceDistance samples a face.
-    for (int u = 0; u <= 3; ++u)
+    for (const auto& [s, t] : facePoints)
     {
-      for (int w = 0; w <= 3; ++w)
+      const Eigen::Vector3d p = (1 - s) * (1 - t) * a + s * (1 - t) * b + s * t * c + (1 - s) * t * d;
+      const double distance = std::sqrt(all.Closest(p, closest, triangle));
+      if (distance > worst)
       {
-        if ((u == 0 || u == 3) && (w == 0 || w == 3)) continue;
-        const double s = u / 3.0, t = w / 3.0;
-        const Eigen::Vector3d p = (1 - s) * (1 - t) * a + s * (1 - t) * b + s * t * c + (1 - s) * t * d;
-        const double distance = std::sqrt(all.Closest(p, closest, triangle));
-        if (distance > worst)
-        {
-          worst = distance;
-          if (from) *from = p;
-          if (to) *to = closest;
-          if (worst > limit) return worst;
-        }
+        worst = distance;
+        if (from) *from = p;
+        if (to) *to = closest;
+        if (worst > limit) return worst;
       }
     }
     const Eigen::Vector3d centre = 0.25 * (a + b + c + d);

@@ -18,9 +18,9 @@
 // never drops). This also repairs inverted hexes, which the Laplacian pass cannot move.
 //
 // Surface fidelity (fitting tolerance > 0, default 0.4 % of the surface's bounding-box diagonal).
-// The deviation of a boundary quad is the larger of the distances from its 4 x 4 parameter grid
-// to the surface and from the surface samples (vertices, triangle centroids) whose closest quad
-// it is to the quad (a fan of four triangles around its centre). A Laplacian move of a boundary
+// The deviation of a boundary quad is the larger of the distances from its 4 x 4 parameter grid,
+// centre and edge midpoints to the surface and from the surface samples (vertices, triangle
+// centroids) whose closest quad it is to the quad (a fan of four triangles around its centre). A Laplacian move of a boundary
 // vertex must leave every quad of the vertex within the tolerance; a worst-hex move may not
 // raise their largest deviation past max(before, tolerance), unless it repairs an inverted hex.
 // Before them, corners go to their closest surface point and crease vertices are projected back
