@@ -97,6 +97,20 @@ double FieldValue(vtkDataObject* data, const char* name)
   return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : 0.0;
 }
 
+// " (certified to within U% of the diagonal)" when the Hausdorff distance's certification ran
+// out of budget (an exact flat mesh on large triangles), else nothing: it is then within 0.01 %.
+std::string HausdorffUncertainty(vtkDataObject* hexes)
+{
+  const double uncertainty = FieldValue(hexes, "RelativeHausdorffUncertainty");
+  if (uncertainty <= 1.5e-4)
+  {
+    return "";
+  }
+  std::ostringstream text;
+  text << " (certified to within " << 100 * uncertainty << "%)";
+  return text.str();
+}
+
 bool ConfigureLabeling(const Arguments& args, vtkPolycubeInitialLabeling* labeling)
 {
   bool ok = true;
@@ -562,7 +576,7 @@ int Extract(int argc, char** argv)
   std::cout << "extracted " << FieldValue(hexes, "NumberOfHexes") << " hexes: scaled Jacobian min "
             << FieldValue(hexes, "MinScaledJacobian") << " mean " << FieldValue(hexes, "MeanScaledJacobian") << ", "
             << FieldValue(hexes, "InvertedHexes") << " inverted, Hausdorff "
-            << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal"
+            << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal" << HausdorffUncertainty(hexes)
             << (FieldValue(hexes, "Padded") > 0 ? ", padded" : "") << " -> " << output << "\n";
   return 0;
 }
@@ -716,14 +730,15 @@ int Run(int argc, char** argv)
   hexReport << ",\n  \"hexes\": {\"count\": " << JsonNumber(FieldValue(hexes, "NumberOfHexes")) << ", \"min_scaled_jacobian\": "
             << JsonNumber(FieldValue(hexes, "MinScaledJacobian")) << ", \"mean_scaled_jacobian\": " << JsonNumber(FieldValue(hexes, "MeanScaledJacobian"))
             << ", \"inverted\": " << JsonNumber(FieldValue(hexes, "InvertedHexes")) << ", \"relative_hausdorff\": "
-            << JsonNumber(FieldValue(hexes, "RelativeHausdorffDistance")) << ", \"scale\": " << JsonNumber(FieldValue(hexes, "HexScale"))
+            << JsonNumber(FieldValue(hexes, "RelativeHausdorffDistance")) << ", \"relative_hausdorff_uncertainty\": "
+            << JsonNumber(FieldValue(hexes, "RelativeHausdorffUncertainty")) << ", \"scale\": " << JsonNumber(FieldValue(hexes, "HexScale"))
             << ", \"padded\": " << (FieldValue(hexes, "Padded") > 0 ? "true" : "false") << ", \"padding_hexes\": "
             << JsonNumber(FieldValue(hexes, "PaddingHexes")) << "}";
   writeReport(labelingReport.str() + mapReport.str() + hexReport.str());
   std::cout << "hexes " << FieldValue(hexes, "NumberOfHexes") << ", scaled Jacobian min " << FieldValue(hexes, "MinScaledJacobian")
             << " mean " << FieldValue(hexes, "MeanScaledJacobian") << ", inverted " << FieldValue(hexes, "InvertedHexes")
             << ", Hausdorff " << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal"
-            << (FieldValue(hexes, "Padded") > 0 ? ", padded" : "") << "; total "
+            << HausdorffUncertainty(hexes) << (FieldValue(hexes, "Padded") > 0 ? ", padded" : "") << "; total "
             << totalSeconds << " s; report " << path("report.json") << "\n";
   return 0;
 }

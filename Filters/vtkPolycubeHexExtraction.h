@@ -17,8 +17,10 @@
  * vertices of the padding layer); field data `NumberOfHexes`,
  * `MinScaledJacobian`, `MeanScaledJacobian`, `MaxScaledJacobian`, `InvertedHexes` (scaled
  * Jacobian <= 0 or invalid), `HausdorffDistance`, `RelativeHausdorffDistance` (over the
- * bounding-box diagonal; two-sided, certified to 0.01 % of the diagonal), `HausdorffPoint` (where
- * it is attained: on the hex boundary or on the input surface), `HexScale` (hexes per model unit), `GridExtents`, `Padded` (1 when
+ * bounding-box diagonal; two-sided), `HausdorffUncertainty`, `RelativeHausdorffUncertainty`
+ * (the true distance is at most this much larger: 1e-4 x the diagonal unless an exact flat case
+ * exhausts the certification's budget), `HausdorffPoint` (where it is attained: on the hex boundary or on the input surface),
+ * `HexScale` (hexes per model unit), `GridExtents`, `Padded` (1 when
  * the mesh has the padding layer), `PaddingHexes`.
  */
 #ifndef vtkPolycubeHexExtraction_h

@@ -11,7 +11,8 @@
         back through the tetrahedral map. Optional padding layer and smoothing. Output: cell array
         ScaledJacobian (vtkMeshQuality) and field data NumberOfHexes, Min/Mean/MaxScaledJacobian,
         InvertedHexes, HausdorffDistance, RelativeHausdorffDistance (two-sided, certified to
-        0.01 % of the diagonal), HausdorffPoint (where it is attained), HexScale, GridExtents.
+        0.01 % of the diagonal unless RelativeHausdorffUncertainty says more), HausdorffPoint
+        (where it is attained), HexScale, GridExtents.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -72,14 +72,18 @@ struct Piece
 };
 
 // Refines the pieces whose bound exceeds the largest value found so far (`maximum`, raised as
-// pieces are split) by more than `tolerance`; afterwards no point of any piece is farther than
-// maximum + tolerance. `split` makes the children of a piece (evaluating their new corners).
+// pieces are split) by more than `tolerance`, the least certain first, for at most `budget`
+// splits; returns how far above maximum the true maximum can still be: `tolerance`, or more when
+// the budget ran out (where the surface is flat and exact, certifying 0 means following every
+// triangle edge down to the tolerance). `split` makes the children of a piece.
 template <typename Split>
-void Certify(std::priority_queue<Piece>& pieces, double& maximum, Eigen::Vector3d& where, double tolerance, Split split)
+double Certify(std::priority_queue<Piece>& pieces, double& maximum, Eigen::Vector3d& where, double tolerance,
+  long long budget, Split split)
 {
   std::vector<Piece> children;
-  while (!pieces.empty() && pieces.top().bound > maximum + tolerance)
+  for (long long splits = 0; !pieces.empty() && pieces.top().bound > maximum + tolerance; ++splits)
   {
+    if (splits == budget) return pieces.top().bound - maximum;
     const Piece piece = pieces.top();
     pieces.pop();
     children.clear();
@@ -96,6 +100,7 @@ void Certify(std::priority_queue<Piece>& pieces, double& maximum, Eigen::Vector3
     for (Piece& child : children)
       if (child.bound > maximum + tolerance) pieces.push(std::move(child));
   }
+  return tolerance;
 }
 } // namespace
 
@@ -133,6 +138,13 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
     c = 0.25 * (hexes.points[q[0]] + hexes.points[q[1]] + hexes.points[q[2]] + hexes.points[q[3]]);
   };
 
+  // Splits allowed per direction: as many as both directions have samples, so the certification
+  // costs at most a few times the sampling. The bundled models' meshes need under 3 % of it; where a
+  // flat face of an exact mesh lies on large input triangles, certifying 0 would mean following
+  // every edge between them down to the tolerance, and the budget ends it with a larger
+  // (reported) certifiedTolerance instead.
+  const long long budget = static_cast<long long>(quads.size()) * (n + 1) * (n + 1) +
+    static_cast<long long>(surface.NumberOfTriangles()) * (n + 1) * (n + 2) / 2;
   // Hex -> surface: the (n+1) x (n+1) grid of every quad's bilinear patch, its cells kept as
   // pieces for the certification.
   std::priority_queue<Piece> pieces;
@@ -198,7 +210,8 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
   r.hexToSurfaceMean = sum / count;
   if (tolerance > 0.0)
   {
-    Certify(pieces, r.hexToSurfaceMax, r.hexToSurfaceWorst, tolerance, [&](const Piece& piece, std::vector<Piece>& children) {
+    r.certifiedTolerance = Certify(pieces, r.hexToSurfaceMax, r.hexToSurfaceWorst, tolerance, budget,
+      [&](const Piece& piece, std::vector<Piece>& children) {
       const double u0 = piece.a[0], v0 = piece.a[1], u1 = piece.a[2], v1 = piece.a[3];
       const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
       // New points: 0 bottom (um v0), 1 right (u1 vm), 2 top (um v1), 3 left (u0 vm), 4 centre.
@@ -221,7 +234,6 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
       children.push_back(patchPiece(piece.element, um, vm, u1, v1, vc, tc));
       children.push_back(patchPiece(piece.element, u0, vm, um, v1, vd, td));
     });
-    r.certifiedTolerance = tolerance;
   }
 
   // Surface -> hex: barycentric grid points of every triangle; the sub-triangles are the pieces.
@@ -293,7 +305,8 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
   r.surfaceToHexMean = sum / count;
   if (tolerance > 0.0)
   {
-    Certify(pieces, r.surfaceToHexMax, r.surfaceToHexWorst, tolerance, [&](const Piece& piece, std::vector<Piece>& children) {
+    r.certifiedTolerance = std::max(r.certifiedTolerance, Certify(pieces, r.surfaceToHexMax, r.surfaceToHexWorst,
+      tolerance, budget, [&](const Piece& piece, std::vector<Piece>& children) {
       Corner p[3];
       for (int k = 0; k < 3; ++k) p[k] = Corner{ piece.corner[k], piece.value[k], piece.nearest[k] };
       const Corner ab = cornerAt(0.5 * (p[0].point + p[1].point)), bc = cornerAt(0.5 * (p[1].point + p[2].point)),
@@ -302,7 +315,7 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
       children.push_back(trianglePiece(ab, p[1], bc));
       children.push_back(trianglePiece(ca, bc, p[2]));
       children.push_back(trianglePiece(ab, bc, ca));
-    });
+    }));
   }
   r.hausdorff = std::max(r.hexToSurfaceMax, r.surfaceToHexMax);
   r.hausdorffPoint = r.hexToSurfaceMax >= r.surfaceToHexMax ? r.hexToSurfaceWorst : r.surfaceToHexWorst;

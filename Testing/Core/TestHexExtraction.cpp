@@ -263,7 +263,10 @@ TEST(HexSurfaceDistance, CertifiedMaximaFindWhatTheSamplesMiss)
   EXPECT_LT(sampled.hexToSurfaceMax, 1e-12);
   EXPECT_EQ(sampled.certifiedTolerance, 0.0);
   const HexSurfaceDistanceResult certified = ComputeHexSurfaceDistance(cube, holed);
-  EXPECT_NEAR(certified.certifiedTolerance, tolerance, 1e-15);
+  // Flat faces on many triangles: the certification may stop above its tolerance (budget), but
+  // it finds the hole's centre first, the least certain piece being refined first.
+  EXPECT_GE(certified.certifiedTolerance, tolerance);
+  EXPECT_LT(certified.certifiedTolerance, 0.01);
   EXPECT_LE(certified.hexToSurfaceMax, 0.125 + 1e-12); // a distance found, so at most the true one
   EXPECT_GE(certified.hexToSurfaceMax, 0.125 - tolerance);
   EXPECT_LT(certified.surfaceToHexMax, 1e-12);
@@ -287,6 +290,32 @@ TEST(HexSurfaceDistance, CertifiedMaximaFindWhatTheSamplesMiss)
   const HexSurfaceDistanceResult notch = ComputeHexSurfaceDistance(l, across);
   EXPECT_LE(notch.surfaceToHexMax, edgeMidpoint + 1e-12);
   EXPECT_GE(notch.surfaceToHexMax, edgeMidpoint - 1e-4 * across.BoundingBoxDiagonal());
+}
+
+TEST(HexSurfaceDistance, ExactFlatMeshOnLargeTrianglesStopsWithItsUncertainty)
+{
+  // 4 x 4 x 4 hexes filling the unit cube against the cube's 12 triangles: the distance is 0, but
+  // certifying that means following every face edge across the large triangles down to 1e-4; the
+  // budget stops it and the result says how far it got.
+  HexMesh grid;
+  const int m = 4;
+  for (int k = 0; k <= m; ++k)
+    for (int j = 0; j <= m; ++j)
+      for (int i = 0; i <= m; ++i) grid.points.push_back(Eigen::Vector3d(i, j, k) / m);
+  auto id = [&](int i, int j, int k) { return (k * (m + 1) + j) * (m + 1) + i; };
+  for (int k = 0; k < m; ++k)
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i)
+        grid.hexes.push_back({ id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
+          id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) });
+  std::vector<Vec3> corners;
+  for (int c = 0; c < 8; ++c) corners.push_back(Vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1));
+  const TriangleMesh cube(corners, { { 0, 2, 3 }, { 0, 3, 1 }, { 4, 5, 7 }, { 4, 7, 6 }, { 0, 1, 5 }, { 0, 5, 4 },
+                                     { 2, 6, 7 }, { 2, 7, 3 }, { 0, 4, 6 }, { 0, 6, 2 }, { 1, 3, 7 }, { 1, 7, 5 } });
+  const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(grid, cube);
+  EXPECT_LT(d.hausdorff, 1e-12);
+  EXPECT_GT(d.certifiedTolerance, 1e-4 * cube.BoundingBoxDiagonal()); // the budget ran out
+  EXPECT_LT(d.certifiedTolerance, 0.1);                               // but it got somewhere
 }
 
 TEST(HexExtraction, ExactCube) { CheckExactShape("cube", polycube::testing::shapes::Cube(2)); }
