@@ -251,6 +251,16 @@ int vtkPolycubeHexExtraction::RequestData(
       sum += value;
     }
     const polycube::HexSurfaceDistanceResult distance = polycube::ComputeHexSurfaceDistance(hexes, surface);
+    // Where the boundary leaves the surface, per hex (threshold it in ParaView to see every spot,
+    // not only the worst).
+    vtkNew<vtkDoubleArray> deviation;
+    deviation->SetName("SurfaceDeviation");
+    deviation->SetNumberOfTuples(hexes.NumberOfHexes());
+    for (int h = 0; h < hexes.NumberOfHexes(); ++h)
+    {
+      deviation->SetValue(h, h < static_cast<int>(distance.hexDeviation.size()) ? distance.hexDeviation[h] : 0.0);
+    }
+    output->GetCellData()->AddArray(deviation);
     vtkFieldData* fields = output->GetFieldData();
     using A = vtkPolycubeSurfaceAdapter;
     A::SetField(fields, "NumberOfHexes", hexes.NumberOfHexes());

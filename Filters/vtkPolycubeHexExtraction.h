@@ -13,7 +13,9 @@
  *
  * Output (vtkUnstructuredGrid of VTK_HEXAHEDRON): cell array `ScaledJacobian` (VTK's
  * Verdict-based vtkMeshQuality; a value above 1, Verdict's 1e30 for a collapsed edge, counts as
- * invalid), point array `PolycubeGridCoordinates` (integer grid point; fractional for the inner
+ * invalid), cell array `SurfaceDeviation` (the largest distance between the hex's boundary faces
+ * and the input surface, both ways; 0 inside; its maximum is `HausdorffDistance`), point array
+ * `PolycubeGridCoordinates` (integer grid point; fractional for the inner
  * vertices of the padding layer); field data `NumberOfHexes`,
  * `MinScaledJacobian`, `MeanScaledJacobian`, `MaxScaledJacobian`, `InvertedHexes` (scaled
  * Jacobian <= 0 or invalid), `HausdorffDistance`, `RelativeHausdorffDistance` (over the

@@ -8,8 +8,9 @@
         short_help="Hex mesh from a polycube map.">
         Quantises the chart planes to an integer grid (distinct planes stay distinct and in
         order), takes every grid cell inside the polycube as a hexahedron and maps its corners
-        back through the tetrahedral map. Optional padding layer and smoothing. Output: cell array
-        ScaledJacobian (vtkMeshQuality) and field data NumberOfHexes, Min/Mean/MaxScaledJacobian,
+        back through the tetrahedral map. Optional padding layer and smoothing. Output: cell arrays
+        ScaledJacobian (vtkMeshQuality) and SurfaceDeviation (distance between the hex's boundary
+        faces and the input surface; 0 inside) and field data NumberOfHexes, Min/Mean/MaxScaledJacobian,
         InvertedHexes, HausdorffDistance, RelativeHausdorffDistance (two-sided, certified to
         0.01 % of the diagonal unless RelativeHausdorffUncertainty says more), HausdorffPoint
         (where it is attained), HexScale, GridExtents.

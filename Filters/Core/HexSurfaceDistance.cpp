@@ -109,7 +109,8 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
 {
   n = std::max(1, n);
   HexSurfaceDistanceResult r;
-  const std::vector<Quad> quads = hexes.BoundaryQuads();
+  std::vector<int> boundaryHex;
+  const std::vector<Quad> quads = hexes.BoundaryQuads(&boundaryHex);
   if (quads.empty() || surface.NumberOfTriangles() == 0)
   {
     return r;
@@ -123,8 +124,23 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
 
   Eigen::Vector3d closest;
   int triangle = 0;
-  auto surfaceDistance = [&](const Eigen::Vector3d& p) { return std::sqrt(toSurface.Closest(p, closest, triangle)); };
-  auto hexDistance = [&](const Eigen::Vector3d& p) { return std::sqrt(toHex.Closest(p, closest, triangle)); };
+  // Every distance found counts for the hex of its face: the face's own points, and the surface
+  // points whose closest face it is.
+  r.hexDeviation.assign(hexes.NumberOfHexes(), 0.0);
+  auto record = [&](int quad, double distance) {
+    double& d = r.hexDeviation[boundaryHex[quad]];
+    d = std::max(d, distance);
+  };
+  auto surfaceDistance = [&](int quad, const Eigen::Vector3d& p) {
+    const double distance = std::sqrt(toSurface.Closest(p, closest, triangle));
+    record(quad, distance);
+    return distance;
+  };
+  auto hexDistance = [&](const Eigen::Vector3d& p) {
+    const double distance = std::sqrt(toHex.Closest(p, closest, triangle));
+    record(triangle / 4, distance);
+    return distance;
+  };
   auto surfaceTriangle = [&](int k, Eigen::Vector3d& a, Eigen::Vector3d& b, Eigen::Vector3d& c) {
     const Triangle& t = surface.Tri(k);
     a = surface.Point(t[0]);
@@ -181,7 +197,7 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
       for (int j = 0; j <= n; ++j)
       {
         const Eigen::Vector3d p = patchPoint(quad, double(i) / n, double(j) / n);
-        const double dist = surfaceDistance(p);
+        const double dist = surfaceDistance(quad, p);
         grid[i * (n + 1) + j] = dist;
         gridNearest[i * (n + 1) + j] = triangle;
         if (dist > r.hexToSurfaceMax)
@@ -220,7 +236,7 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
       int t[5];
       for (int k = 0; k < 5; ++k)
       {
-        m[k] = surfaceDistance(patchPoint(piece.element, us[k], vs[k]));
+        m[k] = surfaceDistance(piece.element, patchPoint(piece.element, us[k], vs[k]));
         t[k] = triangle;
       }
       const double* d = piece.value; // corners (u0 v0) (u1 v0) (u1 v1) (u0 v1)

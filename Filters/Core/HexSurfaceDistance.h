@@ -27,6 +27,9 @@ struct HexSurfaceDistanceResult
   double hausdorff = 0.0;
   /// hausdorff / bounding-box diagonal of the surface
   double relativeHausdorff = 0.0;
+  /// Per hex: the largest distance found on its boundary faces, to the surface or from the surface
+  /// points whose closest face it is (0 for interior hexes); its maximum is `hausdorff`.
+  std::vector<double> hexDeviation;
   /// The true maxima exceed the ones reported by at most this (0 when only sampled).
   double certifiedTolerance = 0.0;
 };

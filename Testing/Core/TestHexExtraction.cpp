@@ -270,6 +270,30 @@ TEST(HexSurfaceDistance, CertifiedMaximaFindWhatTheSamplesMiss)
   EXPECT_LE(certified.hexToSurfaceMax, 0.125 + 1e-12); // a distance found, so at most the true one
   EXPECT_GE(certified.hexToSurfaceMax, 0.125 - tolerance);
   EXPECT_LT(certified.surfaceToHexMax, 1e-12);
+  ASSERT_EQ(certified.hexDeviation.size(), 1u);
+  EXPECT_EQ(certified.hexDeviation[0], certified.hausdorff);
+  // The same cube as 3 x 3 x 3 hexes: the deviation belongs to the top middle hex (its face
+  // [1/3, 2/3]^2 spans the hole), none to the inner hex or the others.
+  HexMesh grid;
+  for (int k = 0; k <= 3; ++k)
+    for (int j = 0; j <= 3; ++j)
+      for (int i = 0; i <= 3; ++i) grid.points.push_back(Eigen::Vector3d(i, j, k) / 3.0);
+  auto gridId = [](int i, int j, int k) { return (k * 4 + j) * 4 + i; };
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        grid.hexes.push_back({ gridId(i, j, k), gridId(i + 1, j, k), gridId(i + 1, j + 1, k), gridId(i, j + 1, k),
+          gridId(i, j, k + 1), gridId(i + 1, j, k + 1), gridId(i + 1, j + 1, k + 1), gridId(i, j + 1, k + 1) });
+  const HexSurfaceDistanceResult perHex = ComputeHexSurfaceDistance(grid, holed);
+  ASSERT_EQ(perHex.hexDeviation.size(), 27u);
+  const int topMiddle = (2 * 3 + 1) * 3 + 1, inner = (1 * 3 + 1) * 3 + 1;
+  EXPECT_EQ(perHex.hexDeviation[topMiddle], perHex.hausdorff);
+  EXPECT_GE(perHex.hexDeviation[topMiddle], 0.125 - perHex.certifiedTolerance);
+  for (int h = 0; h < 27; ++h)
+  {
+    if (h != topMiddle) EXPECT_LT(perHex.hexDeviation[h], 1e-12) << "hex " << h;
+  }
+  EXPECT_EQ(perHex.hexDeviation[inner], 0.0);
 
   // Surface -> hex: an L of three unit hexes (the notch [1,2] x [1,2] x [0,1] is outside) and one
   // skinny triangle across the notch, its corners on the L's faces. Its edge's midpoint
@@ -290,6 +314,8 @@ TEST(HexSurfaceDistance, CertifiedMaximaFindWhatTheSamplesMiss)
   const HexSurfaceDistanceResult notch = ComputeHexSurfaceDistance(l, across);
   EXPECT_LE(notch.surfaceToHexMax, edgeMidpoint + 1e-12);
   EXPECT_GE(notch.surfaceToHexMax, edgeMidpoint - 1e-4 * across.BoundingBoxDiagonal());
+  ASSERT_EQ(notch.hexDeviation.size(), 3u);
+  EXPECT_EQ(*std::max_element(notch.hexDeviation.begin(), notch.hexDeviation.end()), notch.hausdorff);
 }
 
 TEST(HexSurfaceDistance, ExactFlatMeshOnLargeTrianglesStopsWithItsUncertainty)

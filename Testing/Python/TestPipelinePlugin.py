@@ -51,6 +51,9 @@ check(field(mesh, "InvertedHexes") == 0 and field(mesh, "MinScaledJacobian") > 0
                                                                  field(mesh, "MeanScaledJacobian")))
 check(field(mesh, "RelativeHausdorffDistance") < 0.01,
       "Hausdorff %.3f%% of the diagonal" % (100 * field(mesh, "RelativeHausdorffDistance")))
+deviation = mesh.GetCellData().GetArray("SurfaceDeviation")
+check(deviation is not None and abs(deviation.GetRange()[1] - field(mesh, "HausdorffDistance")) <= 1e-12,
+      "cell array SurfaceDeviation, its maximum the Hausdorff distance")
 # Where the Hausdorff distance is attained: on the hex boundary or on the input surface, so within
 # the hex mesh's bounds grown by that distance.
 where = mesh.GetFieldData().GetArray("HausdorffPoint")
