@@ -154,13 +154,14 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
     c = 0.25 * (hexes.points[q[0]] + hexes.points[q[1]] + hexes.points[q[2]] + hexes.points[q[3]]);
   };
 
-  // Splits allowed per direction: as many as both directions have samples, so the certification
-  // costs at most a few times the sampling. The bundled models' meshes need under 3 % of it; where a
-  // flat face of an exact mesh lies on large input triangles, certifying 0 would mean following
-  // every edge between them down to the tolerance, and the budget ends it with a larger
-  // (reported) certifiedTolerance instead.
-  const long long budget = static_cast<long long>(quads.size()) * (n + 1) * (n + 1) +
-    static_cast<long long>(surface.NumberOfTriangles()) * (n + 1) * (n + 2) / 2;
+  // Splits allowed per direction: a quarter of the samples of both directions, so the
+  // certification costs at most about the sampling again and its queue holds at most about twice
+  // as many pieces as there are samples. The bundled models' meshes need under 4 % of the
+  // samples; where a flat face of an exact mesh lies on large input triangles, certifying 0 would
+  // mean following every edge between them down to the tolerance, and the budget ends it with a
+  // larger (reported) certifiedTolerance instead.
+  const long long budget = (static_cast<long long>(quads.size()) * (n + 1) * (n + 1) +
+    static_cast<long long>(surface.NumberOfTriangles()) * (n + 1) * (n + 2) / 2) / 4;
   // Hex -> surface: the (n+1) x (n+1) grid of every quad's bilinear patch, its cells kept as
   // pieces for the certification.
   std::priority_queue<Piece> pieces;
