@@ -271,8 +271,7 @@ int vtkPolycubeHexExtraction::RequestData(
     A::SetField(fields, "HausdorffDistance", distance.hausdorff);
     A::SetField(fields, "RelativeHausdorffDistance", distance.relativeHausdorff);
     A::SetField(fields, "HausdorffUncertainty", distance.certifiedTolerance);
-    const double diagonal = surface.BoundingBoxDiagonal();
-    A::SetField(fields, "RelativeHausdorffUncertainty", diagonal > 0.0 ? distance.certifiedTolerance / diagonal : 0.0);
+    A::SetField(fields, "RelativeHausdorffUncertainty", distance.relativeCertifiedTolerance);
     vtkNew<vtkDoubleArray> where;
     where->SetName("HausdorffPoint");
     where->SetNumberOfComponents(3);

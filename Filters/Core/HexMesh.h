@@ -42,4 +42,11 @@ struct HexMesh
   std::vector<Quad> BoundaryQuads(std::vector<int>* boundaryHex = nullptr, int* interior = nullptr, int* overused = nullptr) const;
 };
 
+/// Point (s, t) in [0,1]^2 of the bilinear patch through the corners a, b, c, d of a quad.
+inline Eigen::Vector3d BilinearPoint(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+  const Eigen::Vector3d& d, double s, double t)
+{
+  return (1 - s) * (1 - t) * a + s * (1 - t) * b + s * t * c + (1 - s) * t * d;
+}
+
 } // namespace polycube

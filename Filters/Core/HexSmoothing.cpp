@@ -214,10 +214,10 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   };
 
   // Surface fidelity. The deviation of a boundary quad is the larger of (a) the distance from its
-  // 4 x 4 parameter grid, centre and edge midpoints to the surface and (b) the distance to the quad of the surface samples
-  // (vertices and triangle centroids) that were farther than a quarter of the tolerance from the
-  // boundary at the last assignment and whose closest quad it is (samples closer than that are
-  // picked up at the next assignment). Boundary moves of the quality passes are guarded by it
+  // 4 x 4 parameter grid, centre and edge midpoints to the surface and (b) the distance to the
+  // quad of the surface samples (vertices and triangle centroids) that were farther than a
+  // quarter of the tolerance from the boundary at the last assignment and whose closest quad it
+  // is (samples closer than that are picked up at the next assignment). Boundary moves of the quality passes are guarded by it
   // (header), so that smoothing for quality cannot pull the boundary across a fillet or off a
   // thin feature; the fitting pass lowers it where it is above the tolerance.
   const double tolerance = this->fittingTolerance * surface.BoundingBoxDiagonal();
@@ -292,7 +292,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     int triangle = 0;
     for (const auto& [s, t] : facePoints)
     {
-      const Eigen::Vector3d p = (1 - s) * (1 - t) * a + s * (1 - t) * b + s * t * c + (1 - s) * t * d;
+      const Eigen::Vector3d p = BilinearPoint(a, b, c, d, s, t);
       const double distance = std::sqrt(all.Closest(p, closest, triangle));
       if (distance > worst)
       {

@@ -20,12 +20,12 @@
 // Surface fidelity (fitting tolerance > 0, default 0.4 % of the surface's bounding-box diagonal).
 // The deviation of a boundary quad is the larger of the distances from its 4 x 4 parameter grid,
 // centre and edge midpoints to the surface and from the surface samples (vertices, triangle
-// centroids) whose closest quad it is to the quad (a fan of four triangles around its centre). A Laplacian move of a boundary
-// vertex must leave every quad of the vertex within the tolerance; a worst-hex move may not
-// raise their largest deviation past max(before, tolerance), unless it repairs an inverted hex.
-// Before them, corners go to their closest surface point and crease vertices are projected back
-// onto the surface after their polyline. Between them, the
-// fitting pass moves the boundary vertices (corners included) of quads above the tolerance along
+// centroids) whose closest quad it is to the quad (a fan of four triangles around its centre).
+// A Laplacian move of a boundary vertex must leave every quad of the vertex within the
+// tolerance; a worst-hex move may not raise their largest deviation past max(before,
+// tolerance), unless it repairs an inverted hex. Before them, corners go to their closest
+// surface point and crease vertices are projected back onto the surface after their polyline.
+// Between them, the fitting pass moves the boundary vertices (corners included) of quads above the tolerance along
 // their worst gap and the lattice directions, keeping the move that most lowers the deviation
 // while no incident hex drops below min(its value before, the quality floor 0.2). Without this
 // guard the Laplacian moves slide quads across fillets and off thin parts (rocker-arm's

@@ -28,16 +28,15 @@ void BuildQuadFans(const std::vector<Eigen::Vector3d>& points, const std::vector
 
 namespace
 {
-// Upper bound of the distance to a triangle set over the convex hull of `count` points with
-// distances `values` and closest triangles `nearest` (`triangle(k, a, b, c)` gives the corners of
-// triangle k). Two bounds, the smaller wins. The distance is 1-Lipschitz: at p = sum w_i c_i,
-// d(p) <= min_j (d(c_j) + |p - c_j|) <= sum_j w_j d(c_j) + sum_ij w_i w_j |c_i - c_j| <= max d +
-// (1 - 1/count) x the largest pairwise distance. And d(p) <= dist(p, T) for every triangle T,
-// which is convex in p, so <= max_j dist(c_j, T): tight where the corners share a closest triangle
-// (a flat offset, where the first bound would subdivide without end).
-template <typename TriangleCorners>
+// Upper bound of the distance to the triangles of `set` over the convex hull of `count` points
+// with distances `values` and closest triangles `nearest`. Two bounds, the smaller wins. The
+// distance is 1-Lipschitz: at p = sum w_i c_i, d(p) <= min_j (d(c_j) + |p - c_j|) <= sum_j w_j
+// d(c_j) + sum_ij w_i w_j |c_i - c_j| <= max d + (1 - 1/count) x the largest pairwise distance.
+// And d(p) <= dist(p, T) for every triangle T, which is convex in p, so <= max_j dist(c_j, T):
+// tight where the corners share a closest triangle (a flat offset, where the first bound would
+// subdivide without end).
 double HullBound(
-  const Eigen::Vector3d* corners, const double* values, const int* nearest, int count, TriangleCorners triangle)
+  const Eigen::Vector3d* corners, const double* values, const int* nearest, int count, const TriangleClosestPoint& set)
 {
   double value = 0.0, diameter = 0.0;
   for (int i = 0; i < count; ++i)
@@ -46,14 +45,16 @@ double HullBound(
     for (int j = i + 1; j < count; ++j) diameter = std::max(diameter, (corners[i] - corners[j]).norm());
   }
   double bound = value + (1.0 - 1.0 / count) * diameter;
-  Eigen::Vector3d a, b, c;
   for (int k = 0; k < count && bound > value; ++k)
   {
     if (k > 0 && nearest[k] == nearest[k - 1]) continue;
-    triangle(nearest[k], a, b, c);
+    const std::array<Eigen::Vector3d, 3>& t = set.Corners(nearest[k]);
     double farthest = 0.0;
     for (int j = 0; j < count && farthest < bound; ++j)
-      farthest = std::max(farthest, (TriangleClosestPoint::ClosestOnTriangle(corners[j], a, b, c) - corners[j]).norm());
+    {
+      const Eigen::Vector3d onTriangle = TriangleClosestPoint::ClosestOnTriangle(corners[j], t[0], t[1], t[2]);
+      farthest = std::max(farthest, (onTriangle - corners[j]).norm());
+    }
     bound = std::min(bound, farthest);
   }
   return bound;
@@ -141,19 +142,6 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
     record(triangle / 4, distance);
     return distance;
   };
-  auto surfaceTriangle = [&](int k, Eigen::Vector3d& a, Eigen::Vector3d& b, Eigen::Vector3d& c) {
-    const Triangle& t = surface.Tri(k);
-    a = surface.Point(t[0]);
-    b = surface.Point(t[1]);
-    c = surface.Point(t[2]);
-  };
-  auto fanTriangle = [&](int k, Eigen::Vector3d& a, Eigen::Vector3d& b, Eigen::Vector3d& c) {
-    const Quad& q = quads[k / 4];
-    a = hexes.points[q[k % 4]];
-    b = hexes.points[q[(k + 1) % 4]];
-    c = 0.25 * (hexes.points[q[0]] + hexes.points[q[1]] + hexes.points[q[2]] + hexes.points[q[3]]);
-  };
-
   // Splits allowed per direction: a quarter of the samples of both directions, so the
   // certification costs at most about the sampling again and its queue holds at most about twice
   // as many pieces as there are samples. The bundled models' meshes need under 4 % of the
@@ -167,8 +155,7 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
   std::priority_queue<Piece> pieces;
   auto patchPoint = [&](int quad, double u, double v) {
     const Quad& q = quads[quad];
-    return Eigen::Vector3d((1 - u) * (1 - v) * hexes.points[q[0]] + u * (1 - v) * hexes.points[q[1]] +
-      u * v * hexes.points[q[2]] + (1 - u) * v * hexes.points[q[3]]);
+    return BilinearPoint(hexes.points[q[0]], hexes.points[q[1]], hexes.points[q[2]], hexes.points[q[3]], u, v);
   };
   auto patchPiece = [&](int quad, double u0, double v0, double u1, double v1, const double* values, const int* nearest) {
     Piece piece;
@@ -184,7 +171,7 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
       piece.value[k] = values[k];
       piece.nearest[k] = nearest[k];
     }
-    piece.bound = HullBound(piece.corner, piece.value, piece.nearest, 4, surfaceTriangle);
+    piece.bound = HullBound(piece.corner, piece.value, piece.nearest, 4, toSurface);
     return piece;
   };
   double sum = 0.0;
@@ -271,7 +258,7 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
       piece.value[k] = corners[k]->value;
       piece.nearest[k] = corners[k]->nearest;
     }
-    piece.bound = HullBound(piece.corner, piece.value, piece.nearest, 3, fanTriangle);
+    piece.bound = HullBound(piece.corner, piece.value, piece.nearest, 3, toHex);
     return piece;
   };
   auto cornerAt = [&](const Eigen::Vector3d& p) {
@@ -337,6 +324,7 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
   r.hausdorff = std::max(r.hexToSurfaceMax, r.surfaceToHexMax);
   r.hausdorffPoint = r.hexToSurfaceMax >= r.surfaceToHexMax ? r.hexToSurfaceWorst : r.surfaceToHexWorst;
   r.relativeHausdorff = diagonal > 0.0 ? r.hausdorff / diagonal : 0.0;
+  r.relativeCertifiedTolerance = diagonal > 0.0 ? r.certifiedTolerance / diagonal : 0.0;
   return r;
 }
 

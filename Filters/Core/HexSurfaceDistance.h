@@ -1,10 +1,12 @@
-// HexSurfaceDistance: sampled two-sided (Hausdorff) distance between the boundary quads of a hex
-// mesh and a triangle surface.
+// HexSurfaceDistance: two-sided (Hausdorff) distance between the boundary quads of a hex mesh
+// and a triangle surface, certified to a tolerance.
 //
-// Hex -> surface: points of a regular (n+1) x (n+1) parameter grid on each boundary quad's
-// bilinear patch, to their closest point on the surface triangles. Surface -> hex: barycentric
-// grid points (n per edge) of each triangle to the closest point of the quads, each as the fan of
-// four triangles around its centre (the bilinear patch to second order, whatever its twist). Both use an AABB tree (TriangleClosestPoint).
+// Hex -> surface: points of each boundary quad's bilinear patch to their closest point on the
+// surface triangles. Surface -> hex: points of each triangle to the closest point of the quads,
+// each as the fan of four triangles around its centre (the bilinear patch to second order,
+// whatever its twist). Both start from a regular grid (n subdivisions per quad / triangle edge),
+// then subdivide the grid's pieces where the maximum could still be larger (see
+// ComputeHexSurfaceDistance). Both use an AABB tree (TriangleClosestPoint).
 #pragma once
 
 #include "HexMesh.h"
@@ -32,6 +34,8 @@ struct HexSurfaceDistanceResult
   std::vector<double> hexDeviation;
   /// The true maxima exceed the ones reported by at most this (0 when only sampled).
   double certifiedTolerance = 0.0;
+  /// certifiedTolerance / bounding-box diagonal of the surface
+  double relativeCertifiedTolerance = 0.0;
 };
 
 /// Indexes each quad as the fan of four triangles around its centre, for the closest point on

@@ -27,6 +27,8 @@ public:
     const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
   int NumberOfTriangles() const { return static_cast<int>(this->corners.size()); }
+  /// The corners of triangle k (as given to Build).
+  const std::array<Eigen::Vector3d, 3>& Corners(int k) const { return this->corners[k]; }
 
 private:
   struct Node
