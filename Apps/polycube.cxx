@@ -67,6 +67,8 @@ const char* Usage =
   "      --no-smoothing              smoothing off\n"
   "      --smoothing-iterations K    smoothing sweeps (default 10)\n"
   "      --optimization-iterations K worst-hex optimisation sweeps (default 30)\n"
+  "      --inversion-repair-iterations K\n"
+  "                                  extra sweeps near hexes still inverted after them (default 30; 0: off)\n"
   "      --optimization-threshold Q  optimise hexes whose scaled Jacobian is below Q (default 1)\n"
   "      --fitting-tolerance T       surface fidelity tolerance / diagonal (default 0.004; 0: off)\n"
   "      --fitting-iterations K      surface fitting sweeps (default 20)\n"
@@ -350,7 +352,7 @@ const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "-
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
   "--padding", "--padding-thickness", "--fitting-tolerance", "--fitting-iterations",
-  "--optimization-threshold" };
+  "--optimization-threshold", "--inversion-repair-iterations" };
 const std::vector<std::string> ExtractFlags = { "--no-smoothing" };
 
 std::vector<std::string> Concat(std::initializer_list<std::vector<std::string>> lists)
@@ -413,6 +415,7 @@ bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extrac
   extraction->SetSmoothing(!args.Has("--no-smoothing"));
   extraction->SetSmoothingIterations(static_cast<int>(args.GetNumber("--smoothing-iterations", 10, ok)));
   extraction->SetOptimizationIterations(static_cast<int>(args.GetNumber("--optimization-iterations", 30, ok)));
+  extraction->SetInversionRepairIterations(static_cast<int>(args.GetNumber("--inversion-repair-iterations", 30, ok)));
   extraction->SetOptimizationThreshold(args.GetNumber("--optimization-threshold", 1.0, ok));
   extraction->SetFittingTolerance(args.GetNumber("--fitting-tolerance", 0.004, ok));
   extraction->SetFittingIterations(static_cast<int>(args.GetNumber("--fitting-iterations", 20, ok)));

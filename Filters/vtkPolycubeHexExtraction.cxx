@@ -173,6 +173,7 @@ int vtkPolycubeHexExtraction::RequestData(
     builder.SetSmoothing(this->Smoothing && this->SmoothingIterations > 0);
     builder.Smoother().SetIterations(this->SmoothingIterations);
     builder.Smoother().SetOptimizationIterations(this->OptimizationIterations);
+    builder.Smoother().SetInversionRepairIterations(this->InversionRepairIterations);
     builder.Smoother().SetOptimizationThreshold(this->OptimizationThreshold);
     builder.Smoother().SetFittingTolerance(this->FittingTolerance);
     builder.Smoother().SetFittingIterations(this->FittingIterations);
@@ -293,6 +294,7 @@ int vtkPolycubeHexExtraction::RequestData(
     A::SetField(fields, "FittedMoves", built.smoothing.fittedMoves);
     A::SetField(fields, "OptimizationSweeps", built.smoothing.optimizationSweeps);
     A::SetField(fields, "OptimizedMoves", built.smoothing.optimizedMoves);
+    A::SetField(fields, "InversionRepairSweeps", built.smoothing.inversionRepairSweeps);
     A::SetField(fields, "ExtractionSeconds", built.seconds);
     this->UpdateProgress(1.0);
     return 1;
@@ -316,6 +318,7 @@ void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Smoothing: " << (this->Smoothing ? "On" : "Off") << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "OptimizationIterations: " << this->OptimizationIterations << "\n";
+  os << indent << "InversionRepairIterations: " << this->InversionRepairIterations << "\n";
   os << indent << "OptimizationThreshold: " << this->OptimizationThreshold << "\n";
   os << indent << "FittingTolerance: " << this->FittingTolerance << "\n";
   os << indent << "FittingIterations: " << this->FittingIterations << "\n";

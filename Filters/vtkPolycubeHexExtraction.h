@@ -110,6 +110,14 @@ public:
   ///@}
 
   ///@{
+  /// Extra worst-hex sweeps run only while hexes are still inverted after the regular ones, on
+  /// the hexes within two vertex rings of them (meshes without inverted hexes are unchanged).
+  /// Default 30; 0 turns the repair off.
+  vtkSetClampMacro(InversionRepairIterations, int, 0, 10000);
+  vtkGetMacro(InversionRepairIterations, int);
+  ///@}
+
+  ///@{
   /// Hexes whose scaled Jacobian is below this are optimised. Default 1: every hex (above 0.5
   /// the pass raises the mean; it costs time, 0.5 is the faster choice).
   vtkSetClampMacro(OptimizationThreshold, double, 0.0, 1.0);
@@ -149,6 +157,7 @@ protected:
   bool Smoothing = true;
   int SmoothingIterations = 10;
   int OptimizationIterations = 30;
+  int InversionRepairIterations = 30;
   double OptimizationThreshold = 1.0;
   double FittingTolerance = 0.004;
   int FittingIterations = 20;

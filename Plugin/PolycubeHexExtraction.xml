@@ -69,6 +69,11 @@
         <Documentation>Sweeps of the worst-hex optimisation after smoothing (moves that raise the minimum scaled Jacobian of the incident hexes; repairs inverted hexes). Default 30.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="InversionRepairIterations" command="SetInversionRepairIterations" number_of_elements="1" default_values="30" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Extra worst-hex sweeps run only while hexes are still inverted after the regular ones, on the hexes within two vertex rings of them (meshes without inverted hexes are unchanged). Default 30; 0 turns the repair off.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
+      </IntVectorProperty>
       <DoubleVectorProperty name="OptimizationThreshold" command="SetOptimizationThreshold" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Hexes whose scaled Jacobian is below this are optimised. Default 1: every hex (above 0.5 the pass raises the mean; 0.5 is faster).</Documentation>

@@ -58,6 +58,30 @@ void BuildNeighbours(int n, std::vector<std::array<int, 2>>& edges, std::vector<
     ids[fill[e[1]]++] = e[0];
   }
 }
+
+// Marks the vertices of the inverted hexes (scaled Jacobian <= 0) and of the hexes within `rings`
+// vertex rings of them; false when no hex is inverted.
+bool MarkAroundInverted(const HexMesh& mesh, const std::vector<double>& quality, int rings, std::vector<char>& marked)
+{
+  bool any = false;
+  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+  {
+    if (quality[h] > 0.0) continue;
+    any = true;
+    for (int v : mesh.hexes[h]) marked[v] = 1;
+  }
+  for (int r = 0; any && r < rings; ++r)
+  {
+    std::vector<char> grown = marked;
+    for (const Hex& hex : mesh.hexes)
+    {
+      if (std::any_of(hex.begin(), hex.end(), [&](int v) { return marked[v] != 0; }))
+        for (int v : hex) grown[v] = 1;
+    }
+    marked.swap(grown);
+  }
+  return any;
+}
 } // namespace
 
 void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std::vector<int>& labels,
@@ -597,14 +621,27 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   std::vector<Eigen::Vector3d> candidateBuffer;
   std::vector<std::pair<double, int>> ranked;
   std::fill(movedBefore.begin(), movedBefore.end(), 1);
-  for (int sweep = 0; !info.aborted && sweep < this->optimizationIterations; ++sweep)
+  const int regularSweeps = std::max(0, this->optimizationIterations);
+  const int allSweeps = regularSweeps > 0 ? regularSweeps + std::max(0, this->inversionRepairIterations) : 0;
+  for (int sweep = 0; !info.aborted && sweep < allSweeps; ++sweep)
   {
     ComputeHexQuality(mesh, &quality);
     std::vector<char> bad(n, 0);
-    for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+    if (sweep < regularSweeps)
     {
-      if (quality[h] < this->optimizationThreshold)
-        for (int v : mesh.hexes[h]) bad[v] = 1;
+      for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+      {
+        if (quality[h] < this->optimizationThreshold)
+          for (int v : mesh.hexes[h]) bad[v] = 1;
+      }
+    }
+    else if (!MarkAroundInverted(mesh, quality, inversionRepairRings, bad))
+    {
+      break; // nothing inverted: the inversion repair is not needed
+    }
+    else if (sweep == regularSweeps)
+    {
+      ++info.inversionRepairs;
     }
     std::fill(movedNow.begin(), movedNow.end(), 0);
     int improved = 0;
@@ -693,11 +730,12 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       }
     }
     ++info.optimizationSweeps;
+    if (sweep >= regularSweeps) ++info.inversionRepairSweeps;
     // Reassigning the surface samples costs a query per sample: every few sweeps (the cached
     // deviations stay exact for the assignment in between).
     if (guard && sweep % 5 == 4) refreshFidelity();
     std::swap(movedBefore, movedNow);
-    if (!keepGoing(0.3 + 0.7 * (sweep + 1) / this->optimizationIterations)) break;
+    if (!keepGoing(0.3 + 0.7 * (sweep + 1) / regularSweeps)) break;
     if (improved == 0) break;
   }
 

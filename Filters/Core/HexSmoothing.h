@@ -49,7 +49,9 @@ struct HexSmoothingResult
   int faceVertices = 0, creaseVertices = 0, cornerVertices = 0, interiorVertices = 0;
   int sweeps = 0;
   int optimizedMoves = 0;     ///< accepted moves of the worst-hex optimisation
-  int optimizationSweeps = 0; ///< its sweeps
+  int optimizationSweeps = 0; ///< its sweeps (the inversion repair's included)
+  int inversionRepairs = 0;      ///< 1 when hexes were still inverted after the regular sweeps
+  int inversionRepairSweeps = 0; ///< sweeps of the inversion repair
   int fittedMoves = 0;        ///< accepted moves of the surface fitting
   int fittingSweeps = 0;      ///< its sweeps
   int snappedCorners = 0;     ///< corner vertices moved onto the surface
@@ -74,6 +76,11 @@ public:
   /// Sweeps of the worst-hex optimisation run after the Laplacian sweeps (default 30, 0: off).
   void SetOptimizationIterations(int n) { this->optimizationIterations = n; }
   int GetOptimizationIterations() const { return this->optimizationIterations; }
+  /// Extra sweeps of the worst-hex optimisation, run only while some hex is still inverted
+  /// after the regular ones and only on the hexes within two vertex rings of the inverted ones
+  /// (default 30, 0: off). Meshes the regular sweeps leave without inverted hexes are unchanged.
+  void SetInversionRepairIterations(int n) { this->inversionRepairIterations = n; }
+  int GetInversionRepairIterations() const { return this->inversionRepairIterations; }
   /// Hexes with a scaled Jacobian below this have their vertices optimised (default 1: every
   /// hex; above 0.5 the pass raises the mean: with 0.5 rocker-arm 0.836, spot 0.824, with 1 0.874,
   /// 0.857).
@@ -111,6 +118,8 @@ private:
   bool smoothInterior = true;
   bool smoothBoundary = true;
   int optimizationIterations = 30;
+  int inversionRepairIterations = 30;
+  static constexpr int inversionRepairRings = 2;
   double optimizationThreshold = 1.0;
   double fittingTolerance = 0.004;
   int fittingIterations = 20;

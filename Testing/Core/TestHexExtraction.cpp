@@ -627,6 +627,103 @@ TEST(HexSmoothing, StopsWhenTheProgressCallbackSaysSo)
   EXPECT_GT(complete.optimizationSweeps, 0);
 }
 
+// The inversion repair: extra worst-hex sweeps only while hexes are still inverted after the
+// regular ones, and only within two vertex rings of them. A tangle in an exact cube's grid that
+// one regular sweep cannot undo: the repair undoes it, leaves every vertex away from it where
+// the regular sweep put it, and does nothing on a mesh the regular sweeps leave untangled.
+TEST(HexSmoothing, InversionRepairWorksOnlyAroundHexesLeftInverted)
+{
+  IdentityRun run;
+  RunIdentity(polycube::testing::shapes::Cube(2), 4.0, run); // 8 x 8 x 8 unit hexes
+  HexMesh tangled = run.hexes.mesh;
+  // Interior grid points (1..7 on each axis): pull a 2 x 2 x 2 block through its +x neighbours.
+  std::map<std::array<long, 3>, int> index;
+  for (int v = 0; v < tangled.NumberOfPoints(); ++v)
+  {
+    const Eigen::Vector3d& g = tangled.polycubePoints[v];
+    index[{ std::lround(g.x()), std::lround(g.y()), std::lround(g.z()) }] = v;
+  }
+  const double cell = (tangled.points[index.at({ 1, 0, 0 })] - tangled.points[index.at({ 0, 0, 0 })]).norm();
+  for (long x : { 3L, 4L })
+    for (long y : { 3L, 4L })
+      for (long z : { 3L, 4L }) tangled.points[index.at({ x, y, z })].x() += 2.0 * cell;
+  // And every interior point off its grid position a little, so that sweeps over the whole mesh
+  // would move every vertex.
+  for (const auto& [g, v] : index)
+  {
+    if (std::min({ g[0], g[1], g[2] }) < 1 || std::max({ g[0], g[1], g[2] }) > 7) continue;
+    const double phase = 0.7 * g[0] + 1.3 * g[1] + 2.1 * g[2];
+    tangled.points[v] += 0.08 * cell * Eigen::Vector3d(std::sin(phase), std::cos(1.7 * phase), std::sin(2.3 * phase));
+  }
+  ASSERT_GT(ComputeHexQuality(tangled).inverted, 0);
+
+  auto smooth = [&](const HexMesh& input, int repairSweeps, HexSmoothingResult& result) {
+    HexSmoothing smoothing;
+    smoothing.SetIterations(0);
+    smoothing.SetOptimizationIterations(1);
+    smoothing.SetInversionRepairIterations(repairSweeps);
+    HexMesh mesh = input;
+    smoothing.Smooth(mesh, run.shape.mesh, run.shape.labels, &result);
+    return mesh;
+  };
+  HexSmoothingResult plain, repaired;
+  const HexMesh withoutRepair = smooth(tangled, 0, plain);
+  const HexMesh withRepair = smooth(tangled, 30, repaired);
+  std::vector<double> quality;
+  const HexQualityStatistics left = ComputeHexQuality(withoutRepair, &quality);
+  ASSERT_GT(left.inverted, 0) << "one regular sweep undid the tangle: the test needs a harder one";
+  EXPECT_EQ(plain.inversionRepairs, 0);
+  EXPECT_EQ(plain.inversionRepairSweeps, 0);
+  EXPECT_EQ(ComputeHexQuality(withRepair).inverted, 0);
+  EXPECT_EQ(repaired.inversionRepairs, 1);
+  EXPECT_GT(repaired.inversionRepairSweeps, 0);
+  EXPECT_EQ(repaired.optimizationSweeps, 1 + repaired.inversionRepairSweeps);
+  EXPECT_GE(repaired.minimumAfter, plain.minimumAfter);
+  // Vertices farther than two rings of hexes from the hexes the regular sweep left inverted stay.
+  std::vector<char> near(withoutRepair.NumberOfPoints(), 0);
+  for (int h = 0; h < withoutRepair.NumberOfHexes(); ++h)
+    if (quality[h] <= 0.0)
+      for (int v : withoutRepair.hexes[h]) near[v] = 1;
+  for (int ring = 0; ring < 2; ++ring)
+  {
+    std::vector<char> grown = near;
+    for (const Hex& hex : withoutRepair.hexes)
+      if (std::any_of(hex.begin(), hex.end(), [&](int v) { return near[v] != 0; }))
+        for (int v : hex) grown[v] = 1;
+    near.swap(grown);
+  }
+  // (Every repair sweep works around the hexes inverted at its start; here they stay within the
+  // first sweep's region.) Regular sweeps instead of the repair move vertices far from it too.
+  HexSmoothing global;
+  global.SetIterations(0);
+  global.SetOptimizationIterations(1 + repaired.inversionRepairSweeps);
+  global.SetInversionRepairIterations(0);
+  HexMesh globallySmoothed = tangled;
+  global.Smooth(globallySmoothed, run.shape.mesh, run.shape.labels);
+  int far = 0, moved = 0, movedFar = 0, movedFarGlobally = 0;
+  for (int v = 0; v < withRepair.NumberOfPoints(); ++v)
+  {
+    const bool same = withRepair.points[v] == withoutRepair.points[v];
+    far += !near[v];
+    movedFar += !near[v] && !same;
+    movedFarGlobally += !near[v] && globallySmoothed.points[v] != withoutRepair.points[v];
+    moved += !same;
+  }
+  std::cout << "  repair: " << repaired.inversionRepairSweeps << " sweeps moved " << moved << " vertices, " << movedFar
+            << " of the " << far << " away from the inverted hexes (regular sweeps: " << movedFarGlobally << ")"
+            << std::endl;
+  EXPECT_GT(moved, 0);
+  EXPECT_EQ(movedFar, 0);
+  EXPECT_GT(movedFarGlobally, far / 4);
+
+  // A mesh the regular sweeps leave without inverted hexes: the repair does not run.
+  HexSmoothingResult a, b;
+  const HexMesh gridA = smooth(run.hexes.mesh, 0, a);
+  const HexMesh gridB = smooth(run.hexes.mesh, 30, b);
+  EXPECT_EQ(b.inversionRepairSweeps, 0);
+  EXPECT_EQ(gridA.points, gridB.points);
+}
+
 TEST(HexPostProcessing, ExactShapesStayPerfect)
 {
   IdentityRun run;
