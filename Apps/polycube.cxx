@@ -100,16 +100,15 @@ double FieldValue(vtkDataObject* data, const char* name)
 }
 
 // " (certified to within U% of the diagonal)" when the Hausdorff distance's certification ran
-// out of budget (an exact flat mesh on large triangles), else nothing: it is then within 0.01 %.
+// out of budget (an exact flat mesh on large triangles), else nothing: it reached its tolerance.
 std::string HausdorffUncertainty(vtkDataObject* hexes)
 {
-  const double uncertainty = FieldValue(hexes, "RelativeHausdorffUncertainty");
-  if (uncertainty <= 1.5e-4)
+  if (FieldValue(hexes, "HausdorffCertified") > 0)
   {
     return "";
   }
   std::ostringstream text;
-  text << " (certified to within " << 100 * uncertainty << "%)";
+  text << " (certified to within " << 100 * FieldValue(hexes, "RelativeHausdorffUncertainty") << "%)";
   return text.str();
 }
 
@@ -734,7 +733,8 @@ int Run(int argc, char** argv)
             << JsonNumber(FieldValue(hexes, "MinScaledJacobian")) << ", \"mean_scaled_jacobian\": " << JsonNumber(FieldValue(hexes, "MeanScaledJacobian"))
             << ", \"inverted\": " << JsonNumber(FieldValue(hexes, "InvertedHexes")) << ", \"relative_hausdorff\": "
             << JsonNumber(FieldValue(hexes, "RelativeHausdorffDistance")) << ", \"relative_hausdorff_uncertainty\": "
-            << JsonNumber(FieldValue(hexes, "RelativeHausdorffUncertainty")) << ", \"scale\": " << JsonNumber(FieldValue(hexes, "HexScale"))
+            << JsonNumber(FieldValue(hexes, "RelativeHausdorffUncertainty")) << ", \"hausdorff_certified\": "
+            << (FieldValue(hexes, "HausdorffCertified") > 0 ? "true" : "false") << ", \"scale\": " << JsonNumber(FieldValue(hexes, "HexScale"))
             << ", \"padded\": " << (FieldValue(hexes, "Padded") > 0 ? "true" : "false") << ", \"padding_hexes\": "
             << JsonNumber(FieldValue(hexes, "PaddingHexes")) << "}";
   writeReport(labelingReport.str() + mapReport.str() + hexReport.str());

@@ -273,6 +273,7 @@ int vtkPolycubeHexExtraction::RequestData(
     A::SetField(fields, "RelativeHausdorffDistance", distance.relativeHausdorff);
     A::SetField(fields, "HausdorffUncertainty", distance.certifiedTolerance);
     A::SetField(fields, "RelativeHausdorffUncertainty", distance.relativeCertifiedTolerance);
+    A::SetField(fields, "HausdorffCertified", distance.certified ? 1 : 0);
     vtkNew<vtkDoubleArray> where;
     where->SetName("HausdorffPoint");
     where->SetNumberOfComponents(3);

@@ -325,6 +325,7 @@ HexSurfaceDistanceResult ComputeHexSurfaceDistance(
   r.hausdorffPoint = r.hexToSurfaceMax >= r.surfaceToHexMax ? r.hexToSurfaceWorst : r.surfaceToHexWorst;
   r.relativeHausdorff = diagonal > 0.0 ? r.hausdorff / diagonal : 0.0;
   r.relativeCertifiedTolerance = diagonal > 0.0 ? r.certifiedTolerance / diagonal : 0.0;
+  r.certified = tolerance > 0.0 && r.certifiedTolerance <= tolerance;
   return r;
 }
 

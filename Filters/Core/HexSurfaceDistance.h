@@ -36,6 +36,9 @@ struct HexSurfaceDistanceResult
   double certifiedTolerance = 0.0;
   /// certifiedTolerance / bounding-box diagonal of the surface
   double relativeCertifiedTolerance = 0.0;
+  /// True when the certification reached the requested tolerance (false when only sampled or
+  /// when its split budget ran out first; certifiedTolerance then says how far it got).
+  bool certified = false;
 };
 
 /// Indexes each quad as the fan of four triangles around its centre, for the closest point on

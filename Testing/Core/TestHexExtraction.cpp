@@ -262,6 +262,7 @@ TEST(HexSurfaceDistance, CertifiedMaximaFindWhatTheSamplesMiss)
   const HexSurfaceDistanceResult sampled = ComputeHexSurfaceDistance(cube, holed, 3, 0.0);
   EXPECT_LT(sampled.hexToSurfaceMax, 1e-12);
   EXPECT_EQ(sampled.certifiedTolerance, 0.0);
+  EXPECT_FALSE(sampled.certified);
   const HexSurfaceDistanceResult certified = ComputeHexSurfaceDistance(cube, holed);
   // Flat faces on many triangles: the certification may stop above its tolerance (budget), but
   // it finds the hole's centre first, the least certain piece being refined first.
@@ -314,6 +315,8 @@ TEST(HexSurfaceDistance, CertifiedMaximaFindWhatTheSamplesMiss)
   const HexSurfaceDistanceResult notch = ComputeHexSurfaceDistance(l, across);
   EXPECT_LE(notch.surfaceToHexMax, edgeMidpoint + 1e-12);
   EXPECT_GE(notch.surfaceToHexMax, edgeMidpoint - 1e-4 * across.BoundingBoxDiagonal());
+  EXPECT_TRUE(notch.certified);
+  EXPECT_DOUBLE_EQ(notch.certifiedTolerance, 1e-4 * across.BoundingBoxDiagonal());
   ASSERT_EQ(notch.hexDeviation.size(), 3u);
   EXPECT_EQ(*std::max_element(notch.hexDeviation.begin(), notch.hexDeviation.end()), notch.hausdorff);
 }
@@ -341,6 +344,7 @@ TEST(HexSurfaceDistance, ExactFlatMeshOnLargeTrianglesStopsWithItsUncertainty)
   const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(grid, cube);
   EXPECT_LT(d.hausdorff, 1e-12);
   EXPECT_GT(d.certifiedTolerance, 1e-4 * cube.BoundingBoxDiagonal()); // the budget ran out
+  EXPECT_FALSE(d.certified);
   EXPECT_LT(d.certifiedTolerance, 0.1);                               // but it got somewhere
 }
 

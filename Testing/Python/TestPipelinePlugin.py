@@ -61,4 +61,7 @@ check(where is not None and where.GetNumberOfComponents() == 3, "field Hausdorff
 bounds, reach = mesh.GetBounds(), field(mesh, "HausdorffDistance") + 1e-9
 check(all(bounds[2 * k] - reach <= where.GetComponent(0, k) <= bounds[2 * k + 1] + reach for k in range(3)),
       "HausdorffPoint %s near the mesh" % (where.GetTuple3(0),))
+check(field(mesh, "HausdorffCertified") == 1 and field(mesh, "RelativeHausdorffUncertainty") <= 1e-4 + 1e-12,
+      "Hausdorff distance certified to 1e-4 of the diagonal (%g)" % field(mesh, "RelativeHausdorffUncertainty"))
+check(field(mesh, "InversionRepairSweeps") is not None and field(mesh, "InversionRepairSweeps") >= 0, "field InversionRepairSweeps present")
 print("all checks passed")
