@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 namespace polycube
 {
@@ -24,6 +25,12 @@ void TriangleClosestPoint::Build(const std::vector<Eigen::Vector3d>& points, con
   {
     this->nodes.reserve(2 * this->corners.size());
     this->BuildNode(0, static_cast<int>(this->corners.size()));
+  }
+  // The leaves' triangles side by side, in tree order, for the queries.
+  this->leafCorners.resize(this->order.size());
+  for (size_t i = 0; i < this->order.size(); ++i)
+  {
+    this->leafCorners[i] = this->corners[this->order[i]];
   }
 }
 
@@ -116,20 +123,23 @@ double TriangleClosestPoint::Closest(const Eigen::Vector3d& p, Eigen::Vector3d& 
     return d.squaredNorm();
   };
   int stack[128];
+  double stackDistance[128];
   int top = 0;
+  stackDistance[top] = boxDistance(this->nodes[0]);
   stack[top++] = 0;
   while (top > 0)
   {
-    const Node& n = this->nodes[stack[--top]];
-    if (boxDistance(n) >= best)
+    --top;
+    if (stackDistance[top] >= best)
     {
       continue;
     }
+    const Node& n = this->nodes[stack[top]];
     if (n.left < 0)
     {
       for (int i = n.begin; i < n.end; ++i)
       {
-        const auto& t = this->corners[this->order[i]];
+        const auto& t = this->leafCorners[i];
         const Eigen::Vector3d q = ClosestOnTriangle(p, t[0], t[1], t[2]);
         const double d = (q - p).squaredNorm();
         if (d < best)
@@ -145,12 +155,16 @@ double TriangleClosestPoint::Closest(const Eigen::Vector3d& p, Eigen::Vector3d& 
     const double dl = boxDistance(this->nodes[n.left]), dr = boxDistance(this->nodes[n.right]);
     if (dl < dr)
     {
+      stackDistance[top] = dr;
       stack[top++] = n.right;
+      stackDistance[top] = dl;
       stack[top++] = n.left;
     }
     else
     {
+      stackDistance[top] = dl;
       stack[top++] = n.left;
+      stackDistance[top] = dr;
       stack[top++] = n.right;
     }
   }

@@ -40,6 +40,7 @@ private:
   int BuildNode(int begin, int end);
 
   std::vector<std::array<Eigen::Vector3d, 3>> corners;
+  std::vector<std::array<Eigen::Vector3d, 3>> leafCorners; // corners[order[i]]
   std::vector<int> order;
   std::vector<Node> nodes;
 };
