@@ -72,6 +72,7 @@ const char* Usage =
   "      --optimization-threshold Q  optimise hexes whose scaled Jacobian is below Q (default 1)\n"
   "      --fitting-tolerance T       surface fidelity tolerance / diagonal (default 0.004; 0: off)\n"
   "      --fitting-iterations K      surface fitting sweeps (default 20)\n"
+  "      --no-final-fitting          no fitting pass after the worst-hex optimisation\n"
   "  run INPUT -o OUTDIR           the whole pipeline: label, optimise, classify, deform, extract;\n"
   "                                writes every stage's output and report.json\n"
   "      --remesh                    remesh the surface first (CAD exports with long thin triangles)\n"
@@ -352,7 +353,7 @@ const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
   "--padding", "--padding-thickness", "--fitting-tolerance", "--fitting-iterations",
   "--optimization-threshold", "--inversion-repair-iterations" };
-const std::vector<std::string> ExtractFlags = { "--no-smoothing" };
+const std::vector<std::string> ExtractFlags = { "--no-smoothing", "--no-final-fitting" };
 
 std::vector<std::string> Concat(std::initializer_list<std::vector<std::string>> lists)
 {
@@ -412,6 +413,7 @@ bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extrac
   }
   extraction->SetPaddingThickness(args.GetNumber("--padding-thickness", 0.3, ok));
   extraction->SetSmoothing(!args.Has("--no-smoothing"));
+  extraction->SetFinalFitting(!args.Has("--no-final-fitting"));
   extraction->SetSmoothingIterations(static_cast<int>(args.GetNumber("--smoothing-iterations", 10, ok)));
   extraction->SetOptimizationIterations(static_cast<int>(args.GetNumber("--optimization-iterations", 30, ok)));
   extraction->SetInversionRepairIterations(static_cast<int>(args.GetNumber("--inversion-repair-iterations", 30, ok)));

@@ -177,6 +177,7 @@ int vtkPolycubeHexExtraction::RequestData(
     builder.Smoother().SetOptimizationThreshold(this->OptimizationThreshold);
     builder.Smoother().SetFittingTolerance(this->FittingTolerance);
     builder.Smoother().SetFittingIterations(this->FittingIterations);
+    builder.Smoother().SetFinalFitting(this->FinalFitting);
     builder.SetProgressCallback([this](double progress) {
       this->UpdateProgress(0.1 + 0.7 * progress);
       return !this->GetAbortExecute();
@@ -293,6 +294,7 @@ int vtkPolycubeHexExtraction::RequestData(
     A::SetField(fields, "SmoothingSweeps", built.smoothing.sweeps);
     A::SetField(fields, "FittingSweeps", built.smoothing.fittingSweeps);
     A::SetField(fields, "FittedMoves", built.smoothing.fittedMoves);
+    A::SetField(fields, "FinalFittedMoves", built.smoothing.finalFittedMoves);
     A::SetField(fields, "OptimizationSweeps", built.smoothing.optimizationSweeps);
     A::SetField(fields, "OptimizedMoves", built.smoothing.optimizedMoves);
     A::SetField(fields, "InversionRepairSweeps", built.smoothing.inversionRepairSweeps);
@@ -323,4 +325,5 @@ void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OptimizationThreshold: " << this->OptimizationThreshold << "\n";
   os << indent << "FittingTolerance: " << this->FittingTolerance << "\n";
   os << indent << "FittingIterations: " << this->FittingIterations << "\n";
+  os << indent << "FinalFitting: " << (this->FinalFitting ? "on" : "off") << "\n";
 }

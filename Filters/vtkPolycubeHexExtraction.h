@@ -142,6 +142,15 @@ public:
   vtkGetMacro(FittingIterations, int);
   ///@}
 
+  ///@{
+  /// After the worst-hex optimisation, fit once more while keeping every incident hex at or
+  /// above the worst of them before the move (the minimum scaled Jacobian cannot drop): brings
+  /// back quads the repair of inverted hexes pushed off the surface. Default on.
+  vtkSetMacro(FinalFitting, bool);
+  vtkGetMacro(FinalFitting, bool);
+  vtkBooleanMacro(FinalFitting, bool);
+  ///@}
+
 protected:
   vtkPolycubeHexExtraction() = default;
   ~vtkPolycubeHexExtraction() override = default;
@@ -161,6 +170,7 @@ protected:
   double OptimizationThreshold = 1.0;
   double FittingTolerance = 0.004;
   int FittingIterations = 20;
+  bool FinalFitting = true;
 
 private:
   vtkPolycubeHexExtraction(const vtkPolycubeHexExtraction&) = delete;

@@ -89,6 +89,11 @@
         <Documentation>Sweeps of the surface fitting (boundary moves that lower the deviation while no hex drops below a scaled Jacobian of 0.2, or its value before when lower). Default 20.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="FinalFitting" command="SetFinalFitting" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>After the worst-hex optimisation, fit once more while keeping every incident hex at or above the worst of them before the move (the minimum scaled Jacobian cannot drop): brings back quads the repair of inverted hexes pushed off the surface. Default on.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Polycube"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>

@@ -514,103 +514,110 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     return edge / std::max(1, hexOffsets[v + 1] - hexOffsets[v]);
   };
   std::vector<char> movedBefore(n, 1), movedNow(n, 0);
-  for (int sweep = 0; guard && !info.aborted && sweep < this->fittingIterations; ++sweep)
-  {
-    std::vector<char> far(n, 0);
-    for (size_t i = 0; i < quads.size(); ++i)
+  // `final`: the pass after the optimisation, where no incident hex may drop below the worst of
+  // them before the move (so the minimum cannot drop) instead of down to the quality floor.
+  auto fit = [&](bool final) {
+    std::fill(movedBefore.begin(), movedBefore.end(), 1);
+    for (int sweep = 0; guard && !info.aborted && sweep < this->fittingIterations; ++sweep)
     {
-      if (quadCache[i] > tolerance)
-        for (int v : quads[i]) far[v] = kind[v] != Interior;
-    }
-    std::fill(movedNow.begin(), movedNow.end(), 0);
-    int improved = 0;
-    for (int v = 0; v < n; ++v)
-    {
-      if (!far[v] || !isActive(v, movedBefore)) continue;
-      const Eigen::Vector3d old = mesh.points[v];
-      // The largest and mean deviation of v's quads, and the worst gap, in one pass.
-      Eigen::Vector3d gapFrom = old, gapTo = old;
-      double oldDeviation = 0.0, deviationSum = 0.0;
-      for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k)
+      std::vector<char> far(n, 0);
+      for (size_t i = 0; i < quads.size(); ++i)
       {
-        Eigen::Vector3d from = old, to = old;
-        const double deviation = quadDeviation(vertexQuads[k], &from, &to);
-        deviationSum += deviation;
-        if (deviation > oldDeviation)
-        {
-          oldDeviation = deviation;
-          gapFrom = from;
-          gapTo = to;
-        }
+        if (quadCache[i] > tolerance)
+          for (int v : quads[i]) far[v] = kind[v] != Interior;
       }
-      if (oldDeviation <= tolerance) continue;
-      const double oldMeanDeviation = deviationSum / std::max(1, quadOffsets[v + 1] - quadOffsets[v]);
-      double unused = 0.0;
-      const double floor = std::min(incidentQuality(v, unused), this->fittingQualityFloor);
-      double bestScore = oldDeviation + 0.25 * oldMeanDeviation;
-      Eigen::Vector3d best = old;
-      auto tryPosition = [&](const Eigen::Vector3d& p) {
-        if (kind[v] == Corner)
-        {
-          int triangle = 0;
-          all.Closest(p, mesh.points[v], triangle);
-        }
-        else
-        {
-          mesh.points[v] = project(v, p);
-        }
-        double mean = 0.0;
-        const double q = incidentQuality(v, mean);
-        if (!(q > 0.0 && q >= floor)) return;
-        // The move is kept if its quads' largest deviation stays <= oldDeviation and the score
-        // (largest + a quarter of the mean) drops below `target`. Each quad's computation stops
-        // once it exceeds what the quads before it leave for it (with a margin far above the
-        // rounding, so the decisions are those of the full computation).
-        const int m = std::max(1, quadOffsets[v + 1] - quadOffsets[v]);
-        const double target = bestScore - 1e-12 * tolerance;
-        const double margin = 1e-9 * tolerance;
-        double deviation = 0.0, sum = 0.0;
+      std::fill(movedNow.begin(), movedNow.end(), 0);
+      int improved = 0;
+      for (int v = 0; v < n; ++v)
+      {
+        if (!far[v] || !isActive(v, movedBefore)) continue;
+        const Eigen::Vector3d old = mesh.points[v];
+        // The largest and mean deviation of v's quads, and the worst gap, in one pass.
+        Eigen::Vector3d gapFrom = old, gapTo = old;
+        double oldDeviation = 0.0, deviationSum = 0.0;
         for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k)
         {
-          // Smallest d with max(deviation, d) + 0.25 (sum + d) / m >= target.
-          const double atCurrent = deviation + 0.25 * (sum + deviation) / m;
-          const double scoreLimit = atCurrent >= target ? 4.0 * m * (target - deviation) - sum
-                                                        : (target - 0.25 * sum / m) / (1.0 + 0.25 / m);
-          const double limit = std::min(oldDeviation, scoreLimit + margin);
-          const double d = quadDeviation(vertexQuads[k], nullptr, nullptr, limit);
-          if (d > limit) return;
-          deviation = std::max(deviation, d);
-          sum += d;
+          Eigen::Vector3d from = old, to = old;
+          const double deviation = quadDeviation(vertexQuads[k], &from, &to);
+          deviationSum += deviation;
+          if (deviation > oldDeviation)
+          {
+            oldDeviation = deviation;
+            gapFrom = from;
+            gapTo = to;
+          }
         }
-        const double score = deviation + 0.25 * (sum / m);
-        if (score < target && deviation <= oldDeviation)
+        if (oldDeviation <= tolerance) continue;
+        const double oldMeanDeviation = deviationSum / std::max(1, quadOffsets[v + 1] - quadOffsets[v]);
+        double unused = 0.0;
+        const double incidentMinimum = incidentQuality(v, unused);
+        const double floor = final ? incidentMinimum : std::min(incidentMinimum, this->fittingQualityFloor);
+        double bestScore = oldDeviation + 0.25 * oldMeanDeviation;
+        Eigen::Vector3d best = old;
+        auto tryPosition = [&](const Eigen::Vector3d& p) {
+          if (kind[v] == Corner)
+          {
+            int triangle = 0;
+            all.Closest(p, mesh.points[v], triangle);
+          }
+          else
+          {
+            mesh.points[v] = project(v, p);
+          }
+          double mean = 0.0;
+          const double q = incidentQuality(v, mean);
+          if (!(q > 0.0 && q >= floor)) return;
+          // The move is kept if its quads' largest deviation stays <= oldDeviation and the score
+          // (largest + a quarter of the mean) drops below `target`. Each quad's computation stops
+          // once it exceeds what the quads before it leave for it (with a margin far above the
+          // rounding, so the decisions are those of the full computation).
+          const int m = std::max(1, quadOffsets[v + 1] - quadOffsets[v]);
+          const double target = bestScore - 1e-12 * tolerance;
+          const double margin = 1e-9 * tolerance;
+          double deviation = 0.0, sum = 0.0;
+          for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k)
+          {
+            // Smallest d with max(deviation, d) + 0.25 (sum + d) / m >= target.
+            const double atCurrent = deviation + 0.25 * (sum + deviation) / m;
+            const double scoreLimit = atCurrent >= target ? 4.0 * m * (target - deviation) - sum
+                                                          : (target - 0.25 * sum / m) / (1.0 + 0.25 / m);
+            const double limit = std::min(oldDeviation, scoreLimit + margin);
+            const double d = quadDeviation(vertexQuads[k], nullptr, nullptr, limit);
+            if (d > limit) return;
+            deviation = std::max(deviation, d);
+            sum += d;
+          }
+          const double score = deviation + 0.25 * (sum / m);
+          if (score < target && deviation <= oldDeviation)
+          {
+            bestScore = score;
+            best = mesh.points[v];
+          }
+        };
+        const Eigen::Vector3d gap = gapTo - gapFrom;
+        for (double f : { 0.5, 1.0, 2.0, 4.0 }) tryPosition(old + f * gap);
+        const double edge = meanEdge(v);
+        for (double step : { 0.3, 0.1, 0.03 })
         {
-          bestScore = score;
-          best = mesh.points[v];
+          for (const Eigen::Vector3d& d : directions) tryPosition(old + step * edge * d);
         }
-      };
-      const Eigen::Vector3d gap = gapTo - gapFrom;
-      for (double f : { 0.5, 1.0, 2.0, 4.0 }) tryPosition(old + f * gap);
-      const double edge = meanEdge(v);
-      for (double step : { 0.3, 0.1, 0.03 })
-      {
-        for (const Eigen::Vector3d& d : directions) tryPosition(old + step * edge * d);
+        mesh.points[v] = best;
+        if (best != old)
+        {
+          exactDeviation(v);
+          movedNow[v] = 1;
+          ++improved;
+          ++(final ? info.finalFittedMoves : info.fittedMoves);
+        }
       }
-      mesh.points[v] = best;
-      if (best != old)
-      {
-        exactDeviation(v);
-        movedNow[v] = 1;
-        ++improved;
-        ++info.fittedMoves;
-      }
+      ++(final ? info.finalFittingSweeps : info.fittingSweeps);
+      refreshFidelity();
+      std::swap(movedBefore, movedNow);
+      if (!keepGoing(final ? 1.0 : 0.15 + 0.15 * (sweep + 1) / this->fittingIterations)) break;
+      if (improved == 0) break;
     }
-    ++info.fittingSweeps;
-    refreshFidelity();
-    std::swap(movedBefore, movedNow);
-    if (!keepGoing(0.15 + 0.15 * (sweep + 1) / this->fittingIterations)) break;
-    if (improved == 0) break;
-  }
+  };
+  fit(false);
 
   // Worst-hex optimisation: every movable vertex of a hex below the quality threshold tries
   // steps along the 26 lattice directions at a few lengths (projected like above) and takes the
@@ -739,6 +746,14 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
     if (improved == 0) break;
   }
 
+  // The optimisation's repair of inverted hexes may push quads off the surface (it comes before
+  // fidelity): a last fitting pass that keeps every incident minimum brings them back (rocker-arm's
+  // hub: 1.26 % -> 1.01 % of the diagonal, minimum 0.035 -> 0.047).
+  if (this->finalFitting && !info.aborted)
+  {
+    if (guard) refreshFidelity();
+    fit(true);
+  }
   keepGoing(1.0);
   const HexQualityStatistics after = ComputeHexQuality(mesh);
   info.minimumAfter = after.minimum;

@@ -30,6 +30,9 @@
 // while no incident hex drops below min(its value before, the quality floor 0.2). Without this
 // guard the Laplacian moves slide quads across fillets and off thin parts (rocker-arm's
 // Hausdorff distance 1.27 % before smoothing, 1.69 % after, 1.30 % with the guard and fitting).
+// After the optimisation a final fitting pass (same moves) keeps every incident hex at or above
+// the worst of them before the move, so the minimum cannot drop, and brings back the quads that
+// the repair of inverted hexes pushed off the surface.
 #pragma once
 
 #include "HexMesh.h"
@@ -54,6 +57,8 @@ struct HexSmoothingResult
   int inversionRepairSweeps = 0; ///< sweeps of the inversion repair
   int fittedMoves = 0;        ///< accepted moves of the surface fitting
   int fittingSweeps = 0;      ///< its sweeps
+  int finalFittedMoves = 0;   ///< accepted moves of the final fitting (after the optimisation)
+  int finalFittingSweeps = 0; ///< its sweeps
   int snappedCorners = 0;     ///< corner vertices moved onto the surface
   bool aborted = false;       ///< the progress callback asked to stop
 };
@@ -96,6 +101,12 @@ public:
   /// (default 20, 0: off).
   void SetFittingIterations(int n) { this->fittingIterations = n; }
   int GetFittingIterations() const { return this->fittingIterations; }
+  /// After the optimisation, fit once more (same moves and sweeps), now keeping every incident
+  /// hex at or above the worst of them before the move, so the minimum cannot drop (default on).
+  /// The optimisation's repair of inverted hexes puts quality before fidelity and can push quads
+  /// off the surface; this brings them back (rocker-arm's hub: 1.26 % -> 1.01 % of the diagonal).
+  void SetFinalFitting(bool on) { this->finalFitting = on; }
+  bool GetFinalFitting() const { return this->finalFitting; }
   /// A fitting move may lower an incident hex's scaled Jacobian down to this floor, never below
   /// it (nor below the hex's value before, when that is lower) (default 0.2).
   void SetFittingQualityFloor(double q) { this->fittingQualityFloor = q; }
@@ -124,6 +135,7 @@ private:
   double fittingTolerance = 0.004;
   int fittingIterations = 20;
   double fittingQualityFloor = 0.2;
+  bool finalFitting = true;
   std::function<bool(double)> progress;
 };
 

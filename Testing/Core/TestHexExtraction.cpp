@@ -590,6 +590,58 @@ TEST(HexPipeline, DisplacedLShape)
   EXPECT_NE(stopped.message.find("aborted"), std::string::npos) << stopped.message;
 }
 
+// The final fitting pass (after the optimisation) never lowers the minimum scaled Jacobian nor
+// raises the largest distance to the surface, and brings the boundary closer on average; without
+// it the mesh is the one the optimisation left.
+TEST(HexSmoothing, FinalFittingKeepsTheMinimumAndBringsTheBoundaryCloser)
+{
+  testshapes::LabeledSurface shape = testshapes::VoxelSurface(testshapes::LVoxels(), 6);
+  testshapes::Displace(shape.mesh, 1.0);
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  PolycubeMapResult map;
+  ASSERT_TRUE(PolycubeDeformation().Map(shape.mesh, shape.labels, tets, map)) << map.message;
+  PolycubeQuantization quantization;
+  quantization.SetTargetHexCount(400);
+  QuantizedPolycube q;
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, map, q)) << q.message;
+  HexExtractionResult hexes;
+  ASSERT_TRUE(HexExtraction().Extract(map, q, hexes)) << hexes.message;
+
+  auto smooth = [&](bool final, HexSmoothingResult& result) {
+    HexSmoothing smoothing;
+    smoothing.SetFittingTolerance(0.001); // below this coarse mesh's distance, so there is work left
+    smoothing.SetFittingIterations(5);
+    smoothing.SetOptimizationIterations(10);
+    smoothing.SetFinalFitting(final);
+    HexMesh mesh = hexes.mesh;
+    smoothing.Smooth(mesh, shape.mesh, shape.labels, &result);
+    return mesh;
+  };
+  HexSmoothingResult without, with;
+  const HexMesh a = smooth(false, without);
+  const HexMesh b = smooth(true, with);
+  EXPECT_EQ(without.finalFittedMoves, 0);
+  EXPECT_EQ(without.finalFittingSweeps, 0);
+  EXPECT_EQ(with.fittedMoves, without.fittedMoves);
+  EXPECT_EQ(with.optimizedMoves, without.optimizedMoves);
+  const HexQualityStatistics qa = ComputeHexQuality(a), qb = ComputeHexQuality(b);
+  const HexSurfaceDistanceResult da = ComputeHexSurfaceDistance(a, shape.mesh);
+  const HexSurfaceDistanceResult db = ComputeHexSurfaceDistance(b, shape.mesh);
+  std::cout << "  final fitting: " << with.finalFittedMoves << " moves in " << with.finalFittingSweeps
+            << " sweeps; minimum " << qa.minimum << " -> " << qb.minimum << ", Hausdorff " << da.relativeHausdorff
+            << " -> " << db.relativeHausdorff << ", mean distance " << da.hexToSurfaceMean << " -> "
+            << db.hexToSurfaceMean << std::endl;
+  EXPECT_GT(with.finalFittedMoves, 0);
+  EXPECT_GE(qb.minimum, qa.minimum);
+  EXPECT_EQ(qb.inverted, 0);
+  EXPECT_LE(db.hausdorff, da.hausdorff + da.certifiedTolerance);
+  EXPECT_LT(db.hexToSurfaceMean, da.hexToSurfaceMean);
+  int moved = 0;
+  for (int v = 0; v < a.NumberOfPoints(); ++v) moved += a.points[v] != b.points[v];
+  EXPECT_GT(moved, 0);
+  EXPECT_LE(moved, with.finalFittedMoves);
+}
+
 // A progress callback that says stop ends the smoothing after the sweep it reports; the moves
 // made stay (guarded), the later passes do not run.
 TEST(HexSmoothing, StopsWhenTheProgressCallbackSaysSo)
