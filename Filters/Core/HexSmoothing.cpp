@@ -747,8 +747,8 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   }
 
   // The optimisation's repair of inverted hexes may push quads off the surface (it comes before
-  // fidelity): a last fitting pass that keeps every incident minimum brings them back (rocker-arm's
-  // hub: 1.26 % -> 1.01 % of the diagonal, minimum 0.035 -> 0.047).
+  // fidelity): a last fitting pass that keeps every incident minimum brings them back (rocker-arm:
+  // its hub's quads from 1.26 % of the diagonal to below 1 %, minimum 0.035 -> 0.047).
   if (this->finalFitting && !info.aborted)
   {
     if (guard) refreshFidelity();

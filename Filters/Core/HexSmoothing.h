@@ -104,7 +104,7 @@ public:
   /// After the optimisation, fit once more (same moves and sweeps), now keeping every incident
   /// hex at or above the worst of them before the move, so the minimum cannot drop (default on).
   /// The optimisation's repair of inverted hexes puts quality before fidelity and can push quads
-  /// off the surface; this brings them back (rocker-arm's hub: 1.26 % -> 1.01 % of the diagonal).
+  /// off the surface; this brings them back (rocker-arm's hub quads: 1.26 % of the diagonal -> below 1 %).
   void SetFinalFitting(bool on) { this->finalFitting = on; }
   bool GetFinalFitting() const { return this->finalFitting; }
   /// A fitting move may lower an incident hex's scaled Jacobian down to this floor, never below
