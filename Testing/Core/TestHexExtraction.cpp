@@ -590,22 +590,40 @@ TEST(HexPipeline, DisplacedLShape)
   EXPECT_NE(stopped.message.find("aborted"), std::string::npos) << stopped.message;
 }
 
+namespace
+{
+// The raw hexes of a displaced L (VoxelSurface resolution `resolution`) at about `target` hexes.
+struct DisplacedLHexes
+{
+  testshapes::LabeledSurface shape;
+  PolycubeMapResult map;
+  HexExtractionResult hexes;
+};
+
+void MakeDisplacedLHexes(int resolution, int target, DisplacedLHexes& run)
+{
+  run.shape = testshapes::VoxelSurface(testshapes::LVoxels(), resolution);
+  testshapes::Displace(run.shape.mesh, 1.0);
+  const TetMesh tets = Tetrahedralize(run.shape.mesh);
+  ASSERT_TRUE(PolycubeDeformation().Map(run.shape.mesh, run.shape.labels, tets, run.map)) << run.map.message;
+  PolycubeQuantization quantization;
+  quantization.SetTargetHexCount(target);
+  QuantizedPolycube q;
+  ASSERT_TRUE(quantization.Quantize(run.shape.mesh, run.map, q)) << q.message;
+  ASSERT_TRUE(HexExtraction().Extract(run.map, q, run.hexes)) << run.hexes.message;
+}
+} // namespace
+
 // The final fitting pass (after the optimisation) never lowers the minimum scaled Jacobian nor
 // raises the largest distance to the surface, and brings the boundary closer on average; without
 // it the mesh is the one the optimisation left.
 TEST(HexSmoothing, FinalFittingKeepsTheMinimumAndBringsTheBoundaryCloser)
 {
-  testshapes::LabeledSurface shape = testshapes::VoxelSurface(testshapes::LVoxels(), 6);
-  testshapes::Displace(shape.mesh, 1.0);
-  const TetMesh tets = Tetrahedralize(shape.mesh);
-  PolycubeMapResult map;
-  ASSERT_TRUE(PolycubeDeformation().Map(shape.mesh, shape.labels, tets, map)) << map.message;
-  PolycubeQuantization quantization;
-  quantization.SetTargetHexCount(400);
-  QuantizedPolycube q;
-  ASSERT_TRUE(quantization.Quantize(shape.mesh, map, q)) << q.message;
-  HexExtractionResult hexes;
-  ASSERT_TRUE(HexExtraction().Extract(map, q, hexes)) << hexes.message;
+  DisplacedLHexes run;
+  MakeDisplacedLHexes(6, 400, run);
+  if (::testing::Test::HasFatalFailure()) return;
+  const testshapes::LabeledSurface& shape = run.shape;
+  const HexExtractionResult& hexes = run.hexes;
 
   auto smooth = [&](bool final, HexSmoothingResult& result) {
     HexSmoothing smoothing;
@@ -646,17 +664,11 @@ TEST(HexSmoothing, FinalFittingKeepsTheMinimumAndBringsTheBoundaryCloser)
 // made stay (guarded), the later passes do not run.
 TEST(HexSmoothing, StopsWhenTheProgressCallbackSaysSo)
 {
-  testshapes::LabeledSurface shape = testshapes::VoxelSurface(testshapes::LVoxels(), 4);
-  testshapes::Displace(shape.mesh, 1.0);
-  const TetMesh tets = Tetrahedralize(shape.mesh);
-  PolycubeMapResult map;
-  ASSERT_TRUE(PolycubeDeformation().Map(shape.mesh, shape.labels, tets, map)) << map.message;
-  PolycubeQuantization quantization;
-  quantization.SetTargetHexCount(500);
-  QuantizedPolycube q;
-  ASSERT_TRUE(quantization.Quantize(shape.mesh, map, q)) << q.message;
-  HexExtractionResult hexes;
-  ASSERT_TRUE(HexExtraction().Extract(map, q, hexes)) << hexes.message;
+  DisplacedLHexes run;
+  MakeDisplacedLHexes(4, 500, run);
+  if (::testing::Test::HasFatalFailure()) return;
+  const testshapes::LabeledSurface& shape = run.shape;
+  const HexExtractionResult& hexes = run.hexes;
   const HexQualityStatistics before = ComputeHexQuality(hexes.mesh);
 
   HexSmoothing smoothing;
