@@ -26,11 +26,15 @@ void TriangleClosestPoint::Build(const std::vector<Eigen::Vector3d>& points, con
     this->nodes.reserve(2 * this->corners.size());
     this->BuildNode(0, static_cast<int>(this->corners.size()));
   }
-  // The leaves' triangles side by side, in tree order, for the queries.
-  this->leafCorners.resize(this->order.size());
+  // The leaves' triangles side by side, in tree order, for the queries; slot finds them by id.
+  std::vector<std::array<Eigen::Vector3d, 3>> byId;
+  byId.swap(this->corners);
+  this->corners.resize(byId.size());
+  this->slot.resize(byId.size());
   for (size_t i = 0; i < this->order.size(); ++i)
   {
-    this->leafCorners[i] = this->corners[this->order[i]];
+    this->corners[i] = byId[this->order[i]];
+    this->slot[this->order[i]] = static_cast<int>(i);
   }
 }
 
@@ -139,7 +143,7 @@ double TriangleClosestPoint::Closest(const Eigen::Vector3d& p, Eigen::Vector3d& 
     {
       for (int i = n.begin; i < n.end; ++i)
       {
-        const auto& t = this->leafCorners[i];
+        const auto& t = this->corners[i];
         const Eigen::Vector3d q = ClosestOnTriangle(p, t[0], t[1], t[2]);
         const double d = (q - p).squaredNorm();
         if (d < best)

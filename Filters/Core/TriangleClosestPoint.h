@@ -28,7 +28,7 @@ public:
 
   int NumberOfTriangles() const { return static_cast<int>(this->corners.size()); }
   /// The corners of triangle k (as given to Build).
-  const std::array<Eigen::Vector3d, 3>& Corners(int k) const { return this->corners[k]; }
+  const std::array<Eigen::Vector3d, 3>& Corners(int k) const { return this->corners[this->slot[k]]; }
 
 private:
   struct Node
@@ -39,9 +39,10 @@ private:
   };
   int BuildNode(int begin, int end);
 
+  // Triangle corners in tree order (by id while the tree is built); order[i] is the id of the
+  // triangle at position i, slot[id] its position.
   std::vector<std::array<Eigen::Vector3d, 3>> corners;
-  std::vector<std::array<Eigen::Vector3d, 3>> leafCorners; // corners[order[i]]
-  std::vector<int> order;
+  std::vector<int> order, slot;
   std::vector<Node> nodes;
 };
 
