@@ -113,6 +113,7 @@ int vtkPolycubeDeformation::RequestData(
     deformation.SetVolumeWeight(this->VolumeWeight);
     deformation.SetNumberOfThreads(this->NumberOfThreads);
     deformation.SetBoundaryWeight(this->BoundaryWeight);
+    deformation.SetPreconditionedRefinement(this->PreconditionedRefinement);
     deformation.SetProgressCallback([this](double progress) {
       this->UpdateProgress(0.1 + 0.85 * progress);
       return !this->GetAbortExecute();
@@ -292,6 +293,7 @@ void vtkPolycubeDeformation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "MaximumDefectFraction: " << this->MaximumDefectFraction << "\n";
   os << indent << "BoundaryWeight: " << this->BoundaryWeight << "\n";
+  os << indent << "PreconditionedRefinement: " << (this->PreconditionedRefinement ? "On" : "Off") << "\n";
   os << indent << "RequireValidLabeling: " << (this->RequireValidLabeling ? "On" : "Off") << "\n";
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
 }

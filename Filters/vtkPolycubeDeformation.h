@@ -99,6 +99,15 @@ public:
   ///@}
 
   ///@{
+  /// Start the refinement's quasi-Newton steps from the inverse of the mesh Laplacian instead of
+  /// the identity: fewer iterations to a better-converged map (rocker-arm 302 instead of 1,005).
+  /// Default on.
+  vtkSetMacro(PreconditionedRefinement, bool);
+  vtkGetMacro(PreconditionedRefinement, bool);
+  vtkBooleanMacro(PreconditionedRefinement, bool);
+  ///@}
+
+  ///@{
   /// A map whose only defects are inverted tets and flipped boundary triangles, at most this
   /// fraction of the tets, is passed on with a warning and `MapValid` = 0 (hex extraction and
   /// its smoothing can still give a valid mesh); more fails. Default 0.001; 0 accepts only
@@ -147,6 +156,7 @@ protected:
   double VolumeWeight = 0.5;
   int NumberOfThreads = 2;
   double BoundaryWeight = 0.5;
+  bool PreconditionedRefinement = true;
   double MaximumDefectFraction = 0.001;
   bool RequireValidLabeling = true;
   std::string LabelArrayName = "PolycubeLabel";

@@ -60,6 +60,10 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Weight of the in-plane term that keeps boundary triangles from folding inside their chart plane. Default 0.5.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PreconditionedRefinement" command="SetPreconditionedRefinement" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Start the refinement's quasi-Newton steps from the inverse of the mesh Laplacian instead of the identity: fewer iterations to a better-converged map. Default on.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="MaximumDefectFraction" command="SetMaximumDefectFraction" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>A map whose only defects are inverted tets and flipped boundary triangles, at most this fraction of the tets, is passed on with a warning and MapValid = 0 (hex smoothing can still give a valid mesh). Default 0.001; 0 accepts only injective maps.</Documentation>

@@ -75,6 +75,9 @@ struct Problem
   std::vector<Mat34> gradients;          // columns: gradient of each barycentric coordinate
   std::vector<double> weights;           // tet volume / total volume
   std::vector<std::array<int, 3>> index; // per vertex, index of its coordinate d in X
+  // Per tet, index[tet[k]][d] at 3 k + d: one indirection less in the per-tet loops, which
+  // dominate the refinement (call IndexTets after setting tets and index).
+  std::vector<std::array<int, 12>> tetVariables;
   std::array<int, 3> offset{};           // start of axis d in X
   std::array<int, 3> count{};            // variables of axis d
   std::array<int, 3> pinned{};           // index in X of the pinned variable of each axis
@@ -111,18 +114,33 @@ struct Problem
     return ds * this->faceInverse[f];
   }
 
-  Mat34 Corners(const VecX& x, const Tet& t) const
+  void IndexTets()
   {
+    this->tetVariables.resize(this->tets.size());
+    for (size_t t = 0; t < this->tets.size(); ++t)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          this->tetVariables[t][3 * k + d] = this->index[this->tets[t][k]][d];
+        }
+      }
+    }
+  }
+
+  Mat34 Corners(const VecX& x, int t) const
+  {
+    const std::array<int, 12>& id = this->tetVariables[t];
     Mat34 u;
     for (int k = 0; k < 4; ++k)
     {
-      const auto& id = this->index[t[k]];
-      u.col(k) = Eigen::Vector3d(x[id[0]], x[id[1]], x[id[2]]);
+      u.col(k) = Eigen::Vector3d(x[id[3 * k]], x[id[3 * k + 1]], x[id[3 * k + 2]]);
     }
     return u;
   }
 
-  Mat3 Jacobian(const VecX& x, int t) const { return this->Corners(x, this->tets[t]) * this->gradients[t].transpose(); }
+  Mat3 Jacobian(const VecX& x, int t) const { return this->Corners(x, t) * this->gradients[t].transpose(); }
 
   // Foldover-free energy and its gradient (when grad != nullptr). Returns +inf on NaN.
   double Energy(const VecX& x, double eps, double theta, VecX* grad, std::vector<VecX>& scratch, int* inverted = nullptr) const
@@ -165,13 +183,12 @@ struct Problem
           const Mat3 P = w * ((1.0 - theta) * (2.0 / c23 * J - (2.0 / 3.0) * f / c * cp * C) +
                                  theta * (2.0 * det / c - gv / c * cp) * C);
           const Mat34 dU = P * this->gradients[t];
-          const Tet& tet = this->tets[t];
+          const std::array<int, 12>& id = this->tetVariables[t];
           for (int k = 0; k < 4; ++k)
           {
-            const auto& id = this->index[tet[k]];
-            (*g)[id[0]] += dU(0, k);
-            (*g)[id[1]] += dU(1, k);
-            (*g)[id[2]] += dU(2, k);
+            (*g)[id[3 * k]] += dU(0, k);
+            (*g)[id[3 * k + 1]] += dU(1, k);
+            (*g)[id[3 * k + 2]] += dU(2, k);
           }
         }
       }
@@ -391,6 +408,7 @@ Problem LocalProblem(const Problem& problem, const VecX& x, const std::vector<ch
     }
   }
   local.numberOfTets = static_cast<int>(local.tets.size());
+  local.IndexTets();
   for (size_t f = 0; f < problem.faces.size(); ++f)
   {
     const std::array<int, 3>& tri = problem.faces[f];
@@ -415,18 +433,29 @@ Problem LocalProblem(const Problem& problem, const VecX& x, const std::vector<ch
 // L-BFGS on a fixed eps with Armijo backtracking; returns the iterations used. Stops when the
 // energy decreased by less than 1e-5 (relative) over the last 10 iterations, or, with
 // stopWhenUntangled, as soon as no tet is inverted (after a few iterations).
+//
+// `precondition` (may be empty) applies the initial inverse Hessian H0 of the two-loop recursion
+// in place, scaled by s.y / y.H0 y of the newest pair. It is applied once per accepted step, to
+// the gradient: H0 q in the recursion is H0 g minus the alphas times the stored H0 y = H0 g_new -
+// H0 g_old (H0 is linear), so no second application is needed.
 int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int maxIterations,
-  bool stopWhenUntangled, const std::function<bool()>& keepGoing)
+  bool stopWhenUntangled, const std::function<bool()>& keepGoing, const std::function<void(VecX&)>& precondition)
 {
   std::deque<double> history;
   int inverted = 1;
   const int memory = 8;
-  std::deque<VecX> sList, yList;
+  std::deque<VecX> sList, yList, hyList; // hyList: H0 y (preconditioned only)
   std::deque<double> rhoList;
   std::vector<VecX> scratch;
-  VecX g;
+  VecX g, hg; // hg: H0 g (preconditioned only)
   double e = problem.Energy(x, eps, theta, &g, scratch);
-  VecX xNew, gNew, dir;
+  if (precondition)
+  {
+    hg = g;
+    precondition(hg);
+  }
+  double scale = 0.5; // H0's scale: s.y / y.H0 y of the newest pair; 0.5 before any (Hessian ~ 2 L)
+  VecX xNew, gNew, hgNew, dir;
   int iteration = 0;
   for (; iteration < maxIterations; ++iteration)
   {
@@ -441,13 +470,22 @@ int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int
     }
     // Two-loop recursion.
     dir = -g;
+    VecX hq = precondition ? VecX(-hg) : VecX();
     std::vector<double> alpha(sList.size());
     for (int i = static_cast<int>(sList.size()) - 1; i >= 0; --i)
     {
       alpha[i] = rhoList[i] * sList[i].dot(dir);
       dir -= alpha[i] * yList[i];
+      if (precondition)
+      {
+        hq -= alpha[i] * hyList[i];
+      }
     }
-    if (!sList.empty())
+    if (precondition)
+    {
+      dir = scale * hq;
+    }
+    else if (!sList.empty())
     {
       dir *= sList.back().dot(yList.back()) / yList.back().squaredNorm();
     }
@@ -466,8 +504,10 @@ int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int
       // Not a descent direction (bad curvature pairs): restart with steepest descent.
       sList.clear();
       yList.clear();
+      hyList.clear();
       rhoList.clear();
-      dir = -g * (1e-2 / std::max(gNorm, 1e-30));
+      dir = precondition ? VecX(-0.5 * hg) : VecX(-g * (1e-2 / std::max(gNorm, 1e-30)));
+      scale = 0.5;
       slope = g.dot(dir);
     }
     double step = 1.0;
@@ -488,11 +528,26 @@ int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int
     {
       break;
     }
+    if (precondition)
+    {
+      hgNew = gNew;
+      precondition(hgNew);
+    }
     VecX s = xNew - x;
     VecX y = gNew - g;
     const double sy = s.dot(y);
     if (sy > 1e-16 * y.squaredNorm() && sy > 0.0)
     {
+      if (precondition)
+      {
+        VecX hy = hgNew - hg;
+        const double yhy = y.dot(hy);
+        if (yhy > 0.0)
+        {
+          scale = sy / yhy;
+        }
+        hyList.push_back(std::move(hy));
+      }
       sList.push_back(std::move(s));
       yList.push_back(std::move(y));
       rhoList.push_back(1.0 / sy);
@@ -501,10 +556,15 @@ int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int
         sList.pop_front();
         yList.pop_front();
         rhoList.pop_front();
+        if (precondition)
+        {
+          hyList.pop_front();
+        }
       }
     }
     x.swap(xNew);
     g.swap(gNew);
+    hg.swap(hgNew);
     e = eNew;
     history.push_back(e);
     if (history.size() > 10)
@@ -1206,6 +1266,7 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     problem.pinned[d] = problem.index[0][d];
     offset += count;
   }
+  problem.IndexTets();
   const int nx = problem.offset[2] + problem.count[2];
   std::vector<char> planeVariable(nx, 0);
   for (int v = 0; v < nsv; ++v)
@@ -1603,12 +1664,46 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     // stays ~eps/2 while tr(J^T J) -> 0), so eps is capped well below the reference det of 1.
     const double maxEps = 0.1;
     std::vector<VecX> scratch;
+    // The global refinement's L-BFGS starts from the inverse of ARAP's Laplacian (plus the
+    // straightening penalties): the energy's Hessian near a rotation is about twice it, so the
+    // steps follow the mesh's stiffness instead of the raw gradient. Axes solved by conjugate
+    // gradients use the Laplacian's diagonal instead of a solve.
+    std::array<VecX, 3> axisDiagonal;
+    for (int d = 0; d < 3; ++d)
+    {
+      axisDiagonal[d] = solvers[d].direct ? VecX() : VecX(solvers[d].matrix.diagonal());
+    }
+    const std::function<void(VecX&)> laplacianInverse = [&](VecX& q) {
+      ParallelFor(3, std::min(3, problem.threads), [&](int begin, int end, int) {
+        for (int d = begin; d < end; ++d)
+        {
+          VecX b(problem.count[d] - 1);
+          for (int i = 0; i < problem.count[d]; ++i)
+          {
+            const int r = reduced(d, problem.offset[d] + i);
+            if (r >= 0)
+            {
+              b[r] = q[problem.offset[d] + i];
+            }
+          }
+          const VecX z = solvers[d].direct ? VecX(solvers[d].ldlt.solve(b)) : VecX(b.cwiseQuotient(axisDiagonal[d]));
+          for (int i = 0; i < problem.count[d]; ++i)
+          {
+            const int xi = problem.offset[d] + i;
+            const int r = reduced(d, xi);
+            q[xi] = r >= 0 ? z[r] : 0.0;
+          }
+        }
+      }, 1);
+    };
     auto refine = [&](const Problem& active, int maxOuter, double progressBegin, double progressEnd) {
     double eps = std::min(maxEps, std::sqrt(1e-10 + 0.04 * std::pow(std::min(minDet, 0.0), 2)));
     for (int outer = 0; outer < maxOuter && !aborted; ++outer)
     {
       const double before = active.Energy(x, eps, theta, nullptr, scratch);
-      result.lbfgsIterations += MinimizeLbfgs(active, x, eps, theta, this->maxLbfgsIterations, eps > 1e-10, [&]() { return !aborted; });
+      const bool global = &active == &problem;
+      result.lbfgsIterations += MinimizeLbfgs(active, x, eps, theta, this->maxLbfgsIterations, eps > 1e-10,
+        [&]() { return !aborted; }, global && this->preconditionedRefinement ? laplacianInverse : std::function<void(VecX&)>());
       const double after = active.Energy(x, eps, theta, nullptr, scratch);
       minDet = active.MinDeterminant(x, &inverted);
       ++result.untangleIterations;

@@ -528,3 +528,38 @@ TEST(PolycubeDeformation, RandomUnionsStronglyDisplaced)
   }
   EXPECT_EQ(mapped, 5);
 }
+
+// The Laplacian-preconditioned L-BFGS of the refinement must untangle what ARAP leaves inverted
+// as the plain one does, in far fewer iterations (the point of preconditioning), on shapes where
+// the refinement has work to do.
+TEST(PolycubeDeformation, PreconditionedRefinementNeedsFewerIterations)
+{
+  int compared = 0;
+  int plainIterations = 0, preconditionedIterations = 0;
+  for (const double amplitude : { 1.0, 1.3, 1.6 })
+  {
+    LabeledSurface shape = testshapes::VoxelSurface(testshapes::LVoxels(), 6);
+    testshapes::Displace(shape.mesh, amplitude);
+    const TetMesh tets = Tetrahedralize(shape.mesh);
+    PolycubeDeformation plain, preconditioned;
+    plain.SetPreconditionedRefinement(false);
+    EXPECT_TRUE(preconditioned.GetPreconditionedRefinement());
+    PolycubeMapResult a, b;
+    SCOPED_TRACE("amplitude " + std::to_string(amplitude));
+    ASSERT_TRUE(plain.Map(shape.mesh, shape.labels, tets, a)) << a.message;
+    ASSERT_TRUE(preconditioned.Map(shape.mesh, shape.labels, tets, b)) << b.message;
+    EXPECT_EQ(b.invertedTets, 0);
+    EXPECT_EQ(b.flippedBoundaryTriangles, 0);
+    EXPECT_LT(b.planarityError, 1e-9);
+    std::cout << "  amplitude " << amplitude << ": L-BFGS iterations plain " << a.lbfgsIterations << ", preconditioned "
+              << b.lbfgsIterations << "; min det " << a.minDeterminant << " / " << b.minDeterminant << std::endl;
+    if (a.lbfgsIterations >= 20)
+    {
+      plainIterations += a.lbfgsIterations;
+      preconditionedIterations += b.lbfgsIterations;
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 2);
+  EXPECT_LT(2 * preconditionedIterations, plainIterations);
+}
