@@ -63,6 +63,44 @@ void ParallelFor(int n, int threads, Work&& work, int minimumSize = 2000)
   }
 }
 
+// The rotation closest to J in the Frobenius norm. For det J > 0 it is the orthogonal polar
+// factor, found by Higham's scaled Newton iteration X <- (zeta X + X^-T / zeta) / 2 (5-6
+// iterations of a cofactor matrix each, half the time of a 3x3 JacobiSVD); otherwise, or if the
+// iteration has not converged, U V^T from the SVD with the sign of U's last column fixed.
+Mat3 ClosestRotation(const Mat3& J)
+{
+  Mat3 X = J;
+  for (int iteration = 0; iteration < 20; ++iteration)
+  {
+    Mat3 C; // cofactors: X^-T = C / det X
+    C.row(0) = X.row(1).cross(X.row(2));
+    C.row(1) = X.row(2).cross(X.row(0));
+    C.row(2) = X.row(0).cross(X.row(1));
+    const double det = X.row(0).dot(C.row(0));
+    if (!(det > 0.0))
+    {
+      break;
+    }
+    const Mat3 inverseTranspose = C / det;
+    const double zeta = std::sqrt(std::sqrt(inverseTranspose.squaredNorm() / X.squaredNorm()));
+    const Mat3 next = 0.5 * (zeta * X + inverseTranspose / zeta);
+    const double change = (next - X).squaredNorm();
+    X = next;
+    if (change < 1e-26)
+    {
+      return X;
+    }
+  }
+  Eigen::JacobiSVD<Mat3> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Mat3 U = svd.matrixU();
+  const Mat3 V = svd.matrixV();
+  if ((U * V.transpose()).determinant() < 0.0)
+  {
+    U.col(2) *= -1.0;
+  }
+  return U * V.transpose();
+}
+
 double Chi(double d, double eps) { return 0.5 * (d + std::sqrt(eps * eps + d * d)); }
 double ChiDerivative(double d, double eps) { return 0.5 * (1.0 + d / std::sqrt(eps * eps + d * d)); }
 
@@ -1535,14 +1573,7 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       for (int t = begin; t < end; ++t)
       {
         const Mat3 J = problem.Jacobian(x, t);
-        Eigen::JacobiSVD<Mat3> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-        Mat3 U = svd.matrixU();
-        const Mat3 V = svd.matrixV();
-        if ((U * V.transpose()).determinant() < 0.0)
-        {
-          U.col(2) *= -1.0;
-        }
-        rotations[t] = U * V.transpose();
+        rotations[t] = ClosestRotation(J);
         partial[thread] += problem.weights[t] * (J - rotations[t]).squaredNorm();
       }
     });
