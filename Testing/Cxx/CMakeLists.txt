@@ -87,13 +87,12 @@ if(SYSTEM_PYTHON3)
     "import json,sys; r=json.load(open(sys.argv[1])); assert r['ok'] and r['hexes']['count'] > 0, r"
     "${out}/run_fandisk/fandisk_report.json")
   set_tests_properties(CLI.RunReportIsJson PROPERTIES LABELS cli FIXTURES_REQUIRED fandisk_run)
-  # Issue 6's targets with every default (3000 target hexes): no inverted hex, mean scaled
-  # Jacobian >= 0.85, Hausdorff distance < 1 % of the diagonal. spot misses the last one (1.03 %,
-  # its horns: Documentation/results.md), so its test checks the other two.
-  set(check_quality "import json,sys; h=json.load(open(sys.argv[1]))['hexes']; print(h); assert h['inverted'] == 0 and h['min_scaled_jacobian'] > 0 and h['mean_scaled_jacobian'] >= 0.85, h")
-  set(check_targets "${check_quality}; assert h['relative_hausdorff'] < 0.01, h")
-  add_test(NAME CLI.HexQualitySpot COMMAND ${SYSTEM_PYTHON3} -c "${check_quality}" "${out}/run_spot/spot_report.json")
-  set_tests_properties(CLI.HexQualitySpot PROPERTIES LABELS cli FIXTURES_REQUIRED spot_run)
+  # Issue 6's targets with every default (3000 target hexes, seed 1): no inverted hex, mean
+  # scaled Jacobian >= 0.85, Hausdorff distance < 1 % of the diagonal, on all four models (other
+  # seeds miss some: the seed study in Documentation/results.md).
+  set(check_targets "import json,sys; h=json.load(open(sys.argv[1]))['hexes']; print(h); assert h['inverted'] == 0 and h['min_scaled_jacobian'] > 0 and h['mean_scaled_jacobian'] >= 0.85 and h['relative_hausdorff'] < 0.01, h")
+  add_test(NAME CLI.HexTargetsSpot COMMAND ${SYSTEM_PYTHON3} -c "${check_targets}" "${out}/run_spot/spot_report.json")
+  set_tests_properties(CLI.HexTargetsSpot PROPERTIES LABELS cli FIXTURES_REQUIRED spot_run)
   foreach(model fandisk mambo_B0 rocker-arm)
     add_test(NAME CLI.RunDefault_${model} COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/${model}.obj" -o "${out}/default_${model}")
     set_tests_properties(CLI.RunDefault_${model} PROPERTIES LABELS cli TIMEOUT 600 FIXTURES_SETUP default_${model})
