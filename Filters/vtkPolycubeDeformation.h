@@ -100,7 +100,7 @@ public:
 
   ///@{
   /// Start the refinement's quasi-Newton steps from the inverse of the mesh Laplacian instead of
-  /// the identity: fewer iterations to a better-converged map (rocker-arm 302 instead of 1,005).
+  /// the identity: fewer iterations to a better-converged map (rocker-arm about 300 instead of 1,005).
   /// Default on.
   vtkSetMacro(PreconditionedRefinement, bool);
   vtkGetMacro(PreconditionedRefinement, bool);

@@ -143,7 +143,7 @@ public:
   double GetBoundaryWeight() const { return this->boundaryWeight; }
 
   /// Start the global refinement's L-BFGS from the inverse of ARAP's Laplacian instead of a
-  /// multiple of the identity (default on). rocker-arm: 302 instead of 1,005 iterations to a
+  /// multiple of the identity (default on). rocker-arm: about 300 instead of 1,005 iterations to a
   /// lower energy, its refinement 4.7 s instead of 6.4 s; spot 98 instead of 1,370.
   void SetPreconditionedRefinement(bool on) { this->preconditionedRefinement = on; }
   bool GetPreconditionedRefinement() const { return this->preconditionedRefinement; }
