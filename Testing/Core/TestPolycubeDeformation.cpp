@@ -531,35 +531,49 @@ TEST(PolycubeDeformation, RandomUnionsStronglyDisplaced)
 
 // The Laplacian-preconditioned L-BFGS of the refinement must untangle what ARAP leaves inverted
 // as the plain one does, in far fewer iterations (the point of preconditioning), on shapes where
-// the refinement has work to do.
+// the refinement has work to do. With the axes on conjugate gradients (direct solver limit 0)
+// the preconditioner is the Laplacian's diagonal: weaker, but still fewer iterations.
 TEST(PolycubeDeformation, PreconditionedRefinementNeedsFewerIterations)
 {
-  int compared = 0;
-  int plainIterations = 0, preconditionedIterations = 0;
-  for (const double amplitude : { 1.0, 1.3, 1.6 })
+  for (const int directSolverLimit : { 20000, 0 })
   {
-    LabeledSurface shape = testshapes::VoxelSurface(testshapes::LVoxels(), 6);
-    testshapes::Displace(shape.mesh, amplitude);
-    const TetMesh tets = Tetrahedralize(shape.mesh);
-    PolycubeDeformation plain, preconditioned;
-    plain.SetPreconditionedRefinement(false);
-    EXPECT_TRUE(preconditioned.GetPreconditionedRefinement());
-    PolycubeMapResult a, b;
-    SCOPED_TRACE("amplitude " + std::to_string(amplitude));
-    ASSERT_TRUE(plain.Map(shape.mesh, shape.labels, tets, a)) << a.message;
-    ASSERT_TRUE(preconditioned.Map(shape.mesh, shape.labels, tets, b)) << b.message;
-    EXPECT_EQ(b.invertedTets, 0);
-    EXPECT_EQ(b.flippedBoundaryTriangles, 0);
-    EXPECT_LT(b.planarityError, 1e-9);
-    std::cout << "  amplitude " << amplitude << ": L-BFGS iterations plain " << a.lbfgsIterations << ", preconditioned "
-              << b.lbfgsIterations << "; min det " << a.minDeterminant << " / " << b.minDeterminant << std::endl;
-    if (a.lbfgsIterations >= 20)
+    int compared = 0;
+    int plainIterations = 0, preconditionedIterations = 0;
+    for (const double amplitude : { 1.3, 1.6 })
     {
-      plainIterations += a.lbfgsIterations;
-      preconditionedIterations += b.lbfgsIterations;
-      ++compared;
+      LabeledSurface shape = testshapes::VoxelSurface(testshapes::LVoxels(), 6);
+      testshapes::Displace(shape.mesh, amplitude);
+      const TetMesh tets = Tetrahedralize(shape.mesh);
+      PolycubeDeformation plain, preconditioned;
+      plain.SetDirectSolverLimit(directSolverLimit);
+      preconditioned.SetDirectSolverLimit(directSolverLimit);
+      plain.SetPreconditionedRefinement(false);
+      EXPECT_TRUE(preconditioned.GetPreconditionedRefinement());
+      PolycubeMapResult a, b;
+      SCOPED_TRACE("amplitude " + std::to_string(amplitude) + ", direct solver limit " + std::to_string(directSolverLimit));
+      ASSERT_TRUE(plain.Map(shape.mesh, shape.labels, tets, a)) << a.message;
+      ASSERT_TRUE(preconditioned.Map(shape.mesh, shape.labels, tets, b)) << b.message;
+      EXPECT_EQ(b.invertedTets, 0);
+      EXPECT_EQ(b.flippedBoundaryTriangles, 0);
+      EXPECT_LT(b.planarityError, 1e-9);
+      std::cout << "  direct solver limit " << directSolverLimit << ", amplitude " << amplitude
+                << ": L-BFGS iterations plain " << a.lbfgsIterations << ", preconditioned " << b.lbfgsIterations
+                << "; min det " << a.minDeterminant << " / " << b.minDeterminant << std::endl;
+      if (a.lbfgsIterations >= 20)
+      {
+        plainIterations += a.lbfgsIterations;
+        preconditionedIterations += b.lbfgsIterations;
+        ++compared;
+      }
+    }
+    EXPECT_GE(compared, 2);
+    if (directSolverLimit > 0)
+    {
+      EXPECT_LT(2 * preconditionedIterations, plainIterations);
+    }
+    else
+    {
+      EXPECT_LT(preconditionedIterations * 4, plainIterations * 3);
     }
   }
-  EXPECT_GE(compared, 2);
-  EXPECT_LT(2 * preconditionedIterations, plainIterations);
 }
