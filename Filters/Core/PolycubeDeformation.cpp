@@ -493,7 +493,7 @@ int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int
     precondition(hg);
   }
   double scale = 0.5; // H0's scale: s.y / y.H0 y of the newest pair; 0.5 before any (Hessian ~ 2 L)
-  VecX xNew, gNew, hgNew, dir;
+  VecX xNew, gNew, hgNew, dir, hq;
   int iteration = 0;
   for (; iteration < maxIterations; ++iteration)
   {
@@ -508,7 +508,10 @@ int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int
     }
     // Two-loop recursion.
     dir = -g;
-    VecX hq = precondition ? VecX(-hg) : VecX();
+    if (precondition)
+    {
+      hq = -hg;
+    }
     std::vector<double> alpha(sList.size());
     for (int i = static_cast<int>(sList.size()) - 1; i >= 0; --i)
     {
@@ -1421,6 +1424,22 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     const int pin = problem.pinned[d] - problem.offset[d];
     return local == pin ? -1 : (local > pin ? local - 1 : local);
   };
+  // Axis d's part of a vector over X in reduced indices (the pinned variable left out), and back
+  // (the pinned entry of `full` left as it is).
+  auto gatherAxis = [&](int d, const VecX& full) {
+    const int pin = problem.pinned[d] - problem.offset[d];
+    const int after = problem.count[d] - 1 - pin;
+    VecX part(problem.count[d] - 1);
+    part.head(pin) = full.segment(problem.offset[d], pin);
+    part.tail(after) = full.segment(problem.pinned[d] + 1, after);
+    return part;
+  };
+  auto scatterAxis = [&](int d, const VecX& part, VecX& full) {
+    const int pin = problem.pinned[d] - problem.offset[d];
+    const int after = problem.count[d] - 1 - pin;
+    full.segment(problem.offset[d], pin) = part.head(pin);
+    full.segment(problem.pinned[d] + 1, after) = part.tail(after);
+  };
   // Polycube edges that ARAP leaves non-monotone along their axis (a chart boundary that turns
   // back, e.g. a hairpin beside a corner) fold the charts next to them, and the refinement
   // rarely unfolds that. Such an edge is straightened: a penalty ties each of its vertices to its
@@ -1588,7 +1607,6 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       for (int d = begin; d < end; ++d)
       {
         VecX rhs = -x[problem.pinned[d]] * pinnedColumn[d];
-        VecX guess(rhs.size());
         for (int t = 0; t < problem.numberOfTets; ++t)
         {
           const Eigen::Matrix<double, 1, 4> row = problem.weights[t] * rotations[t].row(d) * problem.gradients[t];
@@ -1602,24 +1620,8 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
             }
           }
         }
-        for (int i = 0; i < problem.count[d]; ++i)
-        {
-          const int r = reduced(d, problem.offset[d] + i);
-          if (r >= 0)
-          {
-            guess[r] = x[problem.offset[d] + i];
-          }
-        }
-        const VecX solution = solvers[d].direct ? VecX(solvers[d].ldlt.solve(rhs)) : VecX(solvers[d].cg.solveWithGuess(rhs, guess));
-        for (int i = 0; i < problem.count[d]; ++i)
-        {
-          const int xi = problem.offset[d] + i;
-          const int r = reduced(d, xi);
-          if (r >= 0)
-          {
-            x[xi] = solution[r];
-          }
-        }
+        const VecX solution = solvers[d].direct ? VecX(solvers[d].ldlt.solve(rhs)) : VecX(solvers[d].cg.solveWithGuess(rhs, gatherAxis(d, x)));
+        scatterAxis(d, solution, x);
       }
     }, 1);
     ++result.arapIterations;
@@ -1708,33 +1710,21 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       ParallelFor(3, std::min(3, problem.threads), [&](int begin, int end, int) {
         for (int d = begin; d < end; ++d)
         {
-          VecX b(problem.count[d] - 1);
-          for (int i = 0; i < problem.count[d]; ++i)
-          {
-            const int r = reduced(d, problem.offset[d] + i);
-            if (r >= 0)
-            {
-              b[r] = q[problem.offset[d] + i];
-            }
-          }
-          const VecX z = solvers[d].direct ? VecX(solvers[d].ldlt.solve(b)) : VecX(b.cwiseQuotient(axisDiagonal[d]));
-          for (int i = 0; i < problem.count[d]; ++i)
-          {
-            const int xi = problem.offset[d] + i;
-            const int r = reduced(d, xi);
-            q[xi] = r >= 0 ? z[r] : 0.0;
-          }
+          const VecX b = gatherAxis(d, q);
+          scatterAxis(d, solvers[d].direct ? VecX(solvers[d].ldlt.solve(b)) : VecX(b.cwiseQuotient(axisDiagonal[d])), q);
+          q[problem.pinned[d]] = 0.0;
         }
       }, 1);
     };
-    auto refine = [&](const Problem& active, int maxOuter, double progressBegin, double progressEnd) {
+    const std::function<void(VecX&)> noPreconditioner;
+    auto refine = [&](const Problem& active, const std::function<void(VecX&)>& precondition, int maxOuter,
+                    double progressBegin, double progressEnd) {
     double eps = std::min(maxEps, std::sqrt(1e-10 + 0.04 * std::pow(std::min(minDet, 0.0), 2)));
     for (int outer = 0; outer < maxOuter && !aborted; ++outer)
     {
       const double before = active.Energy(x, eps, theta, nullptr, scratch);
-      const bool global = &active == &problem;
       result.lbfgsIterations += MinimizeLbfgs(active, x, eps, theta, this->maxLbfgsIterations, eps > 1e-10,
-        [&]() { return !aborted; }, global && this->preconditionedRefinement ? laplacianInverse : std::function<void(VecX&)>());
+        [&]() { return !aborted; }, precondition);
       const double after = active.Energy(x, eps, theta, nullptr, scratch);
       minDet = active.MinDeterminant(x, &inverted);
       ++result.untangleIterations;
@@ -1756,13 +1746,14 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
     const Problem local = LocalProblem(problem, x, planeVariable, this->minDeterminantTarget, 3);
     if (local.numberOfTets > 0 && local.numberOfTets * 4 < problem.numberOfTets)
     {
-      refine(local, std::min(10, this->maxUntangleIterations), 0.3, 0.5);
+      refine(local, noPreconditioner, std::min(10, this->maxUntangleIterations), 0.3, 0.5);
       minDet = problem.MinDeterminant(x, &inverted);
       result.localRefinementTets = local.numberOfTets;
     }
     if (!aborted && (inverted > 0 || minDet < this->minDeterminantTarget))
     {
-      refine(problem, this->maxUntangleIterations, 0.5, 1.0);
+      // (The local problem's frozen variables have no matching factorisation: plain start there.)
+      refine(problem, this->preconditionedRefinement ? laplacianInverse : noPreconditioner, this->maxUntangleIterations, 0.5, 1.0);
     }
   }
   result.untangleSeconds = now() - result.setupSeconds - result.arapSeconds;
