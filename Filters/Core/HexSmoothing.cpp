@@ -302,28 +302,83 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       if (!((u == 0 || u == 3) && (w == 0 || w == 3))) facePoints.emplace_back(u / 3.0, w / 3.0);
   for (const auto& middle : { std::pair<double, double>{ 0.5, 0.5 }, { 0.5, 0.0 }, { 1.0, 0.5 }, { 0.5, 1.0 }, { 0.0, 0.5 } })
     facePoints.push_back(middle);
+  // Most deviation queries re-measure points that barely moved, so each quad keeps, per point,
+  // the triangle that was closest at its last query: the distance to that triangle bounds the
+  // point's distance from above, and a point whose bound cannot change the result needs no
+  // query. A quad whose corners have not moved since its last full measurement reuses it.
+  const int pointsPerQuad = static_cast<int>(facePoints.size());
+  std::vector<int> pointHint(quads.size() * pointsPerQuad, -1);
+  struct MeasuredPatch
+  {
+    std::array<Eigen::Vector3d, 4> corners;
+    double worst = -1.0; // < 0: none
+    Eigen::Vector3d from, to;
+  };
+  std::vector<MeasuredPatch> measured(quads.size());
   // Deviation of quad i; `from`/`to` receive the worst pair (hex point, surface point). Stops
   // as soon as it exceeds `limit` (the value returned is then a lower bound above the limit).
+  // `decisionOnly`: the caller only asks whether the deviation exceeds `limit`, so a value at
+  // most `limit` may be returned lower than the deviation.
   auto quadDeviation = [&](int i, Eigen::Vector3d* from = nullptr, Eigen::Vector3d* to = nullptr,
-                         double limit = std::numeric_limits<double>::infinity()) {
+                         double limit = std::numeric_limits<double>::infinity(), bool decisionOnly = false) {
     const Quad& q = quads[i];
     const Eigen::Vector3d& a = mesh.points[q[0]];
     const Eigen::Vector3d& b = mesh.points[q[1]];
     const Eigen::Vector3d& c = mesh.points[q[2]];
     const Eigen::Vector3d& d = mesh.points[q[3]];
     double worst = 0.0;
-    Eigen::Vector3d closest;
-    int triangle = 0;
-    for (const auto& [s, t] : facePoints)
+    MeasuredPatch& patch = measured[i];
+    if (patch.worst >= 0.0 && patch.corners[0] == a && patch.corners[1] == b && patch.corners[2] == c &&
+      patch.corners[3] == d)
     {
-      const Eigen::Vector3d p = BilinearPoint(a, b, c, d, s, t);
-      const double distance = std::sqrt(all.Closest(p, closest, triangle));
-      if (distance > worst)
+      worst = patch.worst;
+      if (worst > 0.0)
       {
-        worst = distance;
-        if (from) *from = p;
-        if (to) *to = closest;
-        if (worst > limit) return worst;
+        if (from) *from = patch.from;
+        if (to) *to = patch.to;
+      }
+      if (worst > limit) return worst;
+    }
+    else
+    {
+      int* hints = &pointHint[static_cast<size_t>(i) * pointsPerQuad];
+      const double skipBelow = decisionOnly ? limit : 0.0;
+      Eigen::Vector3d closest, worstFrom = a, worstTo = a;
+      for (int k = 0; k < pointsPerQuad; ++k)
+      {
+        const Eigen::Vector3d p = BilinearPoint(a, b, c, d, facePoints[k].first, facePoints[k].second);
+        if (hints[k] >= 0)
+        {
+          // The tree's minimum is at most this (the same computation on one of its triangles).
+          const auto& t = all.Corners(hints[k]);
+          const double bound = std::sqrt((TriangleClosestPoint::ClosestOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm());
+          if (bound <= worst || bound <= skipBelow) continue;
+        }
+        const double distance = std::sqrt(all.Closest(p, closest, hints[k]));
+        if (distance > worst)
+        {
+          worst = distance;
+          worstFrom = p;
+          worstTo = closest;
+          if (worst > limit)
+          {
+            if (from) *from = p;
+            if (to) *to = closest;
+            return worst;
+          }
+        }
+      }
+      if (!decisionOnly)
+      {
+        patch.corners = { a, b, c, d };
+        patch.worst = worst;
+        patch.from = worstFrom;
+        patch.to = worstTo;
+      }
+      if (worst > 0.0)
+      {
+        if (from) *from = worstFrom;
+        if (to) *to = worstTo;
       }
     }
     const Eigen::Vector3d centre = 0.25 * (a + b + c + d);
@@ -356,7 +411,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   // Whether no quad around boundary vertex v deviates more than `allowed` (stops at the first).
   auto deviationWithin = [&](int v, double allowed) {
     for (int k = quadOffsets[v]; k < quadOffsets[v + 1]; ++k)
-      if (quadDeviation(vertexQuads[k], nullptr, nullptr, allowed) > allowed) return false;
+      if (quadDeviation(vertexQuads[k], nullptr, nullptr, allowed, true) > allowed) return false;
     return true;
   };
   const bool guard = this->fittingTolerance > 0.0 && this->smoothBoundary;
