@@ -270,17 +270,28 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   }
   // Samples farther than a quarter of the tolerance from the boundary, per closest quad (CSR).
   std::vector<int> farOffsets(quads.size() + 1, 0), farSamples;
+  // Each sample's closest fan triangle at the last assignment (fan k of quad i is 4 i + k in
+  // every rebuild): when the distance to it is already within the quarter tolerance, the sample
+  // is not far and needs no query.
+  std::vector<int> sampleHint(samples.size(), -1);
   auto assignSamples = [&]() {
     // The quads as HexSurfaceDistance measures them.
     TriangleClosestPoint boundary;
     BuildQuadFans(mesh.points, quads, boundary);
     std::vector<int> owner(samples.size(), -1);
     std::fill(farOffsets.begin(), farOffsets.end(), 0);
+    const double near = 0.0625 * tolerance * tolerance;
     Eigen::Vector3d closest;
-    int triangle = 0;
     for (size_t s = 0; s < samples.size(); ++s)
     {
-      if (boundary.Closest(samples[s], closest, triangle) > 0.0625 * tolerance * tolerance)
+      int& triangle = sampleHint[s];
+      if (triangle >= 0)
+      {
+        const auto& t = boundary.Corners(triangle);
+        if ((TriangleClosestPoint::ClosestOnTriangle(samples[s], t[0], t[1], t[2]) - samples[s]).squaredNorm() <= near)
+          continue;
+      }
+      if (boundary.Closest(samples[s], closest, triangle) > near)
       {
         owner[s] = triangle / 4;
         ++farOffsets[owner[s] + 1];
