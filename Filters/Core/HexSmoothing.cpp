@@ -3,6 +3,7 @@
 #include "HexQuality.h"
 #include "HexSurfaceDistance.h"
 #include "Labels.h"
+#include "MovingVertexQuality.h"
 #include "TriangleClosestPoint.h"
 
 #include <Eigen/Geometry>
@@ -234,6 +235,25 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       mean += h;
     }
     mean /= std::max(1, incidentOffsets[v + 1] - incidentOffsets[v]);
+    return q;
+  };
+  // The same for trial positions of one vertex (the others fixed): prepareTrials(v), then
+  // trialQuality(p, mean) is incidentQuality(v, mean) with v at p, bit for bit, for about half
+  // the cost.
+  MovingVertexQuality trials;
+  auto prepareTrials = [&](int v) {
+    trials.Prepare(mesh, v, incident.data() + incidentOffsets[v], incidentOffsets[v + 1] - incidentOffsets[v]);
+  };
+  auto trialQuality = [&](const Eigen::Vector3d& p, double& mean) {
+    double q = 1e300;
+    mean = 0.0;
+    for (int i = 0; i < trials.NumberOfHexes(); ++i)
+    {
+      const double h = trials.Evaluate(i, p);
+      q = std::min(q, h == 0.0 ? -2.0 : h);
+      mean += h;
+    }
+    mean /= std::max(1, trials.NumberOfHexes());
     return q;
   };
 
@@ -617,6 +637,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
         const double oldMeanDeviation = deviationSum / std::max(1, quadOffsets[v + 1] - quadOffsets[v]);
         double unused = 0.0;
         const double incidentMinimum = incidentQuality(v, unused);
+        prepareTrials(v);
         const double floor = final ? incidentMinimum : std::min(incidentMinimum, this->fittingQualityFloor);
         double bestScore = oldDeviation + 0.25 * oldMeanDeviation;
         Eigen::Vector3d best = old;
@@ -631,7 +652,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
             mesh.points[v] = project(v, p);
           }
           double mean = 0.0;
-          const double q = incidentQuality(v, mean);
+          const double q = trialQuality(mesh.points[v], mean);
           if (!(q > 0.0 && q >= floor)) return;
           // The move is kept if its quads' largest deviation stays <= oldDeviation and the score
           // (largest + a quarter of the mean) drops below `target`. Each quad's computation stops
@@ -729,6 +750,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       const Eigen::Vector3d old = mesh.points[v];
       double oldMean = 0.0;
       const double oldMin = incidentQuality(v, oldMean);
+      prepareTrials(v);
       // Repairing an inverted hex comes before fidelity.
       const bool boundary = guard && kind[v] != Interior;
       const bool guarded = boundary && oldMin > 0.0;
@@ -744,7 +766,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       auto tryPosition = [&](const Eigen::Vector3d& p) {
         mesh.points[v] = project(v, p);
         double mean = 0.0;
-        const double q = incidentQuality(v, mean);
+        const double q = trialQuality(mesh.points[v], mean);
         if (q >= oldMin && q + 0.2 * mean > bestScore + 1e-9 &&
           (!guarded || withinDeviation(v, old, oldDeviation, allowedDeviation)))
         {
@@ -785,7 +807,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
         {
           mesh.points[v] = candidates[c];
           double mean = 0.0;
-          const double q = incidentQuality(v, mean);
+          const double q = trialQuality(mesh.points[v], mean);
           ranked.push_back({ q + 0.2 * mean, static_cast<int>(c) });
         }
         const size_t keep = std::min<size_t>(ranked.size(), 4);

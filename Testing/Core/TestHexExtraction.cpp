@@ -10,6 +10,7 @@
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
 #include "Labels.h"
+#include "MovingVertexQuality.h"
 #include "PolycubeDeformation.h"
 #include "PolycubeQuantization.h"
 #include "Tetrahedralizer.h"
@@ -21,6 +22,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <random>
 #include <set>
 #include <thread>
 #include <vector>
@@ -179,6 +181,69 @@ TEST(HexQuality, UnitCubeNodeOrder)
   {
     EXPECT_LT((run.hexes.mesh.points[run.hexes.mesh.hexes[0][k]] - cube[k]).norm(), 1e-12) << k;
   }
+}
+
+// The smoothing's trial evaluation re-evaluates only what a moving vertex changes; its values
+// must be HexScaledJacobian's bit for bit (the smoothing's decisions compare them), for good,
+// inverted and collapsed hexes alike.
+TEST(HexQuality, MovingVertexMatchesTheFullEvaluation)
+{
+  // A jittered 3 x 3 x 3 vertex grid: 8 hexes, the centre vertex in all of them.
+  HexMesh mesh;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15), anywhere(-1.5, 1.5);
+  auto id = [](int i, int j, int k) { return i + 3 * j + 9 * k; };
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        mesh.points.push_back(Eigen::Vector3d(i + jitter(random), j + jitter(random), k + jitter(random)));
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i)
+        mesh.hexes.push_back({ id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
+          id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) });
+  // A collapsed edge away from the moving vertex in one hex (vertex 1 onto vertex 0).
+  HexMesh collapsedElsewhere = mesh;
+  collapsedElsewhere.points[1] = collapsedElsewhere.points[0];
+  int compared = 0, nonPositive = 0, zero = 0;
+  for (const HexMesh* base : { &mesh, &collapsedElsewhere })
+  {
+    for (int v = 0; v < base->NumberOfPoints(); ++v)
+    {
+      HexMesh trial = *base;
+      std::vector<int> around;
+      for (int h = 0; h < trial.NumberOfHexes(); ++h)
+        if (std::count(trial.hexes[h].begin(), trial.hexes[h].end(), v)) around.push_back(h);
+      MovingVertexQuality moving;
+      moving.Prepare(trial, v, around.data(), static_cast<int>(around.size()));
+      ASSERT_EQ(moving.NumberOfHexes(), static_cast<int>(around.size()));
+      std::vector<Eigen::Vector3d> positions = { base->points[v] };
+      for (int r = 0; r < 40; ++r)
+        positions.push_back(base->points[v] + Eigen::Vector3d(anywhere(random), anywhere(random), anywhere(random)));
+      // Onto a neighbour (a collapsed edge at the vertex), and a few ulps from it.
+      const int neighbour = v % 3 ? v - 1 : v + 1;
+      positions.push_back(base->points[neighbour]);
+      Eigen::Vector3d ulps = base->points[neighbour];
+      ulps.z() = std::nextafter(ulps.z(), 10.0);
+      positions.push_back(ulps);
+      for (const Eigen::Vector3d& p : positions)
+      {
+        trial.points[v] = p;
+        for (size_t i = 0; i < around.size(); ++i)
+        {
+          const double full = HexScaledJacobian(trial, around[i]);
+          EXPECT_EQ(moving.Evaluate(static_cast<int>(i), p), full) << "vertex " << v << " hex " << around[i];
+          ++compared;
+          nonPositive += full <= 0.0;
+          zero += full == 0.0;
+        }
+      }
+    }
+  }
+  // The cases the comparison must have covered.
+  EXPECT_GT(compared, 2000);
+  EXPECT_GT(nonPositive, 100);
+  EXPECT_GT(zero, 50);
 }
 
 // A twisted face is measured as the fan of four triangles around its centre: the distance does
