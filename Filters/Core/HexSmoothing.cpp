@@ -239,21 +239,33 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   };
   // The same for trial positions of one vertex (the others fixed): prepareTrials(v), then
   // trialQuality(p, mean) is incidentQuality(v, mean) with v at p, bit for bit, for about half
-  // the cost.
+  // the cost. Where the caller rejects the position anyway it stops early and returns -inf:
+  // at a hex below `below` (the minimum would be), or when the score minimum + 0.2 mean could
+  // not exceed `beat` even if the hexes left were perfect.
   MovingVertexQuality trials;
   auto prepareTrials = [&](int v) {
     trials.Prepare(mesh, v, incident.data() + incidentOffsets[v], incidentOffsets[v + 1] - incidentOffsets[v]);
   };
-  auto trialQuality = [&](const Eigen::Vector3d& p, double& mean) {
+  constexpr double noBound = -std::numeric_limits<double>::infinity();
+  auto trialQuality = [&](const Eigen::Vector3d& p, double& mean, double below = -std::numeric_limits<double>::infinity(),
+                        double beat = -std::numeric_limits<double>::infinity()) {
     double q = 1e300;
     mean = 0.0;
-    for (int i = 0; i < trials.NumberOfHexes(); ++i)
+    const int m = trials.NumberOfHexes();
+    for (int i = 0; i < m; ++i)
     {
       const double h = trials.Evaluate(i, p);
-      q = std::min(q, h == 0.0 ? -2.0 : h);
+      const double counted = h == 0.0 ? -2.0 : h;
+      // A scaled Jacobian is at most 1; the margins are far above the rounding of the sums.
+      if (counted < below || std::min(q, counted) + 0.2 * (mean + h + (m - 1 - i) * (1.0 + 1e-12)) / m + 1e-12 <= beat)
+      {
+        mean = 0.0;
+        return noBound;
+      }
+      q = std::min(q, counted);
       mean += h;
     }
-    mean /= std::max(1, trials.NumberOfHexes());
+    mean /= std::max(1, m);
     return q;
   };
 
@@ -652,7 +664,8 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
             mesh.points[v] = project(v, p);
           }
           double mean = 0.0;
-          const double q = trialQuality(mesh.points[v], mean);
+          // (q > 0 and q >= floor) is q >= max(floor, the smallest positive double).
+          const double q = trialQuality(mesh.points[v], mean, std::max(floor, std::numeric_limits<double>::denorm_min()));
           if (!(q > 0.0 && q >= floor)) return;
           // The move is kept if its quads' largest deviation stays <= oldDeviation and the score
           // (largest + a quarter of the mean) drops below `target`. Each quad's computation stops
@@ -766,7 +779,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       auto tryPosition = [&](const Eigen::Vector3d& p) {
         mesh.points[v] = project(v, p);
         double mean = 0.0;
-        const double q = trialQuality(mesh.points[v], mean);
+        const double q = trialQuality(mesh.points[v], mean, oldMin, bestScore + 1e-9);
         if (q >= oldMin && q + 0.2 * mean > bestScore + 1e-9 &&
           (!guarded || withinDeviation(v, old, oldDeviation, allowedDeviation)))
         {
