@@ -55,32 +55,38 @@ inline void ComputeEdge(const std::array<Eigen::Vector3d, 8>& corners, int k, Ed
   length[k] = edge[k].norm();
 }
 
-/// Corner c's scaled Jacobian into `value`; false when one of its edges is collapsed (Verdict's
-/// limit, squared length 1e-30, or relative to the corner's longest edge, since two vertices
-/// projected onto the same surface point can end a few ulps apart and give a meaningless
-/// direction).
-inline bool CornerValue(const EdgeVectors& edge, const EdgeLengths& length, int c, double& value)
+/// A corner's scaled Jacobian from its three edge vectors (to its HexCornerNeighbors, in order)
+/// and their lengths, into `value`; false when one of them is collapsed (Verdict's limit,
+/// squared length 1e-30, or relative to the corner's longest edge, since two vertices projected
+/// onto the same surface point can end a few ulps apart and give a meaningless direction).
+/// `sign`: the product of the three edges' orientation signs (EdgeTable).
+inline bool CornerValue(const Eigen::Vector3d& ea, const Eigen::Vector3d& eb, const Eigen::Vector3d& ee, double la,
+  double lb, double le, double sign, double& value)
 {
-  const int* e = edges.edge[c];
-  const double la = length[e[0]], lb = length[e[1]], le = length[e[2]];
   const double longest = std::max({ la, lb, le });
   if (!(std::min({ la, lb, le }) > std::max(1e-15, 1e-9 * longest)))
   {
     return false;
   }
-  const double* s = edges.sign[c];
-  const double triple = s[0] * s[1] * s[2] * edge[e[0]].dot(edge[e[1]].cross(edge[e[2]]));
-  value = triple / (la * lb * le);
+  value = sign * ea.dot(eb.cross(ee)) / (la * lb * le);
   return true;
 }
 
-/// The centre's value, from the principal axes (sums of the four parallel edges), as Verdict
-/// does; false when an axis has zero length.
-inline bool CentreValue(const std::array<Eigen::Vector3d, 8>& x, double& value)
+/// Corner c's value from the hex's 12 edges.
+inline bool CornerValue(const EdgeVectors& edge, const EdgeLengths& length, int c, double& value)
 {
-  const Eigen::Vector3d xi = (x[1] - x[0]) + (x[2] - x[3]) + (x[5] - x[4]) + (x[6] - x[7]);
-  const Eigen::Vector3d eta = (x[3] - x[0]) + (x[2] - x[1]) + (x[7] - x[4]) + (x[6] - x[5]);
-  const Eigen::Vector3d zeta = (x[4] - x[0]) + (x[5] - x[1]) + (x[6] - x[2]) + (x[7] - x[3]);
+  const int* e = edges.edge[c];
+  const double* s = edges.sign[c];
+  return CornerValue(edge[e[0]], edge[e[1]], edge[e[2]], length[e[0]], length[e[1]], length[e[2]], s[0] * s[1] * s[2], value);
+}
+
+/// The centre's value, from the principal axes (sums of the four parallel edges), as Verdict
+/// does; false when an axis has zero length. `x[k]` points to corner k.
+inline bool CentreValue(const Eigen::Vector3d* const x[8], double& value)
+{
+  const Eigen::Vector3d xi = (*x[1] - *x[0]) + (*x[2] - *x[3]) + (*x[5] - *x[4]) + (*x[6] - *x[7]);
+  const Eigen::Vector3d eta = (*x[3] - *x[0]) + (*x[2] - *x[1]) + (*x[7] - *x[4]) + (*x[6] - *x[5]);
+  const Eigen::Vector3d zeta = (*x[4] - *x[0]) + (*x[5] - *x[1]) + (*x[6] - *x[2]) + (*x[7] - *x[3]);
   const double lengths = xi.norm() * eta.norm() * zeta.norm();
   if (!(lengths > 0.0))
   {
@@ -88,6 +94,13 @@ inline bool CentreValue(const std::array<Eigen::Vector3d, 8>& x, double& value)
   }
   value = xi.dot(eta.cross(zeta)) / lengths;
   return true;
+}
+
+inline bool CentreValue(const std::array<Eigen::Vector3d, 8>& corners, double& value)
+{
+  const Eigen::Vector3d* x[8];
+  for (int k = 0; k < 8; ++k) x[k] = &corners[k];
+  return CentreValue(x, value);
 }
 
 } // namespace hexcorner

@@ -23,7 +23,9 @@ void MovingVertexQuality::Prepare(const HexMesh& mesh, int vertex, const int* he
     for (int k = 0; k < 12; ++k)
     {
       hexcorner::ComputeEdge(h.corners, k, h.edge, h.length);
+      h.movingSlot[k] = -1;
     }
+    for (int m = 0; m < 3; ++m) h.movingSlot[hexcorner::edges.edge[h.corner][m]] = static_cast<signed char>(m);
     // The corners that are neither the vertex nor one of its neighbours.
     const int* near = HexCornerNeighbors[h.corner];
     h.fixedWorst = 1.0;
@@ -47,30 +49,44 @@ double MovingVertexQuality::Evaluate(int i, const Eigen::Vector3d& position) con
   {
     return 0.0;
   }
-  std::array<Eigen::Vector3d, 8> corners = h.corners;
-  corners[h.corner] = position;
-  hexcorner::EdgeVectors edge = h.edge;
-  hexcorner::EdgeLengths length = h.length;
+  const int c = h.corner;
+  const int* own = hexcorner::edges.edge[c];
+  // The vertex's three edges, re-measured (the others are the prepared ones).
+  Eigen::Vector3d moved[3];
+  double movedLength[3];
   for (int m = 0; m < 3; ++m)
   {
-    hexcorner::ComputeEdge(corners, hexcorner::edges.edge[h.corner][m], edge, length);
+    const int a = HexMesh::EdgeCorners[own[m]][0], b = HexMesh::EdgeCorners[own[m]][1];
+    moved[m] = (b == c ? position : h.corners[b]) - (a == c ? position : h.corners[a]);
+    movedLength[m] = moved[m].norm();
   }
+  auto edge = [&](int k) -> const Eigen::Vector3d& { return h.movingSlot[k] < 0 ? h.edge[k] : moved[h.movingSlot[k]]; };
+  auto length = [&](int k) { return h.movingSlot[k] < 0 ? h.length[k] : movedLength[h.movingSlot[k]]; };
   // The same minimum as HexScaledJacobian's (a minimum does not depend on the order).
   double worst = h.fixedWorst, value = 0.0;
-  if (!hexcorner::CornerValue(edge, length, h.corner, value))
+  const double* ownSign = hexcorner::edges.sign[c];
+  if (!hexcorner::CornerValue(moved[0], moved[1], moved[2], movedLength[0], movedLength[1], movedLength[2],
+        ownSign[0] * ownSign[1] * ownSign[2], value))
   {
     return 0.0;
   }
   worst = std::min(worst, value);
   for (int m = 0; m < 3; ++m)
   {
-    if (!hexcorner::CornerValue(edge, length, HexCornerNeighbors[h.corner][m], value))
+    const int n = HexCornerNeighbors[c][m];
+    const int* e = hexcorner::edges.edge[n];
+    const double* s = hexcorner::edges.sign[n];
+    if (!hexcorner::CornerValue(edge(e[0]), edge(e[1]), edge(e[2]), length(e[0]), length(e[1]), length(e[2]),
+          s[0] * s[1] * s[2], value))
     {
       return 0.0;
     }
     worst = std::min(worst, value);
   }
-  if (!hexcorner::CentreValue(corners, value))
+  const Eigen::Vector3d* x[8];
+  for (int k = 0; k < 8; ++k) x[k] = &h.corners[k];
+  x[c] = &position;
+  if (!hexcorner::CentreValue(x, value))
   {
     return 0.0;
   }

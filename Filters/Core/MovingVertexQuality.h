@@ -36,6 +36,7 @@ private:
     std::array<Eigen::Vector3d, 8> corners;
     std::array<Eigen::Vector3d, 12> edge;
     std::array<double, 12> length;
+    std::array<signed char, 12> movingSlot; // which of the vertex's 3 edges edge k is, or -1
     int corner = 0;           // the vertex's corner in this hex
     double fixedWorst = 1.0;  // min(1, values of the 4 corners away from it)
     bool fixedCollapsed = false;
