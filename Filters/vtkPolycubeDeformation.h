@@ -117,7 +117,7 @@ public:
   ///@}
 
   ///@{
-  /// Worker threads. Default 2.
+  /// Worker threads (per-tet loops; with 2 or more, one per axis for the solves). Default 2.
   vtkSetClampMacro(NumberOfThreads, int, 1, 256);
   vtkGetMacro(NumberOfThreads, int);
   ///@}

@@ -70,7 +70,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="256"/>
-        <Documentation>Worker threads. Default 2.</Documentation>
+        <Documentation>Worker threads (per-tet loops; with 2 or more, one per axis for the solves). Default 2.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RequireValidLabeling" command="SetRequireValidLabeling" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

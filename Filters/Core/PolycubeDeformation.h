@@ -148,7 +148,8 @@ public:
   void SetPreconditionedRefinement(bool on) { this->preconditionedRefinement = on; }
   bool GetPreconditionedRefinement() const { return this->preconditionedRefinement; }
 
-  /// Worker threads for the per-tet loops (1 or more).
+  /// Worker threads for the per-tet loops (1 or more); with 2 or more, the three per-axis
+  /// factorisations and solves run on a thread each.
   void SetNumberOfThreads(int n) { this->numberOfThreads = n < 1 ? 1 : n; }
   int GetNumberOfThreads() const { return this->numberOfThreads; }
 
