@@ -19,6 +19,9 @@ namespace polycube
 
 namespace
 {
+// No early stop for a trial evaluation (HexSmoothing::Smooth's trialQuality).
+constexpr double noBound = -std::numeric_limits<double>::infinity();
+
 enum VertexKind : char
 {
   Interior = 0,
@@ -246,9 +249,7 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   auto prepareTrials = [&](int v) {
     trials.Prepare(mesh, v, incident.data() + incidentOffsets[v], incidentOffsets[v + 1] - incidentOffsets[v]);
   };
-  constexpr double noBound = -std::numeric_limits<double>::infinity();
-  auto trialQuality = [&](const Eigen::Vector3d& p, double& mean, double below = -std::numeric_limits<double>::infinity(),
-                        double beat = -std::numeric_limits<double>::infinity()) {
+  auto trialQuality = [&](const Eigen::Vector3d& p, double& mean, double below = noBound, double beat = noBound) {
     double q = 1e300;
     mean = 0.0;
     const int m = trials.NumberOfHexes();
@@ -648,8 +649,8 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
         if (oldDeviation <= tolerance) continue;
         const double oldMeanDeviation = deviationSum / std::max(1, quadOffsets[v + 1] - quadOffsets[v]);
         double unused = 0.0;
-        const double incidentMinimum = incidentQuality(v, unused);
         prepareTrials(v);
+        const double incidentMinimum = trialQuality(old, unused);
         const double floor = final ? incidentMinimum : std::min(incidentMinimum, this->fittingQualityFloor);
         double bestScore = oldDeviation + 0.25 * oldMeanDeviation;
         Eigen::Vector3d best = old;
@@ -762,8 +763,8 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
       const double edge = meanEdge(v);
       const Eigen::Vector3d old = mesh.points[v];
       double oldMean = 0.0;
-      const double oldMin = incidentQuality(v, oldMean);
       prepareTrials(v);
+      const double oldMin = trialQuality(old, oldMean);
       // Repairing an inverted hex comes before fidelity.
       const bool boundary = guard && kind[v] != Interior;
       const bool guarded = boundary && oldMin > 0.0;
