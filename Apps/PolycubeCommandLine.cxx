@@ -19,11 +19,13 @@
 #include <vtkPointData.h>
 #include <vtkDataSetWriter.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkXMLPolyDataReader.h>
-#include <vtkXMLPolyDataWriter.h>
-#include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkPolycubeXMLPolyDataReader.h>
+#include <vtkPolycubeXMLUnstructuredGridReader.h>
+#include <vtkUnstructuredGridReader.h>
+#include <vtkPolycubeXMLWriter.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
@@ -181,7 +183,7 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   }
   else if (ext == "vtp")
   {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    auto r = vtkSmartPointer<vtkPolycubeXMLPolyDataReader>::New();
     r->SetFileName(path.c_str());
     reader = r;
   }
@@ -223,27 +225,52 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   return surface;
 }
 
+vtkSmartPointer<vtkUnstructuredGrid> ReadVolume(const std::string& path)
+{
+  if (!std::ifstream(path).good())
+  {
+    std::cerr << "polycube: error: cannot open '" << path << "'\n";
+    return nullptr;
+  }
+  const std::string ext = Extension(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (ext == "vtu")
+  {
+    auto r = vtkSmartPointer<vtkPolycubeXMLUnstructuredGridReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == "vtk")
+  {
+    auto r = vtkSmartPointer<vtkUnstructuredGridReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+  {
+    std::cerr << "polycube: error: unknown volume format '." << ext << "' (use vtu or vtk, as written by 'polycube deform')\n";
+    return nullptr;
+  }
+  if (!RunFilter(reader))
+  {
+    std::cerr << "polycube: error: could not read '" << path << "'\n";
+    return nullptr;
+  }
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  if (auto* output = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0)))
+  {
+    grid->ShallowCopy(output);
+  }
+  return grid;
+}
+
 bool WriteData(vtkDataObject* data, const std::string& path)
 {
   const std::string ext = Extension(path);
   int ok = 0;
-  if (ext == "vtp")
+  if ((ext == "vtp" && vtkPolyData::SafeDownCast(data)) || (ext == "vtu" && vtkUnstructuredGrid::SafeDownCast(data)))
   {
-    vtkNew<vtkXMLPolyDataWriter> w;
-    w->SetInputData(data);
-    w->SetFileName(path.c_str());
-    w->SetDataModeToAppended();
-    w->SetCompressorTypeToZLib();
-    ok = w->Write();
-  }
-  else if (ext == "vtu")
-  {
-    vtkNew<vtkXMLUnstructuredGridWriter> w;
-    w->SetInputData(data);
-    w->SetFileName(path.c_str());
-    w->SetDataModeToAppended();
-    w->SetCompressorTypeToZLib();
-    ok = w->Write();
+    ok = vtkPolycubeXMLWriter::WriteData(data, path.c_str());
   }
   else if (ext == "vtk")
   {
@@ -287,8 +314,44 @@ bool WriteData(vtkDataObject* data, const std::string& path)
   return ok != 0;
 }
 
-bool RunFilter(vtkAlgorithm* algorithm, int port)
+namespace
 {
+// Prints "  <stage>: NN% (T s)" when the progress passes another tenth, at most every two
+// seconds, so that long stages show they are working and short ones stay quiet.
+struct ProgressPrinter
+{
+  std::string stage;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point lastPrint = start;
+  int lastTenth = 0;
+
+  static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ProgressPrinter*>(clientData);
+    const double progress = callData ? *static_cast<double*>(callData) : 0.0;
+    const int tenth = static_cast<int>(progress * 10.0 + 1e-9);
+    const auto now = std::chrono::steady_clock::now();
+    if (tenth <= self->lastTenth || tenth >= 10 || now - self->lastPrint < std::chrono::seconds(2))
+    {
+      return;
+    }
+    self->lastTenth = tenth;
+    self->lastPrint = now;
+    std::cout << "  " << self->stage << ": " << 10 * tenth << "% ("
+              << std::chrono::duration<double>(now - self->start).count() << " s)" << std::endl;
+  }
+};
+} // namespace
+
+bool RunFilter(vtkAlgorithm* algorithm, int port, const std::string& progressLabel)
+{
+  ProgressPrinter progress;
+  progress.stage = progressLabel;
+  vtkNew<vtkCallbackCommand> progressCallback;
+  progressCallback->SetCallback(&ProgressPrinter::Callback);
+  progressCallback->SetClientData(&progress);
+  const unsigned long progressTag =
+    progressLabel.empty() ? 0 : algorithm->AddObserver(vtkCommand::ProgressEvent, progressCallback);
   MessageCollector messages;
   vtkNew<vtkCallbackCommand> callback;
   callback->SetCallback(&MessageCollector::Callback);
@@ -306,6 +369,10 @@ bool RunFilter(vtkAlgorithm* algorithm, int port)
   algorithm->RemoveObserver(errorTag);
   algorithm->RemoveObserver(warningTag);
   algorithm->GetExecutive()->RemoveObserver(executiveTag);
+  if (progressTag)
+  {
+    algorithm->RemoveObserver(progressTag);
+  }
   if (messages.errors.empty() && !executiveMessages.errors.empty())
   {
     messages.errors = executiveMessages.errors;

@@ -11,6 +11,7 @@
 class vtkAlgorithm;
 class vtkDataObject;
 class vtkPolyData;
+class vtkUnstructuredGrid;
 
 namespace polycube_cli
 {
@@ -35,12 +36,17 @@ bool Parse(int argc, char** argv, int first, const std::vector<std::string>& val
 /// Reads OBJ, STL, PLY, VTP or legacy VTK by extension. Returns null after printing an error.
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path);
 
-/// Writes .vtp, .vtu, .vtk (legacy), .stl, .obj or .ply by extension. Returns false after
-/// printing an error.
+/// Reads a tetrahedral mesh from VTU or legacy VTK (both as written by `polycube deform`).
+/// Returns null after printing an error.
+vtkSmartPointer<vtkUnstructuredGrid> ReadVolume(const std::string& path);
+
+/// Writes .vtp, .vtu (vtkPolycubeXMLWriter: inline binary, zlib), .vtk (legacy), .stl, .obj or
+/// .ply by extension. Returns false after printing an error.
 bool WriteData(vtkDataObject* data, const std::string& path);
 
 /// Runs `algorithm`, capturing its VTK error and warning messages; errors are printed to stderr
-/// prefixed by "polycube: error: ". Returns false when the algorithm failed.
-bool RunFilter(vtkAlgorithm* algorithm, int port = 0);
+/// prefixed by "polycube: error: ". With a progress label, progress is printed to stdout (and
+/// flushed) as the algorithm reports it. Returns false when the algorithm failed.
+bool RunFilter(vtkAlgorithm* algorithm, int port = 0, const std::string& progressLabel = "");
 
 } // namespace polycube_cli

@@ -3,7 +3,7 @@
 //   polycube label INPUT -o OUTPUT.vtp [--method graphcut|closest] [--fidelity F] [--compactness C]
 //   polycube optimize LABELED -o OUT.vtp [--seed N] [--generations T] [--mode enhanced|traditional]
 //   polycube deform LABELED -o OUT.vtu [--edge-length-factor F] [--polycube SURFACE.vtp]
-//   polycube extract TETS.vtu -o HEX.vtu [--hexes N] [--scale S] [--padding auto|on|off] [--no-smoothing]
+//   polycube extract TETS.vtu|TETS.vtk -o HEX.vtu [--hexes N] [--scale S] [--padding auto|on|off] [--no-smoothing]
 //   polycube run INPUT -o OUTDIR [--remesh] [stage options]
 //   polycube validate LABELED.vtp [--json] [--general-valence] [--labels NAME]
 //   polycube remesh INPUT -o OUTPUT.vtp [--edge-length L] [--feature-angle DEG] [--iterations N]
@@ -25,7 +25,6 @@
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkXMLUnstructuredGridReader.h>
 #include <vtkDelimitedTextWriter.h>
 
 #include <cmath>
@@ -59,7 +58,7 @@ const char* Usage =
   "      --edge-length-factor F      interior tet size / mean surface edge (default 2.5)\n"
   "      --min-edge-fraction F       interior tet size at least F x bounding-box diagonal (default 0.02)\n"
   "      --polycube SURFACE.vtp      also write the polycube surface\n"
-  "  extract TETS.vtu -o HEX.vtu   hexahedral mesh from a polycube map (ScaledJacobian)\n"
+  "  extract TETS -o HEX.vtu       hexahedral mesh from a polycube map (ScaledJacobian); TETS: .vtu or .vtk\n"
   "      --hexes N                   approximate hex count (default 3000)\n"
   "      --scale S                   hexes per model unit (overrides --hexes)\n"
   "      --padding auto|on|off       padding layer; auto (default) keeps it when it is better\n"
@@ -164,7 +163,7 @@ int Label(int argc, char** argv)
     return 1;
   }
   labeling->SetInputData(surface);
-  if (!RunFilter(labeling))
+  if (!RunFilter(labeling, 0, "label"))
   {
     return 1;
   }
@@ -330,7 +329,7 @@ int Remesh(int argc, char** argv)
     return 1;
   }
   remeshing->SetInputData(surface);
-  if (!RunFilter(remeshing))
+  if (!RunFilter(remeshing, 0, "remesh"))
   {
     return 1;
   }
@@ -438,25 +437,6 @@ bool WriteTable(vtkTable* table, const std::string& path)
   return true;
 }
 
-vtkSmartPointer<vtkUnstructuredGrid> ReadVolume(const std::string& path)
-{
-  if (!std::ifstream(path).good())
-  {
-    std::cerr << "polycube: error: cannot open '" << path << "'\n";
-    return nullptr;
-  }
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(path.c_str());
-  if (!RunFilter(reader))
-  {
-    std::cerr << "polycube: error: could not read '" << path << "' (expected a .vtu from 'polycube deform')\n";
-    return nullptr;
-  }
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->ShallowCopy(reader->GetOutput());
-  return grid;
-}
-
 std::string OutputPath(const Arguments& args)
 {
   return args.Get("-o", args.Get("--output"));
@@ -486,7 +466,7 @@ int Optimize(int argc, char** argv)
     return 1;
   }
   optimizer->SetInputData(surface);
-  if (!RunFilter(optimizer))
+  if (!RunFilter(optimizer, 0, "optimize"))
   {
     return 1;
   }
@@ -527,7 +507,7 @@ int Deform(int argc, char** argv)
     return 1;
   }
   deformation->SetInputData(surface);
-  if (!RunFilter(deformation))
+  if (!RunFilter(deformation, 0, "deform"))
   {
     return 1;
   }
@@ -554,7 +534,7 @@ int Extract(int argc, char** argv)
   const std::string output = OutputPath(args);
   if (args.positional.size() != 1 || output.empty())
   {
-    std::cerr << "polycube: error: extract needs TETS.vtu and -o OUTPUT.vtu\n";
+    std::cerr << "polycube: error: extract needs TETS (.vtu or .vtk) and -o OUTPUT.vtu\n";
     return 2;
   }
   vtkNew<vtkPolycubeHexExtraction> extraction;
@@ -568,7 +548,7 @@ int Extract(int argc, char** argv)
     return 1;
   }
   extraction->SetInputData(tets);
-  if (!RunFilter(extraction))
+  if (!RunFilter(extraction, 0, "extract"))
   {
     return 1;
   }
@@ -628,13 +608,14 @@ int Run(int argc, char** argv)
   double totalSeconds = 0;
   std::string failedStage, failure;
   auto stage = [&](const char* stageName, vtkAlgorithm* algorithm, const std::string& summary) {
+    std::cout << "  " << stageName << ": started" << std::endl;
     const auto start = std::chrono::steady_clock::now();
-    const bool success = RunFilter(algorithm);
+    const bool success = RunFilter(algorithm, 0, stageName);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     totalSeconds += seconds;
     stages << (stages.tellp() > 0 ? ",\n" : "") << "    {\"stage\": " << JsonString(stageName) << ", \"seconds\": " << seconds
            << ", \"ok\": " << (success ? "true" : "false") << summary << "}";
-    std::cout << "  " << stageName << ": " << (success ? "ok" : "FAILED") << " (" << seconds << " s)\n";
+    std::cout << "  " << stageName << ": " << (success ? "ok" : "FAILED") << " (" << seconds << " s)" << std::endl;
     if (!success)
     {
       failedStage = stageName;
@@ -656,7 +637,7 @@ int Run(int argc, char** argv)
   {
     return 1;
   }
-  std::cout << "polycube run " << args.positional[0] << " (" << surface->GetNumberOfCells() << " cells) -> " << outdir << "\n";
+  std::cout << "polycube run " << args.positional[0] << " (" << surface->GetNumberOfCells() << " cells) -> " << outdir << std::endl;
   vtkAlgorithm* last = nullptr;
   if (args.Has("--remesh"))
   {

@@ -6,12 +6,18 @@ set(classes
   vtkPolycubeHexExtraction
   vtkPolycubeInitialLabeling
   vtkPolycubeLabelOptimizer
-  vtkPolycubeSurfaceRemeshing)
+  vtkPolycubeSurfaceRemeshing
+  vtkPolycubeXMLPolyDataReader
+  vtkPolycubeXMLUnstructuredGridReader
+  vtkPolycubeXMLWriter)
 
 set(private_classes
-  vtkPolycubeSurfaceAdapter)
+  vtkPolycubeSurfaceAdapter
+  vtkPolycubeXMLDataParser)
 
 vtk_module_add_module(Polycube::PolycubeFilters
   CLASSES ${classes}
   PRIVATE_CLASSES ${private_classes})
 vtk_module_link(Polycube::PolycubeFilters PRIVATE PolycubeCore)
+# dlopen/dlsym: vtkPolycubeXMLDataParser finds expat's reparse-deferral switch at run time.
+vtk_module_link(Polycube::PolycubeFilters PRIVATE ${CMAKE_DL_LIBS})

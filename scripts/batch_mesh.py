@@ -106,13 +106,27 @@ class Messages:
         return (useful or self.errors or ["failed without a message"])[0]
 
 
+def import_polycube(plugin):
+    """The polycube Python package (the suite's XML reader and writer). Looked up on the Python
+    path first, else beside the plugin: <libdir>/paraview-plugins/PolycubePlugin/PolycubePlugin.so
+    and <libdir>/python3.X/site-packages/polycube, in the build tree and an installed prefix."""
+    try:
+        import polycube
+    except ImportError:
+        import glob
+        libdir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(plugin))))
+        sys.path[:0] = sorted(glob.glob(os.path.join(libdir, "python3*", "site-packages")))
+        import polycube
+    return polycube
+
+
 def read_surface(path):
     from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
     from vtkmodules.vtkIOLegacy import vtkPolyDataReader
     from vtkmodules.vtkIOPLY import vtkPLYReader
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    from polycube import vtkPolycubeXMLPolyDataReader  # also reads appended data (see its header)
     readers = {".obj": vtkOBJReader, ".stl": vtkSTLReader, ".ply": vtkPLYReader,
-               ".vtp": vtkXMLPolyDataReader, ".vtk": vtkPolyDataReader}
+               ".vtp": vtkPolycubeXMLPolyDataReader, ".vtk": vtkPolyDataReader}
     reader = readers[os.path.splitext(path)[1].lower()]()
     reader.SetFileName(path)
     messages = Messages()
@@ -182,7 +196,7 @@ class Pipeline:
 
 def mesh_model(pipeline, path, output_dir, remesh, log):
     """Meshes one surface; returns its record (never raises for a failing model)."""
-    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    from polycube import vtkPolycubeXMLWriter
     name = os.path.splitext(os.path.basename(path))[0]
     record = {"model": name, "file": os.path.basename(path), "ok": False, "stages": []}
     start = time.monotonic()
@@ -228,11 +242,9 @@ def mesh_model(pipeline, path, output_dir, remesh, log):
                 record["min_scaled_jacobian"] = field(copy, "MinScaledJacobian")
                 record["mean_scaled_jacobian"] = field(copy, "MeanScaledJacobian")
                 record["inverted_hexes"] = int(field(copy, "InvertedHexes", -1))
-                writer = vtkXMLUnstructuredGridWriter()
                 record["output"] = os.path.join(output_dir, name + "_hexes.vtu")
-                writer.SetFileName(record["output"])
-                writer.SetInputData(copy)
-                writer.Write()
+                if not vtkPolycubeXMLWriter.WriteData(copy, record["output"]):
+                    raise RuntimeError("cannot write " + record["output"])
             data = copy
         record["ok"] = True
     except Exception as e:  # a failing model is recorded; the batch goes on
@@ -281,6 +293,7 @@ def main():
     records = []
     try:
         LoadPlugin(args.plugin, remote=False, ns=globals())
+        import_polycube(args.plugin)
         pipeline = Pipeline(args, threads)
     except Exception as e:  # without the plugin no model can be meshed: record that for each one
         pipeline = None

@@ -25,6 +25,19 @@ if [ "${1:-}" = "--fuzz" ]; then
   PACKAGES=("${FUZZ_PACKAGES[@]}")
 fi
 
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+
+# Package lists older than this are refreshed before installing or upgrading.
+LISTS_MAX_AGE_MINUTES=360
+lists_fresh() {
+  [ -n "$(find /var/lib/apt/lists -maxdepth 1 -name '*_InRelease' -mmin -"$LISTS_MAX_AGE_MINUTES" 2>/dev/null | head -n 1)" ]
+}
+refresh_lists() {
+  lists_fresh || $SUDO apt-get update -q || echo "setup: warning: apt-get update failed; using the package lists there are"
+}
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -32,14 +45,21 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${#missing[@]} missing packages: ${missing[*]}"
+  refresh_lists
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
   echo "setup: all ${#PACKAGES[@]} packages present"
-  exit 0
 fi
 
-echo "setup: installing ${#missing[@]} missing packages: ${missing[*]}"
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# Users run Debian 12 with its current security updates, and those change behaviour the project
+# depends on (libexpat1 2.5.0-1+deb12u5 changed how ParaView's XML reader sees appended data).
+# Bring what is installed up to date so that this machine sees what users see.
+refresh_lists
+upgradable=$(apt-get -s -q upgrade 2>/dev/null | grep -c '^Inst ' || true)
+if [ "$upgradable" -gt 0 ]; then
+  echo "setup: upgrading $upgradable installed packages to their current Debian 12 versions"
+  $SUDO apt-get -y -q -o Dpkg::Options::=--force-confdef -o Dpkg::Options::=--force-confold upgrade
+fi
+echo "setup: libexpat1 $(dpkg-query -W -f='${Version}' libexpat1 2>/dev/null || echo 'not installed')"

@@ -7,6 +7,8 @@
 // exits 1 when the input cannot be read or the filters reject it.
 #include <vtkPolycubeCornerClassifier.h>
 #include <vtkPolycubeInitialLabeling.h>
+#include <vtkPolycubeXMLPolyDataReader.h>
+#include <vtkPolycubeXMLWriter.h>
 
 #include <vtkAlgorithm.h>
 #include <vtkCellData.h>
@@ -17,8 +19,6 @@
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataReader.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <iostream>
 #include <string>
@@ -44,7 +44,7 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
   }
   if (extension == "vtp")
   {
-    vtkNew<vtkXMLPolyDataReader> reader;
+    vtkNew<vtkPolycubeXMLPolyDataReader> reader;
     reader->SetFileName(path.c_str());
     return reader;
   }
@@ -92,8 +92,6 @@ int main(int argc, char* argv[])
             << "loops " << classifier->GetLoopsOutput()->GetNumberOfCells() << "\n"
             << "valid " << FieldValue(surface, "EnhancedValid") << "\n";
 
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(surface);
-  writer->SetFileName(argv[2]);
-  return writer->Write() == 1 ? 0 : 1;
+  // Inline binary data, readable by ParaView 5.11 on every Debian 12 (see vtkPolycubeXMLWriter).
+  return vtkPolycubeXMLWriter::WriteData(surface, argv[2]) == 1 ? 0 : 1;
 }

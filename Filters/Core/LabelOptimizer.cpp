@@ -1149,6 +1149,7 @@ LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::
   int stall = 0;
   std::vector<Individual> children(childCount);
   int level = 0; // escalation while the validity term stalls
+  double reportedProgress = 0.0;
   for (int generation = 1; generation <= this->options.maximumGenerations; ++generation)
   {
     parallel(childCount, [&](int i, Workspace& ws) {
@@ -1199,8 +1200,13 @@ LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::
     {
       break;
     }
-    if (this->progress &&
-      !this->progress(static_cast<double>(generation) / std::max(1, this->options.maximumGenerations)))
+    // The run ends at the generation limit or when a stall counter reaches its limit, whichever
+    // comes first: report the nearer of the two, never going backwards.
+    const int stallLimit = foundValid ? this->options.stallGenerations : this->options.invalidStallGenerations;
+    reportedProgress = std::max(reportedProgress,
+      std::max(static_cast<double>(generation) / std::max(1, this->options.maximumGenerations),
+        static_cast<double>(stall) / std::max(1, stallLimit)));
+    if (this->progress && !this->progress(std::min(reportedProgress, 0.99)))
     {
       result.aborted = true;
       break;

@@ -9,7 +9,8 @@ foreach(test_source IN LISTS POLYCUBE_FILTER_TESTS)
     VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOXML VTK::FiltersCore VTK::FiltersVerdict VTK::CommonCore
     GTest::gtest GTest::gtest_main)
   target_include_directories(Filters${test_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_compile_definitions(Filters${test_name} PRIVATE POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}")
+  target_compile_definitions(Filters${test_name} PRIVATE POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"
+    POLYCUBE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   vtk_module_autoinit(TARGETS Filters${test_name} MODULES Polycube::PolycubeFilters VTK::IOGeometry VTK::IOXML)
   gtest_discover_tests(Filters${test_name} TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS filters)
 endforeach()
@@ -101,3 +102,9 @@ if(SYSTEM_PYTHON3)
     set_tests_properties(CLI.HexTargets_${model} PROPERTIES LABELS cli FIXTURES_REQUIRED default_${model})
   endforeach()
 endif()
+
+# The stage commands chained through a legacy .vtk file: extract reads what deform wrote.
+add_test(NAME CLI.ExtractFromLegacyVTK
+  COMMAND ${CMAKE_COMMAND} -E chdir "${out}" sh -c
+    "'${cli}' label '${POLYCUBE_DATA_DIR}/mambo_B0.obj' -o mambo_for_vtk.vtp && '${cli}' deform mambo_for_vtk.vtp -o mambo_tets.vtk && '${cli}' extract mambo_tets.vtk -o mambo_from_vtk.vtu --hexes 1000")
+set_tests_properties(CLI.ExtractFromLegacyVTK PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "extracted [0-9]+ hexes: .* 0 inverted")

@@ -126,10 +126,22 @@ set_tests_properties(Integration.DisplayDefaults PROPERTIES
   LABELS integration TIMEOUT 120 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}"
   ENVIRONMENT "PYTHONPATH=${polycube_python_path}")
 
+# 7. Every file `polycube run` writes opens in a stock pvpython (no plugin), and the README's two
+# pictures show the mesh.
+add_test(NAME Integration.RunOutputsOpen
+  COMMAND ${PVPYTHON_EXECUTABLE} --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestRunOutputs.py"
+    --cli "$<TARGET_FILE:polycube>"
+    --render "${PROJECT_SOURCE_DIR}/scripts/render.py"
+    --pvpython "${PVPYTHON_EXECUTABLE}"
+    --data "${POLYCUBE_DATA_DIR}"
+    --output "${polycube_integration_out}")
+set_tests_properties(Integration.RunOutputsOpen PROPERTIES
+  LABELS integration TIMEOUT 300 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}")
+
 # Tests that render share one X display (xvfb-run); two ParaView processes rendering at once
 # on it were seen to abort now and then, so they take turns.
 foreach(rendering_test IN ITEMS Integration.ClientServer Integration.GUIScreenshot Integration.GUIMeshFandisk Integration.LoadState
-    Integration.DisplayDefaults)
+    Integration.DisplayDefaults Integration.RunOutputsOpen)
   if(TEST ${rendering_test})
     set_tests_properties(${rendering_test} PROPERTIES RESOURCE_LOCK x_display)
   endif()
