@@ -29,5 +29,5 @@ paraview_add_plugin(PolycubePlugin
     PolycubeSurfaceRemeshing.xml)
 
 if(PARAVIEW_USE_QT)
-  target_link_libraries(PolycubePlugin PRIVATE ParaView::pqCore ParaView::RemotingViews ParaView::RemotingCore)
+  target_link_libraries(PolycubePlugin PRIVATE ParaView::pqComponents ParaView::pqCore ParaView::RemotingViews ParaView::RemotingCore)
 endif()

@@ -39,6 +39,8 @@
         <RepresentationType view="RenderView" type="Surface" port="0"/>
         <RepresentationType view="RenderView" type="Wireframe" port="1"/>
         <RepresentationType view="RenderView" type="Point Gaussian" port="2"/>
+        <!-- GUI (plugin auto-start): the corners' CornerType legend is the one shown. -->
+        <PolycubeLegend port="2"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -80,6 +80,10 @@
       <OutputPort name="Polycube Surface" index="1" id="port1"/>
       <Hints>
         <ShowInMenu category="Polycube"/>
+        <RepresentationType view="RenderView" type="Surface" port="0"/>
+        <!-- The polycube surface lies on top of the model: shown with the eye icon, not on Apply
+             (GUI, plugin auto-start). -->
+        <PolycubeHideOnApply port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -106,7 +106,9 @@
       <Hints>
         <ShowInMenu category="Polycube"/>
         <RepresentationType view="RenderView" type="Surface" port="0"/>
-        <View type="XYChartView" port="1"/>
+        <!-- The run table (one row per generation) is not shown on Apply; open it in a line
+             chart or spreadsheet view with the eye icon. -->
+        <View type="None" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

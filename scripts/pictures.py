@@ -14,9 +14,9 @@ import argparse
 import os
 import re
 
-from paraview.simple import (ColorBy, CreateView, Delete, GetColorTransferFunction, GetScalarBar, Hide,
-                             LoadPlugin, OpenDataFile, OutputPort, Render, ResetCamera, SaveScreenshot, SaveState,
-                             SetActiveView, Show)
+from paraview.simple import (AssignViewToLayout, ColorBy, CreateLayout, CreateView, Delete, GetColorTransferFunction,
+                             GetScalarBar, Hide, LoadPlugin, OpenDataFile, OutputPort, Render, ResetCamera,
+                             SaveScreenshot, SaveState, SetActiveView, Show)
 
 from polycube.colors import apply_label_colors, use_label_colors
 
@@ -152,6 +152,8 @@ def save_state(pipeline, path, data_dir, size):
     """The whole pipeline in one view, saved with the model's path relative to the checkout
     (Data/<model>) so that the state names no folder of this machine."""
     view = new_view(size)
+    # The GUI shows only views that sit in a layout: without one the state opens on an empty tab.
+    AssignViewToLayout(view=view, layout=CreateLayout("Polycube pipeline"), hint=0)
     show_labels(pipeline, view)
     stage_corners(pipeline, view)
     loops = Show(OutputPort(pipeline.filter("classifier"), 1), view)

@@ -70,7 +70,7 @@ add_test(NAME CLI.DeformRejectsUnlabeled
     "-DEXPECT=no cell array 'PolycubeLabel'" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 add_test(NAME CLI.ExtractRejectsSurface
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=extract;${POLYCUBE_DATA_DIR}/fandisk.obj;-o;${out}/x.vtu" -DEXPECT_STATUS=1
-    "-DEXPECT=could not read" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+    "-DEXPECT=unknown volume format '.obj' \\(use vtu or vtk" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 set_tests_properties(CLI.DeformRejectsUnlabeled CLI.ExtractRejectsSurface PROPERTIES LABELS cli)
 add_test(NAME CLI.RunFandisk COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/fandisk.obj" -o "${out}/run_fandisk" --hexes 1500)
 set_tests_properties(CLI.RunFandisk PROPERTIES LABELS cli TIMEOUT 600 PASS_REGULAR_EXPRESSION "inverted 0, Hausdorff"

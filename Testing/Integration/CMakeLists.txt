@@ -102,6 +102,30 @@ if(PARAVIEW_GUI_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
       --checks hexes)
   set_tests_properties(Integration.GUIMeshFandisk PROPERTIES
     LABELS integration TIMEOUT 270 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}")
+  # Menu clicks and Apply through the whole pipeline: what the view shows after each stage.
+  add_test(NAME Integration.GUIApply
+    COMMAND ${PVPYTHON_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/TestGUIApply.py"
+      --paraview "${PARAVIEW_GUI_EXECUTABLE}"
+      --xvfb-run "${XVFB_RUN_EXECUTABLE}"
+      --plugin "${polycube_plugin}"
+      --data "${POLYCUBE_DATA_DIR}"
+      --output "${polycube_integration_out}")
+  set_tests_properties(Integration.GUIApply PROPERTIES
+    LABELS integration TIMEOUT 270 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}")
+  # File > Load State with the documented state: its view shows (a layout holds it), not blank.
+  add_test(NAME Integration.GUILoadState
+    COMMAND ${PVPYTHON_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/TestGUIScreenshot.py"
+      --paraview "${PARAVIEW_GUI_EXECUTABLE}"
+      --xvfb-run "${XVFB_RUN_EXECUTABLE}"
+      --gui-script "${CMAKE_CURRENT_SOURCE_DIR}/GUILoadState.py"
+      --state "${PROJECT_SOURCE_DIR}/Documentation/polycube_pipeline.pvsm"
+      --plugin "${polycube_plugin}"
+      --data "${POLYCUBE_DATA_DIR}"
+      --pythonpath "${polycube_python_path}"
+      --output "${polycube_integration_out}"
+      --checks state)
+  set_tests_properties(Integration.GUILoadState PROPERTIES
+    LABELS integration TIMEOUT 270 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}")
 endif()
 
 # 5. The documented state file loads in pvpython with the bundled data, wherever the checkout is.
@@ -140,7 +164,8 @@ set_tests_properties(Integration.RunOutputsOpen PROPERTIES
 
 # Tests that render share one X display (xvfb-run); two ParaView processes rendering at once
 # on it were seen to abort now and then, so they take turns.
-foreach(rendering_test IN ITEMS Integration.ClientServer Integration.GUIScreenshot Integration.GUIMeshFandisk Integration.LoadState
+foreach(rendering_test IN ITEMS Integration.ClientServer Integration.GUIScreenshot Integration.GUIMeshFandisk
+    Integration.GUIApply Integration.GUILoadState Integration.LoadState
     Integration.DisplayDefaults Integration.RunOutputsOpen)
   if(TEST ${rendering_test})
     set_tests_properties(${rendering_test} PROPERTIES RESOURCE_LOCK x_display)

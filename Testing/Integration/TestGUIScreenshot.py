@@ -50,16 +50,19 @@ def main():
     parser.add_argument("--data", required=True)
     parser.add_argument("--output", required=True)
     parser.add_argument("--pythonpath", required=True, help="folder holding the polycube Python package")
-    parser.add_argument("--checks", choices=("labels", "hexes"), default="labels")
+    parser.add_argument("--checks", choices=("labels", "hexes", "state"), default="labels")
+    parser.add_argument("--state", help="the state file GUILoadState.py loads (--checks state)")
     args = parser.parse_args()
 
-    screenshot = os.path.join(args.output, "gui_screenshot.png" if args.checks == "labels" else "gui_hexes.png")
-    status_path = os.path.join(args.output, "gui_status.txt" if args.checks == "labels" else "gui_hexes_status.txt")
+    screenshot = os.path.join(args.output, {"labels": "gui_screenshot.png", "hexes": "gui_hexes.png",
+                                            "state": "gui_state.png"}[args.checks])
+    status_path = os.path.join(args.output, {"labels": "gui_status.txt", "hexes": "gui_hexes_status.txt",
+                                             "state": "gui_state_status.txt"}[args.checks])
     for path in (screenshot, status_path):
         if os.path.exists(path):
             os.remove(path)
     env = dict(os.environ, POLYCUBE_PLUGIN=args.plugin, POLYCUBE_DATA=args.data, POLYCUBE_SCREENSHOT=screenshot,
-               POLYCUBE_STATUS=status_path,
+               POLYCUBE_STATUS=status_path, POLYCUBE_STATE=args.state or "",
                PYTHONPATH=os.pathsep.join(p for p in (args.pythonpath, os.environ.get("PYTHONPATH")) if p))
     command = [args.xvfb_run, "-a", "-s", "-screen 0 1280x1024x24", args.paraview, "--dr",
                "--script=" + args.gui_script]
@@ -85,6 +88,8 @@ def main():
     if args.checks == "hexes":
         check("display: Surface With Edges ScaledJacobian" in status,
               "GUI display default: hexes as Surface With Edges coloured by ScaledJacobian")
+    elif args.checks == "state":
+        check("'RenderView'" in status, "the state's render view is in a layout")
     else:
         check("Surface PolycubeLabel" in status and "Wireframe LoopResidual" in status and "CornerType" in status,
               "GUI display defaults: labels coloured by PolycubeLabel, loops by LoopResidual, corners by CornerType")
