@@ -11,7 +11,9 @@ if(POLYCUBE_FUZZ)
     message(FATAL_ERROR "POLYCUBE_FUZZ=ON needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
   endif()
   # Coverage instrumentation of the code under test (the targets link the fuzzer's main).
-  target_compile_options(PolycubeCore PRIVATE -fsanitize=fuzzer-no-link)
+  foreach(stage IN LISTS POLYCUBE_CORE_STAGES)
+    target_compile_options(${stage} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
   target_compile_options(PolycubeTestGenerator PRIVATE -fsanitize=fuzzer-no-link)
 endif()
 

@@ -1,0 +1,8 @@
+# Deformation: TetGen tetrahedralisation and the volumetric polycube map (stage 4).
+polycube_core_stage(PolycubeDeformation
+  SOURCES
+    PolycubeDeformation.cpp PolycubeDeformation.h
+    Tetrahedralizer.cpp Tetrahedralizer.h
+  DEPENDS PolycubeMesh PolycubeValidity)
+target_include_directories(PolycubeDeformation PRIVATE ${TETGEN_INCLUDE_DIR})
+target_compile_definitions(PolycubeDeformation PRIVATE TETLIBRARY)

@@ -1,0 +1,14 @@
+# Hex: quantisation of the polycube, grid extraction, padding, smoothing and quality, and the
+# certified distance to the input surface (stage 5).
+polycube_core_stage(PolycubeHex
+  SOURCES
+    HexCornerJacobian.h
+    HexExtraction.cpp HexExtraction.h
+    HexMesh.cpp HexMesh.h
+    HexMeshBuilder.cpp HexMeshBuilder.h
+    HexQuality.cpp HexQuality.h
+    HexSmoothing.cpp HexSmoothing.h
+    HexSurfaceDistance.cpp HexSurfaceDistance.h
+    MovingVertexQuality.cpp MovingVertexQuality.h
+    PolycubeQuantization.cpp PolycubeQuantization.h
+  DEPENDS PolycubeMesh PolycubeDeformation)

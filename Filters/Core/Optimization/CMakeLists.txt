@@ -1,0 +1,9 @@
+# Optimization: the immune genetic algorithm over labelings (stage 3), its repairs and the
+# surface polycube map behind the distortion term.
+polycube_core_stage(PolycubeOptimization
+  SOURCES
+    FacingAwayRepair.cpp FacingAwayRepair.h
+    LabelOptimizer.cpp LabelOptimizer.h
+    SurfacePolycubeMap.cpp SurfacePolycubeMap.h
+    TurningBoundaryRepair.cpp TurningBoundaryRepair.h
+  DEPENDS PolycubeMesh PolycubeLabeling PolycubeValidity)
