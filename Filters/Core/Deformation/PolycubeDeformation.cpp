@@ -1,4 +1,5 @@
 #include "PolycubeDeformation.h"
+#include "UnionFind.h"
 
 #include "Tetrahedralizer.h"
 
@@ -31,16 +32,6 @@ namespace
 using Mat3 = Eigen::Matrix3d;
 using Mat34 = Eigen::Matrix<double, 3, 4>;
 using VecX = Eigen::VectorXd;
-
-int FindRoot(std::vector<int>& parent, int v)
-{
-  while (parent[v] != v)
-  {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
 
 // Runs work(begin, end, thread) on `threads` contiguous slices of [0, n).
 template <typename Work>

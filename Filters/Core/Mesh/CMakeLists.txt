@@ -10,4 +10,5 @@ polycube_core_stage(PolycubeMesh
     TetLocator.cpp TetLocator.h
     TetMesh.h
     TriangleClosestPoint.cpp TriangleClosestPoint.h
-    TriangleMesh.cpp TriangleMesh.h)
+    TriangleMesh.cpp TriangleMesh.h
+    UnionFind.h)

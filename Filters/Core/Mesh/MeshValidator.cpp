@@ -1,4 +1,5 @@
 #include "MeshValidator.h"
+#include "UnionFind.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,16 +16,6 @@ std::string Count(int n, const char* singular, const char* plural)
   std::ostringstream out;
   out << n << ' ' << (n == 1 ? singular : plural);
   return out.str();
-}
-
-int FindRoot(std::vector<int>& parent, int i)
-{
-  while (parent[i] != i)
-  {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
 }
 
 } // namespace

@@ -1,0 +1,21 @@
+// Union-find (disjoint sets) over element indices, as the mesh checks and the deformation use it
+// to count connected components.
+#pragma once
+
+#include <vector>
+
+namespace polycube
+{
+
+/// The representative of i's set, halving the path on the way (parent[r] == r for a root).
+inline int FindRoot(std::vector<int>& parent, int i)
+{
+  while (parent[i] != i)
+  {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+} // namespace polycube
