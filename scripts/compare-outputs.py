@@ -2,7 +2,8 @@
 
     pvpython scripts/compare-outputs.py REFERENCE_DIR NEW_DIR
 
-Both folders hold one sub-folder per model as written by scripts/compare-outputs.sh. For every
+Both folders hold one sub-folder per model as written by scripts/compare-outputs.sh; the models
+in NEW_DIR are compared. For every
 .vtp / .vtu: the same points (every coordinate equal), the same cells (types and connectivity)
 and the same arrays (point, cell and field data: names, sizes, every value equal); for every run
 table (.csv) and report.json: the same values. Timings (arrays, columns and keys whose name
@@ -136,9 +137,11 @@ def main():
     reference, new = sys.argv[1], sys.argv[2]
     differences = []
     compared = 0
-    for model in sorted(os.listdir(reference)):
+    models = sorted(m for m in os.listdir(new) if os.path.isdir(os.path.join(new, m)))
+    for model in models:
         ref_dir = os.path.join(reference, model)
         if not os.path.isdir(ref_dir):
+            differences.append("%s: not in the reference" % model)
             continue
         for file in sorted(os.listdir(ref_dir)):
             where = "%s/%s" % (model, file)
@@ -157,7 +160,7 @@ def main():
             compared += 1
     for d in differences:
         print("DIFFERENT " + d)
-    print("%d files compared, %d differences" % (compared, len(differences)))
+    print("%d files of %s compared, %d differences" % (compared, ", ".join(models), len(differences)))
     sys.exit(1 if differences else 0)
 
 
