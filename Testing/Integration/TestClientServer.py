@@ -65,7 +65,8 @@ def run_checks(args, port):
     from paraview import servermanager
     from paraview.simple import Connect, Disconnect, LoadPlugin, OpenDataFile
 
-    connection = Connect("localhost", port)
+    # The loopback address, not the name: minimal systems and containers may have no /etc/hosts.
+    connection = Connect("127.0.0.1", port)
     check(connection is not None and servermanager.ActiveConnection.IsRemote(), "connected to pvserver on port %d" % port)
     # The plugin is REQUIRED_ON_SERVER: loading it remotely makes the server create the filters.
     LoadPlugin(args.plugin, remote=True, ns=globals())
