@@ -11,13 +11,18 @@ set(classes
   vtkPolycubeXMLUnstructuredGridReader
   vtkPolycubeXMLWriter)
 
+set(headers
+  PolycubeArrayNames.h)
+
 set(private_classes
   vtkPolycubeSurfaceAdapter
   vtkPolycubeXMLDataParser)
 
 vtk_module_add_module(Polycube::PolycubeFilters
   CLASSES ${classes}
+  HEADERS ${headers}
   PRIVATE_CLASSES ${private_classes})
-vtk_module_link(Polycube::PolycubeFilters PRIVATE PolycubeCore)
+# PUBLIC: each filter keeps its stage's core options (the filter's setters write into them).
+vtk_module_link(Polycube::PolycubeFilters PUBLIC PolycubeCore)
 # dlopen/dlsym: vtkPolycubeXMLDataParser finds expat's reparse-deferral switch at run time.
 vtk_module_link(Polycube::PolycubeFilters PRIVATE ${CMAKE_DL_LIBS})

@@ -1,8 +1,6 @@
 #include "vtkPolycubeDeformation.h"
 
-#include "PolycubeDeformation.h"
-#include "Tetrahedralizer.h"
-#include "ValidityChecker.h"
+#include "PolycubeArrayNames.h"
 #include "vtkPolycubeSurfaceAdapter.h"
 
 #include <vtkCellArray.h>
@@ -49,6 +47,127 @@ int vtkPolycubeDeformation::FillOutputPortInformation(int port, vtkInformation* 
   return 1;
 }
 
+namespace
+{
+namespace names = polycube::names;
+using A = vtkPolycubeSurfaceAdapter;
+
+// Output 0: the tets at their original positions with their polycube coordinates, distortion
+// per tet, the map's figures and the labeled boundary the hex extraction needs (points 0..n-1
+// are the boundary's vertices; see PolycubeArrayNames.h).
+void WriteTets(const polycube::DeformationResult& stage, vtkUnstructuredGrid* output)
+{
+  const polycube::PolycubeMapResult& map = stage.map;
+  const polycube::TetMesh& tets = map.mesh;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(tets.NumberOfPoints());
+  vtkNew<vtkDoubleArray> polycubeCoordinates;
+  polycubeCoordinates->SetName(names::PolycubeCoordinates);
+  polycubeCoordinates->SetNumberOfComponents(3);
+  polycubeCoordinates->SetNumberOfTuples(tets.NumberOfPoints());
+  for (int i = 0; i < tets.NumberOfPoints(); ++i)
+  {
+    const Eigen::Vector3d& p = tets.points[i];
+    points->SetPoint(i, p.x(), p.y(), p.z());
+    const Eigen::Vector3d& q = map.points[i];
+    polycubeCoordinates->SetTuple3(i, q.x(), q.y(), q.z());
+  }
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(tets.NumberOfTets(), 4 * tets.NumberOfTets());
+  for (const polycube::Tet& t : tets.tets)
+  {
+    const vtkIdType ids[4] = { t[0], t[1], t[2], t[3] };
+    cells->InsertNextCell(4, ids);
+  }
+  output->Initialize();
+  output->SetPoints(points);
+  output->SetCells(VTK_TETRA, cells);
+  output->GetPointData()->AddArray(polycubeCoordinates);
+  auto addCellArray = [&](const char* name, const std::vector<double>& values) {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+    std::copy(values.begin(), values.end(), array->GetPointer(0));
+    output->GetCellData()->AddArray(array);
+  };
+  addCellArray(names::VolumeRatio, map.tetDeterminant);
+  addCellArray(names::Stretch, map.tetStretch);
+  addCellArray(names::ConformalDistortion, map.tetConformal);
+  output->GetCellData()->SetActiveScalars(names::Stretch);
+  vtkFieldData* fields = output->GetFieldData();
+  A::SetField(fields, names::NumberOfTets, tets.NumberOfTets());
+  A::SetField(fields, names::InvertedTets, map.invertedTets);
+  A::SetField(fields, names::FlippedBoundaryTriangles, map.flippedBoundaryTriangles);
+  A::SetField(fields, names::PlanarityError, map.planarityError);
+  A::SetField(fields, names::MinVolumeRatio, map.minDeterminant);
+  A::SetField(fields, names::MaxVolumeRatio, map.maxDeterminant);
+  A::SetField(fields, names::MeanStretch, map.meanStretch);
+  A::SetField(fields, names::MaxStretch, map.maxStretch);
+  A::SetField(fields, names::MeanConformalDistortion, map.meanConformal);
+  A::SetField(fields, names::MaxConformalDistortion, map.maxConformal);
+  A::SetField(fields, names::DeformationSeconds, map.seconds);
+  A::SetField(fields, names::MapValid, static_cast<int>(stage.mapValid));
+  A::SetField(fields, names::RelabeledTriangles, stage.relabeledTriangles);
+  A::SetField(fields, names::InsertedSurfacePoints, stage.insertedSurfacePoints);
+  A::SetField(fields, names::StraightenedEdges, map.straightenedEdges);
+  A::SetField(fields, names::CornerSplits, stage.record.cornerSplits);
+  A::SetField(fields, names::TetrahedralizationSeconds, stage.record.tetrahedralizationSeconds);
+  A::SetField(fields, names::ArapSeconds, map.arapSeconds);
+  A::SetField(fields, names::UntangleSeconds, map.untangleSeconds);
+  A::SetField(fields, names::ArapIterations, map.arapIterations);
+  A::SetField(fields, names::LbfgsIterations, map.lbfgsIterations);
+  const polycube::TriangleMesh& surface = stage.surface;
+  vtkNew<vtkIntArray> boundaryTriangles;
+  boundaryTriangles->SetName(names::BoundaryTriangles);
+  boundaryTriangles->SetNumberOfComponents(3);
+  boundaryTriangles->SetNumberOfTuples(surface.NumberOfTriangles());
+  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      boundaryTriangles->SetTypedComponent(t, k, surface.Tri(t)[k]);
+    }
+  }
+  fields->AddArray(boundaryTriangles);
+  fields->AddArray(A::MakeIntArray(names::BoundaryLabels, stage.labels));
+}
+
+// Output 1: the polycube surface (surface points keep their ids: 0..n-1 of the tet mesh).
+void WritePolycubeSurface(const polycube::DeformationResult& stage, vtkPolyData* output)
+{
+  const polycube::TriangleMesh& surface = stage.surface;
+  const polycube::PolycubeMapResult& map = stage.map;
+  vtkNew<vtkPoints> polycubePoints;
+  polycubePoints->SetDataTypeToDouble();
+  polycubePoints->SetNumberOfPoints(surface.NumberOfPoints());
+  vtkNew<vtkDoubleArray> original;
+  original->SetName(names::OriginalCoordinates);
+  original->SetNumberOfComponents(3);
+  original->SetNumberOfTuples(surface.NumberOfPoints());
+  for (int i = 0; i < surface.NumberOfPoints(); ++i)
+  {
+    const Eigen::Vector3d& q = map.points[i];
+    polycubePoints->SetPoint(i, q.x(), q.y(), q.z());
+    const polycube::Vec3& p = surface.Point(i);
+    original->SetTuple3(i, p.x(), p.y(), p.z());
+  }
+  A::MeshToPolyData(surface, output);
+  output->SetPoints(polycubePoints);
+  output->GetPointData()->AddArray(original);
+  output->GetCellData()->AddArray(A::MakeIntArray(names::PolycubeLabel, stage.labels));
+  output->GetCellData()->AddArray(A::MakeIntArray(names::ChartId, map.charts.triangleChart));
+  output->GetCellData()->SetActiveScalars(names::PolycubeLabel);
+  vtkNew<vtkDoubleArray> planes;
+  planes->SetName(names::ChartPlane);
+  for (double v : map.chartPlane)
+  {
+    planes->InsertNextValue(v);
+  }
+  output->GetFieldData()->AddArray(planes);
+}
+} // namespace
+
 int vtkPolycubeDeformation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -67,210 +186,31 @@ int vtkPolycubeDeformation::RequestData(
     polycube::ValidationReport validation;
     std::vector<int> labels;
     std::string error;
-    if (!vtkPolycubeSurfaceAdapter::PrepareLabeledSurface(
-          input, this->LabelArrayName.c_str(), mesh, validation, labels, error))
+    if (!A::PrepareLabeledSurface(input, this->LabelArrayName.c_str(), mesh, validation, labels, error))
     {
       return fail(error);
     }
-    vtkPolycubeSurfaceAdapter::EmitWarnings(this, validation);
-    if (this->RequireValidLabeling)
-    {
-      polycube::ValidityChecker checker;
-      const polycube::ValidityReport& report = checker.Evaluate(mesh, labels);
-      if (!report.enhancedValid)
-      {
-        std::string reasons;
-        for (const std::string& f : report.failures)
-        {
-          reasons += (reasons.empty() ? "" : "; ") + f;
-        }
-        return fail("the labeling is not valid by the validity theorem (validity energy " +
-          std::to_string(report.validityEnergy) + "): " + reasons +
-          ". Optimise it first (Polycube Label Optimizer)");
-      }
-    }
+    A::EmitWarnings(this, validation);
     this->UpdateProgress(0.02);
-
-    // Triangles whose three vertices lie on one plane of another axis would be flattened by the
-    // map: relabel them where that keeps the labeling valid, split the rest (labels inherited;
-    // the surface triangulation is then finer than the input's).
-    const int relabeled = polycube::PolycubeDeformation::RelabelDegenerateTriangles(mesh, labels);
-    const int inserted = polycube::PolycubeDeformation::RefineDegenerateTriangles(mesh, labels);
-    if (relabeled > 0 || inserted > 0)
+    const polycube::DeformationResult stage =
+      polycube::RunDeformation(mesh, labels, this->Options, [this](double progress) {
+        this->UpdateProgress(0.1 + 0.85 * progress);
+        return !this->GetAbortExecute();
+      });
+    for (const std::string& warning : stage.warnings)
     {
-      vtkWarningMacro(<< "repaired triangles that the map would flatten: " << std::max(relabeled, 0)
-                      << " relabeled, " << std::max(inserted, 0) << " points inserted by splits");
+      vtkWarningMacro(<< warning);
     }
-
-    polycube::Tetrahedralizer tetrahedralizer;
-    tetrahedralizer.SetQualityRatio(this->QualityRatio);
-    tetrahedralizer.SetMaxVolume(this->MaximumTetVolume);
-    tetrahedralizer.SetEdgeLengthFactor(this->EdgeLengthFactor);
-    tetrahedralizer.SetMinimumEdgeFraction(this->MinimumEdgeFraction);
-    polycube::PolycubeDeformation deformation;
-    deformation.SetMaxArapIterations(this->MaximumArapIterations);
-    deformation.SetMaxUntangleIterations(this->MaximumUntangleIterations);
-    deformation.SetVolumeWeight(this->VolumeWeight);
-    deformation.SetNumberOfThreads(this->NumberOfThreads);
-    deformation.SetBoundaryWeight(this->BoundaryWeight);
-    deformation.SetPreconditionedRefinement(this->PreconditionedRefinement);
-    deformation.SetProgressCallback([this](double progress) {
-      this->UpdateProgress(0.1 + 0.85 * progress);
-      return !this->GetAbortExecute();
-    });
-    polycube::PolycubeMapResult map;
-    polycube::TetrahedralizeAndMapRecord record;
-    std::string problem;
-    if (!deformation.TetrahedralizeAndMap(tetrahedralizer, mesh, labels, map, &record, &problem))
-    {
-      return fail(problem);
-    }
-    if (map.aborted || this->GetAbortExecute())
+    if (stage.aborted || this->GetAbortExecute())
     {
       return fail("deformation aborted");
     }
-    const bool mapped = map.ok;
-    const int cornerSplits = record.cornerSplits;
-    const double tetSeconds = record.tetrahedralizationSeconds;
-    if (cornerSplits > 0)
+    if (!stage.ok)
     {
-      vtkWarningMacro(<< "the first map had " << record.firstInvertedTets << " inverted tets and "
-                      << record.firstFlippedBoundaryTriangles << " flipped boundary triangles; split " << cornerSplits
-                      << " triangles spanning chart corners and mapped again: " << map.invertedTets << " and "
-                      << map.flippedBoundaryTriangles);
+      return fail(stage.message);
     }
-    const int defects = map.invertedTets + map.flippedBoundaryTriangles;
-    const bool nearlyInjective = !mapped && !map.points.empty() && defects > 0 &&
-      defects <= this->MaximumDefectFraction * map.mesh.NumberOfTets();
-    if (nearlyInjective)
-    {
-      // A handful of inverted elements at tight corners: hex extraction and its smoothing can
-      // still produce a valid mesh, so hand the map on, flagged.
-      vtkWarningMacro(<< "the map has " << map.invertedTets << " inverted tets and " << map.flippedBoundaryTriangles
-                      << " flipped boundary triangles (" << map.message
-                      << "); passing it on with MapValid = 0 (within MaximumDefectFraction)");
-    }
-    else if (!mapped)
-    {
-      std::string message = "polycube map failed: " + map.message;
-      if (!map.collapsedCharts.empty())
-      {
-        message += " (charts";
-        for (int c : map.collapsedCharts)
-        {
-          message += " " + std::to_string(c);
-        }
-        message += ")";
-      }
-      return fail(message);
-    }
-
-    // Output 0: tets at original positions with polycube coordinates.
-    const polycube::TetMesh& mapped_mesh = map.mesh;
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(mapped_mesh.NumberOfPoints());
-    vtkNew<vtkDoubleArray> polycubeCoordinates;
-    polycubeCoordinates->SetName("PolycubeCoordinates");
-    polycubeCoordinates->SetNumberOfComponents(3);
-    polycubeCoordinates->SetNumberOfTuples(mapped_mesh.NumberOfPoints());
-    for (int i = 0; i < mapped_mesh.NumberOfPoints(); ++i)
-    {
-      const Eigen::Vector3d& p = mapped_mesh.points[i];
-      points->SetPoint(i, p.x(), p.y(), p.z());
-      const Eigen::Vector3d& q = map.points[i];
-      polycubeCoordinates->SetTuple3(i, q.x(), q.y(), q.z());
-    }
-    vtkNew<vtkCellArray> cells;
-    cells->AllocateExact(mapped_mesh.NumberOfTets(), 4 * mapped_mesh.NumberOfTets());
-    for (const polycube::Tet& t : mapped_mesh.tets)
-    {
-      const vtkIdType ids[4] = { t[0], t[1], t[2], t[3] };
-      cells->InsertNextCell(4, ids);
-    }
-    tetOutput->Initialize();
-    tetOutput->SetPoints(points);
-    tetOutput->SetCells(VTK_TETRA, cells);
-    tetOutput->GetPointData()->AddArray(polycubeCoordinates);
-    auto addCellArray = [&](const char* name, const std::vector<double>& values) {
-      vtkNew<vtkDoubleArray> array;
-      array->SetName(name);
-      array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-      std::copy(values.begin(), values.end(), array->GetPointer(0));
-      tetOutput->GetCellData()->AddArray(array);
-    };
-    addCellArray("VolumeRatio", map.tetDeterminant);
-    addCellArray("Stretch", map.tetStretch);
-    addCellArray("ConformalDistortion", map.tetConformal);
-    tetOutput->GetCellData()->SetActiveScalars("Stretch");
-    vtkFieldData* fields = tetOutput->GetFieldData();
-    using A = vtkPolycubeSurfaceAdapter;
-    A::SetField(fields, "NumberOfTets", mapped_mesh.NumberOfTets());
-    A::SetField(fields, "InvertedTets", map.invertedTets);
-    A::SetField(fields, "FlippedBoundaryTriangles", map.flippedBoundaryTriangles);
-    A::SetField(fields, "PlanarityError", map.planarityError);
-    A::SetField(fields, "MinVolumeRatio", map.minDeterminant);
-    A::SetField(fields, "MaxVolumeRatio", map.maxDeterminant);
-    A::SetField(fields, "MeanStretch", map.meanStretch);
-    A::SetField(fields, "MaxStretch", map.maxStretch);
-    A::SetField(fields, "MeanConformalDistortion", map.meanConformal);
-    A::SetField(fields, "MaxConformalDistortion", map.maxConformal);
-    A::SetField(fields, "DeformationSeconds", map.seconds);
-    A::SetField(fields, "MapValid", static_cast<int>(mapped));
-    A::SetField(fields, "RelabeledTriangles", std::max(relabeled, 0));
-    A::SetField(fields, "InsertedSurfacePoints", std::max(inserted, 0));
-    A::SetField(fields, "StraightenedEdges", map.straightenedEdges);
-    A::SetField(fields, "CornerSplits", cornerSplits);
-    A::SetField(fields, "TetrahedralizationSeconds", tetSeconds);
-    A::SetField(fields, "ArapSeconds", map.arapSeconds);
-    A::SetField(fields, "UntangleSeconds", map.untangleSeconds);
-    A::SetField(fields, "ArapIterations", map.arapIterations);
-    A::SetField(fields, "LbfgsIterations", map.lbfgsIterations);
-    // The labeled boundary travels with the tets so that hex extraction needs only this output:
-    // points 0..n-1 are the surface vertices, BoundaryTriangles index them.
-    vtkNew<vtkIntArray> boundaryTriangles;
-    boundaryTriangles->SetName("BoundaryTriangles");
-    boundaryTriangles->SetNumberOfComponents(3);
-    boundaryTriangles->SetNumberOfTuples(mesh.NumberOfTriangles());
-    for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        boundaryTriangles->SetTypedComponent(t, k, mesh.Tri(t)[k]);
-      }
-    }
-    fields->AddArray(boundaryTriangles);
-    fields->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("BoundaryLabels", labels));
-
-    // Output 1: the polycube surface (surface points keep their ids: 0..n-1 of the tet mesh).
-    vtkNew<vtkPoints> polycubePoints;
-    polycubePoints->SetDataTypeToDouble();
-    polycubePoints->SetNumberOfPoints(mesh.NumberOfPoints());
-    vtkNew<vtkDoubleArray> original;
-    original->SetName("OriginalCoordinates");
-    original->SetNumberOfComponents(3);
-    original->SetNumberOfTuples(mesh.NumberOfPoints());
-    for (int i = 0; i < mesh.NumberOfPoints(); ++i)
-    {
-      const Eigen::Vector3d& q = map.points[i];
-      polycubePoints->SetPoint(i, q.x(), q.y(), q.z());
-      const polycube::Vec3& p = mesh.Point(i);
-      original->SetTuple3(i, p.x(), p.y(), p.z());
-    }
-    vtkPolycubeSurfaceAdapter::MeshToPolyData(mesh, surfaceOutput);
-    surfaceOutput->SetPoints(polycubePoints);
-    surfaceOutput->GetPointData()->AddArray(original);
-    surfaceOutput->GetCellData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("PolycubeLabel", labels));
-    surfaceOutput->GetCellData()->AddArray(
-      vtkPolycubeSurfaceAdapter::MakeIntArray("ChartId", map.charts.triangleChart));
-    surfaceOutput->GetCellData()->SetActiveScalars("PolycubeLabel");
-    vtkNew<vtkDoubleArray> planes;
-    planes->SetName("ChartPlane");
-    for (double v : map.chartPlane)
-    {
-      planes->InsertNextValue(v);
-    }
-    surfaceOutput->GetFieldData()->AddArray(planes);
+    WriteTets(stage, tetOutput);
+    WritePolycubeSurface(stage, surfaceOutput);
     this->UpdateProgress(1.0);
     return 1;
   }
@@ -280,20 +220,140 @@ int vtkPolycubeDeformation::RequestData(
   }
 }
 
+void vtkPolycubeDeformation::SetQualityRatio(double value)
+{
+  A::SetOption(this, this->Options.qualityRatio, A::Clamp<double>(value, 1.1, 10.0));
+}
+
+void vtkPolycubeDeformation::SetMaximumTetVolume(double value)
+{
+  A::SetOption(this, this->Options.maximumTetVolume, A::Clamp<double>(value, 0.0, VTK_DOUBLE_MAX));
+}
+
+void vtkPolycubeDeformation::SetEdgeLengthFactor(double value)
+{
+  A::SetOption(this, this->Options.edgeLengthFactor, A::Clamp<double>(value, 0.05, 100.0));
+}
+
+void vtkPolycubeDeformation::SetMinimumEdgeFraction(double value)
+{
+  A::SetOption(this, this->Options.minimumEdgeFraction, A::Clamp<double>(value, 0.0, 1.0));
+}
+
+void vtkPolycubeDeformation::SetMaximumArapIterations(int value)
+{
+  A::SetOption(this, this->Options.maximumArapIterations, A::Clamp<int>(value, 0, 10000));
+}
+
+void vtkPolycubeDeformation::SetMaximumUntangleIterations(int value)
+{
+  A::SetOption(this, this->Options.maximumUntangleIterations, A::Clamp<int>(value, 0, 10000));
+}
+
+void vtkPolycubeDeformation::SetVolumeWeight(double value)
+{
+  A::SetOption(this, this->Options.volumeWeight, A::Clamp<double>(value, 0.0, 1.0));
+}
+
+void vtkPolycubeDeformation::SetBoundaryWeight(double value)
+{
+  A::SetOption(this, this->Options.boundaryWeight, A::Clamp<double>(value, 0.0, 1.0));
+}
+
+void vtkPolycubeDeformation::SetMaximumDefectFraction(double value)
+{
+  A::SetOption(this, this->Options.maximumDefectFraction, A::Clamp<double>(value, 0.0, 1.0));
+}
+
+void vtkPolycubeDeformation::SetNumberOfThreads(int value)
+{
+  A::SetOption(this, this->Options.numberOfThreads, A::Clamp<int>(value, 1, 256));
+}
+
+void vtkPolycubeDeformation::SetPreconditionedRefinement(bool value)
+{
+  A::SetOption(this, this->Options.preconditionedRefinement, value);
+}
+
+void vtkPolycubeDeformation::SetRequireValidLabeling(bool value)
+{
+  A::SetOption(this, this->Options.requireValidLabeling, value);
+}
+
+double vtkPolycubeDeformation::GetQualityRatio()
+{
+  return this->Options.qualityRatio;
+}
+
+double vtkPolycubeDeformation::GetMaximumTetVolume()
+{
+  return this->Options.maximumTetVolume;
+}
+
+double vtkPolycubeDeformation::GetEdgeLengthFactor()
+{
+  return this->Options.edgeLengthFactor;
+}
+
+double vtkPolycubeDeformation::GetMinimumEdgeFraction()
+{
+  return this->Options.minimumEdgeFraction;
+}
+
+int vtkPolycubeDeformation::GetMaximumArapIterations()
+{
+  return this->Options.maximumArapIterations;
+}
+
+int vtkPolycubeDeformation::GetMaximumUntangleIterations()
+{
+  return this->Options.maximumUntangleIterations;
+}
+
+double vtkPolycubeDeformation::GetVolumeWeight()
+{
+  return this->Options.volumeWeight;
+}
+
+double vtkPolycubeDeformation::GetBoundaryWeight()
+{
+  return this->Options.boundaryWeight;
+}
+
+bool vtkPolycubeDeformation::GetPreconditionedRefinement()
+{
+  return this->Options.preconditionedRefinement;
+}
+
+double vtkPolycubeDeformation::GetMaximumDefectFraction()
+{
+  return this->Options.maximumDefectFraction;
+}
+
+int vtkPolycubeDeformation::GetNumberOfThreads()
+{
+  return this->Options.numberOfThreads;
+}
+
+bool vtkPolycubeDeformation::GetRequireValidLabeling()
+{
+  return this->Options.requireValidLabeling;
+}
+
 void vtkPolycubeDeformation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "QualityRatio: " << this->QualityRatio << "\n";
-  os << indent << "MaximumTetVolume: " << this->MaximumTetVolume << "\n";
-  os << indent << "EdgeLengthFactor: " << this->EdgeLengthFactor << "\n";
-  os << indent << "MinimumEdgeFraction: " << this->MinimumEdgeFraction << "\n";
-  os << indent << "MaximumArapIterations: " << this->MaximumArapIterations << "\n";
-  os << indent << "MaximumUntangleIterations: " << this->MaximumUntangleIterations << "\n";
-  os << indent << "VolumeWeight: " << this->VolumeWeight << "\n";
-  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  os << indent << "MaximumDefectFraction: " << this->MaximumDefectFraction << "\n";
-  os << indent << "BoundaryWeight: " << this->BoundaryWeight << "\n";
-  os << indent << "PreconditionedRefinement: " << (this->PreconditionedRefinement ? "On" : "Off") << "\n";
-  os << indent << "RequireValidLabeling: " << (this->RequireValidLabeling ? "On" : "Off") << "\n";
+  os << indent << "QualityRatio: " << this->GetQualityRatio() << "\n";
+  os << indent << "MaximumTetVolume: " << this->GetMaximumTetVolume() << "\n";
+  os << indent << "EdgeLengthFactor: " << this->GetEdgeLengthFactor() << "\n";
+  os << indent << "MinimumEdgeFraction: " << this->GetMinimumEdgeFraction() << "\n";
+  os << indent << "MaximumArapIterations: " << this->GetMaximumArapIterations() << "\n";
+  os << indent << "MaximumUntangleIterations: " << this->GetMaximumUntangleIterations() << "\n";
+  os << indent << "VolumeWeight: " << this->GetVolumeWeight() << "\n";
+  os << indent << "NumberOfThreads: " << this->GetNumberOfThreads() << "\n";
+  os << indent << "MaximumDefectFraction: " << this->GetMaximumDefectFraction() << "\n";
+  os << indent << "BoundaryWeight: " << this->GetBoundaryWeight() << "\n";
+  os << indent << "PreconditionedRefinement: " << (this->GetPreconditionedRefinement() ? "On" : "Off") << "\n";
+  os << indent << "RequireValidLabeling: " << (this->GetRequireValidLabeling() ? "On" : "Off") << "\n";
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
 }

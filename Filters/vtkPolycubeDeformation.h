@@ -31,6 +31,8 @@
 
 #include "PolycubeFiltersModule.h" // for export macro
 
+#include "DeformationStage.h" // for the core options
+
 #include <vtkUnstructuredGridAlgorithm.h>
 
 #include <string>
@@ -46,22 +48,22 @@ public:
 
   ///@{
   /// TetGen radius-edge quality bound (q). Default 1.5.
-  vtkSetClampMacro(QualityRatio, double, 1.1, 10.0);
-  vtkGetMacro(QualityRatio, double);
+  void SetQualityRatio(double value);
+  double GetQualityRatio();
   ///@}
 
   ///@{
   /// Maximum tet volume; 0 (default) uses a regular tet whose edge is the mean surface edge
   /// length times EdgeLengthFactor.
-  vtkSetClampMacro(MaximumTetVolume, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(MaximumTetVolume, double);
+  void SetMaximumTetVolume(double value);
+  double GetMaximumTetVolume();
   ///@}
 
   ///@{
   /// Scales the automatic tet size (only when MaximumTetVolume is 0). Default 2.5: interior tets
   /// 2.5 times the mean surface edge keep real models at tens of thousands of tets.
-  vtkSetClampMacro(EdgeLengthFactor, double, 0.05, 100.0);
-  vtkGetMacro(EdgeLengthFactor, double);
+  void SetEdgeLengthFactor(double value);
+  double GetEdgeLengthFactor();
   ///@}
 
   ///@{
@@ -69,42 +71,43 @@ public:
   /// MaximumTetVolume is 0; 0 switches it off). Default 0.02: no effect on the bundled models
   /// (their 2.5 mean edges are larger), while a finely remeshed surface keeps a coarse interior,
   /// so the tet count grows like the triangle count instead of its 3/2 power.
-  vtkSetClampMacro(MinimumEdgeFraction, double, 0.0, 1.0);
-  vtkGetMacro(MinimumEdgeFraction, double);
+  void SetMinimumEdgeFraction(double value);
+  double GetMinimumEdgeFraction();
   ///@}
 
   ///@{
   /// As-rigid-as-possible iterations at most. Default 50.
-  vtkSetClampMacro(MaximumArapIterations, int, 0, 10000);
-  vtkGetMacro(MaximumArapIterations, int);
+  void SetMaximumArapIterations(int value);
+  int GetMaximumArapIterations();
   ///@}
 
   ///@{
   /// Outer iterations of the foldover-free refinement at most. Default 40.
-  vtkSetClampMacro(MaximumUntangleIterations, int, 0, 10000);
-  vtkGetMacro(MaximumUntangleIterations, int);
+  void SetMaximumUntangleIterations(int value);
+  int GetMaximumUntangleIterations();
   ///@}
 
   ///@{
   /// Weight of the volume term of the refinement energy, 0..1. Default 0.5.
-  vtkSetClampMacro(VolumeWeight, double, 0.0, 1.0);
-  vtkGetMacro(VolumeWeight, double);
+  void SetVolumeWeight(double value);
+  double GetVolumeWeight();
   ///@}
 
   ///@{
   /// Weight of the in-plane term that keeps boundary triangles from folding inside their chart
   /// plane (0..1). Default 0.5.
-  vtkSetClampMacro(BoundaryWeight, double, 0.0, 1.0);
-  vtkGetMacro(BoundaryWeight, double);
+  void SetBoundaryWeight(double value);
+  double GetBoundaryWeight();
   ///@}
 
   ///@{
   /// Start the refinement's quasi-Newton steps from the inverse of the mesh Laplacian instead of
   /// the identity: fewer iterations to a better-converged map (rocker-arm about 300 instead of 1,005).
   /// Default on.
-  vtkSetMacro(PreconditionedRefinement, bool);
-  vtkGetMacro(PreconditionedRefinement, bool);
-  vtkBooleanMacro(PreconditionedRefinement, bool);
+  void SetPreconditionedRefinement(bool value);
+  bool GetPreconditionedRefinement();
+  void PreconditionedRefinementOn() { this->SetPreconditionedRefinement(true); }
+  void PreconditionedRefinementOff() { this->SetPreconditionedRefinement(false); }
   ///@}
 
   ///@{
@@ -112,22 +115,23 @@ public:
   /// fraction of the tets, is passed on with a warning and `MapValid` = 0 (hex extraction and
   /// its smoothing can still give a valid mesh); more fails. Default 0.001; 0 accepts only
   /// injective maps.
-  vtkSetClampMacro(MaximumDefectFraction, double, 0.0, 1.0);
-  vtkGetMacro(MaximumDefectFraction, double);
+  void SetMaximumDefectFraction(double value);
+  double GetMaximumDefectFraction();
   ///@}
 
   ///@{
   /// Worker threads (per-tet loops; with 2 or more, one per axis for the solves). Default 2.
-  vtkSetClampMacro(NumberOfThreads, int, 1, 256);
-  vtkGetMacro(NumberOfThreads, int);
+  void SetNumberOfThreads(int value);
+  int GetNumberOfThreads();
   ///@}
 
   ///@{
   /// Refuse labelings that fail the validity theorem (default on). Off lets the map try anyway;
   /// it then fails where charts collapse.
-  vtkSetMacro(RequireValidLabeling, bool);
-  vtkGetMacro(RequireValidLabeling, bool);
-  vtkBooleanMacro(RequireValidLabeling, bool);
+  void SetRequireValidLabeling(bool value);
+  bool GetRequireValidLabeling();
+  void RequireValidLabelingOn() { this->SetRequireValidLabeling(true); }
+  void RequireValidLabelingOff() { this->SetRequireValidLabeling(false); }
   ///@}
 
   ///@{
@@ -147,19 +151,10 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double QualityRatio = 1.5;
-  double MaximumTetVolume = 0.0;
-  double EdgeLengthFactor = 2.5;
-  double MinimumEdgeFraction = 0.02;
-  int MaximumArapIterations = 50;
-  int MaximumUntangleIterations = 40;
-  double VolumeWeight = 0.5;
-  int NumberOfThreads = 2;
-  double BoundaryWeight = 0.5;
-  bool PreconditionedRefinement = true;
-  double MaximumDefectFraction = 0.001;
-  bool RequireValidLabeling = true;
   std::string LabelArrayName = "PolycubeLabel";
+  /// What the setters above write: the deformation stage's options (defaults in
+  /// DeformationStage.h).
+  polycube::DeformationOptions Options;
 
 private:
   vtkPolycubeDeformation(const vtkPolycubeDeformation&) = delete;

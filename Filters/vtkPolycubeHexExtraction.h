@@ -30,6 +30,8 @@
 
 #include "PolycubeFiltersModule.h" // for export macro
 
+#include "HexStage.h" // for the core options
+
 #include <vtkUnstructuredGridAlgorithm.h>
 
 class POLYCUBEFILTERS_EXPORT vtkPolycubeHexExtraction : public vtkUnstructuredGridAlgorithm
@@ -41,29 +43,30 @@ public:
 
   ///@{
   /// Approximate number of hexes wanted (used when Scale and TargetHexSize are 0). Default 3000.
-  vtkSetClampMacro(TargetHexCount, int, 1, 100000000);
-  vtkGetMacro(TargetHexCount, int);
+  void SetTargetHexCount(int value);
+  int GetTargetHexCount();
   ///@}
 
   ///@{
   /// Hexes per unit length of the model; 0 (default) derives it from TargetHexSize or
   /// TargetHexCount.
-  vtkSetClampMacro(Scale, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(Scale, double);
+  void SetScale(double value);
+  double GetScale();
   ///@}
 
   ///@{
   /// Target hex edge length in model units; 0 (default) uses TargetHexCount.
-  vtkSetClampMacro(TargetHexSize, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(TargetHexSize, double);
+  void SetTargetHexSize(double value);
+  double GetTargetHexSize();
   ///@}
 
   ///@{
   /// Keep each axis' extent at round(scale * length) instead of widening it to fit every plane;
   /// fails, naming the charts, when a chart cannot be realised at the scale. Default off.
-  vtkSetMacro(KeepExtents, bool);
-  vtkGetMacro(KeepExtents, bool);
-  vtkBooleanMacro(KeepExtents, bool);
+  void SetKeepExtents(bool value);
+  bool GetKeepExtents();
+  void KeepExtentsOn() { this->SetKeepExtents(true); }
+  void KeepExtentsOff() { this->SetKeepExtents(false); }
   ///@}
 
   ///@{
@@ -73,8 +76,8 @@ public:
   /// polycube edge lies on a smooth part of the surface (hexes with two faces there are flat) and
   /// costs quality where polycube edges follow sharp features. Field data `Padded` says which
   /// was kept.
-  vtkSetClampMacro(PaddingMode, int, 0, 2);
-  vtkGetMacro(PaddingMode, int);
+  void SetPaddingMode(int mode);
+  int GetPaddingMode();
   void SetPaddingModeToOff() { this->SetPaddingMode(0); }
   void SetPaddingModeToOn() { this->SetPaddingMode(1); }
   void SetPaddingModeToAutomatic() { this->SetPaddingMode(2); }
@@ -83,45 +86,46 @@ public:
   ///@{
   /// Padding layer thickness in grid cells (the boundary of the integer polycube is offset inward
   /// by it). Default 0.3; above 1/3 the cell at a concave polycube corner flattens.
-  vtkSetClampMacro(PaddingThickness, double, 0.05, 0.45);
-  vtkGetMacro(PaddingThickness, double);
+  void SetPaddingThickness(double value);
+  double GetPaddingThickness();
   ///@}
 
   ///@{
   /// Smooth vertices (boundary kept on the input surface; moves that lower the local quality are
   /// rejected). Default on.
-  vtkSetMacro(Smoothing, bool);
-  vtkGetMacro(Smoothing, bool);
-  vtkBooleanMacro(Smoothing, bool);
+  void SetSmoothing(bool value);
+  bool GetSmoothing();
+  void SmoothingOn() { this->SetSmoothing(true); }
+  void SmoothingOff() { this->SetSmoothing(false); }
   ///@}
 
   ///@{
   /// Smoothing iterations. Default 10.
-  vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
-  vtkGetMacro(SmoothingIterations, int);
+  void SetSmoothingIterations(int value);
+  int GetSmoothingIterations();
   ///@}
 
   ///@{
   /// Sweeps of the worst-hex optimisation that follows the smoothing (vertex moves that raise
   /// the minimum scaled Jacobian of the incident hexes; this is what repairs inverted hexes).
   /// Default 30.
-  vtkSetClampMacro(OptimizationIterations, int, 0, 10000);
-  vtkGetMacro(OptimizationIterations, int);
+  void SetOptimizationIterations(int value);
+  int GetOptimizationIterations();
   ///@}
 
   ///@{
   /// Extra worst-hex sweeps run only while hexes are still inverted after the regular ones, on
   /// the hexes within two vertex rings of them (meshes without inverted hexes are unchanged).
   /// Default 30; 0 turns the repair off.
-  vtkSetClampMacro(InversionRepairIterations, int, 0, 10000);
-  vtkGetMacro(InversionRepairIterations, int);
+  void SetInversionRepairIterations(int value);
+  int GetInversionRepairIterations();
   ///@}
 
   ///@{
   /// Hexes whose scaled Jacobian is below this are optimised. Default 1: every hex (above 0.5
   /// the pass raises the mean; it costs time, 0.5 is the faster choice).
-  vtkSetClampMacro(OptimizationThreshold, double, 0.0, 1.0);
-  vtkGetMacro(OptimizationThreshold, double);
+  void SetOptimizationThreshold(double value);
+  double GetOptimizationThreshold();
   ///@}
 
   ///@{
@@ -130,25 +134,26 @@ public:
   /// surface (two-sided: quad points to the surface and surface samples to their closest quad)
   /// grow past max(before, tolerance), and the fitting sweeps lower it where it is above.
   /// Default 0.004 (0.4 %); 0 turns the guard and the fitting off.
-  vtkSetClampMacro(FittingTolerance, double, 0.0, 1.0);
-  vtkGetMacro(FittingTolerance, double);
+  void SetFittingTolerance(double value);
+  double GetFittingTolerance();
   ///@}
 
   ///@{
   /// Sweeps of the surface fitting (boundary vertex moves that lower the deviation of their quads
   /// while no incident hex drops below a scaled Jacobian of 0.2, or below its value before when
   /// that is lower). Default 20; 0 keeps only the guard.
-  vtkSetClampMacro(FittingIterations, int, 0, 1000);
-  vtkGetMacro(FittingIterations, int);
+  void SetFittingIterations(int value);
+  int GetFittingIterations();
   ///@}
 
   ///@{
   /// After the worst-hex optimisation, fit once more while keeping every incident hex at or
   /// above the worst of them before the move (the minimum scaled Jacobian cannot drop): brings
   /// back quads the repair of inverted hexes pushed off the surface. Default on.
-  vtkSetMacro(FinalFitting, bool);
-  vtkGetMacro(FinalFitting, bool);
-  vtkBooleanMacro(FinalFitting, bool);
+  void SetFinalFitting(bool value);
+  bool GetFinalFitting();
+  void FinalFittingOn() { this->SetFinalFitting(true); }
+  void FinalFittingOff() { this->SetFinalFitting(false); }
   ///@}
 
 protected:
@@ -157,20 +162,8 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int TargetHexCount = 3000;
-  double Scale = 0.0;
-  double TargetHexSize = 0.0;
-  bool KeepExtents = false;
-  int PaddingMode = 2;
-  double PaddingThickness = 0.3;
-  bool Smoothing = true;
-  int SmoothingIterations = 10;
-  int OptimizationIterations = 30;
-  int InversionRepairIterations = 30;
-  double OptimizationThreshold = 1.0;
-  double FittingTolerance = 0.004;
-  int FittingIterations = 20;
-  bool FinalFitting = true;
+  /// What the setters above write: the hex stage's options (defaults in HexStage.h).
+  polycube::HexStageOptions Options;
 
 private:
   vtkPolycubeHexExtraction(const vtkPolycubeHexExtraction&) = delete;

@@ -8,6 +8,7 @@
 #include "TriangleMesh.h"
 #include "ValidityReport.h"
 
+#include <vtkObject.h>
 #include <vtkSmartPointer.h>
 
 #include <string>
@@ -61,6 +62,25 @@ public:
 
   /// A named int array with one value per element.
   static vtkSmartPointer<vtkIntArray> MakeIntArray(const char* name, const std::vector<int>& values);
+
+  /// A filter setter's body: writes `value` into the core option `field` and marks the filter
+  /// modified when it changes (what vtkSetMacro does for a member).
+  template <typename T>
+  static void SetOption(vtkObject* filter, T& field, T value)
+  {
+    if (!(field == value))
+    {
+      field = value;
+      filter->Modified();
+    }
+  }
+
+  /// vtkSetClampMacro's clamp (a NaN passes, as there; the stages reject non-finite options).
+  template <typename T>
+  static T Clamp(T value, T low, T high)
+  {
+    return value < low ? low : (value > high ? high : value);
+  }
 
   /// Adds (or replaces) a one-value field array.
   static void SetField(vtkFieldData* fields, const char* name, double value);

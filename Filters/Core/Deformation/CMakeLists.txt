@@ -1,6 +1,7 @@
 # Deformation: TetGen tetrahedralisation and the volumetric polycube map (stage 4).
 polycube_core_stage(PolycubeDeformation
   SOURCES
+    DeformationStage.cpp DeformationStage.h
     PolycubeDeformation.cpp PolycubeDeformation.h
     Tetrahedralizer.cpp Tetrahedralizer.h
   DEPENDS PolycubeMesh PolycubeValidity)

@@ -8,6 +8,7 @@ polycube_core_stage(PolycubeHex
     HexMeshBuilder.cpp HexMeshBuilder.h
     HexQuality.cpp HexQuality.h
     HexSmoothing.cpp HexSmoothing.h
+    HexStage.cpp HexStage.h
     HexSurfaceDistance.cpp HexSurfaceDistance.h
     MovingVertexQuality.cpp MovingVertexQuality.h
     PolycubeQuantization.cpp PolycubeQuantization.h

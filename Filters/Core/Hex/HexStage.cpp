@@ -1,0 +1,108 @@
+#include "HexStage.h"
+
+#include "Charts.h"
+
+#include <cmath>
+
+namespace polycube
+{
+namespace
+{
+
+bool OptionsAreFinite(const HexStageOptions& o)
+{
+  for (double v : { o.scale, o.targetHexSize, o.paddingThickness, o.optimizationThreshold, o.fittingTolerance,
+         o.maximumInvertedTetFraction })
+  {
+    if (!std::isfinite(v))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
+HexStageResult RunHexStage(
+  const HexStageInput& input, const HexStageOptions& options, const std::function<bool(double)>& progress)
+{
+  HexStageResult result;
+  if (!OptionsAreFinite(options))
+  {
+    result.message = "the hex extraction's options must be finite numbers";
+    return result;
+  }
+  int inverted = 0;
+  for (const Tet& t : input.tets.tets)
+  {
+    inverted += !(TetMesh::SignedVolume(input.polycubePoints, t) > 0);
+  }
+  result.invertedTets = inverted;
+  if (inverted > options.maximumInvertedTetFraction * static_cast<double>(input.tets.tets.size()))
+  {
+    result.message = std::to_string(inverted) + " of " + std::to_string(input.tets.tets.size()) +
+      " tetrahedra are inverted or flat in the polycube domain: the map is not injective (rerun Polycube "
+      "Deformation)";
+    return result;
+  }
+  if (inverted > 0)
+  {
+    result.warnings.push_back(std::to_string(inverted) +
+      " tetrahedra are inverted in the polycube domain; the hexes near them rely on smoothing (check InvertedHexes)");
+  }
+  const ChartSet charts = ComputeCharts(input.surface, input.labels);
+
+  PolycubeQuantization quantization;
+  quantization.SetScale(options.scale);
+  quantization.SetTargetHexSize(options.targetHexSize);
+  quantization.SetTargetHexCount(options.targetHexCount);
+  quantization.SetKeepExtents(options.keepExtents);
+  const std::vector<Vec3> surfacePolycube(
+    input.polycubePoints.begin(), input.polycubePoints.begin() + input.surface.NumberOfPoints());
+  if (!quantization.Quantize(input.surface, charts, surfacePolycube, result.quantized))
+  {
+    result.message = "quantisation failed: " + result.quantized.message;
+    return result;
+  }
+  if (progress && !progress(0.1))
+  {
+    result.aborted = true;
+    result.message = "hex extraction aborted";
+    return result;
+  }
+
+  HexMeshBuilder builder;
+  builder.SetPaddingMode(options.paddingMode);
+  builder.SetPaddingThickness(options.paddingThickness);
+  builder.SetSmoothing(options.smoothing && options.smoothingIterations > 0);
+  builder.Smoother().SetIterations(options.smoothingIterations);
+  builder.Smoother().SetOptimizationIterations(options.optimizationIterations);
+  builder.Smoother().SetInversionRepairIterations(options.inversionRepairIterations);
+  builder.Smoother().SetOptimizationThreshold(options.optimizationThreshold);
+  builder.Smoother().SetFittingTolerance(options.fittingTolerance);
+  builder.Smoother().SetFittingIterations(options.fittingIterations);
+  builder.Smoother().SetFinalFitting(options.finalFitting);
+  if (progress)
+  {
+    builder.SetProgressCallback([&progress](double p) { return progress(0.1 + 0.8 * p); });
+  }
+  const bool built = builder.Build(
+    input.tets, input.polycubePoints, result.quantized, input.surface, input.labels, result.built);
+  if (result.built.aborted)
+  {
+    result.aborted = true;
+    result.message = "hex extraction aborted";
+    return result;
+  }
+  if (!built)
+  {
+    result.message = "hex extraction failed: " + result.built.message;
+    return result;
+  }
+  result.distance = ComputeHexSurfaceDistance(result.built.extraction.mesh, input.surface);
+  result.ok = true;
+  return result;
+}
+
+} // namespace polycube

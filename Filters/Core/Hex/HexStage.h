@@ -1,0 +1,104 @@
+// The hex stage's entry point: a tetrahedral polycube map and the labeled surface it was built
+// on in, an all-hex mesh out, with the stage's rules inside -- the map may have only a few
+// inverted tets (maps passed on flagged by the deformation), the polycube is quantised to an
+// integer grid, the mesh is built with or without a padding layer, smoothed, and its certified
+// distance to the surface measured.
+//
+// The VTK filter (vtkPolycubeHexExtraction), the pipeline, the benchmarks and the end-to-end
+// tests all call RunHexStage. The filter measures the scaled Jacobian of the result with VTK's
+// Verdict (vtkMeshQuality), as the product reports it; the stage's own quality figures (used to
+// choose between the padded and the unpadded candidate) come from HexQuality.
+#pragma once
+
+#include "HexMeshBuilder.h"
+#include "HexSurfaceDistance.h"
+#include "PolycubeQuantization.h"
+#include "TetMesh.h"
+#include "TriangleMesh.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+
+struct HexStageOptions
+{
+  // Grid resolution (first that is set: scale, targetHexSize, targetHexCount).
+  /// Approximate number of hexes wanted.
+  int targetHexCount = 3000;
+  /// Hexes per unit length of the model; 0 derives it from targetHexSize or targetHexCount.
+  double scale = 0.0;
+  /// Target hex edge length in model units; 0 uses targetHexCount.
+  double targetHexSize = 0.0;
+  /// Keep each axis' extent at round(scale x length) instead of widening it to fit every plane;
+  /// fails, naming the charts, when a chart cannot be realised at the scale.
+  bool keepExtents = false;
+
+  // Padding layer.
+  /// Off, On, or Automatic: build the mesh with and without the layer and keep the better one
+  /// (fewer inverted hexes, then the higher minimum scaled Jacobian).
+  PaddingMode paddingMode = PaddingMode::Automatic;
+  /// Thickness in grid cells (the integer polycube's boundary is offset inward by it); above 1/3
+  /// the cell at a concave polycube corner flattens.
+  double paddingThickness = 0.3;
+
+  // Smoothing.
+  /// Smooth vertices (boundary kept on the input surface; moves that lower the local quality are
+  /// rejected).
+  bool smoothing = true;
+  int smoothingIterations = 10;
+  /// Sweeps of the worst-hex optimisation after the smoothing (what repairs inverted hexes).
+  int optimizationIterations = 30;
+  /// Extra worst-hex sweeps, only while hexes are still inverted, near them (0: off).
+  int inversionRepairIterations = 30;
+  /// Hexes whose scaled Jacobian is below this are optimised (1: every hex).
+  double optimizationThreshold = 1.0;
+  /// Surface fidelity tolerance relative to the bounding-box diagonal: smoothing may not let the
+  /// two-sided deviation of the boundary quads grow past max(before, tolerance), and the fitting
+  /// lowers it where it is above (0: guard and fitting off).
+  double fittingTolerance = 0.004;
+  /// Sweeps of the surface fitting.
+  int fittingIterations = 20;
+  /// After the worst-hex optimisation, fit once more without letting the minimum drop.
+  bool finalFitting = true;
+
+  // Acceptance.
+  /// The map may have at most this fraction of its tets inverted or flat in the polycube domain
+  /// (a few at tight corners only disturb point location locally; many make the map unusable).
+  double maximumInvertedTetFraction = 0.01;
+};
+
+/// What the hex stage reads: the tets at their original positions (points
+/// 0..tets.numberOfSurfacePoints-1 are the surface's vertices), their polycube coordinates, and
+/// the labeled surface they were built on.
+struct HexStageInput
+{
+  TetMesh tets;
+  std::vector<Eigen::Vector3d> polycubePoints;
+  TriangleMesh surface;
+  std::vector<int> labels;
+};
+
+struct HexStageResult
+{
+  /// False when the stage failed; `message` says why.
+  bool ok = false;
+  bool aborted = false;
+  std::string message;
+  std::vector<std::string> warnings;
+  /// Tets inverted or flat in the polycube domain (accepted up to maximumInvertedTetFraction).
+  int invertedTets = 0;
+  QuantizedPolycube quantized;
+  /// The mesh (built.extraction.mesh), which candidate was kept, what the smoothing did.
+  HexMeshBuilderResult built;
+  HexSurfaceDistanceResult distance;
+};
+
+/// Builds the hex mesh of a polycube map. `progress` (may be empty) gets values in [0,1];
+/// returning false aborts.
+HexStageResult RunHexStage(const HexStageInput& input, const HexStageOptions& options,
+  const std::function<bool(double)>& progress = {});
+
+} // namespace polycube
