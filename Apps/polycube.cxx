@@ -11,6 +11,8 @@
 // Errors are printed as "polycube: error: ..." and the tool exits with status 1 (2 for usage).
 #include "PolycubeCommandLine.h"
 
+#include "PolycubeArrayNames.h"
+
 #include "vtkPolycubeCornerClassifier.h"
 #include "vtkPolycubeDeformation.h"
 #include "vtkPolycubeHexExtraction.h"
@@ -40,52 +42,81 @@ using namespace polycube_cli;
 namespace
 {
 
-const char* Usage =
-  "usage: polycube <command> [options]\n"
-  "\n"
-  "commands:\n"
-  "  label INPUT -o OUTPUT.vtp   label every triangle with a polycube direction (PolycubeLabel)\n"
-  "      --method graphcut|closest   graph cut (default) or closest-axis baseline\n"
-  "      --fidelity F                data-term weight (default 3)\n"
-  "      --compactness C             smoothness-term weight (default 1)\n"
-  "  optimize LABELED -o OUT.vtp   I-GA: make the labeling valid by the theorem (PolycubeLabel)\n"
-  "      --seed N                    random seed (default 1)\n"
-  "      --generations T             generations at most (default 300)\n"
-  "      --mode enhanced|traditional solvable space to search (default enhanced)\n"
-  "      --threads K                 fitness threads (default: all cores; results do not depend on it)\n"
-  "      --table RUN.csv             also write the run table (one row per generation)\n"
-  "  deform LABELED -o OUT.vtu     tetrahedral polycube map (PolycubeCoordinates); valid labelings only\n"
-  "      --edge-length-factor F      interior tet size / mean surface edge (default 2.5)\n"
-  "      --min-edge-fraction F       interior tet size at least F x bounding-box diagonal (default 0.02)\n"
-  "      --polycube SURFACE.vtp      also write the polycube surface\n"
-  "  extract TETS -o HEX.vtu       hexahedral mesh from a polycube map (ScaledJacobian); TETS: .vtu or .vtk\n"
-  "      --hexes N                   approximate hex count (default 3000)\n"
-  "      --scale S                   hexes per model unit (overrides --hexes)\n"
-  "      --padding auto|on|off       padding layer; auto (default) keeps it when it is better\n"
-  "      --padding-thickness T       padding layer thickness in grid cells (default 0.3)\n"
-  "      --no-smoothing              smoothing off\n"
-  "      --smoothing-iterations K    smoothing sweeps (default 10)\n"
-  "      --optimization-iterations K worst-hex optimisation sweeps (default 30)\n"
-  "      --inversion-repair-iterations K\n"
-  "                                  extra sweeps near hexes still inverted after them (default 30; 0: off)\n"
-  "      --optimization-threshold Q  optimise hexes whose scaled Jacobian is below Q (default 1)\n"
-  "      --fitting-tolerance T       surface fidelity tolerance / diagonal (default 0.004; 0: off)\n"
-  "      --fitting-iterations K      surface fitting sweeps (default 20)\n"
-  "      --no-final-fitting          no fitting pass after the worst-hex optimisation\n"
-  "  run INPUT -o OUTDIR           the whole pipeline: label, optimise, classify, deform, extract;\n"
-  "                                writes every stage's output and report.json\n"
-  "      --remesh                    remesh the surface first (CAD exports with long thin triangles)\n"
-  "      (and the options of the stages above)\n"
-  "  validate LABELED.vtp         corners, loops and validity of a labeling (exit 0 valid, 3 invalid)\n"
-  "      --json                      the report as JSON\n"
-  "      --general-valence           V_k for k >= 7 and the general Gauss-Bonnet count\n"
-  "      --labels NAME               label cell array (default PolycubeLabel)\n"
-  "  remesh INPUT -o OUTPUT.vtp  feature-preserving isotropic remeshing (for CAD exports)\n"
-  "      --edge-length L             target edge length (default: automatic)\n"
-  "      --feature-angle DEG         sharp-feature threshold (default 40)\n"
-  "      --iterations N              remeshing rounds (default 5)\n"
-  "\n"
-  "INPUT: .obj .stl .ply .vtp .vtk (a closed, manifold triangle surface)\n";
+// The usage text; every default in it is read from the core's options, where the defaults are
+// written once (the filters and the plugin XML take theirs from the same structs).
+std::string UsageText()
+{
+  const polycube::LabelingOptions labeling;
+  const polycube::LabelOptimizer::Options optimizer;
+  const polycube::DeformationOptions deformation;
+  const polycube::HexStageOptions hexes;
+  const polycube::RemeshOptions remesh;
+  const char* padding[] = { "off", "on", "auto" };
+  std::ostringstream u;
+  u << "usage: polycube <command> [options]\n"
+       "\n"
+       "commands:\n"
+       "  label INPUT -o OUTPUT.vtp   label every triangle with a polycube direction (PolycubeLabel)\n"
+       "      --method graphcut|closest   graph cut (default) or closest-axis baseline\n"
+       "      --fidelity F                data-term weight (default "
+    << labeling.fidelity << ")\n"
+       "      --compactness C             smoothness-term weight (default "
+    << labeling.compactness << ")\n"
+       "  optimize LABELED -o OUT.vtp   I-GA: make the labeling valid by the theorem (PolycubeLabel)\n"
+       "      --seed N                    random seed (default "
+    << optimizer.seed << ")\n"
+       "      --generations T             generations at most (default "
+    << optimizer.maximumGenerations << ")\n"
+       "      --mode enhanced|traditional solvable space to search (default enhanced)\n"
+       "      --threads K                 fitness threads (default: all cores; results do not depend on it)\n"
+       "      --table RUN.csv             also write the run table (one row per generation)\n"
+       "  deform LABELED -o OUT.vtu     tetrahedral polycube map (PolycubeCoordinates); valid labelings only\n"
+       "      --edge-length-factor F      interior tet size / mean surface edge (default "
+    << deformation.edgeLengthFactor << ")\n"
+       "      --min-edge-fraction F       interior tet size at least F x bounding-box diagonal (default "
+    << deformation.minimumEdgeFraction << ")\n"
+       "      --polycube SURFACE.vtp      also write the polycube surface\n"
+       "  extract TETS -o HEX.vtu       hexahedral mesh from a polycube map (ScaledJacobian); TETS: .vtu or .vtk\n"
+       "      --hexes N                   approximate hex count (default "
+    << hexes.targetHexCount << ")\n"
+       "      --scale S                   hexes per model unit (overrides --hexes)\n"
+       "      --padding auto|on|off       padding layer; auto keeps it when it is better (default "
+    << padding[static_cast<int>(hexes.paddingMode)] << ")\n"
+       "      --padding-thickness T       padding layer thickness in grid cells (default "
+    << hexes.paddingThickness << ")\n"
+       "      --no-smoothing              smoothing off\n"
+       "      --smoothing-iterations K    smoothing sweeps (default "
+    << hexes.smoothingIterations << ")\n"
+       "      --optimization-iterations K worst-hex optimisation sweeps (default "
+    << hexes.optimizationIterations << ")\n"
+       "      --inversion-repair-iterations K\n"
+       "                                  extra sweeps near hexes still inverted after them (default "
+    << hexes.inversionRepairIterations << "; 0: off)\n"
+       "      --optimization-threshold Q  optimise hexes whose scaled Jacobian is below Q (default "
+    << hexes.optimizationThreshold << ")\n"
+       "      --fitting-tolerance T       surface fidelity tolerance / diagonal (default "
+    << hexes.fittingTolerance << "; 0: off)\n"
+       "      --fitting-iterations K      surface fitting sweeps (default "
+    << hexes.fittingIterations << ")\n"
+       "      --no-final-fitting          no fitting pass after the worst-hex optimisation\n"
+       "  run INPUT -o OUTDIR           the whole pipeline: label, optimise, classify, deform, extract;\n"
+       "                                writes every stage's output and report.json\n"
+       "      --remesh                    remesh the surface first (CAD exports with long thin triangles)\n"
+       "      (and the options of the stages above)\n"
+       "  validate LABELED.vtp         corners, loops and validity of a labeling (exit 0 valid, 3 invalid)\n"
+       "      --json                      the report as JSON\n"
+       "      --general-valence           V_k for k >= 7 and the general Gauss-Bonnet count\n"
+       "      --labels NAME               label cell array (default PolycubeLabel)\n"
+       "  remesh INPUT -o OUTPUT.vtp  feature-preserving isotropic remeshing (for CAD exports)\n"
+       "      --edge-length L             target edge length (default: automatic)\n"
+       "      --feature-angle DEG         sharp-feature threshold (default "
+    << remesh.featureAngleDegrees << ")\n"
+       "      --iterations N              remeshing rounds (default "
+    << remesh.iterations << ")\n"
+       "\n"
+       "INPUT: .obj .stl .ply .vtp .vtk (a closed, manifold triangle surface)\n";
+  return u.str();
+}
 
 int Fail(const std::string& message)
 {
@@ -103,12 +134,12 @@ double FieldValue(vtkDataObject* data, const char* name)
 // out of budget (an exact flat mesh on large triangles), else nothing: it reached its tolerance.
 std::string HausdorffUncertainty(vtkDataObject* hexes)
 {
-  if (FieldValue(hexes, "HausdorffCertified") > 0)
+  if (FieldValue(hexes, polycube::names::HausdorffCertified) > 0)
   {
     return "";
   }
   std::ostringstream text;
-  text << " (certified to within " << 100 * FieldValue(hexes, "RelativeHausdorffUncertainty") << "%)";
+  text << " (certified to within " << 100 * FieldValue(hexes, polycube::names::RelativeHausdorffUncertainty) << "%)";
   return text.str();
 }
 
@@ -129,8 +160,14 @@ bool ConfigureLabeling(const Arguments& args, vtkPolycubeInitialLabeling* labeli
     std::cerr << "polycube: error: --method must be graphcut or closest, not '" << method << "'\n";
     ok = false;
   }
-  labeling->SetFidelity(args.GetNumber("--fidelity", 3.0, ok));
-  labeling->SetCompactness(args.GetNumber("--compactness", 1.0, ok));
+  if (args.Has("--fidelity"))
+  {
+    labeling->SetFidelity(args.GetNumber("--fidelity", 0.0, ok));
+  }
+  if (args.Has("--compactness"))
+  {
+    labeling->SetCompactness(args.GetNumber("--compactness", 0.0, ok));
+  }
   return ok;
 }
 
@@ -143,7 +180,7 @@ int Label(int argc, char** argv)
   }
   if (args.positional.size() != 1)
   {
-    std::cerr << "polycube: error: label needs exactly one INPUT\n" << Usage;
+    std::cerr << "polycube: error: label needs exactly one INPUT\n" << UsageText();
     return 2;
   }
   const std::string output = args.Get("-o", args.Get("--output"));
@@ -172,8 +209,8 @@ int Label(int argc, char** argv)
   {
     return 1;
   }
-  std::cout << "labeled " << labeled->GetNumberOfCells() << " triangles: " << FieldValue(labeled, "NumberOfCharts")
-            << " charts, genus " << FieldValue(labeled, "Genus") << ", energy " << FieldValue(labeled, "LabelingEnergy")
+  std::cout << "labeled " << labeled->GetNumberOfCells() << " triangles: " << FieldValue(labeled, polycube::names::NumberOfCharts)
+            << " charts, genus " << FieldValue(labeled, polycube::names::Genus) << ", energy " << FieldValue(labeled, polycube::names::LabelingEnergy)
             << " -> " << output << "\n";
   return 0;
 }
@@ -216,7 +253,7 @@ std::string JsonString(const std::string& text)
 std::vector<std::string> Failures(vtkDataObject* data)
 {
   std::vector<std::string> failures;
-  if (auto* array = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("ValidityFailures")))
+  if (auto* array = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(polycube::names::ValidityFailures)))
   {
     for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
     {
@@ -246,19 +283,19 @@ int Validate(int argc, char** argv)
   vtkNew<vtkPolycubeCornerClassifier> classifier;
   classifier->SetInputData(surface);
   classifier->SetGeneralValence(args.Has("--general-valence"));
-  classifier->SetLabelArrayName(args.Get("--labels", "PolycubeLabel").c_str());
+  classifier->SetLabelArrayName(args.Get("--labels", polycube::names::PolycubeLabel).c_str());
   if (!RunFilter(classifier))
   {
     return 1;
   }
   vtkPolyData* out = classifier->GetOutput();
   auto value = [out](const char* name) { return static_cast<long long>(FieldValue(out, name)); };
-  const bool enhanced = value("EnhancedValid") != 0;
+  const bool enhanced = value(polycube::names::EnhancedValid) != 0;
   const std::vector<std::string> failures = Failures(out);
-  const char* numeric[] = { "Genus", "NumberOfCharts", "NumberOfLoops", "NumberOfCorners", "nV3", "nV5", "nV6",
-    "nV6Connectivity3", "nV6Connectivity4", "nV6Connectivity6", "nErrorVertices", "nTurningPoints",
-    "ValidityEnergy", "InvalidityScore" };
-  const char* flags[] = { "Condition1", "Condition2", "Condition3", "EnhancedValid", "TraditionalValid" };
+  const char* numeric[] = { polycube::names::Genus, polycube::names::NumberOfCharts, polycube::names::NumberOfLoops, polycube::names::NumberOfCorners, polycube::names::nV3, polycube::names::nV5, polycube::names::nV6,
+    polycube::names::nV6Connectivity3, polycube::names::nV6Connectivity4, polycube::names::nV6Connectivity6, polycube::names::nErrorVertices, polycube::names::nTurningPoints,
+    polycube::names::ValidityEnergy, polycube::names::InvalidityScore };
+  const char* flags[] = { polycube::names::Condition1, polycube::names::Condition2, polycube::names::Condition3, polycube::names::EnhancedValid, polycube::names::TraditionalValid };
   if (args.Has("--json"))
   {
     std::ostringstream json;
@@ -282,17 +319,17 @@ int Validate(int argc, char** argv)
   else
   {
     auto pass = [&](const char* name) { return value(name) ? "holds" : "FAILS"; };
-    std::cout << args.positional[0] << ": " << out->GetNumberOfCells() << " triangles, genus " << value("Genus") << "\n"
-              << "charts " << value("NumberOfCharts") << ", boundary loops " << value("NumberOfLoops") << ", corners "
-              << value("NumberOfCorners") << ": V3 " << value("nV3") << ", V5 " << value("nV5") << ", V6 "
-              << value("nV6") << " (3-connected " << value("nV6Connectivity3") << ", 4-connected "
-              << value("nV6Connectivity4") << ", 6-connected " << value("nV6Connectivity6") << "), error vertices "
-              << value("nErrorVertices") << ", turning points " << value("nTurningPoints") << "\n"
-              << "validity theorem: " << (enhanced ? "VALID" : "INVALID") << " (condition 1 " << pass("Condition1")
-              << ", condition 2 " << pass("Condition2") << ", condition 3 " << pass("Condition3")
-              << "), validity energy " << value("ValidityEnergy") << "\n"
-              << "traditional criterion: " << (value("TraditionalValid") ? "VALID" : "INVALID")
-              << " (invalidity score " << value("InvalidityScore") << ")\n";
+    std::cout << args.positional[0] << ": " << out->GetNumberOfCells() << " triangles, genus " << value(polycube::names::Genus) << "\n"
+              << "charts " << value(polycube::names::NumberOfCharts) << ", boundary loops " << value(polycube::names::NumberOfLoops) << ", corners "
+              << value(polycube::names::NumberOfCorners) << ": V3 " << value(polycube::names::nV3) << ", V5 " << value(polycube::names::nV5) << ", V6 "
+              << value(polycube::names::nV6) << " (3-connected " << value(polycube::names::nV6Connectivity3) << ", 4-connected "
+              << value(polycube::names::nV6Connectivity4) << ", 6-connected " << value(polycube::names::nV6Connectivity6) << "), error vertices "
+              << value(polycube::names::nErrorVertices) << ", turning points " << value(polycube::names::nTurningPoints) << "\n"
+              << "validity theorem: " << (enhanced ? "VALID" : "INVALID") << " (condition 1 " << pass(polycube::names::Condition1)
+              << ", condition 2 " << pass(polycube::names::Condition2) << ", condition 3 " << pass(polycube::names::Condition3)
+              << "), validity energy " << value(polycube::names::ValidityEnergy) << "\n"
+              << "traditional criterion: " << (value(polycube::names::TraditionalValid) ? "VALID" : "INVALID")
+              << " (invalidity score " << value(polycube::names::InvalidityScore) << ")\n";
     for (const std::string& f : failures)
     {
       std::cout << "  - " << f << "\n";
@@ -316,9 +353,18 @@ int Remesh(int argc, char** argv)
   }
   bool ok = true;
   vtkNew<vtkPolycubeSurfaceRemeshing> remeshing;
-  remeshing->SetTargetEdgeLength(args.GetNumber("--edge-length", 0.0, ok));
-  remeshing->SetFeatureAngle(args.GetNumber("--feature-angle", 40.0, ok));
-  remeshing->SetNumberOfIterations(static_cast<int>(args.GetNumber("--iterations", 5, ok)));
+  if (args.Has("--edge-length"))
+  {
+    remeshing->SetTargetEdgeLength(args.GetNumber("--edge-length", 0.0, ok));
+  }
+  if (args.Has("--feature-angle"))
+  {
+    remeshing->SetFeatureAngle(args.GetNumber("--feature-angle", 0.0, ok));
+  }
+  if (args.Has("--iterations"))
+  {
+    remeshing->SetNumberOfIterations(static_cast<int>(args.GetNumber("--iterations", 0, ok)));
+  }
   if (!ok)
   {
     return 2;
@@ -339,8 +385,8 @@ int Remesh(int argc, char** argv)
     return 1;
   }
   std::cout << "remeshed " << surface->GetNumberOfCells() << " -> " << remeshed->GetNumberOfCells()
-            << " triangles at edge length " << FieldValue(remeshed, "RemeshTargetEdgeLength") << ", minimum angle "
-            << FieldValue(remeshed, "RemeshMinimumAngle") << " deg, " << FieldValue(remeshed, "RemeshCornerVertices")
+            << " triangles at edge length " << FieldValue(remeshed, polycube::names::RemeshTargetEdgeLength) << ", minimum angle "
+            << FieldValue(remeshed, polycube::names::RemeshMinimumAngle) << " deg, " << FieldValue(remeshed, polycube::names::RemeshCornerVertices)
             << " corners -> " << output << "\n";
   return 0;
 }
@@ -367,9 +413,18 @@ std::vector<std::string> Concat(std::initializer_list<std::vector<std::string>> 
 bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimizer)
 {
   bool ok = true;
-  optimizer->SetSeed(static_cast<int>(args.GetNumber("--seed", 1, ok)));
-  optimizer->SetMaximumGenerations(static_cast<int>(args.GetNumber("--generations", 300, ok)));
-  optimizer->SetNumberOfThreads(static_cast<int>(args.GetNumber("--threads", 0, ok)));
+  if (args.Has("--seed"))
+  {
+    optimizer->SetSeed(static_cast<int>(args.GetNumber("--seed", 0, ok)));
+  }
+  if (args.Has("--generations"))
+  {
+    optimizer->SetMaximumGenerations(static_cast<int>(args.GetNumber("--generations", 0, ok)));
+  }
+  if (args.Has("--threads"))
+  {
+    optimizer->SetNumberOfThreads(static_cast<int>(args.GetNumber("--threads", 0, ok)));
+  }
   const std::string mode = args.Get("--mode", "enhanced");
   if (mode == "enhanced")
   {
@@ -390,35 +445,57 @@ bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimi
 bool ConfigureDeformation(const Arguments& args, vtkPolycubeDeformation* deformation)
 {
   bool ok = true;
-  deformation->SetEdgeLengthFactor(args.GetNumber("--edge-length-factor", 2.5, ok));
-  deformation->SetMinimumEdgeFraction(args.GetNumber("--min-edge-fraction", 0.02, ok));
+  if (args.Has("--edge-length-factor"))
+  {
+    deformation->SetEdgeLengthFactor(args.GetNumber("--edge-length-factor", 0.0, ok));
+  }
+  if (args.Has("--min-edge-fraction"))
+  {
+    deformation->SetMinimumEdgeFraction(args.GetNumber("--min-edge-fraction", 0.0, ok));
+  }
   return ok;
 }
 
 bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extraction)
 {
   bool ok = true;
-  extraction->SetTargetHexCount(static_cast<int>(args.GetNumber("--hexes", 3000, ok)));
-  extraction->SetScale(args.GetNumber("--scale", 0.0, ok));
-  const std::string padding = args.Get("--padding", "auto");
-  if (padding == "auto" || padding == "on" || padding == "off")
+  auto number = [&](const char* option, auto set) {
+    if (args.Has(option))
+    {
+      set(args.GetNumber(option, 0.0, ok));
+    }
+  };
+  number("--hexes", [&](double v) { extraction->SetTargetHexCount(static_cast<int>(v)); });
+  number("--scale", [&](double v) { extraction->SetScale(v); });
+  number("--padding-thickness", [&](double v) { extraction->SetPaddingThickness(v); });
+  number("--smoothing-iterations", [&](double v) { extraction->SetSmoothingIterations(static_cast<int>(v)); });
+  number("--optimization-iterations", [&](double v) { extraction->SetOptimizationIterations(static_cast<int>(v)); });
+  number(
+    "--inversion-repair-iterations", [&](double v) { extraction->SetInversionRepairIterations(static_cast<int>(v)); });
+  number("--optimization-threshold", [&](double v) { extraction->SetOptimizationThreshold(v); });
+  number("--fitting-tolerance", [&](double v) { extraction->SetFittingTolerance(v); });
+  number("--fitting-iterations", [&](double v) { extraction->SetFittingIterations(static_cast<int>(v)); });
+  if (args.Has("--padding"))
   {
-    extraction->SetPaddingMode(padding == "off" ? 0 : (padding == "on" ? 1 : 2));
+    const std::string padding = args.Get("--padding");
+    if (padding == "auto" || padding == "on" || padding == "off")
+    {
+      extraction->SetPaddingMode(padding == "off" ? 0 : (padding == "on" ? 1 : 2));
+    }
+    else
+    {
+      std::cerr << "polycube: error: --padding must be auto, on or off, not '" << padding << "'\n";
+      ok = false;
+    }
   }
-  else
+  if (args.Has("--no-smoothing"))
   {
-    std::cerr << "polycube: error: --padding must be auto, on or off, not '" << padding << "'\n";
-    ok = false;
+    extraction->SetSmoothing(false);
   }
-  extraction->SetPaddingThickness(args.GetNumber("--padding-thickness", 0.3, ok));
-  extraction->SetSmoothing(!args.Has("--no-smoothing"));
-  extraction->SetFinalFitting(!args.Has("--no-final-fitting"));
-  extraction->SetSmoothingIterations(static_cast<int>(args.GetNumber("--smoothing-iterations", 10, ok)));
-  extraction->SetOptimizationIterations(static_cast<int>(args.GetNumber("--optimization-iterations", 30, ok)));
-  extraction->SetInversionRepairIterations(static_cast<int>(args.GetNumber("--inversion-repair-iterations", 30, ok)));
-  extraction->SetOptimizationThreshold(args.GetNumber("--optimization-threshold", 1.0, ok));
-  extraction->SetFittingTolerance(args.GetNumber("--fitting-tolerance", 0.004, ok));
-  extraction->SetFittingIterations(static_cast<int>(args.GetNumber("--fitting-iterations", 20, ok)));
+  if (args.Has("--no-final-fitting"))
+  {
+    extraction->SetFinalFitting(false);
+  }
   return ok;
 }
 
@@ -475,11 +552,11 @@ int Optimize(int argc, char** argv)
   {
     return 1;
   }
-  const bool valid = FieldValue(result, "OptimizerValid") != 0;
-  std::cout << "optimised in " << FieldValue(result, "OptimizerGenerations") << " generations ("
-            << FieldValue(result, "OptimizerSeconds") << " s): " << (valid ? "valid" : "NOT valid") << ", validity energy "
-            << FieldValue(result, "ValidityEnergy") << ", " << FieldValue(result, "NumberOfCharts") << " charts, "
-            << FieldValue(result, "OptimizerChangedTriangles") << " triangles changed -> " << output << "\n";
+  const bool valid = FieldValue(result, polycube::names::OptimizerValid) != 0;
+  std::cout << "optimised in " << FieldValue(result, polycube::names::OptimizerGenerations) << " generations ("
+            << FieldValue(result, polycube::names::OptimizerSeconds) << " s): " << (valid ? "valid" : "NOT valid") << ", validity energy "
+            << FieldValue(result, polycube::names::ValidityEnergy) << ", " << FieldValue(result, polycube::names::NumberOfCharts) << " charts, "
+            << FieldValue(result, polycube::names::OptimizerChangedTriangles) << " triangles changed -> " << output << "\n";
   return valid ? 0 : 3;
 }
 
@@ -517,9 +594,9 @@ int Deform(int argc, char** argv)
   {
     return 1;
   }
-  std::cout << "mapped " << tets->GetNumberOfCells() << " tets: " << FieldValue(tets, "InvertedTets")
-            << " inverted, planarity error " << FieldValue(tets, "PlanarityError") << ", mean stretch "
-            << FieldValue(tets, "MeanStretch") << " (" << FieldValue(tets, "DeformationSeconds") << " s) -> " << output
+  std::cout << "mapped " << tets->GetNumberOfCells() << " tets: " << FieldValue(tets, polycube::names::InvertedTets)
+            << " inverted, planarity error " << FieldValue(tets, polycube::names::PlanarityError) << ", mean stretch "
+            << FieldValue(tets, polycube::names::MeanStretch) << " (" << FieldValue(tets, polycube::names::DeformationSeconds) << " s) -> " << output
             << "\n";
   return 0;
 }
@@ -557,11 +634,11 @@ int Extract(int argc, char** argv)
   {
     return 1;
   }
-  std::cout << "extracted " << FieldValue(hexes, "NumberOfHexes") << " hexes: scaled Jacobian min "
-            << FieldValue(hexes, "MinScaledJacobian") << " mean " << FieldValue(hexes, "MeanScaledJacobian") << ", "
-            << FieldValue(hexes, "InvertedHexes") << " inverted, Hausdorff "
-            << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal" << HausdorffUncertainty(hexes)
-            << (FieldValue(hexes, "Padded") > 0 ? ", padded" : "") << " -> " << output << "\n";
+  std::cout << "extracted " << FieldValue(hexes, polycube::names::NumberOfHexes) << " hexes: scaled Jacobian min "
+            << FieldValue(hexes, polycube::names::MinScaledJacobian) << " mean " << FieldValue(hexes, polycube::names::MeanScaledJacobian) << ", "
+            << FieldValue(hexes, polycube::names::InvertedHexes) << " inverted, Hausdorff "
+            << 100 * FieldValue(hexes, polycube::names::RelativeHausdorffDistance) << "% of the diagonal" << HausdorffUncertainty(hexes)
+            << (FieldValue(hexes, polycube::names::Padded) > 0 ? ", padded" : "") << " -> " << output << "\n";
   return 0;
 }
 
@@ -590,7 +667,10 @@ int Run(int argc, char** argv)
   vtkNew<vtkPolycubeHexExtraction> extraction;
   bool ok = ConfigureLabeling(args, labeling) && ConfigureOptimizer(args, optimizer) &&
     ConfigureDeformation(args, deformation) && ConfigureExtraction(args, extraction);
-  remeshing->SetTargetEdgeLength(args.GetNumber("--edge-length", 0.0, ok));
+  if (args.Has("--edge-length"))
+  {
+    remeshing->SetTargetEdgeLength(args.GetNumber("--edge-length", 0.0, ok));
+  }
   if (!ok)
   {
     return 2;
@@ -679,15 +759,15 @@ int Run(int argc, char** argv)
   WriteData(classifier->GetCornersOutput(), path("corners.vtp"));
   vtkPolyData* classified = classifier->GetOutput();
   std::ostringstream labelingReport;
-  labelingReport << ",\n  \"labeling\": {\"charts\": " << JsonNumber(FieldValue(classified, "NumberOfCharts"))
-                 << ", \"corners\": " << JsonNumber(FieldValue(classified, "NumberOfCorners")) << ", \"nV3\": " << JsonNumber(FieldValue(classified, "nV3"))
-                 << ", \"nV5\": " << JsonNumber(FieldValue(classified, "nV5")) << ", \"nV6\": " << JsonNumber(FieldValue(classified, "nV6"))
-                 << ", \"validity_energy\": " << JsonNumber(FieldValue(classified, "ValidityEnergy"))
-                 << ", \"enhanced_valid\": " << (FieldValue(classified, "EnhancedValid") ? "true" : "false")
-                 << ", \"traditional_valid\": " << (FieldValue(classified, "TraditionalValid") ? "true" : "false")
-                 << ", \"optimizer_generations\": " << JsonNumber(FieldValue(optimized, "OptimizerGenerations"))
-                 << ", \"changed_triangles\": " << JsonNumber(FieldValue(optimized, "OptimizerChangedTriangles"))
-                 << ", \"fidelity\": " << JsonNumber(FieldValue(optimized, "OptimizerFidelity")) << "}";
+  labelingReport << ",\n  \"labeling\": {\"charts\": " << JsonNumber(FieldValue(classified, polycube::names::NumberOfCharts))
+                 << ", \"corners\": " << JsonNumber(FieldValue(classified, polycube::names::NumberOfCorners)) << ", \"nV3\": " << JsonNumber(FieldValue(classified, polycube::names::nV3))
+                 << ", \"nV5\": " << JsonNumber(FieldValue(classified, polycube::names::nV5)) << ", \"nV6\": " << JsonNumber(FieldValue(classified, polycube::names::nV6))
+                 << ", \"validity_energy\": " << JsonNumber(FieldValue(classified, polycube::names::ValidityEnergy))
+                 << ", \"enhanced_valid\": " << (FieldValue(classified, polycube::names::EnhancedValid) ? "true" : "false")
+                 << ", \"traditional_valid\": " << (FieldValue(classified, polycube::names::TraditionalValid) ? "true" : "false")
+                 << ", \"optimizer_generations\": " << JsonNumber(FieldValue(optimized, polycube::names::OptimizerGenerations))
+                 << ", \"changed_triangles\": " << JsonNumber(FieldValue(optimized, polycube::names::OptimizerChangedTriangles))
+                 << ", \"fidelity\": " << JsonNumber(FieldValue(optimized, polycube::names::OptimizerFidelity)) << "}";
 
   deformation->SetInputConnection(last->GetOutputPort());
   if (!stage("deform", deformation, ""))
@@ -699,9 +779,9 @@ int Run(int argc, char** argv)
   WriteData(tets, path("tets.vtu"));
   WriteData(deformation->GetPolycubeSurfaceOutput(), path("polycube.vtp"));
   std::ostringstream mapReport;
-  mapReport << ",\n  \"map\": {\"tets\": " << tets->GetNumberOfCells() << ", \"valid\": " << (FieldValue(tets, "MapValid") ? "true" : "false") << ", \"inverted_tets\": "
-            << JsonNumber(FieldValue(tets, "InvertedTets")) << ", \"planarity_error\": " << JsonNumber(FieldValue(tets, "PlanarityError"))
-            << ", \"mean_stretch\": " << JsonNumber(FieldValue(tets, "MeanStretch")) << ", \"max_stretch\": " << JsonNumber(FieldValue(tets, "MaxStretch")) << "}";
+  mapReport << ",\n  \"map\": {\"tets\": " << tets->GetNumberOfCells() << ", \"valid\": " << (FieldValue(tets, polycube::names::MapValid) ? "true" : "false") << ", \"inverted_tets\": "
+            << JsonNumber(FieldValue(tets, polycube::names::InvertedTets)) << ", \"planarity_error\": " << JsonNumber(FieldValue(tets, polycube::names::PlanarityError))
+            << ", \"mean_stretch\": " << JsonNumber(FieldValue(tets, polycube::names::MeanStretch)) << ", \"max_stretch\": " << JsonNumber(FieldValue(tets, polycube::names::MaxStretch)) << "}";
 
   extraction->SetInputConnection(deformation->GetOutputPort(0));
   if (!stage("extract", extraction, ""))
@@ -712,19 +792,19 @@ int Run(int argc, char** argv)
   vtkUnstructuredGrid* hexes = extraction->GetOutput();
   WriteData(hexes, path("hexes.vtu"));
   std::ostringstream hexReport;
-  hexReport << ",\n  \"hexes\": {\"count\": " << JsonNumber(FieldValue(hexes, "NumberOfHexes")) << ", \"min_scaled_jacobian\": "
-            << JsonNumber(FieldValue(hexes, "MinScaledJacobian")) << ", \"mean_scaled_jacobian\": " << JsonNumber(FieldValue(hexes, "MeanScaledJacobian"))
-            << ", \"inverted\": " << JsonNumber(FieldValue(hexes, "InvertedHexes")) << ", \"relative_hausdorff\": "
-            << JsonNumber(FieldValue(hexes, "RelativeHausdorffDistance")) << ", \"relative_hausdorff_uncertainty\": "
-            << JsonNumber(FieldValue(hexes, "RelativeHausdorffUncertainty")) << ", \"hausdorff_certified\": "
-            << (FieldValue(hexes, "HausdorffCertified") > 0 ? "true" : "false") << ", \"scale\": " << JsonNumber(FieldValue(hexes, "HexScale"))
-            << ", \"padded\": " << (FieldValue(hexes, "Padded") > 0 ? "true" : "false") << ", \"padding_hexes\": "
-            << JsonNumber(FieldValue(hexes, "PaddingHexes")) << "}";
+  hexReport << ",\n  \"hexes\": {\"count\": " << JsonNumber(FieldValue(hexes, polycube::names::NumberOfHexes)) << ", \"min_scaled_jacobian\": "
+            << JsonNumber(FieldValue(hexes, polycube::names::MinScaledJacobian)) << ", \"mean_scaled_jacobian\": " << JsonNumber(FieldValue(hexes, polycube::names::MeanScaledJacobian))
+            << ", \"inverted\": " << JsonNumber(FieldValue(hexes, polycube::names::InvertedHexes)) << ", \"relative_hausdorff\": "
+            << JsonNumber(FieldValue(hexes, polycube::names::RelativeHausdorffDistance)) << ", \"relative_hausdorff_uncertainty\": "
+            << JsonNumber(FieldValue(hexes, polycube::names::RelativeHausdorffUncertainty)) << ", \"hausdorff_certified\": "
+            << (FieldValue(hexes, polycube::names::HausdorffCertified) > 0 ? "true" : "false") << ", \"scale\": " << JsonNumber(FieldValue(hexes, polycube::names::HexScale))
+            << ", \"padded\": " << (FieldValue(hexes, polycube::names::Padded) > 0 ? "true" : "false") << ", \"padding_hexes\": "
+            << JsonNumber(FieldValue(hexes, polycube::names::PaddingHexes)) << "}";
   writeReport(labelingReport.str() + mapReport.str() + hexReport.str());
-  std::cout << "hexes " << FieldValue(hexes, "NumberOfHexes") << ", scaled Jacobian min " << FieldValue(hexes, "MinScaledJacobian")
-            << " mean " << FieldValue(hexes, "MeanScaledJacobian") << ", inverted " << FieldValue(hexes, "InvertedHexes")
-            << ", Hausdorff " << 100 * FieldValue(hexes, "RelativeHausdorffDistance") << "% of the diagonal"
-            << HausdorffUncertainty(hexes) << (FieldValue(hexes, "Padded") > 0 ? ", padded" : "") << "; total "
+  std::cout << "hexes " << FieldValue(hexes, polycube::names::NumberOfHexes) << ", scaled Jacobian min " << FieldValue(hexes, polycube::names::MinScaledJacobian)
+            << " mean " << FieldValue(hexes, polycube::names::MeanScaledJacobian) << ", inverted " << FieldValue(hexes, polycube::names::InvertedHexes)
+            << ", Hausdorff " << 100 * FieldValue(hexes, polycube::names::RelativeHausdorffDistance) << "% of the diagonal"
+            << HausdorffUncertainty(hexes) << (FieldValue(hexes, polycube::names::Padded) > 0 ? ", padded" : "") << "; total "
             << totalSeconds << " s; report " << path("report.json") << "\n";
   return 0;
 }
@@ -735,7 +815,7 @@ int main(int argc, char** argv)
 {
   if (argc < 2 || std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")
   {
-    std::cout << Usage;
+    std::cout << UsageText();
     return argc < 2 ? 2 : 0;
   }
   const std::string command = argv[1];
@@ -774,6 +854,6 @@ int main(int argc, char** argv)
   {
     return Fail(e.what());
   }
-  std::cerr << "polycube: error: unknown command '" << command << "'\n" << Usage;
+  std::cerr << "polycube: error: unknown command '" << command << "'\n" << UsageText();
   return 2;
 }

@@ -1,5 +1,7 @@
 #include "vtkPolycubeCornerClassifier.h"
 
+#include "PolycubeArrayNames.h"
+
 #include "ValidityChecker.h"
 #include "vtkPolycubeSurfaceAdapter.h"
 
@@ -18,6 +20,8 @@
 #include <exception>
 
 vtkStandardNewMacro(vtkPolycubeCornerClassifier);
+
+using A = vtkPolycubeSurfaceAdapter;
 
 vtkPolycubeCornerClassifier::vtkPolycubeCornerClassifier()
 {
@@ -61,9 +65,7 @@ int vtkPolycubeCornerClassifier::RequestData(
       return fail(error);
     }
     vtkPolycubeSurfaceAdapter::EmitWarnings(this, validation);
-    polycube::ValidityChecker::Options options;
-    options.generalValence = this->GeneralValence;
-    polycube::ValidityChecker checker(options);
+    polycube::ValidityChecker checker(this->Options);
     const polycube::ValidityReport& report = checker.Evaluate(mesh, labels);
     this->UpdateProgress(0.7);
 
@@ -71,7 +73,7 @@ int vtkPolycubeCornerClassifier::RequestData(
     vtkPolycubeSurfaceAdapter::CopySurface(
       input, mesh, validation.flippedInward || validation.reorientedConsistently, surface);
     vtkPolycubeSurfaceAdapter::AddValidityArrays(report, surface);
-    surface->GetCellData()->SetActiveScalars("ChartId");
+    surface->GetCellData()->SetActiveScalars(polycube::names::ChartId);
 
     // Output 1: loops as closed polylines over the surface points.
     loopsOutput->Initialize();
@@ -101,15 +103,15 @@ int vtkPolycubeCornerClassifier::RequestData(
     }
     loopsOutput->SetLines(lines);
     vtkCellData* loopData = loopsOutput->GetCellData();
-    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("ChartId", chart));
-    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("PolycubeLabel", label));
-    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("LoopDelta", delta));
-    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("T1", t1));
-    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("T2", t2));
-    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("T3", t3));
-    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("T4", t4));
-    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("LoopResidual", residual));
-    loopData->SetActiveScalars("LoopResidual");
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::ChartId, chart));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::PolycubeLabel, label));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::LoopDelta, delta));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::T1, t1));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::T2, t2));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::T3, t3));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::T4, t4));
+    loopData->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::LoopResidual, residual));
+    loopData->SetActiveScalars(polycube::names::LoopResidual);
 
     // Output 2: corner points.
     vtkNew<vtkPoints> cornerPoints;
@@ -130,10 +132,10 @@ int vtkPolycubeCornerClassifier::RequestData(
     cornersOutput->Initialize();
     cornersOutput->SetPoints(cornerPoints);
     cornersOutput->SetVerts(verts);
-    cornersOutput->GetPointData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("CornerType", cornerType));
+    cornersOutput->GetPointData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::CornerType, cornerType));
     cornersOutput->GetPointData()->AddArray(
-      vtkPolycubeSurfaceAdapter::MakeIntArray("CornerConnectivity", cornerConnectivity));
-    cornersOutput->GetPointData()->SetActiveScalars("CornerType");
+      vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::CornerConnectivity, cornerConnectivity));
+    cornersOutput->GetPointData()->SetActiveScalars(polycube::names::CornerType);
     return 1;
   }
   catch (const std::exception& e)
@@ -142,9 +144,19 @@ int vtkPolycubeCornerClassifier::RequestData(
   }
 }
 
+void vtkPolycubeCornerClassifier::SetGeneralValence(bool value)
+{
+  A::SetOption(this, this->Options.generalValence, value);
+}
+
+bool vtkPolycubeCornerClassifier::GetGeneralValence()
+{
+  return this->Options.generalValence;
+}
+
 void vtkPolycubeCornerClassifier::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "GeneralValence: " << (this->GeneralValence ? "On" : "Off") << "\n";
+  os << indent << "GeneralValence: " << (this->GetGeneralValence() ? "On" : "Off") << "\n";
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
 }

@@ -28,6 +28,9 @@
 #define vtkPolycubeCornerClassifier_h
 
 #include "PolycubeFiltersModule.h" // for export macro
+#include "PolycubeArrayNames.h"
+
+#include "ValidityChecker.h" // for the core options
 
 #include <vtkPolyDataAlgorithm.h>
 
@@ -43,9 +46,10 @@ public:
   ///@{
   /// Classify vertices with 5 or 7+ chart sectors as V_k and use the general count
   /// sum_k (4 - k) n(V_k) = 8 - 8g (off by default: the paper's V3/V5/V6 form).
-  vtkSetMacro(GeneralValence, bool);
-  vtkGetMacro(GeneralValence, bool);
-  vtkBooleanMacro(GeneralValence, bool);
+  void SetGeneralValence(bool value);
+  bool GetGeneralValence();
+  void GeneralValenceOn() { this->SetGeneralValence(true); }
+  void GeneralValenceOff() { this->SetGeneralValence(false); }
   ///@}
 
   ///@{
@@ -64,8 +68,9 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  bool GeneralValence = false;
-  std::string LabelArrayName = "PolycubeLabel";
+  std::string LabelArrayName = polycube::names::PolycubeLabel;
+  /// What the setters above write: the classifier's options (defaults in ValidityChecker.h).
+  polycube::ValidityChecker::Options Options;
 
 private:
   vtkPolycubeCornerClassifier(const vtkPolycubeCornerClassifier&) = delete;

@@ -30,6 +30,7 @@
 #define vtkPolycubeDeformation_h
 
 #include "PolycubeFiltersModule.h" // for export macro
+#include "PolycubeArrayNames.h"
 
 #include "DeformationStage.h" // for the core options
 
@@ -151,7 +152,7 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  std::string LabelArrayName = "PolycubeLabel";
+  std::string LabelArrayName = polycube::names::PolycubeLabel;
   /// What the setters above write: the deformation stage's options (defaults in
   /// DeformationStage.h).
   polycube::DeformationOptions Options;

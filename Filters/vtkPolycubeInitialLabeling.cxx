@@ -1,5 +1,7 @@
 #include "vtkPolycubeInitialLabeling.h"
 
+#include "PolycubeArrayNames.h"
+
 #include "Charts.h"
 #include "InitialLabeling.h"
 #include "vtkPolycubeSurfaceAdapter.h"
@@ -17,6 +19,8 @@
 
 vtkStandardNewMacro(vtkPolycubeInitialLabeling);
 
+using A = vtkPolycubeSurfaceAdapter;
+
 vtkPolycubeInitialLabeling::vtkPolycubeInitialLabeling() = default;
 
 int vtkPolycubeInitialLabeling::RequestData(
@@ -25,10 +29,10 @@ int vtkPolycubeInitialLabeling::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   // The setters clamp ranges, but NaN passes a clamp and would make every energy NaN.
-  if (!std::isfinite(this->Fidelity) || !std::isfinite(this->Compactness))
+  if (!std::isfinite(this->Options.fidelity) || !std::isfinite(this->Options.compactness))
   {
-    vtkErrorMacro(<< "Fidelity and Compactness must be finite (got " << this->Fidelity << ", " << this->Compactness
-                  << ")");
+    vtkErrorMacro(<< "Fidelity and Compactness must be finite (got " << this->Options.fidelity << ", "
+                  << this->Options.compactness << ")");
     output->Initialize();
     return 0;
   }
@@ -46,30 +50,22 @@ int vtkPolycubeInitialLabeling::RequestData(
     vtkPolycubeSurfaceAdapter::EmitWarnings(this, report);
     this->UpdateProgress(0.1);
 
-    polycube::LabelingOptions options;
-    options.method = this->Method == CLOSEST_AXIS ? polycube::LabelingOptions::Method::ClosestAxis
-                                                  : polycube::LabelingOptions::Method::GraphCut;
-    options.fidelity = this->Fidelity;
-    options.compactness = this->Compactness;
-    options.weightByEdgeLength = this->WeightByEdgeLength;
-    options.weightByArea = this->WeightByArea;
-    options.maximumSweeps = this->MaximumSweeps;
-    const polycube::LabelingResult result = polycube::InitialLabeling::Compute(mesh, options);
+    const polycube::LabelingResult result = polycube::InitialLabeling::Compute(mesh, this->Options);
     this->UpdateProgress(0.9);
 
     vtkPolycubeSurfaceAdapter::CopySurface(
       input, mesh, report.flippedInward || report.reorientedConsistently, output);
-    output->GetCellData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("PolycubeLabel", result.labels));
-    output->GetCellData()->SetActiveScalars("PolycubeLabel");
+    output->GetCellData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::PolycubeLabel, result.labels));
+    output->GetCellData()->SetActiveScalars(polycube::names::PolycubeLabel);
 
     vtkFieldData* fields = output->GetFieldData();
-    vtkPolycubeSurfaceAdapter::SetField(fields, "LabelingDataEnergy", result.dataEnergy);
-    vtkPolycubeSurfaceAdapter::SetField(fields, "LabelingSmoothnessEnergy", result.smoothnessEnergy);
-    vtkPolycubeSurfaceAdapter::SetField(fields, "LabelingEnergy", result.TotalEnergy());
-    vtkPolycubeSurfaceAdapter::SetField(fields, "LabelingSweeps", result.sweeps);
+    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::LabelingDataEnergy, result.dataEnergy);
+    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::LabelingSmoothnessEnergy, result.smoothnessEnergy);
+    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::LabelingEnergy, result.TotalEnergy());
+    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::LabelingSweeps, result.sweeps);
     vtkPolycubeSurfaceAdapter::SetField(
-      fields, "NumberOfCharts", polycube::ComputeCharts(mesh, result.labels).NumberOfCharts());
-    vtkPolycubeSurfaceAdapter::SetField(fields, "Genus", report.genus);
+      fields, polycube::names::NumberOfCharts, polycube::ComputeCharts(mesh, result.labels).NumberOfCharts());
+    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::Genus, report.genus);
     return 1;
   }
   catch (const std::exception& e)
@@ -80,13 +76,76 @@ int vtkPolycubeInitialLabeling::RequestData(
   }
 }
 
+void vtkPolycubeInitialLabeling::SetFidelity(double value)
+{
+  A::SetOption(this, this->Options.fidelity, A::Clamp<double>(value, 0.0, VTK_DOUBLE_MAX));
+}
+
+void vtkPolycubeInitialLabeling::SetCompactness(double value)
+{
+  A::SetOption(this, this->Options.compactness, A::Clamp<double>(value, 0.0, VTK_DOUBLE_MAX));
+}
+
+void vtkPolycubeInitialLabeling::SetMaximumSweeps(int value)
+{
+  A::SetOption(this, this->Options.maximumSweeps, A::Clamp<int>(value, 1, 100));
+}
+
+void vtkPolycubeInitialLabeling::SetWeightByEdgeLength(bool value)
+{
+  A::SetOption(this, this->Options.weightByEdgeLength, value);
+}
+
+void vtkPolycubeInitialLabeling::SetWeightByArea(bool value)
+{
+  A::SetOption(this, this->Options.weightByArea, value);
+}
+
+double vtkPolycubeInitialLabeling::GetFidelity()
+{
+  return this->Options.fidelity;
+}
+
+double vtkPolycubeInitialLabeling::GetCompactness()
+{
+  return this->Options.compactness;
+}
+
+bool vtkPolycubeInitialLabeling::GetWeightByEdgeLength()
+{
+  return this->Options.weightByEdgeLength;
+}
+
+bool vtkPolycubeInitialLabeling::GetWeightByArea()
+{
+  return this->Options.weightByArea;
+}
+
+int vtkPolycubeInitialLabeling::GetMaximumSweeps()
+{
+  return this->Options.maximumSweeps;
+}
+
+void vtkPolycubeInitialLabeling::SetMethod(int method)
+{
+  A::SetOption(this, this->Options.method,
+    A::Clamp(method, static_cast<int>(GRAPH_CUT), static_cast<int>(CLOSEST_AXIS)) == CLOSEST_AXIS
+      ? polycube::LabelingOptions::Method::ClosestAxis
+      : polycube::LabelingOptions::Method::GraphCut);
+}
+
+int vtkPolycubeInitialLabeling::GetMethod()
+{
+  return this->Options.method == polycube::LabelingOptions::Method::ClosestAxis ? CLOSEST_AXIS : GRAPH_CUT;
+}
+
 void vtkPolycubeInitialLabeling::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << (this->Method == CLOSEST_AXIS ? "ClosestAxis" : "GraphCut") << "\n";
-  os << indent << "Fidelity: " << this->Fidelity << "\n";
-  os << indent << "Compactness: " << this->Compactness << "\n";
-  os << indent << "WeightByEdgeLength: " << (this->WeightByEdgeLength ? "On" : "Off") << "\n";
-  os << indent << "WeightByArea: " << (this->WeightByArea ? "On" : "Off") << "\n";
-  os << indent << "MaximumSweeps: " << this->MaximumSweeps << "\n";
+  os << indent << "Method: " << (this->GetMethod() == CLOSEST_AXIS ? "ClosestAxis" : "GraphCut") << "\n";
+  os << indent << "Fidelity: " << this->GetFidelity() << "\n";
+  os << indent << "Compactness: " << this->GetCompactness() << "\n";
+  os << indent << "WeightByEdgeLength: " << (this->GetWeightByEdgeLength() ? "On" : "Off") << "\n";
+  os << indent << "WeightByArea: " << (this->GetWeightByArea() ? "On" : "Off") << "\n";
+  os << indent << "MaximumSweeps: " << this->GetMaximumSweeps() << "\n";
 }

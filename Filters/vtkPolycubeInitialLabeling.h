@@ -22,6 +22,8 @@
 
 #include "PolycubeFiltersModule.h" // for export macro
 
+#include "InitialLabeling.h" // for the core options
+
 #include <vtkPolyDataAlgorithm.h>
 
 class POLYCUBEFILTERS_EXPORT vtkPolycubeInitialLabeling : public vtkPolyDataAlgorithm
@@ -39,42 +41,44 @@ public:
 
   ///@{
   /// Labeling method: GRAPH_CUT (default) or CLOSEST_AXIS.
-  vtkSetClampMacro(Method, int, GRAPH_CUT, CLOSEST_AXIS);
-  vtkGetMacro(Method, int);
+  void SetMethod(int method);
+  int GetMethod();
   void SetMethodToGraphCut() { this->SetMethod(GRAPH_CUT); }
   void SetMethodToClosestAxis() { this->SetMethod(CLOSEST_AXIS); }
   ///@}
 
   ///@{
   /// Weight of the data term (closeness of labels to normals). Default 3.
-  vtkSetClampMacro(Fidelity, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(Fidelity, double);
+  void SetFidelity(double value);
+  double GetFidelity();
   ///@}
 
   ///@{
   /// Weight of the smoothness term (fewer, rounder charts). Default 1.
-  vtkSetClampMacro(Compactness, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(Compactness, double);
+  void SetCompactness(double value);
+  double GetCompactness();
   ///@}
 
   ///@{
   /// Scale each edge's smoothness cost by its length over the mean edge length. Default on.
-  vtkSetMacro(WeightByEdgeLength, bool);
-  vtkGetMacro(WeightByEdgeLength, bool);
-  vtkBooleanMacro(WeightByEdgeLength, bool);
+  void SetWeightByEdgeLength(bool value);
+  bool GetWeightByEdgeLength();
+  void WeightByEdgeLengthOn() { this->SetWeightByEdgeLength(true); }
+  void WeightByEdgeLengthOff() { this->SetWeightByEdgeLength(false); }
   ///@}
 
   ///@{
   /// Scale each triangle's data cost by its area over the mean area. Default on.
-  vtkSetMacro(WeightByArea, bool);
-  vtkGetMacro(WeightByArea, bool);
-  vtkBooleanMacro(WeightByArea, bool);
+  void SetWeightByArea(bool value);
+  bool GetWeightByArea();
+  void WeightByAreaOn() { this->SetWeightByArea(true); }
+  void WeightByAreaOff() { this->SetWeightByArea(false); }
   ///@}
 
   ///@{
   /// Upper bound on alpha-expansion sweeps over the six labels. Default 5.
-  vtkSetClampMacro(MaximumSweeps, int, 1, 100);
-  vtkGetMacro(MaximumSweeps, int);
+  void SetMaximumSweeps(int value);
+  int GetMaximumSweeps();
   ///@}
 
 protected:
@@ -83,12 +87,9 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Method = GRAPH_CUT;
-  double Fidelity = 3.0;
-  double Compactness = 1.0;
-  bool WeightByEdgeLength = true;
-  bool WeightByArea = true;
-  int MaximumSweeps = 5;
+
+  /// What the setters above write: the labeling's options (defaults in InitialLabeling.h).
+  polycube::LabelingOptions Options;
 
 private:
   vtkPolycubeInitialLabeling(const vtkPolycubeInitialLabeling&) = delete;

@@ -1,5 +1,7 @@
 #include "vtkPolycubeLabelOptimizer.h"
 
+#include "PolycubeArrayNames.h"
+
 #include "LabelOptimizer.h"
 #include "ValidityChecker.h"
 #include "vtkPolycubeSurfaceAdapter.h"
@@ -17,6 +19,8 @@
 #include <exception>
 
 vtkStandardNewMacro(vtkPolycubeLabelOptimizer);
+
+using A = vtkPolycubeSurfaceAdapter;
 
 vtkPolycubeLabelOptimizer::vtkPolycubeLabelOptimizer()
 {
@@ -63,27 +67,7 @@ int vtkPolycubeLabelOptimizer::RequestData(
     }
     vtkPolycubeSurfaceAdapter::EmitWarnings(this, validation);
 
-    polycube::LabelOptimizer::Options options;
-    options.validityMode = this->ValidityMode == TRADITIONAL ? polycube::LabelOptimizer::ValidityMode::Traditional
-                                                             : polycube::LabelOptimizer::ValidityMode::Enhanced;
-    options.populationSize = this->PopulationSize;
-    options.offspringCount = this->OffspringCount;
-    options.maximumGenerations = this->MaximumGenerations;
-    options.stallGenerations = this->StallGenerations;
-    options.invalidStallGenerations = this->InvalidStallGenerations;
-    options.validityWeight = this->ValidityWeight;
-    options.distortionWeight = this->DistortionWeight;
-    options.fidelityWeight = this->FidelityWeight;
-    options.compactnessWeight = this->CompactnessWeight;
-    options.maximumMutations = this->MaximumMutations;
-    options.maximumMutationRadius = this->MaximumMutationRadius;
-    options.crossoverProbability = this->CrossoverProbability;
-    options.seed = static_cast<std::uint64_t>(static_cast<unsigned int>(this->Seed));
-    options.numberOfThreads = this->NumberOfThreads;
-    options.generalValence = this->GeneralValence;
-    options.repairTurningBoundaries = this->RepairTurningBoundaries;
-    options.repairFacingAway = this->RepairFacingAway;
-    polycube::LabelOptimizer optimizer(options);
+    polycube::LabelOptimizer optimizer(this->Options);
     optimizer.SetProgressCallback([this](double progress) {
       this->UpdateProgress(progress);
       return !this->GetAbortExecute();
@@ -97,31 +81,31 @@ int vtkPolycubeLabelOptimizer::RequestData(
     vtkPolycubeSurfaceAdapter::CopySurface(
       input, mesh, validation.flippedInward || validation.reorientedConsistently, output);
     output->GetCellData()->RemoveArray(this->LabelArrayName.c_str());
-    output->GetCellData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray("PolycubeLabel", result.labels));
+    output->GetCellData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::PolycubeLabel, result.labels));
     polycube::ValidityChecker::Options checkerOptions;
-    checkerOptions.generalValence = this->GeneralValence;
+    checkerOptions.generalValence = this->Options.generalValence;
     polycube::ValidityChecker checker(checkerOptions);
     vtkPolycubeSurfaceAdapter::AddValidityArrays(checker.Evaluate(mesh, result.labels), output);
-    output->GetCellData()->SetActiveScalars("PolycubeLabel");
+    output->GetCellData()->SetActiveScalars(polycube::names::PolycubeLabel);
     vtkFieldData* fields = output->GetFieldData();
-    using A = vtkPolycubeSurfaceAdapter;
-    A::SetField(fields, "OptimizerFitness", result.fitness.total);
-    A::SetField(fields, "OptimizerDistortion", result.fitness.distortion);
-    A::SetField(fields, "OptimizerFidelity", result.fitness.fidelity);
-    A::SetField(fields, "OptimizerCompactness", result.fitness.compactness);
-    A::SetField(fields, "OptimizerGenerations", result.generations);
-    A::SetField(fields, "OptimizerEvaluations", static_cast<double>(result.evaluations));
-    A::SetField(fields, "OptimizerChangedTriangles", result.changedTriangles);
-    A::SetField(fields, "OptimizerTurningBoundaries", result.turningBoundariesAfter);
-    A::SetField(fields, "OptimizerRepairedTriangles", result.repairedTriangles);
-    A::SetField(fields, "OptimizerFacingAwayRepairs", result.facingAwayClustersRepaired);
-    A::SetField(fields, "OptimizerSeconds", result.seconds);
-    A::SetField(fields, "OptimizerValid", static_cast<int>(result.valid));
+
+    A::SetField(fields, polycube::names::OptimizerFitness, result.fitness.total);
+    A::SetField(fields, polycube::names::OptimizerDistortion, result.fitness.distortion);
+    A::SetField(fields, polycube::names::OptimizerFidelity, result.fitness.fidelity);
+    A::SetField(fields, polycube::names::OptimizerCompactness, result.fitness.compactness);
+    A::SetField(fields, polycube::names::OptimizerGenerations, result.generations);
+    A::SetField(fields, polycube::names::OptimizerEvaluations, static_cast<double>(result.evaluations));
+    A::SetField(fields, polycube::names::OptimizerChangedTriangles, result.changedTriangles);
+    A::SetField(fields, polycube::names::OptimizerTurningBoundaries, result.turningBoundariesAfter);
+    A::SetField(fields, polycube::names::OptimizerRepairedTriangles, result.repairedTriangles);
+    A::SetField(fields, polycube::names::OptimizerFacingAwayRepairs, result.facingAwayClustersRepaired);
+    A::SetField(fields, polycube::names::OptimizerSeconds, result.seconds);
+    A::SetField(fields, polycube::names::OptimizerValid, static_cast<int>(result.valid));
 
     // The run table, one row per generation.
     table->Initialize();
-    const char* names[] = { "Generation", "BestFitness", "ValidityEnergy", "Distortion", "Fidelity", "Compactness",
-      "Charts", "Seconds" };
+    const char* names[] = { polycube::names::Generation, polycube::names::BestFitness, polycube::names::ValidityEnergy, polycube::names::Distortion, polycube::names::Fidelity, polycube::names::Compactness,
+      polycube::names::Charts, polycube::names::Seconds };
     std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
     for (const char* name : names)
     {
@@ -145,7 +129,7 @@ int vtkPolycubeLabelOptimizer::RequestData(
     if (!result.valid)
     {
       vtkWarningMacro(<< "no labeling valid by the "
-                      << (this->ValidityMode == TRADITIONAL ? "traditional criterion" : "validity theorem")
+                      << (this->GetValidityMode() == TRADITIONAL ? "traditional criterion" : "validity theorem")
                       << " found in " << result.generations << " generations (best validity energy "
                       << result.fitness.validityEnergy << "): try another Seed or more generations");
     }
@@ -157,26 +141,210 @@ int vtkPolycubeLabelOptimizer::RequestData(
   }
 }
 
+void vtkPolycubeLabelOptimizer::SetPopulationSize(int value)
+{
+  A::SetOption(this, this->Options.populationSize, A::Clamp<int>(value, 2, 10000));
+}
+
+void vtkPolycubeLabelOptimizer::SetOffspringCount(int value)
+{
+  A::SetOption(this, this->Options.offspringCount, A::Clamp<int>(value, 1, 10000));
+}
+
+void vtkPolycubeLabelOptimizer::SetMaximumGenerations(int value)
+{
+  A::SetOption(this, this->Options.maximumGenerations, A::Clamp<int>(value, 0, 1000000));
+}
+
+void vtkPolycubeLabelOptimizer::SetStallGenerations(int value)
+{
+  A::SetOption(this, this->Options.stallGenerations, A::Clamp<int>(value, 1, 1000000));
+}
+
+void vtkPolycubeLabelOptimizer::SetInvalidStallGenerations(int value)
+{
+  A::SetOption(this, this->Options.invalidStallGenerations, A::Clamp<int>(value, 1, 1000000));
+}
+
+void vtkPolycubeLabelOptimizer::SetValidityWeight(double value)
+{
+  A::SetOption(this, this->Options.validityWeight, A::Clamp<double>(value, 0.0, VTK_DOUBLE_MAX));
+}
+
+void vtkPolycubeLabelOptimizer::SetDistortionWeight(double value)
+{
+  A::SetOption(this, this->Options.distortionWeight, A::Clamp<double>(value, 0.0, VTK_DOUBLE_MAX));
+}
+
+void vtkPolycubeLabelOptimizer::SetFidelityWeight(double value)
+{
+  A::SetOption(this, this->Options.fidelityWeight, A::Clamp<double>(value, 0.0, VTK_DOUBLE_MAX));
+}
+
+void vtkPolycubeLabelOptimizer::SetCompactnessWeight(double value)
+{
+  A::SetOption(this, this->Options.compactnessWeight, A::Clamp<double>(value, 0.0, VTK_DOUBLE_MAX));
+}
+
+void vtkPolycubeLabelOptimizer::SetMaximumMutations(int value)
+{
+  A::SetOption(this, this->Options.maximumMutations, A::Clamp<int>(value, 1, 1000));
+}
+
+void vtkPolycubeLabelOptimizer::SetMaximumMutationRadius(int value)
+{
+  A::SetOption(this, this->Options.maximumMutationRadius, A::Clamp<int>(value, 0, 1000));
+}
+
+void vtkPolycubeLabelOptimizer::SetCrossoverProbability(double value)
+{
+  A::SetOption(this, this->Options.crossoverProbability, A::Clamp<double>(value, 0.0, 1.0));
+}
+
+void vtkPolycubeLabelOptimizer::SetNumberOfThreads(int value)
+{
+  A::SetOption(this, this->Options.numberOfThreads, A::Clamp<int>(value, 0, 256));
+}
+
+void vtkPolycubeLabelOptimizer::SetGeneralValence(bool value)
+{
+  A::SetOption(this, this->Options.generalValence, value);
+}
+
+void vtkPolycubeLabelOptimizer::SetRepairTurningBoundaries(bool value)
+{
+  A::SetOption(this, this->Options.repairTurningBoundaries, value);
+}
+
+void vtkPolycubeLabelOptimizer::SetRepairFacingAway(bool value)
+{
+  A::SetOption(this, this->Options.repairFacingAway, value);
+}
+
+int vtkPolycubeLabelOptimizer::GetPopulationSize()
+{
+  return this->Options.populationSize;
+}
+
+int vtkPolycubeLabelOptimizer::GetOffspringCount()
+{
+  return this->Options.offspringCount;
+}
+
+int vtkPolycubeLabelOptimizer::GetMaximumGenerations()
+{
+  return this->Options.maximumGenerations;
+}
+
+int vtkPolycubeLabelOptimizer::GetStallGenerations()
+{
+  return this->Options.stallGenerations;
+}
+
+int vtkPolycubeLabelOptimizer::GetInvalidStallGenerations()
+{
+  return this->Options.invalidStallGenerations;
+}
+
+double vtkPolycubeLabelOptimizer::GetValidityWeight()
+{
+  return this->Options.validityWeight;
+}
+
+double vtkPolycubeLabelOptimizer::GetDistortionWeight()
+{
+  return this->Options.distortionWeight;
+}
+
+double vtkPolycubeLabelOptimizer::GetFidelityWeight()
+{
+  return this->Options.fidelityWeight;
+}
+
+double vtkPolycubeLabelOptimizer::GetCompactnessWeight()
+{
+  return this->Options.compactnessWeight;
+}
+
+int vtkPolycubeLabelOptimizer::GetMaximumMutations()
+{
+  return this->Options.maximumMutations;
+}
+
+int vtkPolycubeLabelOptimizer::GetMaximumMutationRadius()
+{
+  return this->Options.maximumMutationRadius;
+}
+
+double vtkPolycubeLabelOptimizer::GetCrossoverProbability()
+{
+  return this->Options.crossoverProbability;
+}
+
+int vtkPolycubeLabelOptimizer::GetNumberOfThreads()
+{
+  return this->Options.numberOfThreads;
+}
+
+bool vtkPolycubeLabelOptimizer::GetGeneralValence()
+{
+  return this->Options.generalValence;
+}
+
+bool vtkPolycubeLabelOptimizer::GetRepairTurningBoundaries()
+{
+  return this->Options.repairTurningBoundaries;
+}
+
+bool vtkPolycubeLabelOptimizer::GetRepairFacingAway()
+{
+  return this->Options.repairFacingAway;
+}
+
+void vtkPolycubeLabelOptimizer::SetValidityMode(int mode)
+{
+  A::SetOption(this, this->Options.validityMode,
+    A::Clamp(mode, static_cast<int>(ENHANCED), static_cast<int>(TRADITIONAL)) == TRADITIONAL
+      ? polycube::LabelOptimizer::ValidityMode::Traditional
+      : polycube::LabelOptimizer::ValidityMode::Enhanced);
+}
+
+int vtkPolycubeLabelOptimizer::GetValidityMode()
+{
+  return this->Options.validityMode == polycube::LabelOptimizer::ValidityMode::Traditional ? TRADITIONAL : ENHANCED;
+}
+
+void vtkPolycubeLabelOptimizer::SetSeed(int seed)
+{
+  // The core's 64-bit seed holds the 32-bit value (negative seeds as their unsigned pattern).
+  A::SetOption(this, this->Options.seed, static_cast<std::uint64_t>(static_cast<unsigned int>(seed)));
+}
+
+int vtkPolycubeLabelOptimizer::GetSeed()
+{
+  return static_cast<int>(static_cast<unsigned int>(this->Options.seed));
+}
+
 void vtkPolycubeLabelOptimizer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ValidityMode: " << (this->ValidityMode == TRADITIONAL ? "Traditional" : "Enhanced") << "\n";
-  os << indent << "PopulationSize: " << this->PopulationSize << "\n";
-  os << indent << "OffspringCount: " << this->OffspringCount << "\n";
-  os << indent << "MaximumGenerations: " << this->MaximumGenerations << "\n";
-  os << indent << "StallGenerations: " << this->StallGenerations << "\n";
-  os << indent << "InvalidStallGenerations: " << this->InvalidStallGenerations << "\n";
-  os << indent << "ValidityWeight: " << this->ValidityWeight << "\n";
-  os << indent << "DistortionWeight: " << this->DistortionWeight << "\n";
-  os << indent << "FidelityWeight: " << this->FidelityWeight << "\n";
-  os << indent << "CompactnessWeight: " << this->CompactnessWeight << "\n";
-  os << indent << "MaximumMutations: " << this->MaximumMutations << "\n";
-  os << indent << "MaximumMutationRadius: " << this->MaximumMutationRadius << "\n";
-  os << indent << "CrossoverProbability: " << this->CrossoverProbability << "\n";
-  os << indent << "Seed: " << this->Seed << "\n";
-  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  os << indent << "GeneralValence: " << (this->GeneralValence ? "On" : "Off") << "\n";
-  os << indent << "RepairTurningBoundaries: " << (this->RepairTurningBoundaries ? "On" : "Off") << "\n";
-  os << indent << "RepairFacingAway: " << (this->RepairFacingAway ? "On" : "Off") << "\n";
+  os << indent << "ValidityMode: " << (this->GetValidityMode() == TRADITIONAL ? "Traditional" : "Enhanced") << "\n";
+  os << indent << "PopulationSize: " << this->GetPopulationSize() << "\n";
+  os << indent << "OffspringCount: " << this->GetOffspringCount() << "\n";
+  os << indent << "MaximumGenerations: " << this->GetMaximumGenerations() << "\n";
+  os << indent << "StallGenerations: " << this->GetStallGenerations() << "\n";
+  os << indent << "InvalidStallGenerations: " << this->GetInvalidStallGenerations() << "\n";
+  os << indent << "ValidityWeight: " << this->GetValidityWeight() << "\n";
+  os << indent << "DistortionWeight: " << this->GetDistortionWeight() << "\n";
+  os << indent << "FidelityWeight: " << this->GetFidelityWeight() << "\n";
+  os << indent << "CompactnessWeight: " << this->GetCompactnessWeight() << "\n";
+  os << indent << "MaximumMutations: " << this->GetMaximumMutations() << "\n";
+  os << indent << "MaximumMutationRadius: " << this->GetMaximumMutationRadius() << "\n";
+  os << indent << "CrossoverProbability: " << this->GetCrossoverProbability() << "\n";
+  os << indent << "Seed: " << this->GetSeed() << "\n";
+  os << indent << "NumberOfThreads: " << this->GetNumberOfThreads() << "\n";
+  os << indent << "GeneralValence: " << (this->GetGeneralValence() ? "On" : "Off") << "\n";
+  os << indent << "RepairTurningBoundaries: " << (this->GetRepairTurningBoundaries() ? "On" : "Off") << "\n";
+  os << indent << "RepairFacingAway: " << (this->GetRepairFacingAway() ? "On" : "Off") << "\n";
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
 }

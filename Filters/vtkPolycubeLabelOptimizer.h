@@ -21,6 +21,9 @@
 #define vtkPolycubeLabelOptimizer_h
 
 #include "PolycubeFiltersModule.h" // for export macro
+#include "PolycubeArrayNames.h"
+
+#include "LabelOptimizer.h" // for the core options
 
 #include <vtkPolyDataAlgorithm.h>
 
@@ -43,71 +46,72 @@ public:
 
   ///@{
   /// Which solvable space to search: ENHANCED (default) or TRADITIONAL.
-  vtkSetClampMacro(ValidityMode, int, ENHANCED, TRADITIONAL);
-  vtkGetMacro(ValidityMode, int);
+  void SetValidityMode(int mode);
+  int GetValidityMode();
   ///@}
 
   ///@{
   /// Population size M (default 16) and offspring per generation N (default 24).
-  vtkSetClampMacro(PopulationSize, int, 2, 10000);
-  vtkGetMacro(PopulationSize, int);
-  vtkSetClampMacro(OffspringCount, int, 1, 10000);
-  vtkGetMacro(OffspringCount, int);
+  void SetPopulationSize(int value);
+  int GetPopulationSize();
+  void SetOffspringCount(int value);
+  int GetOffspringCount();
   ///@}
 
   ///@{
   /// Generations t at most (default 300); stop after StallGenerations without improvement once
   /// a valid labeling exists (default 15), or InvalidStallGenerations without a lower Ev before
   /// (default 80).
-  vtkSetClampMacro(MaximumGenerations, int, 0, 1000000);
-  vtkGetMacro(MaximumGenerations, int);
-  vtkSetClampMacro(StallGenerations, int, 1, 1000000);
-  vtkGetMacro(StallGenerations, int);
-  vtkSetClampMacro(InvalidStallGenerations, int, 1, 1000000);
-  vtkGetMacro(InvalidStallGenerations, int);
+  void SetMaximumGenerations(int value);
+  int GetMaximumGenerations();
+  void SetStallGenerations(int value);
+  int GetStallGenerations();
+  void SetInvalidStallGenerations(int value);
+  int GetInvalidStallGenerations();
   ///@}
 
   ///@{
   /// Fitness weights w1 (validity, default 1000), w2 (distortion, 1), w3 (fidelity, 10),
   /// w4 (compactness, 0.05).
-  vtkSetClampMacro(ValidityWeight, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(ValidityWeight, double);
-  vtkSetClampMacro(DistortionWeight, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(DistortionWeight, double);
-  vtkSetClampMacro(FidelityWeight, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(FidelityWeight, double);
-  vtkSetClampMacro(CompactnessWeight, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(CompactnessWeight, double);
+  void SetValidityWeight(double value);
+  double GetValidityWeight();
+  void SetDistortionWeight(double value);
+  double GetDistortionWeight();
+  void SetFidelityWeight(double value);
+  double GetFidelityWeight();
+  void SetCompactnessWeight(double value);
+  double GetCompactnessWeight();
   ///@}
 
   ///@{
   /// Mutations per child at most (default 2) and their largest radius in triangle rings
   /// (default 8); probability of crossover (default 0.2).
-  vtkSetClampMacro(MaximumMutations, int, 1, 1000);
-  vtkGetMacro(MaximumMutations, int);
-  vtkSetClampMacro(MaximumMutationRadius, int, 0, 1000);
-  vtkGetMacro(MaximumMutationRadius, int);
-  vtkSetClampMacro(CrossoverProbability, double, 0.0, 1.0);
-  vtkGetMacro(CrossoverProbability, double);
+  void SetMaximumMutations(int value);
+  int GetMaximumMutations();
+  void SetMaximumMutationRadius(int value);
+  int GetMaximumMutationRadius();
+  void SetCrossoverProbability(double value);
+  double GetCrossoverProbability();
   ///@}
 
   ///@{
   /// Random seed (default 1): same seed, same labels, whatever the thread count.
-  vtkSetMacro(Seed, int);
-  vtkGetMacro(Seed, int);
+  void SetSeed(int seed);
+  int GetSeed();
   ///@}
 
   ///@{
   /// Threads for fitness evaluation; 0 (default) uses the hardware concurrency.
-  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
-  vtkGetMacro(NumberOfThreads, int);
+  void SetNumberOfThreads(int value);
+  int GetNumberOfThreads();
   ///@}
 
   ///@{
   /// Use the general-valence form of the theorem (V_k, k >= 7). Default off.
-  vtkSetMacro(GeneralValence, bool);
-  vtkGetMacro(GeneralValence, bool);
-  vtkBooleanMacro(GeneralValence, bool);
+  void SetGeneralValence(bool value);
+  bool GetGeneralValence();
+  void GeneralValenceOn() { this->SetGeneralValence(true); }
+  void GeneralValenceOff() { this->SetGeneralValence(false); }
   ///@}
 
   ///@{
@@ -115,18 +119,20 @@ public:
   /// beside a corner, which any map must fold: fandisk), keeping the labeling valid and
   /// realisable. Default on. Field data `OptimizerTurningBoundaries` (left) and
   /// `OptimizerRepairedTriangles`.
-  vtkSetMacro(RepairTurningBoundaries, bool);
-  vtkGetMacro(RepairTurningBoundaries, bool);
-  vtkBooleanMacro(RepairTurningBoundaries, bool);
+  void SetRepairTurningBoundaries(bool value);
+  bool GetRepairTurningBoundaries();
+  void RepairTurningBoundariesOn() { this->SetRepairTurningBoundaries(true); }
+  void RepairTurningBoundariesOff() { this->SetRepairTurningBoundaries(false); }
   ///@}
 
   ///@{
   /// Then relabel clusters of at least 5 triangles whose label faces away from their normal to
   /// the closest direction, where that keeps the labeling valid and realisable (spot). Default
   /// on. Field data `OptimizerFacingAwayRepairs`.
-  vtkSetMacro(RepairFacingAway, bool);
-  vtkGetMacro(RepairFacingAway, bool);
-  vtkBooleanMacro(RepairFacingAway, bool);
+  void SetRepairFacingAway(bool value);
+  bool GetRepairFacingAway();
+  void RepairFacingAwayOn() { this->SetRepairFacingAway(true); }
+  void RepairFacingAwayOff() { this->SetRepairFacingAway(false); }
   ///@}
 
   ///@{
@@ -145,25 +151,9 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int ValidityMode = ENHANCED;
-  int PopulationSize = 16;
-  int OffspringCount = 24;
-  int MaximumGenerations = 300;
-  int StallGenerations = 15;
-  int InvalidStallGenerations = 80;
-  double ValidityWeight = 1000.0;
-  double DistortionWeight = 1.0;
-  double FidelityWeight = 10.0;
-  double CompactnessWeight = 0.05;
-  int MaximumMutations = 2;
-  int MaximumMutationRadius = 8;
-  double CrossoverProbability = 0.2;
-  int Seed = 1;
-  int NumberOfThreads = 0;
-  bool GeneralValence = false;
-  bool RepairTurningBoundaries = true;
-  bool RepairFacingAway = true;
-  std::string LabelArrayName = "PolycubeLabel";
+  std::string LabelArrayName = polycube::names::PolycubeLabel;
+  /// What the setters above write: the optimiser's options (defaults in LabelOptimizer.h).
+  polycube::LabelOptimizer::Options Options;
 
 private:
   vtkPolycubeLabelOptimizer(const vtkPolycubeLabelOptimizer&) = delete;

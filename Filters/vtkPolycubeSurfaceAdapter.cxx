@@ -1,5 +1,7 @@
 #include "vtkPolycubeSurfaceAdapter.h"
 
+#include "PolycubeArrayNames.h"
+
 #include "Labels.h"
 
 #include <vtkCellArray.h>
@@ -237,36 +239,36 @@ void vtkPolycubeSurfaceAdapter::SetField(vtkFieldData* fields, const char* name,
 void vtkPolycubeSurfaceAdapter::AddValidityArrays(const polycube::ValidityReport& r, vtkPolyData* surface)
 {
   using A = vtkPolycubeSurfaceAdapter;
-  surface->GetCellData()->AddArray(A::MakeIntArray("ChartId", r.charts.triangleChart));
-  surface->GetPointData()->AddArray(A::MakeIntArray("CornerType", r.cornerType));
-  surface->GetPointData()->AddArray(A::MakeIntArray("CornerConnectivity", r.cornerConnectivity));
-  surface->GetPointData()->AddArray(A::MakeIntArray("TurningPoint", r.turningPoint));
+  surface->GetCellData()->AddArray(A::MakeIntArray(polycube::names::ChartId, r.charts.triangleChart));
+  surface->GetPointData()->AddArray(A::MakeIntArray(polycube::names::CornerType, r.cornerType));
+  surface->GetPointData()->AddArray(A::MakeIntArray(polycube::names::CornerConnectivity, r.cornerConnectivity));
+  surface->GetPointData()->AddArray(A::MakeIntArray(polycube::names::TurningPoint, r.turningPoint));
   vtkFieldData* fields = surface->GetFieldData();
-  A::SetField(fields, "nV3", r.nV3);
-  A::SetField(fields, "nV5", r.nV5);
-  A::SetField(fields, "nV6", r.nV6);
-  A::SetField(fields, "nV6Connectivity3", r.nV6ByConnectivity[3]);
-  A::SetField(fields, "nV6Connectivity4", r.nV6ByConnectivity[4]);
-  A::SetField(fields, "nV6Connectivity6", r.nV6ByConnectivity[6]);
-  A::SetField(fields, "nErrorVertices", r.nErrorVertices);
-  A::SetField(fields, "nTurningPoints", r.nTurningPoints);
-  A::SetField(fields, "Genus", r.genus);
-  A::SetField(fields, "NumberOfCharts", r.numberOfCharts);
-  A::SetField(fields, "NumberOfLoops", static_cast<int>(r.loops.size()));
-  A::SetField(fields, "NumberOfCorners", r.numberOfCorners);
-  A::SetField(fields, "Condition1", static_cast<int>(r.condition1));
-  A::SetField(fields, "Condition2", static_cast<int>(r.condition2));
-  A::SetField(fields, "Condition3", static_cast<int>(r.condition3));
-  A::SetField(fields, "EnhancedValid", static_cast<int>(r.enhancedValid));
-  A::SetField(fields, "TraditionalValid", static_cast<int>(r.traditionalValid));
-  A::SetField(fields, "InvalidityScore", r.invalidityScore);
-  A::SetField(fields, "ValidityEnergy", r.validityEnergy);
+  A::SetField(fields, polycube::names::nV3, r.nV3);
+  A::SetField(fields, polycube::names::nV5, r.nV5);
+  A::SetField(fields, polycube::names::nV6, r.nV6);
+  A::SetField(fields, polycube::names::nV6Connectivity3, r.nV6ByConnectivity[3]);
+  A::SetField(fields, polycube::names::nV6Connectivity4, r.nV6ByConnectivity[4]);
+  A::SetField(fields, polycube::names::nV6Connectivity6, r.nV6ByConnectivity[6]);
+  A::SetField(fields, polycube::names::nErrorVertices, r.nErrorVertices);
+  A::SetField(fields, polycube::names::nTurningPoints, r.nTurningPoints);
+  A::SetField(fields, polycube::names::Genus, r.genus);
+  A::SetField(fields, polycube::names::NumberOfCharts, r.numberOfCharts);
+  A::SetField(fields, polycube::names::NumberOfLoops, static_cast<int>(r.loops.size()));
+  A::SetField(fields, polycube::names::NumberOfCorners, r.numberOfCorners);
+  A::SetField(fields, polycube::names::Condition1, static_cast<int>(r.condition1));
+  A::SetField(fields, polycube::names::Condition2, static_cast<int>(r.condition2));
+  A::SetField(fields, polycube::names::Condition3, static_cast<int>(r.condition3));
+  A::SetField(fields, polycube::names::EnhancedValid, static_cast<int>(r.enhancedValid));
+  A::SetField(fields, polycube::names::TraditionalValid, static_cast<int>(r.traditionalValid));
+  A::SetField(fields, polycube::names::InvalidityScore, r.invalidityScore);
+  A::SetField(fields, polycube::names::ValidityEnergy, r.validityEnergy);
   vtkNew<vtkStringArray> failures;
-  failures->SetName("ValidityFailures");
+  failures->SetName(polycube::names::ValidityFailures);
   for (const std::string& f : r.failures)
   {
     failures->InsertNextValue(f);
   }
-  fields->RemoveArray("ValidityFailures");
+  fields->RemoveArray(polycube::names::ValidityFailures);
   fields->AddArray(failures);
 }

@@ -1,5 +1,7 @@
 #include "vtkPolycubeSurfaceRemeshing.h"
 
+#include "PolycubeArrayNames.h"
+
 #include "SurfaceRemesher.h"
 #include "vtkPolycubeSurfaceAdapter.h"
 
@@ -14,6 +16,8 @@
 
 vtkStandardNewMacro(vtkPolycubeSurfaceRemeshing);
 
+using A = vtkPolycubeSurfaceAdapter;
+
 vtkPolycubeSurfaceRemeshing::vtkPolycubeSurfaceRemeshing() = default;
 
 int vtkPolycubeSurfaceRemeshing::RequestData(
@@ -22,10 +26,13 @@ int vtkPolycubeSurfaceRemeshing::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   // The setters clamp ranges, but NaN passes a clamp.
-  if (std::isnan(this->TargetEdgeLength) || std::isnan(this->FeatureAngle) || std::isnan(this->PruneFeatureLength))
+  const polycube::RemeshOptions& options = this->Options;
+  if (std::isnan(options.targetEdgeLength) || std::isnan(options.featureAngleDegrees) ||
+    std::isnan(options.pruneFeatureLength))
   {
     vtkErrorMacro(<< "TargetEdgeLength, FeatureAngle and PruneFeatureLength must be numbers (got "
-                  << this->TargetEdgeLength << ", " << this->FeatureAngle << ", " << this->PruneFeatureLength << ")");
+                  << options.targetEdgeLength << ", " << options.featureAngleDegrees << ", "
+                  << options.pruneFeatureLength << ")");
     output->Initialize();
     return 0;
   }
@@ -43,13 +50,6 @@ int vtkPolycubeSurfaceRemeshing::RequestData(
     vtkPolycubeSurfaceAdapter::EmitWarnings(this, report);
     this->UpdateProgress(0.05);
 
-    polycube::RemeshOptions options;
-    options.targetEdgeLength = this->TargetEdgeLength;
-    options.featureAngleDegrees = this->FeatureAngle;
-    options.iterations = this->NumberOfIterations;
-    options.collapseShortEdges = this->CollapseShortEdges;
-    options.pruneFeatureLength = this->PruneFeatureLength;
-    options.maxTriangles = this->MaximumNumberOfTriangles;
     polycube::TriangleMesh remeshed;
     const polycube::RemeshResult result = polycube::RemeshSurface(mesh, options, remeshed);
     if (!result.ok)
@@ -62,11 +62,11 @@ int vtkPolycubeSurfaceRemeshing::RequestData(
 
     vtkPolycubeSurfaceAdapter::MeshToPolyData(remeshed, output);
     vtkFieldData* fields = output->GetFieldData();
-    vtkPolycubeSurfaceAdapter::SetField(fields, "RemeshTargetEdgeLength", result.targetEdgeLength);
-    vtkPolycubeSurfaceAdapter::SetField(fields, "RemeshMinimumAngle", result.minAngleDegrees);
-    vtkPolycubeSurfaceAdapter::SetField(fields, "RemeshFeatureEdges", result.featureEdges);
-    vtkPolycubeSurfaceAdapter::SetField(fields, "RemeshCornerVertices", result.cornerVertices);
-    vtkPolycubeSurfaceAdapter::SetField(fields, "RemeshMaximumDistance", result.maxDistanceToInput);
+    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::RemeshTargetEdgeLength, result.targetEdgeLength);
+    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::RemeshMinimumAngle, result.minAngleDegrees);
+    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::RemeshFeatureEdges, result.featureEdges);
+    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::RemeshCornerVertices, result.cornerVertices);
+    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::RemeshMaximumDistance, result.maxDistanceToInput);
     return 1;
   }
   catch (const std::exception& e)
@@ -77,13 +77,73 @@ int vtkPolycubeSurfaceRemeshing::RequestData(
   }
 }
 
+void vtkPolycubeSurfaceRemeshing::SetTargetEdgeLength(double value)
+{
+  A::SetOption(this, this->Options.targetEdgeLength, A::Clamp<double>(value, 0.0, VTK_DOUBLE_MAX));
+}
+
+void vtkPolycubeSurfaceRemeshing::SetFeatureAngle(double value)
+{
+  A::SetOption(this, this->Options.featureAngleDegrees, A::Clamp<double>(value, 1.0, 179.0));
+}
+
+void vtkPolycubeSurfaceRemeshing::SetNumberOfIterations(int value)
+{
+  A::SetOption(this, this->Options.iterations, A::Clamp<int>(value, 0, 100));
+}
+
+void vtkPolycubeSurfaceRemeshing::SetPruneFeatureLength(double value)
+{
+  A::SetOption(this, this->Options.pruneFeatureLength, A::Clamp<double>(value, 0.0, VTK_DOUBLE_MAX));
+}
+
+void vtkPolycubeSurfaceRemeshing::SetMaximumNumberOfTriangles(int value)
+{
+  A::SetOption(this, this->Options.maxTriangles, A::Clamp<int>(value, 1, VTK_INT_MAX));
+}
+
+void vtkPolycubeSurfaceRemeshing::SetCollapseShortEdges(bool value)
+{
+  A::SetOption(this, this->Options.collapseShortEdges, value);
+}
+
+double vtkPolycubeSurfaceRemeshing::GetTargetEdgeLength()
+{
+  return this->Options.targetEdgeLength;
+}
+
+double vtkPolycubeSurfaceRemeshing::GetFeatureAngle()
+{
+  return this->Options.featureAngleDegrees;
+}
+
+int vtkPolycubeSurfaceRemeshing::GetNumberOfIterations()
+{
+  return this->Options.iterations;
+}
+
+bool vtkPolycubeSurfaceRemeshing::GetCollapseShortEdges()
+{
+  return this->Options.collapseShortEdges;
+}
+
+double vtkPolycubeSurfaceRemeshing::GetPruneFeatureLength()
+{
+  return this->Options.pruneFeatureLength;
+}
+
+int vtkPolycubeSurfaceRemeshing::GetMaximumNumberOfTriangles()
+{
+  return this->Options.maxTriangles;
+}
+
 void vtkPolycubeSurfaceRemeshing::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
-  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
-  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
-  os << indent << "CollapseShortEdges: " << (this->CollapseShortEdges ? "On" : "Off") << "\n";
-  os << indent << "PruneFeatureLength: " << this->PruneFeatureLength << "\n";
-  os << indent << "MaximumNumberOfTriangles: " << this->MaximumNumberOfTriangles << "\n";
+  os << indent << "TargetEdgeLength: " << this->GetTargetEdgeLength() << "\n";
+  os << indent << "FeatureAngle: " << this->GetFeatureAngle() << "\n";
+  os << indent << "NumberOfIterations: " << this->GetNumberOfIterations() << "\n";
+  os << indent << "CollapseShortEdges: " << (this->GetCollapseShortEdges() ? "On" : "Off") << "\n";
+  os << indent << "PruneFeatureLength: " << this->GetPruneFeatureLength() << "\n";
+  os << indent << "MaximumNumberOfTriangles: " << this->GetMaximumNumberOfTriangles() << "\n";
 }

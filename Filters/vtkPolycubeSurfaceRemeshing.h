@@ -20,6 +20,8 @@
 
 #include "PolycubeFiltersModule.h" // for export macro
 
+#include "SurfaceRemesher.h" // for the core options
+
 #include <vtkPolyDataAlgorithm.h>
 
 class POLYCUBEFILTERS_EXPORT vtkPolycubeSurfaceRemeshing : public vtkPolyDataAlgorithm
@@ -32,41 +34,42 @@ public:
   ///@{
   /// Target edge length; 0 (default) picks the smaller of the input's mean edge length and its
   /// bounding-box diagonal / 50.
-  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(TargetEdgeLength, double);
+  void SetTargetEdgeLength(double value);
+  double GetTargetEdgeLength();
   ///@}
 
   ///@{
   /// Dihedral angle (degrees, between normals) above which an edge is a sharp feature. Default 40.
-  vtkSetClampMacro(FeatureAngle, double, 1.0, 179.0);
-  vtkGetMacro(FeatureAngle, double);
+  void SetFeatureAngle(double value);
+  double GetFeatureAngle();
   ///@}
 
   ///@{
   /// Remeshing rounds. Default 5.
-  vtkSetClampMacro(NumberOfIterations, int, 0, 100);
-  vtkGetMacro(NumberOfIterations, int);
+  void SetNumberOfIterations(int value);
+  int GetNumberOfIterations();
   ///@}
 
   ///@{
   /// Collapse edges shorter than 4/5 of the target (default on). Off: refine only, every input
   /// vertex is kept.
-  vtkSetMacro(CollapseShortEdges, bool);
-  vtkGetMacro(CollapseShortEdges, bool);
-  vtkBooleanMacro(CollapseShortEdges, bool);
+  void SetCollapseShortEdges(bool value);
+  bool GetCollapseShortEdges();
+  void CollapseShortEdgesOn() { this->SetCollapseShortEdges(true); }
+  void CollapseShortEdgesOff() { this->SetCollapseShortEdges(false); }
   ///@}
 
   ///@{
   /// Dangling feature chains shorter than this many target lengths are treated as noise and
   /// dropped (default 1; 0 keeps every feature).
-  vtkSetClampMacro(PruneFeatureLength, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(PruneFeatureLength, double);
+  void SetPruneFeatureLength(double value);
+  double GetPruneFeatureLength();
   ///@}
 
   ///@{
   /// The filter fails rather than produce more triangles than this (default 5,000,000).
-  vtkSetClampMacro(MaximumNumberOfTriangles, int, 1, VTK_INT_MAX);
-  vtkGetMacro(MaximumNumberOfTriangles, int);
+  void SetMaximumNumberOfTriangles(int value);
+  int GetMaximumNumberOfTriangles();
   ///@}
 
 protected:
@@ -75,12 +78,9 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double TargetEdgeLength = 0.0;
-  double FeatureAngle = 40.0;
-  int NumberOfIterations = 5;
-  bool CollapseShortEdges = true;
-  double PruneFeatureLength = 1.0;
-  int MaximumNumberOfTriangles = 5000000;
+
+  /// What the setters above write: the remesher's options (defaults in SurfaceRemesher.h).
+  polycube::RemeshOptions Options;
 
 private:
   vtkPolycubeSurfaceRemeshing(const vtkPolycubeSurfaceRemeshing&) = delete;

@@ -16,7 +16,7 @@ set(polycube_fail_regex "Traceback;FAILED;Segmentation fault")
 # reads this folder after Testing/Python, so this include file can add the variable to that
 # test. (CMake 3.25 cannot set properties of another folder's tests at configure time.)
 file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/PythonPathForWrappedTests.cmake"
-  CONTENT "foreach(_test IN ITEMS Python.TestWrappedModule)
+  CONTENT "foreach(_test IN ITEMS Python.TestWrappedModule Python.TestPluginDefaults)
   set_tests_properties(\${_test} PROPERTIES ENVIRONMENT \"PYTHONPATH=${polycube_python_path}\")
 endforeach()
 ")
