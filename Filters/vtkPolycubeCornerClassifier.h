@@ -10,7 +10,7 @@
  * V3/V5/V6, k >= 7 with GeneralValence, -1 error vertex), `CornerConnectivity` (polycube edges
  * at the corner) and `TurningPoint` (1 where a polycube edge stops being monotone along its
  * axis); field data `nV3 nV5 nV6 nV6Connectivity3 nV6Connectivity4 nV6Connectivity6
- * nErrorVertices nTurningPoints Genus NumberOfCharts NumberOfLoops Condition1 Condition2
+ * nErrorVertices nTurningPoints Genus NumberOfCharts NumberOfLoops NumberOfCorners Condition1 Condition2
  * Condition3 EnhancedValid TraditionalValid InvalidityScore ValidityEnergy` and the string array
  * `ValidityFailures` (one sentence per failing condition).
  *

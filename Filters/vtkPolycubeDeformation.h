@@ -3,11 +3,17 @@
  * @brief   Volumetric polycube map of a labeled closed surface: tets whose charts become planes.
  *
  * Input: a labeled closed surface (cell array `PolycubeLabel`), valid by the validity theorem
- * (the filter checks and refuses invalid labelings, naming the failing conditions). The volume
- * is tetrahedralised with TetGen keeping the surface (so labels transfer 1:1), then every vertex
- * gets polycube coordinates: each chart is an axis-aligned plane (hard constraint by variable
- * sharing), the map minimises distortion (as-rigid-as-possible, then a foldover-free barrier
- * refinement after Garanzha et al. 2021) and inverts no tetrahedron.
+ * (the filter checks and refuses invalid labelings, naming the failing conditions). Triangles the
+ * map would flatten (three vertices on one plane of another axis) are relabeled where that keeps
+ * the labeling valid, or split. The volume is tetrahedralised with TetGen keeping that surface,
+ * then every vertex gets polycube coordinates: each chart is an axis-aligned plane (hard
+ * constraint by variable sharing), the map minimises distortion (as-rigid-as-possible with
+ * straightened polycube edges, then a foldover-free barrier refinement after Garanzha et al.
+ * 2021). When the first map inverts tets under triangles that span chart corners, those
+ * triangles are split and the map is made again. A map with inverted tets or flipped boundary
+ * triangles fails, unless they are at most MaximumDefectFraction of the tets: it is then passed
+ * on with a warning and `MapValid` = 0. The rules live in the core's RunDeformation
+ * (DeformationStage.h).
  *
  * Output 0 (vtkUnstructuredGrid): the tetrahedra at their original positions, point array
  * `PolycubeCoordinates` (3 components), cell arrays `VolumeRatio` (det J), `Stretch`
@@ -16,7 +22,8 @@
  * the bounding-box diagonal), `MinVolumeRatio`, `MaxVolumeRatio`, `MeanStretch`, `MaxStretch`,
  * `MeanConformalDistortion`, `MaxConformalDistortion`, `DeformationSeconds`, `MapValid` (1 when
  * no tet is inverted and no boundary triangle flipped), `RelabeledTriangles`,
- * `InsertedSurfacePoints` (repairs of triangles the map would flatten), `StraightenedEdges`
+ * `InsertedSurfacePoints` (repairs of triangles the map would flatten), `CornerSplits`
+ * (triangles split for the second map), `StraightenedEdges`
  * (polycube edges tied to their arc-length parametrisation), `TetrahedralizationSeconds`,
  * `ArapSeconds`, `UntangleSeconds`, `ArapIterations`, `LbfgsIterations`, and the labeled
  * boundary that hex extraction needs: `BoundaryTriangles` (3 point ids per surface triangle;

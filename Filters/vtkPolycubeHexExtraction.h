@@ -8,8 +8,11 @@
  * extent), every grid cell inside the integer polycube becomes a hexahedron, and its corners are
  * mapped back to the model by point location in the polycube-domain tets and barycentric
  * interpolation. Shared corners are merged, so the mesh is conforming. A padding (pillow) layer
- * at the boundary (off, on, or kept when it is better: the default) and smoothing that keeps the
- * boundary on the input surface and never lowers the minimum quality.
+ * at the boundary (off, on, or kept when it is better: the default), then smoothing that keeps
+ * the boundary on the input surface: Laplacian sweeps and a worst-hex optimisation whose moves
+ * never lower the local minimum scaled Jacobian, and a surface fitting whose moves may lower it
+ * to 0.2 (or to where it was, if lower). Maps with up to 1 % inverted tets are accepted (their
+ * hexes rely on the smoothing). The rules live in the core's RunHexStage (HexStage.h).
  *
  * Output (vtkUnstructuredGrid of VTK_HEXAHEDRON): cell array `ScaledJacobian` (VTK's
  * Verdict-based vtkMeshQuality; a value above 1, Verdict's 1e30 for a collapsed edge, counts as
@@ -22,8 +25,11 @@
  * bounding-box diagonal; two-sided), `HausdorffUncertainty`, `RelativeHausdorffUncertainty`
  * (the true distance is at most this much larger: 1e-4 x the diagonal unless an exact flat case
  * exhausts the certification's budget), `HausdorffPoint` (where it is attained: on the hex boundary or on the input surface),
- * `HexScale` (hexes per model unit), `GridExtents`, `Padded` (1 when
- * the mesh has the padding layer), `PaddingHexes`.
+ * `HausdorffCertified` (1 when the certification reached its tolerance), `HexScale` (hexes per
+ * model unit), `GridExtents`, `Padded` (1 when the mesh has the padding layer), `PaddingHexes`,
+ * and what the smoothing did: `SmoothingSweeps`, `FittingSweeps`, `FittedMoves`,
+ * `FinalFittedMoves`, `OptimizationSweeps`, `OptimizedMoves`, `InversionRepairSweeps`,
+ * `ExtractionSeconds`.
  */
 #ifndef vtkPolycubeHexExtraction_h
 #define vtkPolycubeHexExtraction_h

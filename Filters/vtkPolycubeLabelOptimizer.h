@@ -7,7 +7,12 @@
  * seeded from the input, fitness w1 Ev + w2 Ew + w3 Ef + w4 Ec (validity energy of the theorem,
  * distortion of a fast surface polycube map, fidelity, compactness), immune sorting that keeps
  * diverse antibodies, mutations aimed at the defects the validity report names, region
- * crossover, an archive of the best. Deterministic for a given Seed whatever NumberOfThreads.
+ * crossover, an archive of the best. The distortion term Ew is not evaluated during the search
+ * (it counts as 0 there): it picks the winner among the archived valid labelings at the end.
+ * After the search two repairs run on the winner, each kept only when the labeling stays valid:
+ * polycube edges that turn back along their axis are straightened (RepairTurningBoundaries) and
+ * clusters of triangles labeled against their normal are relabeled (RepairFacingAway).
+ * Deterministic for a given Seed whatever NumberOfThreads.
  *
  * Output 0: the optimised surface with `PolycubeLabel` and the classifier's arrays and field
  * data (`ChartId`, `CornerType`, ..., `EnhancedValid`, `ValidityEnergy`, ...), plus field data

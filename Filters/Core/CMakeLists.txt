@@ -47,6 +47,7 @@ add_subdirectory(Validity)
 add_subdirectory(Optimization)
 add_subdirectory(Deformation)
 add_subdirectory(Hex)
+add_subdirectory(Pipeline)
 
 set(objects)
 foreach(stage IN LISTS POLYCUBE_CORE_STAGES)

@@ -4,6 +4,7 @@
 // degenerate triangles and the worst-hex optimisation on their own.
 #include "HexExtraction.h"
 #include "HexMeshBuilder.h"
+#include "Pipeline.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
@@ -264,31 +265,61 @@ TEST(EndToEnd, SmoothingRepairsInvertedHex)
   }
 }
 
-// Whole pipeline on mambo_B0 (19,964 triangles): the issue-6 targets.
-TEST(EndToEnd, MamboHexMeshMeetsTargets)
+// The core pipeline (the stages' entry points, as the filters call them) on mambo_B0 (19,964
+// triangles): a hex mesh without inverted hexes, close to the surface.
+TEST(EndToEnd, PipelineMeshesMamboWithinTargets)
 {
-  TriangleMesh mesh;
-  std::vector<int> labels;
-  TetMesh tets;
-  ASSERT_NO_FATAL_FAILURE(PrepareMap("mambo_B0.obj", mesh, labels, tets));
-  PolycubeMapResult map;
-  ASSERT_TRUE(PolycubeDeformation().Map(mesh, labels, tets, map)) << map.message;
-  EXPECT_EQ(map.invertedTets, 0);
-  HexMeshBuilderResult built;
-  ASSERT_NO_FATAL_FAILURE(BuildHexes(mesh, labels, map, 2000, built));
-  const HexMesh& hexes = built.extraction.mesh;
-  EXPECT_GT(hexes.NumberOfHexes(), 1000);
-  const HexQualityStatistics q = ComputeHexQuality(hexes);
-  EXPECT_EQ(q.inverted, 0);
-  EXPECT_GT(q.minimum, 0.5);
-  EXPECT_GE(q.mean, 0.85);
-  const HexSurfaceDistanceResult d = ComputeHexSurfaceDistance(hexes, mesh);
-  EXPECT_LT(d.relativeHausdorff, 0.01);
+  PipelineOptions options;
+  options.optimization.numberOfThreads = 2;
+  options.hex.targetHexCount = 2000;
+  const PipelineResult run = Pipeline(options).Run(ReadModel("mambo_B0.obj"));
+  ASSERT_TRUE(run.ok) << run.failedStage << ": " << run.message;
+  std::vector<std::string> names;
+  for (const PipelineStageRecord& stage : run.stages)
+  {
+    names.push_back(stage.name);
+    EXPECT_TRUE(stage.ok) << stage.name;
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{ "input", "label", "optimize", "classify", "deform", "extract" }));
+  EXPECT_TRUE(run.optimization.valid);
+  EXPECT_TRUE(run.validity.enhancedValid);
+  EXPECT_TRUE(run.deformation.mapValid);
+  EXPECT_EQ(run.deformation.map.invertedTets, 0);
+  const HexMeshBuilderResult& built = run.hexes.built;
+  EXPECT_GT(built.extraction.mesh.NumberOfHexes(), 1000);
+  EXPECT_EQ(run.quality.inverted, 0);
+  EXPECT_GT(run.quality.minimum, 0.5);
+  EXPECT_GE(run.quality.mean, 0.85);
+  EXPECT_LT(run.hexes.distance.relativeHausdorff, 0.01);
   // The polycube edges follow mambo's sharp edges: the padding layer would only cost quality
   // (measured: minimum 0.04 with it), so the automatic mode leaves it out.
   EXPECT_FALSE(built.padded);
   EXPECT_TRUE(built.paddedBuilt);
   EXPECT_LT(built.paddedQuality.minimum, built.unpaddedQuality.minimum);
+}
+
+// A surface the pipeline cannot mesh: the run stops at the stage that rejects it, saying why.
+TEST(EndToEnd, PipelineNamesTheStageThatFails)
+{
+  TriangleMesh open = ReadModel("mambo_B0.obj");
+  std::vector<Vec3> points(open.NumberOfPoints());
+  for (int i = 0; i < open.NumberOfPoints(); ++i)
+  {
+    points[i] = open.Point(i);
+  }
+  std::vector<Triangle> triangles;
+  for (int t = 1; t < open.NumberOfTriangles(); ++t) // one triangle left out: an open surface
+  {
+    triangles.push_back(open.Tri(t));
+  }
+  TriangleMesh holed;
+  holed.SetGeometry(std::move(points), std::move(triangles));
+  const PipelineResult run = Pipeline().Run(holed);
+  EXPECT_FALSE(run.ok);
+  EXPECT_EQ(run.failedStage, "input");
+  EXPECT_NE(run.message.find("open surface: 3 boundary edges"), std::string::npos) << run.message;
+  ASSERT_EQ(run.stages.size(), 1u);
+  EXPECT_FALSE(run.stages[0].ok);
 }
 
 // fandisk (12,946 triangles). Its I-GA labeling has a polycube edge that turns back (the fillet

@@ -1,0 +1,152 @@
+#include "Pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace polycube
+{
+namespace
+{
+
+// Times the stages of one run and records how each ended.
+class StageClock
+{
+public:
+  explicit StageClock(PipelineResult& result)
+    : result(result)
+    , runStart(std::chrono::steady_clock::now())
+  {
+  }
+
+  void Start(const char* name)
+  {
+    this->name = name;
+    this->stageStart = std::chrono::steady_clock::now();
+  }
+
+  /// Records the running stage; on failure, it becomes the run's failed stage with `message`.
+  bool Finish(bool ok, const std::string& message = "")
+  {
+    const auto now = std::chrono::steady_clock::now();
+    this->result.stages.push_back(
+      { this->name, ok, std::chrono::duration<double>(now - this->stageStart).count() });
+    this->result.seconds = std::chrono::duration<double>(now - this->runStart).count();
+    if (!ok)
+    {
+      this->result.failedStage = this->name;
+      this->result.message = message;
+    }
+    return ok;
+  }
+
+  void Warn(const std::vector<std::string>& warnings)
+  {
+    for (const std::string& w : warnings)
+    {
+      this->result.warnings.push_back(this->name + ": " + w);
+    }
+  }
+
+  const std::string& Name() const { return this->name; }
+
+private:
+  PipelineResult& result;
+  std::chrono::steady_clock::time_point runStart, stageStart;
+  std::string name;
+};
+
+} // namespace
+
+HexStageInput HandOff(const DeformationResult& deformation)
+{
+  // As the VTK filters hand it on (PolycubeArrayNames.h): the boundary's vertices are the tet
+  // mesh's first points, the triangles index them.
+  HexStageInput hex;
+  hex.tets = deformation.map.mesh;
+  hex.polycubePoints = deformation.map.points;
+  hex.labels = deformation.labels;
+  std::vector<Triangle> triangles;
+  int maxIndex = -1;
+  for (int t = 0; t < deformation.surface.NumberOfTriangles(); ++t)
+  {
+    triangles.push_back(deformation.surface.Tri(t));
+    for (int k = 0; k < 3; ++k)
+    {
+      maxIndex = std::max(maxIndex, triangles.back()[k]);
+    }
+  }
+  std::vector<Vec3> points(hex.tets.points.begin(), hex.tets.points.begin() + (maxIndex + 1));
+  hex.surface.SetGeometry(std::move(points), std::move(triangles));
+  hex.surface.BuildAdjacency();
+  hex.tets.numberOfSurfacePoints = maxIndex + 1;
+  return hex;
+}
+
+PipelineResult Pipeline::Run(const TriangleMesh& input) const
+{
+  PipelineResult result;
+  StageClock clock(result);
+  auto report = [&](double value) { return !this->progress || this->progress(clock.Name(), value); };
+
+  clock.Start("input");
+  result.surface = input;
+  result.validation = MeshValidator().CheckAndOrient(result.surface);
+  clock.Warn(result.validation.warnings);
+  if (!clock.Finish(result.validation.IsValid(), "invalid surface: " + result.validation.ErrorSummary()))
+  {
+    return result;
+  }
+
+  if (this->options.remesh)
+  {
+    clock.Start("remesh");
+    TriangleMesh remeshed;
+    result.remeshing = RemeshSurface(result.surface, this->options.remeshing, remeshed);
+    if (!clock.Finish(result.remeshing.ok, "remeshing failed: " + result.remeshing.message))
+    {
+      return result;
+    }
+    result.surface = std::move(remeshed);
+  }
+
+  clock.Start("label");
+  result.labeling = InitialLabeling::Compute(result.surface, this->options.labeling);
+  clock.Finish(true);
+
+  clock.Start("optimize");
+  LabelOptimizer optimizer(this->options.optimization);
+  optimizer.SetProgressCallback(report);
+  result.optimization = optimizer.Run(result.surface, result.labeling.labels);
+  if (!clock.Finish(!result.optimization.aborted, "aborted"))
+  {
+    return result;
+  }
+
+  clock.Start("classify");
+  ValidityChecker::Options checkerOptions;
+  checkerOptions.generalValence = this->options.optimization.generalValence;
+  result.validity = ValidityChecker(checkerOptions).Evaluate(result.surface, result.optimization.labels);
+  clock.Finish(true);
+
+  clock.Start("deform");
+  result.deformation = RunDeformation(result.surface, result.optimization.labels, this->options.deformation, report);
+  clock.Warn(result.deformation.warnings);
+  if (!clock.Finish(result.deformation.ok, result.deformation.message))
+  {
+    return result;
+  }
+
+  clock.Start("extract");
+  const HexStageInput hexInput = HandOff(result.deformation);
+  result.hexes = RunHexStage(hexInput, this->options.hex, report);
+  clock.Warn(result.hexes.warnings);
+  if (!clock.Finish(result.hexes.ok, result.hexes.message))
+  {
+    return result;
+  }
+  result.quality = ComputeHexQuality(result.hexes.built.extraction.mesh);
+  result.ok = true;
+  return result;
+}
+
+} // namespace polycube

@@ -1,0 +1,97 @@
+// The whole pipeline in the core: a closed triangle surface in, an all-hex mesh out, composed of
+// the stages' own entry points -- input checks (MeshValidator), optional remeshing
+// (RemeshSurface), graph-cut labeling (InitialLabeling), I-GA optimisation (LabelOptimizer),
+// validity report (ValidityChecker), deformation (RunDeformation) and hex stage (RunHexStage).
+// The benchmarks and the end-to-end tests run it; the VTK filters call the same entry points
+// one stage at a time.
+#pragma once
+
+#include "DeformationStage.h"
+#include "HexQuality.h"
+#include "HexStage.h"
+#include "InitialLabeling.h"
+#include "LabelOptimizer.h"
+#include "MeshValidator.h"
+#include "SurfaceRemesher.h"
+#include "TriangleMesh.h"
+#include "ValidityChecker.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+
+struct PipelineOptions
+{
+  /// Remesh the surface first (CAD exports with long thin triangles).
+  bool remesh = false;
+  RemeshOptions remeshing;
+  LabelingOptions labeling;
+  LabelOptimizer::Options optimization;
+  DeformationOptions deformation;
+  HexStageOptions hex;
+};
+
+/// One stage as it ran.
+struct PipelineStageRecord
+{
+  std::string name; ///< input, remesh, label, optimize, classify, deform, extract
+  bool ok = false;
+  double seconds = 0.0;
+};
+
+struct PipelineResult
+{
+  /// True when a hex mesh was made; otherwise `failedStage` and `message` say where and why.
+  bool ok = false;
+  std::string failedStage;
+  std::string message;
+  /// Every stage's warnings, prefixed by the stage's name.
+  std::vector<std::string> warnings;
+  std::vector<PipelineStageRecord> stages;
+  double seconds = 0.0;
+
+  ValidationReport validation;
+  /// The surface the labeling ran on (the input, oriented outward, or its remeshing).
+  TriangleMesh surface;
+  RemeshResult remeshing;
+  LabelingResult labeling;
+  LabelOptimizer::Result optimization;
+  ValidityReport validity;
+  DeformationResult deformation;
+  HexStageResult hexes;
+  /// The core's scaled Jacobian of the final mesh (the filters report Verdict's, vtkMeshQuality).
+  HexQualityStatistics quality;
+};
+
+/// The deformation's result as the hex stage reads it, exactly as it crosses from the
+/// deformation filter to the hex extraction filter.
+HexStageInput HandOff(const DeformationResult& deformation);
+
+class Pipeline
+{
+public:
+  Pipeline() = default;
+  explicit Pipeline(const PipelineOptions& options) : options(options) {}
+
+  const PipelineOptions& Options() const { return this->options; }
+
+  /// Called with the running stage's name and its progress in [0,1]; returning false stops the
+  /// run (failedStage is then that stage, message "aborted").
+  void SetProgressCallback(std::function<bool(const std::string&, double)> callback)
+  {
+    this->progress = std::move(callback);
+  }
+
+  /// Runs every stage on `surface` (a closed, connected, manifold triangle surface; it is checked
+  /// and oriented outward first).
+  PipelineResult Run(const TriangleMesh& surface) const;
+
+private:
+  PipelineOptions options;
+  std::function<bool(const std::string&, double)> progress;
+};
+
+} // namespace polycube
