@@ -2,7 +2,11 @@
 add_executable(polycube
   polycube.cxx
   PolycubeCommandLine.cxx
-  PolycubeCommandLine.h)
+  PolycubeCommandLine.h
+  PolycubeRun.cxx
+  PolycubeRun.h
+  PolycubeStageOptions.cxx
+  PolycubeStageOptions.h)
 target_link_libraries(polycube PRIVATE
   Polycube::PolycubeFilters
   VTK::CommonCore

@@ -3,7 +3,11 @@
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkDataObject.h>
+#include <vtkDelimitedTextWriter.h>
+#include <vtkFieldData.h>
+#include <vtkTable.h>
 #include <vtkDataSet.h>
 #include <vtkExecutive.h>
 #include <vtkNew.h>
@@ -30,6 +34,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace polycube_cli
 {
@@ -342,6 +347,77 @@ struct ProgressPrinter
   }
 };
 } // namespace
+
+double FieldValue(vtkDataObject* data, const char* name)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : 0.0;
+}
+
+// JSON has no NaN or infinity: write null for them.
+std::string JsonNumber(double value)
+{
+  if (!std::isfinite(value))
+  {
+    return "null";
+  }
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+std::string JsonString(const std::string& text)
+{
+  std::string out = "\"";
+  for (char c : text)
+  {
+    if (c == '"' || c == '\\')
+    {
+      out += '\\';
+      out += c;
+    }
+    else if (static_cast<unsigned char>(c) < 0x20)
+    {
+      out += ' ';
+    }
+    else
+    {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+bool WriteTable(vtkTable* table, const std::string& path)
+{
+  vtkNew<vtkDelimitedTextWriter> writer;
+  writer->SetInputData(table);
+  writer->SetFileName(path.c_str());
+  writer->SetFieldDelimiter(",");
+  writer->SetUseStringDelimiter(false);
+  if (!writer->Write())
+  {
+    std::cerr << "polycube: error: writing '" << path << "' failed\n";
+    return false;
+  }
+  return true;
+}
+
+std::string OutputPath(const Arguments& args)
+{
+  return args.Get("-o", args.Get("--output"));
+}
+
+std::vector<std::string> Concat(std::initializer_list<std::vector<std::string>> lists)
+{
+  std::vector<std::string> all;
+  for (const auto& l : lists)
+  {
+    all.insert(all.end(), l.begin(), l.end());
+  }
+  return all;
+}
 
 bool RunFilter(vtkAlgorithm* algorithm, int port, const std::string& progressLabel)
 {

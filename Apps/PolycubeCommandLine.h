@@ -4,6 +4,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 class vtkAlgorithm;
 class vtkDataObject;
 class vtkPolyData;
+class vtkTable;
 class vtkUnstructuredGrid;
 
 namespace polycube_cli
@@ -43,6 +45,23 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadVolume(const std::string& path);
 /// Writes .vtp, .vtu (vtkPolycubeXMLWriter: inline binary, zlib), .vtk (legacy), .stl, .obj or
 /// .ply by extension. Returns false after printing an error.
 bool WriteData(vtkDataObject* data, const std::string& path);
+
+/// The first value of a one-value field array (0 when it is missing).
+double FieldValue(vtkDataObject* data, const char* name);
+
+/// A number as JSON (null for NaN and infinities, which JSON has not).
+std::string JsonNumber(double value);
+/// A string as a JSON string literal.
+std::string JsonString(const std::string& text);
+
+/// Writes a table as CSV. Returns false after printing an error.
+bool WriteTable(vtkTable* table, const std::string& path);
+
+/// The -o / --output value (empty when neither is given).
+std::string OutputPath(const Arguments& args);
+
+/// The lists one after another.
+std::vector<std::string> Concat(std::initializer_list<std::vector<std::string>> lists);
 
 /// Runs `algorithm`, capturing its VTK error and warning messages; errors are printed to stderr
 /// prefixed by "polycube: error: ". With a progress label, progress is printed to stdout (and

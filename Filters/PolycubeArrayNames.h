@@ -146,5 +146,8 @@ constexpr const char* OptimizationSweeps = "OptimizationSweeps";
 constexpr const char* OptimizedMoves = "OptimizedMoves";
 constexpr const char* InversionRepairSweeps = "InversionRepairSweeps";
 constexpr const char* ExtractionSeconds = "ExtractionSeconds";
+/// 1 when the mesh meets the quality gates (MaximumInvertedHexes, MaximumRelativeHausdorff).
+constexpr const char* QualityGatesPassed = "QualityGatesPassed";
+constexpr const char* QualityGateFailures = "QualityGateFailures"; ///< string array, one sentence each
 } // namespace names
 } // namespace polycube

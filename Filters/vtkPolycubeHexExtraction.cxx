@@ -16,6 +16,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <cmath>
@@ -271,6 +272,22 @@ int vtkPolycubeHexExtraction::RequestData(
     A::SetField(fields, names::MaxScaledJacobian, maximum);
     A::SetField(fields, names::InvertedHexes, inverted);
     AddStageArrays(stage, output);
+    // The verdict on the reported (Verdict) figures.
+    const polycube::QualityVerdict verdict = polycube::EvaluateQualityGates(this->Options, inverted, stage.distance);
+    A::SetField(fields, names::QualityGatesPassed, verdict.passed ? 1 : 0);
+    vtkNew<vtkStringArray> failures;
+    failures->SetName(names::QualityGateFailures);
+    std::string summary;
+    for (const std::string& failure : verdict.failures)
+    {
+      failures->InsertNextValue(failure);
+      summary += (summary.empty() ? "" : "; ") + failure;
+    }
+    fields->AddArray(failures);
+    if (!verdict.passed)
+    {
+      vtkWarningMacro(<< "the hex mesh fails its quality gates: " << summary);
+    }
     this->UpdateProgress(1.0);
     return 1;
   }
@@ -410,6 +427,26 @@ bool vtkPolycubeHexExtraction::GetFinalFitting()
   return this->Options.finalFitting;
 }
 
+void vtkPolycubeHexExtraction::SetMaximumInvertedHexes(int value)
+{
+  A::SetOption(this, this->Options.maximumInvertedHexes, A::Clamp(value, 0, VTK_INT_MAX));
+}
+
+int vtkPolycubeHexExtraction::GetMaximumInvertedHexes()
+{
+  return this->Options.maximumInvertedHexes;
+}
+
+void vtkPolycubeHexExtraction::SetMaximumRelativeHausdorff(double value)
+{
+  A::SetOption(this, this->Options.maximumRelativeHausdorff, A::Clamp(value, 0.0, VTK_DOUBLE_MAX));
+}
+
+double vtkPolycubeHexExtraction::GetMaximumRelativeHausdorff()
+{
+  return this->Options.maximumRelativeHausdorff;
+}
+
 void vtkPolycubeHexExtraction::SetPaddingMode(int mode)
 {
   A::SetOption(this, this->Options.paddingMode, static_cast<polycube::PaddingMode>(A::Clamp(mode, 0, 2)));
@@ -438,4 +475,6 @@ void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FittingTolerance: " << this->GetFittingTolerance() << "\n";
   os << indent << "FittingIterations: " << this->GetFittingIterations() << "\n";
   os << indent << "FinalFitting: " << (this->GetFinalFitting() ? "on" : "off") << "\n";
+  os << indent << "MaximumInvertedHexes: " << this->GetMaximumInvertedHexes() << "\n";
+  os << indent << "MaximumRelativeHausdorff: " << this->GetMaximumRelativeHausdorff() << "\n";
 }

@@ -29,7 +29,8 @@
  * model unit), `GridExtents`, `Padded` (1 when the mesh has the padding layer), `PaddingHexes`,
  * and what the smoothing did: `SmoothingSweeps`, `FittingSweeps`, `FittedMoves`,
  * `FinalFittedMoves`, `OptimizationSweeps`, `OptimizedMoves`, `InversionRepairSweeps`,
- * `ExtractionSeconds`.
+ * `ExtractionSeconds`; and the verdict of the quality gates: `QualityGatesPassed`,
+ * `QualityGateFailures` (see MaximumInvertedHexes).
  */
 #ifndef vtkPolycubeHexExtraction_h
 #define vtkPolycubeHexExtraction_h
@@ -160,6 +161,18 @@ public:
   bool GetFinalFitting();
   void FinalFittingOn() { this->SetFinalFitting(true); }
   void FinalFittingOff() { this->SetFinalFitting(false); }
+  ///@}
+
+  ///@{
+  /// Quality gates: a mesh passes with at most MaximumInvertedHexes inverted hexes (default 0)
+  /// and a certified Hausdorff distance to the input of at most MaximumRelativeHausdorff of the
+  /// bounding-box diagonal (default 0.01). A mesh that fails is still the output, with field
+  /// data `QualityGatesPassed` = 0, `QualityGateFailures` saying which gate and by how much, and
+  /// a warning.
+  void SetMaximumInvertedHexes(int value);
+  int GetMaximumInvertedHexes();
+  void SetMaximumRelativeHausdorff(double value);
+  double GetMaximumRelativeHausdorff();
   ///@}
 
 protected:

@@ -94,6 +94,14 @@
         <Documentation>After the worst-hex optimisation, fit once more while keeping every incident hex at or above the worst of them before the move (the minimum scaled Jacobian cannot drop): brings back quads the repair of inverted hexes pushed off the surface. Default on.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="MaximumInvertedHexes" command="SetMaximumInvertedHexes" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Quality gate: a mesh with more inverted hexes than this fails (field data QualityGatesPassed = 0, QualityGateFailures, a warning); it is still the output. Default 0.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumRelativeHausdorff" command="SetMaximumRelativeHausdorff" number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Quality gate: a mesh whose certified Hausdorff distance to the input surface exceeds this fraction of the bounding-box diagonal fails. Default 0.01 (1 %).</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Polycube"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>

@@ -110,9 +110,12 @@ def stage_commands(polycube, model, work, extra=None):
          + extra.get("optimize", []), (0, 3)),
         ("classify", [polycube, "validate", p("optimized.vtp"), "--json"], (0, 3)),
         ("deform", [polycube, "deform", p("optimized.vtp"), "-o", p("tets.vtu")], (0,)),
-        ("extract", [polycube, "extract", p("tets.vtu"), "-o", p("hexes.vtu")], (0,)),
-        # The same map at a second, finer scale (issue 6: each model at two scales).
-        ("extract_fine", [polycube, "extract", p("tets.vtu"), "-o", p("hexes_fine.vtu"), "--hexes", str(FINE_HEXES)], (0,)),
+        # extract exits 3 when the mesh is written but fails a quality gate: the stage ran, the
+        # figures say how far off the mesh is.
+        ("extract", [polycube, "extract", p("tets.vtu"), "-o", p("hexes.vtu")], (0, 3)),
+        # The same map at a second, finer scale.
+        ("extract_fine", [polycube, "extract", p("tets.vtu"), "-o", p("hexes_fine.vtu"), "--hexes", str(FINE_HEXES)],
+         (0, 3)),
     ]
     return commands
 
@@ -128,6 +131,8 @@ def run_stages(polycube, model, work, extra=None, timeout=None, log=print):
             entry["message"] = error_message(out, err)
         if stage == "optimize":
             entry["valid"] = code == 0
+        if stage.startswith("extract"):
+            entry["passes_gates"] = code == 0
         counted = re.search(r"labeled (\d+) triangles", out) if stage == "label" else None
         if counted:
             entry["triangles"] = int(counted.group(1))

@@ -7,8 +7,9 @@ in NEW_DIR are compared. For every
 .vtp / .vtu: the same points (every coordinate equal), the same cells (types and connectivity)
 and the same arrays (point, cell and field data: names, sizes, every value equal); for every run
 table (.csv) and report.json: the same values. Timings (arrays, columns and keys whose name
-contains "Seconds" or "seconds") are left out: they change from run to run. Exit status 0 when
-everything is the same, 1 otherwise (each difference is listed).
+contains "Seconds" or "seconds") are left out: they change from run to run. Arrays and report
+keys the new outputs add are listed as notes; everything the reference holds must be there and
+equal. Exit status 0 when it is, 1 otherwise (each difference is listed).
 """
 import json
 import os
@@ -17,6 +18,11 @@ import sys
 import numpy
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkIOXML import vtkXMLGenericDataObjectReader
+
+
+# Outputs the new build adds (arrays, report keys): listed, not counted as differences; what the
+# reference has must be there and equal.
+notes = []
 
 
 def is_timing(name):
@@ -56,10 +62,15 @@ def compare_arrays(kind, expected, got, differences, where):
     def names(data):
         return sorted(data.GetAbstractArray(i).GetName() for i in range(data.GetNumberOfArrays())
                       if not is_timing(data.GetAbstractArray(i).GetName()))
-    if names(expected) != names(got):
-        differences.append("%s: %s arrays differ: %s vs %s" % (where, kind, names(got), names(expected)))
-        return
+    missing = [n for n in names(expected) if n not in names(got)]
+    if missing:
+        differences.append("%s: %s arrays missing: %s" % (where, kind, missing))
+    added = [n for n in names(got) if n not in names(expected)]
+    if added:
+        notes.append("%s: %s arrays added: %s" % (where, kind, added))
     for name in names(expected):
+        if name in missing:
+            continue
         a, b = values(expected.GetAbstractArray(name)), values(got.GetAbstractArray(name))
         if not same(a, b):
             i, x, y = first_difference(a, b)
@@ -126,8 +137,23 @@ def compare_json(path_a, path_b, differences, where):
     for key in ("input",):  # where the model was read from is not an output
         a.pop(key, None)
         b.pop(key, None)
-    if a != b:
-        differences.append("%s: %s vs %s" % (where, json.dumps(b, sort_keys=True), json.dumps(a, sort_keys=True)))
+
+    def walk(x, y, path):
+        if isinstance(x, dict) and isinstance(y, dict):
+            for key in x:
+                if key not in y:
+                    differences.append("%s: %s%s missing" % (where, path, key))
+                else:
+                    walk(x[key], y[key], path + key + ".")
+            added = [key for key in y if key not in x]
+            if added:
+                notes.append("%s: %sadded %s" % (where, path, added))
+        elif isinstance(x, list) and isinstance(y, list) and len(x) == len(y):
+            for i, (u, v) in enumerate(zip(x, y)):
+                walk(u, v, "%s%d." % (path, i))
+        elif x != y:
+            differences.append("%s: %s %s, was %s" % (where, path.rstrip("."), json.dumps(y), json.dumps(x)))
+    walk(a, b, "")
 
 
 def main():
@@ -158,6 +184,8 @@ def main():
             else:
                 continue
             compared += 1
+    for n in notes:
+        print("note: " + n)
     for d in differences:
         print("DIFFERENT " + d)
     print("%d files of %s compared, %d differences" % (compared, ", ".join(models), len(differences)))

@@ -13,7 +13,12 @@ bash "$here/scripts/setup.sh"
 POLYCUBE_BUILD_TARGETS="polycube PolycubePlugin" bash "$here/scripts/build.sh"
 mkdir -p "$out"
 name="$(basename "${model%.*}")"
-"$build/bin/polycube" run "$model" -o "$out"
+# Exit status 3: the mesh is written but fails a quality gate (the pictures show it anyway).
+status=0
+"$build/bin/polycube" run "$model" -o "$out" || status=$?
+if [ "$status" -ne 0 ] && [ "$status" -ne 3 ]; then
+  exit "$status"
+fi
 runner=()
 if [ -z "${DISPLAY:-}" ]; then
   runner=(xvfb-run -a -s "-screen 0 1280x1024x24")
@@ -30,3 +35,7 @@ render() {
 render "$out/${name}_hexes.vtu" "$out/${name}_hexes.png" --array ScaledJacobian --edges
 render "$out/${name}_optimized.vtp" "$out/${name}_labels.png"
 echo "outputs in $out: ${name}_*.vtp/.vtu, ${name}_report.json, ${name}_hexes.png (hex mesh by scaled Jacobian), ${name}_labels.png"
+if [ "$status" -eq 3 ]; then
+  echo "the hex mesh fails a quality gate (see ${name}_report.json, \"quality_gates\")"
+fi
+exit "$status"

@@ -291,6 +291,8 @@ TEST(EndToEnd, PipelineMeshesMamboWithinTargets)
   EXPECT_GT(run.quality.minimum, 0.5);
   EXPECT_GE(run.quality.mean, 0.85);
   EXPECT_LT(run.hexes.distance.relativeHausdorff, 0.01);
+  EXPECT_TRUE(run.verdict.passed);
+  EXPECT_TRUE(run.verdict.failures.empty());
   // The polycube edges follow mambo's sharp edges: the padding layer would only cost quality
   // (measured: minimum 0.04 with it), so the automatic mode leaves it out.
   EXPECT_FALSE(built.padded);

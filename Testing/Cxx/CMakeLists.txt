@@ -108,3 +108,12 @@ add_test(NAME CLI.ExtractFromLegacyVTK
   COMMAND ${CMAKE_COMMAND} -E chdir "${out}" sh -c
     "'${cli}' label '${POLYCUBE_DATA_DIR}/mambo_B0.obj' -o mambo_for_vtk.vtp && '${cli}' deform mambo_for_vtk.vtp -o mambo_tets.vtk && '${cli}' extract mambo_tets.vtk -o mambo_from_vtk.vtu --hexes 1000")
 set_tests_properties(CLI.ExtractFromLegacyVTK PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "extracted [0-9]+ hexes: .* 0 inverted")
+
+# The quality gates: a mesh that is written but misses one makes `polycube run` exit 3, saying
+# which gate and by how much (mambo_B0's 0.29 % against a gate of 0.1 %).
+add_test(NAME CLI.RunFailsQualityGate
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli}
+    "-DARGS=run;${POLYCUBE_DATA_DIR}/mambo_B0.obj;-o;${out}/run_gate;--max-hausdorff;0.001" -DEXPECT_STATUS=3
+    "-DEXPECT=FAILS the quality gates: Hausdorff distance to the surface 0.289 % of the diagonal \\(at most 0.1 % allowed\\)"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+set_tests_properties(CLI.RunFailsQualityGate PROPERTIES LABELS cli TIMEOUT 300)

@@ -3,6 +3,7 @@
 #include "Charts.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace polycube
 {
@@ -12,7 +13,7 @@ namespace
 bool OptionsAreFinite(const HexStageOptions& o)
 {
   for (double v : { o.scale, o.targetHexSize, o.paddingThickness, o.optimizationThreshold, o.fittingTolerance,
-         o.maximumInvertedTetFraction })
+         o.maximumInvertedTetFraction, o.maximumRelativeHausdorff })
   {
     if (!std::isfinite(v))
     {
@@ -23,6 +24,28 @@ bool OptionsAreFinite(const HexStageOptions& o)
 }
 
 } // namespace
+
+QualityVerdict EvaluateQualityGates(
+  const HexStageOptions& options, int invertedHexes, const HexSurfaceDistanceResult& distance)
+{
+  QualityVerdict verdict;
+  if (invertedHexes > options.maximumInvertedHexes)
+  {
+    verdict.failures.push_back(std::to_string(invertedHexes) + " inverted hexes (at most " +
+      std::to_string(options.maximumInvertedHexes) + " allowed)");
+  }
+  const double bound = distance.relativeHausdorff + (distance.certified ? 0.0 : distance.relativeCertifiedTolerance);
+  if (!(bound <= options.maximumRelativeHausdorff))
+  {
+    std::ostringstream text;
+    text.precision(3);
+    text << "Hausdorff distance to the surface " << (distance.certified ? "" : "up to ") << 100.0 * bound
+         << " % of the diagonal (at most " << 100.0 * options.maximumRelativeHausdorff << " % allowed)";
+    verdict.failures.push_back(text.str());
+  }
+  verdict.passed = verdict.failures.empty();
+  return verdict;
+}
 
 HexStageResult RunHexStage(
   const HexStageInput& input, const HexStageOptions& options, const std::function<bool(double)>& progress)

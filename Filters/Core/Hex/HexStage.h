@@ -68,7 +68,27 @@ struct HexStageOptions
   /// The map may have at most this fraction of its tets inverted or flat in the polycube domain
   /// (a few at tight corners only disturb point location locally; many make the map unusable).
   double maximumInvertedTetFraction = 0.01;
+
+  // Quality gates: what a mesh must meet to be usable (EvaluateQualityGates).
+  /// Inverted hexes allowed (scaled Jacobian <= 0 or invalid).
+  int maximumInvertedHexes = 0;
+  /// Largest certified Hausdorff distance to the input surface, as a fraction of its
+  /// bounding-box diagonal.
+  double maximumRelativeHausdorff = 0.01;
 };
+
+/// Whether a hex mesh meets the quality gates, and if not, one sentence per gate it misses.
+struct QualityVerdict
+{
+  bool passed = false;
+  std::vector<std::string> failures;
+};
+
+/// The gates of `options` applied to a mesh's inverted-hex count and its distance to the
+/// surface. A distance whose certification ran out of budget counts with its uncertainty added
+/// (the bound that is certain).
+QualityVerdict EvaluateQualityGates(
+  const HexStageOptions& options, int invertedHexes, const HexSurfaceDistanceResult& distance);
 
 /// What the hex stage reads: the tets at their original positions (points
 /// 0..tets.numberOfSurfacePoints-1 are the surface's vertices), their polycube coordinates, and

@@ -145,6 +145,7 @@ PipelineResult Pipeline::Run(const TriangleMesh& input) const
     return result;
   }
   result.quality = ComputeHexQuality(result.hexes.built.extraction.mesh);
+  result.verdict = EvaluateQualityGates(this->options.hex, result.quality.inverted, result.hexes.distance);
   result.ok = true;
   return result;
 }

@@ -64,6 +64,8 @@ struct PipelineResult
   HexStageResult hexes;
   /// The core's scaled Jacobian of the final mesh (the filters report Verdict's, vtkMeshQuality).
   HexQualityStatistics quality;
+  /// Whether the mesh meets the quality gates of options.hex (on the core's figures).
+  QualityVerdict verdict;
 };
 
 /// The deformation's result as the hex stage reads it, exactly as it crosses from the

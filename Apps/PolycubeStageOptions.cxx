@@ -1,0 +1,267 @@
+#include "PolycubeStageOptions.h"
+
+#include "vtkPolycubeDeformation.h"
+#include "vtkPolycubeHexExtraction.h"
+#include "vtkPolycubeInitialLabeling.h"
+#include "vtkPolycubeLabelOptimizer.h"
+#include "vtkPolycubeSurfaceRemeshing.h"
+#include "PolycubeArrayNames.h"
+
+#include <vtkFieldData.h>
+#include <vtkStringArray.h>
+
+#include <iostream>
+#include <sstream>
+
+namespace polycube_cli
+{
+
+const std::vector<std::string> LabelOptions = { "--method", "--fidelity", "--compactness" };
+const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table" };
+const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
+const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
+  "--padding", "--padding-thickness", "--fitting-tolerance", "--fitting-iterations",
+  "--optimization-threshold", "--inversion-repair-iterations", "--max-inverted", "--max-hausdorff" };
+const std::vector<std::string> ExtractFlags = { "--no-smoothing", "--no-final-fitting" };
+
+
+bool ConfigureLabeling(const Arguments& args, vtkPolycubeInitialLabeling* labeling)
+{
+  bool ok = true;
+  const std::string method = args.Get("--method", "graphcut");
+  if (method == "graphcut")
+  {
+    labeling->SetMethodToGraphCut();
+  }
+  else if (method == "closest")
+  {
+    labeling->SetMethodToClosestAxis();
+  }
+  else
+  {
+    std::cerr << "polycube: error: --method must be graphcut or closest, not '" << method << "'\n";
+    ok = false;
+  }
+  if (args.Has("--fidelity"))
+  {
+    labeling->SetFidelity(args.GetNumber("--fidelity", 0.0, ok));
+  }
+  if (args.Has("--compactness"))
+  {
+    labeling->SetCompactness(args.GetNumber("--compactness", 0.0, ok));
+  }
+  return ok;
+}
+
+bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimizer)
+{
+  bool ok = true;
+  if (args.Has("--seed"))
+  {
+    optimizer->SetSeed(static_cast<int>(args.GetNumber("--seed", 0, ok)));
+  }
+  if (args.Has("--generations"))
+  {
+    optimizer->SetMaximumGenerations(static_cast<int>(args.GetNumber("--generations", 0, ok)));
+  }
+  if (args.Has("--threads"))
+  {
+    optimizer->SetNumberOfThreads(static_cast<int>(args.GetNumber("--threads", 0, ok)));
+  }
+  const std::string mode = args.Get("--mode", "enhanced");
+  if (mode == "enhanced")
+  {
+    optimizer->SetValidityMode(vtkPolycubeLabelOptimizer::ENHANCED);
+  }
+  else if (mode == "traditional")
+  {
+    optimizer->SetValidityMode(vtkPolycubeLabelOptimizer::TRADITIONAL);
+  }
+  else
+  {
+    std::cerr << "polycube: error: --mode must be enhanced or traditional, not '" << mode << "'\n";
+    ok = false;
+  }
+  return ok;
+}
+
+bool ConfigureDeformation(const Arguments& args, vtkPolycubeDeformation* deformation)
+{
+  bool ok = true;
+  if (args.Has("--edge-length-factor"))
+  {
+    deformation->SetEdgeLengthFactor(args.GetNumber("--edge-length-factor", 0.0, ok));
+  }
+  if (args.Has("--min-edge-fraction"))
+  {
+    deformation->SetMinimumEdgeFraction(args.GetNumber("--min-edge-fraction", 0.0, ok));
+  }
+  return ok;
+}
+
+bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extraction)
+{
+  bool ok = true;
+  auto number = [&](const char* option, auto set) {
+    if (args.Has(option))
+    {
+      set(args.GetNumber(option, 0.0, ok));
+    }
+  };
+  number("--hexes", [&](double v) { extraction->SetTargetHexCount(static_cast<int>(v)); });
+  number("--scale", [&](double v) { extraction->SetScale(v); });
+  number("--padding-thickness", [&](double v) { extraction->SetPaddingThickness(v); });
+  number("--smoothing-iterations", [&](double v) { extraction->SetSmoothingIterations(static_cast<int>(v)); });
+  number("--optimization-iterations", [&](double v) { extraction->SetOptimizationIterations(static_cast<int>(v)); });
+  number(
+    "--inversion-repair-iterations", [&](double v) { extraction->SetInversionRepairIterations(static_cast<int>(v)); });
+  number("--optimization-threshold", [&](double v) { extraction->SetOptimizationThreshold(v); });
+  number("--fitting-tolerance", [&](double v) { extraction->SetFittingTolerance(v); });
+  number("--fitting-iterations", [&](double v) { extraction->SetFittingIterations(static_cast<int>(v)); });
+  number("--max-inverted", [&](double v) { extraction->SetMaximumInvertedHexes(static_cast<int>(v)); });
+  number("--max-hausdorff", [&](double v) { extraction->SetMaximumRelativeHausdorff(v); });
+  if (args.Has("--padding"))
+  {
+    const std::string padding = args.Get("--padding");
+    if (padding == "auto" || padding == "on" || padding == "off")
+    {
+      extraction->SetPaddingMode(padding == "off" ? 0 : (padding == "on" ? 1 : 2));
+    }
+    else
+    {
+      std::cerr << "polycube: error: --padding must be auto, on or off, not '" << padding << "'\n";
+      ok = false;
+    }
+  }
+  if (args.Has("--no-smoothing"))
+  {
+    extraction->SetSmoothing(false);
+  }
+  if (args.Has("--no-final-fitting"))
+  {
+    extraction->SetFinalFitting(false);
+  }
+  return ok;
+}
+
+// The usage text; every default in it is read from the core's options, where the defaults are
+// written once (the filters and the plugin XML take theirs from the same structs).
+std::string UsageText()
+{
+  const polycube::LabelingOptions labeling;
+  const polycube::LabelOptimizer::Options optimizer;
+  const polycube::DeformationOptions deformation;
+  const polycube::HexStageOptions hexes;
+  const polycube::RemeshOptions remesh;
+  const char* padding[] = { "off", "on", "auto" };
+  std::ostringstream u;
+  u << "usage: polycube <command> [options]\n"
+       "\n"
+       "commands:\n"
+       "  label INPUT -o OUTPUT.vtp   label every triangle with a polycube direction (PolycubeLabel)\n"
+       "      --method graphcut|closest   graph cut (default) or closest-axis baseline\n"
+       "      --fidelity F                data-term weight (default "
+    << labeling.fidelity << ")\n"
+       "      --compactness C             smoothness-term weight (default "
+    << labeling.compactness << ")\n"
+       "  optimize LABELED -o OUT.vtp   I-GA: make the labeling valid by the theorem (PolycubeLabel)\n"
+       "      --seed N                    random seed (default "
+    << optimizer.seed << ")\n"
+       "      --generations T             generations at most (default "
+    << optimizer.maximumGenerations << ")\n"
+       "      --mode enhanced|traditional solvable space to search (default enhanced)\n"
+       "      --threads K                 fitness threads (default: all cores; results do not depend on it)\n"
+       "      --table RUN.csv             also write the run table (one row per generation)\n"
+       "  deform LABELED -o OUT.vtu     tetrahedral polycube map (PolycubeCoordinates); valid labelings only\n"
+       "      --edge-length-factor F      interior tet size / mean surface edge (default "
+    << deformation.edgeLengthFactor << ")\n"
+       "      --min-edge-fraction F       interior tet size at least F x bounding-box diagonal (default "
+    << deformation.minimumEdgeFraction << ")\n"
+       "      --polycube SURFACE.vtp      also write the polycube surface\n"
+       "  extract TETS -o HEX.vtu       hexahedral mesh from a polycube map (ScaledJacobian); TETS: .vtu or .vtk;\n"
+       "                                exit 3 when the mesh fails a quality gate\n"
+       "      --hexes N                   approximate hex count (default "
+    << hexes.targetHexCount << ")\n"
+       "      --scale S                   hexes per model unit (overrides --hexes)\n"
+       "      --padding auto|on|off       padding layer; auto keeps it when it is better (default "
+    << padding[static_cast<int>(hexes.paddingMode)] << ")\n"
+       "      --padding-thickness T       padding layer thickness in grid cells (default "
+    << hexes.paddingThickness << ")\n"
+       "      --no-smoothing              smoothing off\n"
+       "      --smoothing-iterations K    smoothing sweeps (default "
+    << hexes.smoothingIterations << ")\n"
+       "      --optimization-iterations K worst-hex optimisation sweeps (default "
+    << hexes.optimizationIterations << ")\n"
+       "      --inversion-repair-iterations K\n"
+       "                                  extra sweeps near hexes still inverted after them (default "
+    << hexes.inversionRepairIterations << "; 0: off)\n"
+       "      --optimization-threshold Q  optimise hexes whose scaled Jacobian is below Q (default "
+    << hexes.optimizationThreshold << ")\n"
+       "      --fitting-tolerance T       surface fidelity tolerance / diagonal (default "
+    << hexes.fittingTolerance << "; 0: off)\n"
+       "      --fitting-iterations K      surface fitting sweeps (default "
+    << hexes.fittingIterations << ")\n"
+       "      --no-final-fitting          no fitting pass after the worst-hex optimisation\n"
+       "      --max-inverted N            quality gate: inverted hexes allowed (default "
+    << hexes.maximumInvertedHexes << ")\n"
+       "      --max-hausdorff F           quality gate: largest Hausdorff distance / diagonal (default "
+    << hexes.maximumRelativeHausdorff << ")\n"
+       "  run INPUT -o OUTDIR           the whole pipeline: label, optimise, classify, deform, extract;\n"
+       "                                writes every stage's output and report.json; exit 0 when the\n"
+       "                                mesh passes the quality gates, 3 when it is written but fails\n"
+       "                                one, 1 on errors\n"
+       "      --remesh                    remesh the surface first (CAD exports with long thin triangles)\n"
+       "      (and the options of the stages above)\n"
+       "  validate LABELED.vtp         corners, loops and validity of a labeling (exit 0 valid, 3 invalid)\n"
+       "      --json                      the report as JSON\n"
+       "      --general-valence           V_k for k >= 7 and the general Gauss-Bonnet count\n"
+       "      --labels NAME               label cell array (default PolycubeLabel)\n"
+       "  remesh INPUT -o OUTPUT.vtp  feature-preserving isotropic remeshing (for CAD exports)\n"
+       "      --edge-length L             target edge length (default: automatic)\n"
+       "      --feature-angle DEG         sharp-feature threshold (default "
+    << remesh.featureAngleDegrees << ")\n"
+       "      --iterations N              remeshing rounds (default "
+    << remesh.iterations << ")\n"
+       "\n"
+       "INPUT: .obj .stl .ply .vtp .vtk (a closed, manifold triangle surface)\n";
+  return u.str();
+}
+
+// " (certified to within U% of the diagonal)" when the Hausdorff distance's certification ran
+// out of budget (an exact flat mesh on large triangles), else nothing: it reached its tolerance.
+std::string HausdorffUncertainty(vtkDataObject* hexes)
+{
+  if (FieldValue(hexes, polycube::names::HausdorffCertified) > 0)
+  {
+    return "";
+  }
+  std::ostringstream text;
+  text << " (certified to within " << 100 * FieldValue(hexes, polycube::names::RelativeHausdorffUncertainty) << "%)";
+  return text.str();
+}
+
+
+bool PassesQualityGates(vtkDataObject* hexes)
+{
+  return FieldValue(hexes, polycube::names::QualityGatesPassed) > 0;
+}
+
+std::string QualityVerdictText(vtkDataObject* hexes)
+{
+  if (PassesQualityGates(hexes))
+  {
+    return "passes the quality gates";
+  }
+  std::string text = "FAILS the quality gates:";
+  if (auto* failures =
+        vtkStringArray::SafeDownCast(hexes->GetFieldData()->GetAbstractArray(polycube::names::QualityGateFailures)))
+  {
+    for (vtkIdType i = 0; i < failures->GetNumberOfValues(); ++i)
+    {
+      text += (i ? "; " : " ") + failures->GetValue(i);
+    }
+  }
+  return text;
+}
+
+} // namespace polycube_cli
