@@ -12,7 +12,12 @@ set(classes
   vtkPolycubeXMLWriter)
 
 set(headers
-  PolycubeArrayNames.h)
+  PolycubeArrayNames.h
+  PolycubeStageOutputs.h)
+
+# Functions (no class) of the module.
+set(sources
+  PolycubeStageOutputs.cxx)
 
 set(private_classes
   vtkPolycubeSurfaceAdapter
@@ -21,6 +26,7 @@ set(private_classes
 vtk_module_add_module(Polycube::PolycubeFilters
   CLASSES ${classes}
   HEADERS ${headers}
+  SOURCES ${sources}
   PRIVATE_CLASSES ${private_classes})
 # PUBLIC: each filter keeps its stage's core options (the filter's setters write into them).
 vtk_module_link(Polycube::PolycubeFilters PUBLIC PolycubeCore)

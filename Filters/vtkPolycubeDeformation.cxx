@@ -1,6 +1,7 @@
 #include "vtkPolycubeDeformation.h"
 
 #include "PolycubeArrayNames.h"
+#include "PolycubeStageOutputs.h"
 #include "vtkPolycubeSurfaceAdapter.h"
 
 #include <vtkCellArray.h>
@@ -47,126 +48,7 @@ int vtkPolycubeDeformation::FillOutputPortInformation(int port, vtkInformation* 
   return 1;
 }
 
-namespace
-{
-namespace names = polycube::names;
 using A = vtkPolycubeSurfaceAdapter;
-
-// Output 0: the tets at their original positions with their polycube coordinates, distortion
-// per tet, the map's figures and the labeled boundary the hex extraction needs (points 0..n-1
-// are the boundary's vertices; see PolycubeArrayNames.h).
-void WriteTets(const polycube::DeformationResult& stage, vtkUnstructuredGrid* output)
-{
-  const polycube::PolycubeMapResult& map = stage.map;
-  const polycube::TetMesh& tets = map.mesh;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(tets.NumberOfPoints());
-  vtkNew<vtkDoubleArray> polycubeCoordinates;
-  polycubeCoordinates->SetName(names::PolycubeCoordinates);
-  polycubeCoordinates->SetNumberOfComponents(3);
-  polycubeCoordinates->SetNumberOfTuples(tets.NumberOfPoints());
-  for (int i = 0; i < tets.NumberOfPoints(); ++i)
-  {
-    const Eigen::Vector3d& p = tets.points[i];
-    points->SetPoint(i, p.x(), p.y(), p.z());
-    const Eigen::Vector3d& q = map.points[i];
-    polycubeCoordinates->SetTuple3(i, q.x(), q.y(), q.z());
-  }
-  vtkNew<vtkCellArray> cells;
-  cells->AllocateExact(tets.NumberOfTets(), 4 * tets.NumberOfTets());
-  for (const polycube::Tet& t : tets.tets)
-  {
-    const vtkIdType ids[4] = { t[0], t[1], t[2], t[3] };
-    cells->InsertNextCell(4, ids);
-  }
-  output->Initialize();
-  output->SetPoints(points);
-  output->SetCells(VTK_TETRA, cells);
-  output->GetPointData()->AddArray(polycubeCoordinates);
-  auto addCellArray = [&](const char* name, const std::vector<double>& values) {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(name);
-    array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-    std::copy(values.begin(), values.end(), array->GetPointer(0));
-    output->GetCellData()->AddArray(array);
-  };
-  addCellArray(names::VolumeRatio, map.tetDeterminant);
-  addCellArray(names::Stretch, map.tetStretch);
-  addCellArray(names::ConformalDistortion, map.tetConformal);
-  output->GetCellData()->SetActiveScalars(names::Stretch);
-  vtkFieldData* fields = output->GetFieldData();
-  A::SetField(fields, names::NumberOfTets, tets.NumberOfTets());
-  A::SetField(fields, names::InvertedTets, map.invertedTets);
-  A::SetField(fields, names::FlippedBoundaryTriangles, map.flippedBoundaryTriangles);
-  A::SetField(fields, names::PlanarityError, map.planarityError);
-  A::SetField(fields, names::MinVolumeRatio, map.minDeterminant);
-  A::SetField(fields, names::MaxVolumeRatio, map.maxDeterminant);
-  A::SetField(fields, names::MeanStretch, map.meanStretch);
-  A::SetField(fields, names::MaxStretch, map.maxStretch);
-  A::SetField(fields, names::MeanConformalDistortion, map.meanConformal);
-  A::SetField(fields, names::MaxConformalDistortion, map.maxConformal);
-  A::SetField(fields, names::DeformationSeconds, map.seconds);
-  A::SetField(fields, names::MapValid, static_cast<int>(stage.mapValid));
-  A::SetField(fields, names::RelabeledTriangles, stage.relabeledTriangles);
-  A::SetField(fields, names::InsertedSurfacePoints, stage.insertedSurfacePoints);
-  A::SetField(fields, names::StraightenedEdges, map.straightenedEdges);
-  A::SetField(fields, names::CornerSplits, stage.record.cornerSplits);
-  A::SetField(fields, names::TetrahedralizationSeconds, stage.record.tetrahedralizationSeconds);
-  A::SetField(fields, names::ArapSeconds, map.arapSeconds);
-  A::SetField(fields, names::UntangleSeconds, map.untangleSeconds);
-  A::SetField(fields, names::ArapIterations, map.arapIterations);
-  A::SetField(fields, names::LbfgsIterations, map.lbfgsIterations);
-  const polycube::TriangleMesh& surface = stage.surface;
-  vtkNew<vtkIntArray> boundaryTriangles;
-  boundaryTriangles->SetName(names::BoundaryTriangles);
-  boundaryTriangles->SetNumberOfComponents(3);
-  boundaryTriangles->SetNumberOfTuples(surface.NumberOfTriangles());
-  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      boundaryTriangles->SetTypedComponent(t, k, surface.Tri(t)[k]);
-    }
-  }
-  fields->AddArray(boundaryTriangles);
-  fields->AddArray(A::MakeIntArray(names::BoundaryLabels, stage.labels));
-}
-
-// Output 1: the polycube surface (surface points keep their ids: 0..n-1 of the tet mesh).
-void WritePolycubeSurface(const polycube::DeformationResult& stage, vtkPolyData* output)
-{
-  const polycube::TriangleMesh& surface = stage.surface;
-  const polycube::PolycubeMapResult& map = stage.map;
-  vtkNew<vtkPoints> polycubePoints;
-  polycubePoints->SetDataTypeToDouble();
-  polycubePoints->SetNumberOfPoints(surface.NumberOfPoints());
-  vtkNew<vtkDoubleArray> original;
-  original->SetName(names::OriginalCoordinates);
-  original->SetNumberOfComponents(3);
-  original->SetNumberOfTuples(surface.NumberOfPoints());
-  for (int i = 0; i < surface.NumberOfPoints(); ++i)
-  {
-    const Eigen::Vector3d& q = map.points[i];
-    polycubePoints->SetPoint(i, q.x(), q.y(), q.z());
-    const polycube::Vec3& p = surface.Point(i);
-    original->SetTuple3(i, p.x(), p.y(), p.z());
-  }
-  A::MeshToPolyData(surface, output);
-  output->SetPoints(polycubePoints);
-  output->GetPointData()->AddArray(original);
-  output->GetCellData()->AddArray(A::MakeIntArray(names::PolycubeLabel, stage.labels));
-  output->GetCellData()->AddArray(A::MakeIntArray(names::ChartId, map.charts.triangleChart));
-  output->GetCellData()->SetActiveScalars(names::PolycubeLabel);
-  vtkNew<vtkDoubleArray> planes;
-  planes->SetName(names::ChartPlane);
-  for (double v : map.chartPlane)
-  {
-    planes->InsertNextValue(v);
-  }
-  output->GetFieldData()->AddArray(planes);
-}
-} // namespace
 
 int vtkPolycubeDeformation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -209,8 +91,7 @@ int vtkPolycubeDeformation::RequestData(
     {
       return fail(stage.message);
     }
-    WriteTets(stage, tetOutput);
-    WritePolycubeSurface(stage, surfaceOutput);
+    polycube_vtk::WriteDeformation(stage, tetOutput, surfaceOutput);
     this->UpdateProgress(1.0);
     return 1;
   }

@@ -4,6 +4,7 @@
 
 #include "Charts.h"
 #include "InitialLabeling.h"
+#include "PolycubeStageOutputs.h"
 #include "vtkPolycubeSurfaceAdapter.h"
 
 #include <vtkCellData.h>
@@ -53,19 +54,8 @@ int vtkPolycubeInitialLabeling::RequestData(
     const polycube::LabelingResult result = polycube::InitialLabeling::Compute(mesh, this->Options);
     this->UpdateProgress(0.9);
 
-    vtkPolycubeSurfaceAdapter::CopySurface(
-      input, mesh, report.flippedInward || report.reorientedConsistently, output);
-    output->GetCellData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::PolycubeLabel, result.labels));
-    output->GetCellData()->SetActiveScalars(polycube::names::PolycubeLabel);
-
-    vtkFieldData* fields = output->GetFieldData();
-    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::LabelingDataEnergy, result.dataEnergy);
-    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::LabelingSmoothnessEnergy, result.smoothnessEnergy);
-    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::LabelingEnergy, result.TotalEnergy());
-    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::LabelingSweeps, result.sweeps);
-    vtkPolycubeSurfaceAdapter::SetField(
-      fields, polycube::names::NumberOfCharts, polycube::ComputeCharts(mesh, result.labels).NumberOfCharts());
-    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::Genus, report.genus);
+    polycube_vtk::WriteLabeling(
+      input, mesh, report.flippedInward || report.reorientedConsistently, report.genus, result, output);
     return 1;
   }
   catch (const std::exception& e)

@@ -4,6 +4,7 @@
 
 #include "LabelOptimizer.h"
 #include "ValidityChecker.h"
+#include "PolycubeStageOutputs.h"
 #include "vtkPolycubeSurfaceAdapter.h"
 
 #include <vtkCellData.h>
@@ -78,54 +79,11 @@ int vtkPolycubeLabelOptimizer::RequestData(
       return fail("label optimisation aborted");
     }
 
-    vtkPolycubeSurfaceAdapter::CopySurface(
-      input, mesh, validation.flippedInward || validation.reorientedConsistently, output);
-    output->GetCellData()->RemoveArray(this->LabelArrayName.c_str());
-    output->GetCellData()->AddArray(vtkPolycubeSurfaceAdapter::MakeIntArray(polycube::names::PolycubeLabel, result.labels));
     polycube::ValidityChecker::Options checkerOptions;
     checkerOptions.generalValence = this->Options.generalValence;
-    polycube::ValidityChecker checker(checkerOptions);
-    vtkPolycubeSurfaceAdapter::AddValidityArrays(checker.Evaluate(mesh, result.labels), output);
-    output->GetCellData()->SetActiveScalars(polycube::names::PolycubeLabel);
-    vtkFieldData* fields = output->GetFieldData();
-
-    A::SetField(fields, polycube::names::OptimizerFitness, result.fitness.total);
-    A::SetField(fields, polycube::names::OptimizerDistortion, result.fitness.distortion);
-    A::SetField(fields, polycube::names::OptimizerFidelity, result.fitness.fidelity);
-    A::SetField(fields, polycube::names::OptimizerCompactness, result.fitness.compactness);
-    A::SetField(fields, polycube::names::OptimizerGenerations, result.generations);
-    A::SetField(fields, polycube::names::OptimizerEvaluations, static_cast<double>(result.evaluations));
-    A::SetField(fields, polycube::names::OptimizerChangedTriangles, result.changedTriangles);
-    A::SetField(fields, polycube::names::OptimizerTurningBoundaries, result.turningBoundariesAfter);
-    A::SetField(fields, polycube::names::OptimizerRepairedTriangles, result.repairedTriangles);
-    A::SetField(fields, polycube::names::OptimizerFacingAwayRepairs, result.facingAwayClustersRepaired);
-    A::SetField(fields, polycube::names::OptimizerSeconds, result.seconds);
-    A::SetField(fields, polycube::names::OptimizerValid, static_cast<int>(result.valid));
-
-    // The run table, one row per generation.
-    table->Initialize();
-    const char* names[] = { polycube::names::Generation, polycube::names::BestFitness, polycube::names::ValidityEnergy, polycube::names::Distortion, polycube::names::Fidelity, polycube::names::Compactness,
-      polycube::names::Charts, polycube::names::Seconds };
-    std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
-    for (const char* name : names)
-    {
-      auto column = vtkSmartPointer<vtkDoubleArray>::New();
-      column->SetName(name);
-      column->SetNumberOfTuples(static_cast<vtkIdType>(result.history.size()));
-      columns.push_back(column);
-      table->AddColumn(column);
-    }
-    for (size_t i = 0; i < result.history.size(); ++i)
-    {
-      const auto& record = result.history[i];
-      const double values[] = { static_cast<double>(record.generation), record.best.total,
-        static_cast<double>(record.best.validityEnergy), record.best.distortion, record.best.fidelity,
-        record.best.compactness, static_cast<double>(record.best.charts), record.seconds };
-      for (size_t c = 0; c < columns.size(); ++c)
-      {
-        columns[c]->SetValue(static_cast<vtkIdType>(i), values[c]);
-      }
-    }
+    polycube_vtk::WriteOptimization(input, this->LabelArrayName.c_str(), mesh,
+      validation.flippedInward || validation.reorientedConsistently, result,
+      polycube::ValidityChecker(checkerOptions).Evaluate(mesh, result.labels), output, table);
     if (!result.valid)
     {
       vtkWarningMacro(<< "no labeling valid by the "

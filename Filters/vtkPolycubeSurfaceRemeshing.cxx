@@ -3,6 +3,7 @@
 #include "PolycubeArrayNames.h"
 
 #include "SurfaceRemesher.h"
+#include "PolycubeStageOutputs.h"
 #include "vtkPolycubeSurfaceAdapter.h"
 
 #include <vtkFieldData.h>
@@ -60,13 +61,7 @@ int vtkPolycubeSurfaceRemeshing::RequestData(
     }
     this->UpdateProgress(0.95);
 
-    vtkPolycubeSurfaceAdapter::MeshToPolyData(remeshed, output);
-    vtkFieldData* fields = output->GetFieldData();
-    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::RemeshTargetEdgeLength, result.targetEdgeLength);
-    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::RemeshMinimumAngle, result.minAngleDegrees);
-    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::RemeshFeatureEdges, result.featureEdges);
-    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::RemeshCornerVertices, result.cornerVertices);
-    vtkPolycubeSurfaceAdapter::SetField(fields, polycube::names::RemeshMaximumDistance, result.maxDistanceToInput);
+    polycube_vtk::WriteRemeshing(remeshed, result, output);
     return 1;
   }
   catch (const std::exception& e)

@@ -1,0 +1,144 @@
+"""Runs `polycube run` with every default on a set of models and tabulates how each ended.
+
+    python3 scripts/corpus-study.py --polycube build/bin/polycube [--corpus DIR ...] [--models a,b]
+        [--timeout SECONDS] [--out DIR] [--json FILE] [--markdown FILE] [--update-doc FILE]
+
+Models: every .obj/.stl/.ply/.vtp of the --corpus folders (default: ../shared/data/corpus and
+Data/). Each run gets --timeout seconds (default 900); the table gives its exit status (0: the
+mesh passes the quality gates, 3: written but fails one, 1: a stage failed, "timeout", or the
+signal that killed it), the gates, the hexes and their quality, the time and, when it failed,
+the stage and the first error line. --update-doc replaces the text between the markers
+<!-- corpus-study:begin --> and <!-- corpus-study:end --> of that file with the table.
+"""
+import argparse
+import datetime
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXTENSIONS = (".obj", ".stl", ".ply", ".vtp")
+BEGIN, END = "<!-- corpus-study:begin -->", "<!-- corpus-study:end -->"
+
+
+def first_error(text):
+    for line in text.splitlines():
+        if "error:" in line or "FAILS" in line:
+            return line.replace("polycube: error: ", "").strip()
+    return ""
+
+
+def run_model(polycube, path, out, timeout):
+    name = os.path.splitext(os.path.basename(path))[0]
+    folder = os.path.join(out, name)
+    record = {"model": os.path.basename(path), "name": name}
+    start = time.monotonic()
+    try:
+        proc = subprocess.run([polycube, "run", path, "-o", folder], capture_output=True, text=True, timeout=timeout)
+        record["exit"] = proc.returncode if proc.returncode >= 0 else "signal %d" % -proc.returncode
+        text = proc.stdout + "\n" + proc.stderr
+    except subprocess.TimeoutExpired as e:
+        record["exit"] = "timeout"
+        text = (e.stdout or b"").decode(errors="replace") if isinstance(e.stdout, bytes) else (e.stdout or "")
+    record["seconds"] = round(time.monotonic() - start, 1)
+    report_path = os.path.join(folder, name + "_report.json")
+    report = {}
+    if os.path.exists(report_path):
+        with open(report_path) as f:
+            report = json.load(f)
+    for line in text.splitlines():
+        if line.startswith("polycube run ") and "cells)" in line:
+            record["triangles"] = int(line.split("(")[1].split()[0])
+    record["failed_stage"] = report.get("failed_stage", "")
+    hexes = report.get("hexes", {})
+    gates = report.get("quality_gates", {})
+    record.update({"hexes": hexes.get("count"), "min_sj": hexes.get("min_scaled_jacobian"),
+                   "mean_sj": hexes.get("mean_scaled_jacobian"), "inverted": hexes.get("inverted"),
+                   "hausdorff_percent": None if hexes.get("relative_hausdorff") is None
+                   else 100.0 * hexes["relative_hausdorff"],
+                   "gates_passed": gates.get("passed"), "gate_failures": gates.get("failures", []),
+                   "validity_energy": report.get("labeling", {}).get("validity_energy"),
+                   "charts": report.get("labeling", {}).get("charts")})
+    record["message"] = "; ".join(record["gate_failures"]) if record["gate_failures"] else first_error(text)
+    return record
+
+
+def fmt(value, spec):
+    return "" if value is None else spec % value
+
+
+def markdown(records, args):
+    lines = ["| model | triangles | exit | quality gates | hexes | min / mean SJ | inverted | Hausdorff % | seconds | "
+             "failed stage: message |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in records:
+        gates = "" if r["gates_passed"] is None else ("pass" if r["gates_passed"] else "FAIL")
+        quality = "" if r["min_sj"] is None else "%.3f / %.3f" % (r["min_sj"], r["mean_sj"])
+        failure = (r["failed_stage"] + ": " if r["failed_stage"] else "") + r["message"]
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["model"], fmt(r.get("triangles"), "%d"), r["exit"], gates, fmt(r["hexes"], "%d"), quality,
+            fmt(r["inverted"], "%d"), fmt(r["hausdorff_percent"], "%.2f"), fmt(r["seconds"], "%.1f"),
+            failure.replace("|", "/")[:220]))
+    passed = sum(1 for r in records if r["exit"] == 0)
+    lines += ["", "%d of %d models pass both gates with exit 0; every other run exits non-zero with its reason. "
+              "`python3 scripts/corpus-study.py --polycube build/bin/polycube --update-doc Documentation/results.md`, "
+              "%s, %s, %d-core %s." % (passed, len(records), datetime.date.today().isoformat(),
+                                       "timeout %d s per model" % args.timeout, os.cpu_count() or 0,
+                                       platform.machine())]
+    return "\n".join(lines)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--polycube", default=os.path.join(HERE, "build", "bin", "polycube"))
+    parser.add_argument("--corpus", action="append",
+                        help="folder of models (repeatable; default ../shared/data/corpus and Data)")
+    parser.add_argument("--models", help="comma-separated file names to run (default: all)")
+    parser.add_argument("--timeout", type=float, default=900)
+    parser.add_argument("--out", default=os.path.join(HERE, "build", "corpus-study"))
+    parser.add_argument("--json")
+    parser.add_argument("--markdown")
+    parser.add_argument("--update-doc")
+    args = parser.parse_args()
+    folders = args.corpus or [os.path.join(HERE, "..", "shared", "data", "corpus"), os.path.join(HERE, "Data")]
+    wanted = set(args.models.split(",")) if args.models else None
+    paths = []
+    for folder in folders:
+        if not os.path.isdir(folder):
+            continue
+        for file in sorted(os.listdir(folder)):
+            if file.lower().endswith(EXTENSIONS) and (wanted is None or file in wanted):
+                paths.append(os.path.join(folder, file))
+    records = []
+    for path in paths:
+        record = run_model(args.polycube, path, args.out, args.timeout)
+        print("%-26s exit %-8s %6.1f s  %s" % (record["model"], record["exit"], record["seconds"],
+                                               record["message"][:150]), flush=True)
+        records.append(record)
+    table = markdown(records, args)
+    print(table)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(records, f, indent=1)
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write(table + "\n")
+    if args.update_doc:
+        text = open(args.update_doc).read()
+        if BEGIN in text and END in text:
+            head, rest = text.split(BEGIN, 1)
+            _, tail = rest.split(END, 1)
+            with open(args.update_doc, "w") as f:
+                f.write(head + BEGIN + "\n" + table + "\n" + END + tail)
+        else:
+            print("corpus-study: no markers in %s" % args.update_doc, file=sys.stderr)
+    # A run that exits 0 must pass the gates; anything else (crash, hang) is the study's failure.
+    bad = [r for r in records if r["exit"] == 0 and not r["gates_passed"]]
+    crashed = [r for r in records if isinstance(r["exit"], str)]
+    sys.exit(1 if bad or crashed else 0)
+
+
+if __name__ == "__main__":
+    main()
