@@ -1,9 +1,10 @@
 #include "PolycubeRun.h"
 
+#include "PipelineSearch.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeCommandLine.h"
 #include "PolycubeStageOptions.h"
-#include "vtkPolycubeCornerClassifier.h"
+#include "PolycubeStageOutputs.h"
 #include "vtkPolycubeDeformation.h"
 #include "vtkPolycubeHexExtraction.h"
 #include "vtkPolycubeInitialLabeling.h"
@@ -14,6 +15,7 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <chrono>
@@ -28,9 +30,10 @@ namespace
 {
 namespace names = polycube::names;
 
-// One `polycube run`: the stage filters chained, each stage timed and reported as it starts and
-// ends, every output written, and report.json holding what each stage produced or where and
-// why the run stopped.
+// One `polycube run`: the core's searching pipeline (PipelineSearch) on the input, every stage
+// reported as it starts and ends, the best attempt's outputs written as the stage filters write
+// them (PolycubeStageOutputs), and report.json holding what each stage produced, every attempt,
+// or where and why the run stopped.
 class RunCommand
 {
 public:
@@ -41,10 +44,9 @@ public:
   {
   }
 
-  /// The filters set from the arguments; false (after a message) on a bad value.
+  /// The options from the arguments; false (after a message) on a bad value.
   bool Configure();
-  /// Runs the pipeline: 0 when the mesh passes the quality gates, 3 when it is written but
-  /// fails one, 1 on errors.
+  /// 0 when the mesh passes the quality gates, 3 when it is written but fails one, 1 on errors.
   int Execute();
 
 private:
@@ -52,209 +54,318 @@ private:
   {
     return (std::filesystem::path(this->outdir) / (this->name + "_" + file)).string();
   }
-  bool Stage(const char* stageName, vtkAlgorithm* algorithm);
-  int Stop();
-  void WriteReport() const;
-  void AddLabelingSection();
-  void AddMapSection();
-  void AddHexSection();
+  void WatchProgress(polycube::PipelineSearch& search);
+  void WriteOutputs(vtkPolyData* input, const polycube::PipelineResult& run);
+  void WriteReport(const polycube::SearchResult& search) const;
+  std::string StageSection(const polycube::PipelineResult& run) const;
+  std::string AttemptSection(const polycube::SearchResult& search) const;
 
   const Arguments& args;
   const std::string outdir;
   const std::string name;
-  vtkNew<vtkPolycubeSurfaceRemeshing> remeshing;
-  vtkNew<vtkPolycubeInitialLabeling> labeling;
-  vtkNew<vtkPolycubeLabelOptimizer> optimizer;
-  vtkNew<vtkPolycubeCornerClassifier> classifier;
-  vtkNew<vtkPolycubeDeformation> deformation;
-  vtkNew<vtkPolycubeHexExtraction> extraction;
-
-  std::ostringstream stages; // the report's stage records
-  std::string sections;      // the report's sections after the stages
-  double totalSeconds = 0;
-  std::string failedStage;
-  bool gatesPassed = false;
+  polycube::PipelineOptions options;
+  polycube::SearchOptions searchOptions;
+  // The written outputs, for the report.
+  vtkNew<vtkPolyData> labeled, optimized, classified, loops, corners, polycubeSurface;
+  vtkNew<vtkTable> runTable;
+  vtkNew<vtkUnstructuredGrid> tets, hexes;
+  std::string sections;
+  polycube::ValidationReport inputChecks;
 };
 
 bool RunCommand::Configure()
 {
-  bool ok = ConfigureLabeling(this->args, this->labeling) && ConfigureOptimizer(this->args, this->optimizer) &&
-    ConfigureDeformation(this->args, this->deformation) && ConfigureExtraction(this->args, this->extraction);
+  // The stage filters hold the options the stage commands take; their core options are the run's.
+  vtkNew<vtkPolycubeSurfaceRemeshing> remeshing;
+  vtkNew<vtkPolycubeInitialLabeling> labeling;
+  vtkNew<vtkPolycubeLabelOptimizer> optimizer;
+  vtkNew<vtkPolycubeDeformation> deformation;
+  vtkNew<vtkPolycubeHexExtraction> extraction;
+  bool ok = ConfigureLabeling(this->args, labeling) && ConfigureOptimizer(this->args, optimizer) &&
+    ConfigureDeformation(this->args, deformation) && ConfigureExtraction(this->args, extraction);
   if (this->args.Has("--edge-length"))
   {
-    this->remeshing->SetTargetEdgeLength(this->args.GetNumber("--edge-length", 0.0, ok));
+    remeshing->SetTargetEdgeLength(this->args.GetNumber("--edge-length", 0.0, ok));
+  }
+  this->options.remesh = this->args.Has("--remesh");
+  this->options.remeshing = remeshing->GetCoreOptions();
+  this->options.labeling = labeling->GetCoreOptions();
+  this->options.optimization = optimizer->GetCoreOptions();
+  this->options.deformation = deformation->GetCoreOptions();
+  this->options.hex = extraction->GetCoreOptions();
+  if (this->args.Has("--time-budget"))
+  {
+    this->searchOptions.timeBudgetSeconds = this->args.GetNumber("--time-budget", 0.0, ok);
+  }
+  if (this->args.Has("--attempts"))
+  {
+    this->searchOptions.maximumAttempts = static_cast<int>(this->args.GetNumber("--attempts", 1, ok));
+  }
+  if (this->args.Has("--no-retries"))
+  {
+    this->searchOptions.maximumAttempts = 1;
   }
   return ok;
 }
 
-bool RunCommand::Stage(const char* stageName, vtkAlgorithm* algorithm)
+// Prints each attempt, each stage as it starts and ends, and the progress of long stages
+// (a tenth at a time, at most every two seconds), flushed.
+void RunCommand::WatchProgress(polycube::PipelineSearch& search)
 {
-  std::cout << "  " << stageName << ": started" << std::endl;
-  const auto start = std::chrono::steady_clock::now();
-  const bool success = RunFilter(algorithm, 0, stageName);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  this->totalSeconds += seconds;
-  this->stages << (this->stages.tellp() > 0 ? ",\n" : "") << "    {\"stage\": " << JsonString(stageName)
-               << ", \"seconds\": " << seconds << ", \"ok\": " << (success ? "true" : "false") << "}";
-  std::cout << "  " << stageName << ": " << (success ? "ok" : "FAILED") << " (" << seconds << " s)" << std::endl;
-  if (!success)
-  {
-    this->failedStage = stageName;
-  }
-  return success;
-}
-
-int RunCommand::Stop()
-{
-  this->WriteReport();
-  return 1;
-}
-
-void RunCommand::WriteReport() const
-{
-  std::ofstream report(this->Path("report.json"));
-  report << "{\n  \"input\": " << JsonString(this->args.positional[0])
-         << ",\n  \"ok\": " << (this->failedStage.empty() ? "true" : "false");
-  if (!this->failedStage.empty())
-  {
-    report << ",\n  \"failed_stage\": " << JsonString(this->failedStage);
-  }
-  report << ",\n  \"total_seconds\": " << this->totalSeconds << ",\n  \"stages\": [\n"
-         << this->stages.str() << "\n  ]" << this->sections << "\n}\n";
-}
-
-void RunCommand::AddLabelingSection()
-{
-  vtkPolyData* classified = this->classifier->GetOutput();
-  vtkPolyData* optimized = this->optimizer->GetOutput();
-  auto value = [&](const char* field) { return JsonNumber(FieldValue(classified, field)); };
-  auto flag = [&](const char* field) { return FieldValue(classified, field) ? "true" : "false"; };
-  std::ostringstream section;
-  section << ",\n  \"labeling\": {\"charts\": " << value(names::NumberOfCharts)
-          << ", \"corners\": " << value(names::NumberOfCorners) << ", \"nV3\": " << value(names::nV3)
-          << ", \"nV5\": " << value(names::nV5) << ", \"nV6\": " << value(names::nV6)
-          << ", \"validity_energy\": " << value(names::ValidityEnergy)
-          << ", \"enhanced_valid\": " << flag(names::EnhancedValid)
-          << ", \"traditional_valid\": " << flag(names::TraditionalValid)
-          << ", \"optimizer_generations\": " << JsonNumber(FieldValue(optimized, names::OptimizerGenerations))
-          << ", \"changed_triangles\": " << JsonNumber(FieldValue(optimized, names::OptimizerChangedTriangles))
-          << ", \"fidelity\": " << JsonNumber(FieldValue(optimized, names::OptimizerFidelity)) << "}";
-  this->sections += section.str();
-}
-
-void RunCommand::AddMapSection()
-{
-  vtkUnstructuredGrid* tets = this->deformation->GetOutput();
-  std::ostringstream section;
-  section << ",\n  \"map\": {\"tets\": " << tets->GetNumberOfCells()
-          << ", \"valid\": " << (FieldValue(tets, names::MapValid) ? "true" : "false")
-          << ", \"inverted_tets\": " << JsonNumber(FieldValue(tets, names::InvertedTets))
-          << ", \"planarity_error\": " << JsonNumber(FieldValue(tets, names::PlanarityError))
-          << ", \"mean_stretch\": " << JsonNumber(FieldValue(tets, names::MeanStretch))
-          << ", \"max_stretch\": " << JsonNumber(FieldValue(tets, names::MaxStretch)) << "}";
-  this->sections += section.str();
-}
-
-void RunCommand::AddHexSection()
-{
-  vtkUnstructuredGrid* hexes = this->extraction->GetOutput();
-  auto value = [&](const char* field) { return JsonNumber(FieldValue(hexes, field)); };
-  auto flag = [&](const char* field) { return FieldValue(hexes, field) > 0 ? "true" : "false"; };
-  std::ostringstream section;
-  section << ",\n  \"hexes\": {\"count\": " << value(names::NumberOfHexes)
-          << ", \"min_scaled_jacobian\": " << value(names::MinScaledJacobian)
-          << ", \"mean_scaled_jacobian\": " << value(names::MeanScaledJacobian)
-          << ", \"inverted\": " << value(names::InvertedHexes)
-          << ", \"relative_hausdorff\": " << value(names::RelativeHausdorffDistance)
-          << ", \"relative_hausdorff_uncertainty\": " << value(names::RelativeHausdorffUncertainty)
-          << ", \"hausdorff_certified\": " << flag(names::HausdorffCertified)
-          << ", \"scale\": " << value(names::HexScale) << ", \"padded\": " << flag(names::Padded)
-          << ", \"padding_hexes\": " << value(names::PaddingHexes) << "}";
-  section << ",\n  \"quality_gates\": {\"passed\": " << flag(names::QualityGatesPassed)
-          << ", \"max_inverted_hexes\": " << this->extraction->GetMaximumInvertedHexes()
-          << ", \"max_relative_hausdorff\": " << JsonNumber(this->extraction->GetMaximumRelativeHausdorff())
-          << ", \"failures\": [";
-  if (auto* failures =
-        vtkStringArray::SafeDownCast(hexes->GetFieldData()->GetAbstractArray(names::QualityGateFailures)))
-  {
-    for (vtkIdType i = 0; i < failures->GetNumberOfValues(); ++i)
+  auto stageStart = std::make_shared<std::chrono::steady_clock::time_point>();
+  auto lastPrint = std::make_shared<std::chrono::steady_clock::time_point>();
+  auto lastTenth = std::make_shared<int>(0);
+  search.SetAttemptCallback([](const polycube::SearchAttempt& attempt, bool finished) {
+    if (!finished)
     {
-      section << (i ? ", " : "") << JsonString(failures->GetValue(i));
+      std::cout << "attempt " << attempt.index << " (" << attempt.change << ")" << std::endl;
     }
+    else
+    {
+      std::cout << "attempt " << attempt.index << ": "
+                << (attempt.passed ? "passes the quality gates"
+                                   : (attempt.meshed ? "mesh misses a quality gate: " : "failed in " +
+                                         attempt.failedStage + ": ") + attempt.message)
+                << " (" << attempt.seconds << " s)" << std::endl;
+    }
+  });
+  search.SetStageCallback([=](const polycube::PipelineStageRecord& stage, bool finished) {
+    if (!finished)
+    {
+      *stageStart = *lastPrint = std::chrono::steady_clock::now();
+      *lastTenth = 0;
+      std::cout << "  " << stage.name << ": started" << std::endl;
+      return;
+    }
+    std::cout << "  " << stage.name << ": " << (stage.ok ? "ok" : "FAILED") << " (" << stage.seconds << " s)"
+              << std::endl;
+  });
+  search.SetProgressCallback([=](int, const std::string& stage, double progress) {
+    const int tenth = static_cast<int>(progress * 10.0 + 1e-9);
+    const auto now = std::chrono::steady_clock::now();
+    if (tenth > *lastTenth && tenth < 10 && now - *lastPrint >= std::chrono::seconds(2))
+    {
+      *lastTenth = tenth;
+      *lastPrint = now;
+      std::cout << "  " << stage << ": " << 10 * tenth << "% ("
+                << std::chrono::duration<double>(now - *stageStart).count() << " s)" << std::endl;
+    }
+    return true;
+  });
+}
+
+void RunCommand::WriteOutputs(vtkPolyData* input, const polycube::PipelineResult& run)
+{
+  using polycube::PipelineStageRecord;
+  auto reached = [&](const char* stage) {
+    for (const PipelineStageRecord& record : run.stages)
+    {
+      if (record.name == stage)
+      {
+        return record.ok;
+      }
+    }
+    return false;
+  };
+  // The labeled surface takes input's cells, turned around where the input's checks turned them.
+  const polycube::ValidationReport& checks = reached("remesh") ? run.surfaceValidation : this->inputChecks;
+  const bool reoriented = checks.flippedInward || checks.reorientedConsistently;
+  vtkSmartPointer<vtkPolyData> labelingInput = input;
+  if (reached("remesh"))
+  {
+    labelingInput = vtkSmartPointer<vtkPolyData>::New();
+    polycube_vtk::WriteRemeshing(run.surface, run.remeshing, labelingInput);
+    WriteData(labelingInput, this->Path("remeshed.vtp"));
   }
-  section << "]}";
-  this->sections += section.str();
+  if (!reached("label"))
+  {
+    return;
+  }
+  polycube_vtk::WriteLabeling(labelingInput, run.surface, reoriented, checks.genus, run.labeling, this->labeled);
+  WriteData(this->labeled, this->Path("labeled.vtp"));
+  if (!reached("optimize"))
+  {
+    return;
+  }
+  // Each stage's surface is the one before it, already oriented (so not reoriented again).
+  polycube_vtk::WriteOptimization(this->labeled, names::PolycubeLabel, run.surface, false, run.optimization,
+    run.validity, this->optimized, this->runTable);
+  WriteData(this->optimized, this->Path("optimized.vtp"));
+  WriteTable(this->runTable, this->Path("optimizer_run.csv"));
+  polycube_vtk::WriteClassification(
+    this->optimized, run.surface, false, run.validity, this->classified, this->loops, this->corners);
+  WriteData(this->loops, this->Path("loops.vtp"));
+  WriteData(this->corners, this->Path("corners.vtp"));
+  if (!reached("deform"))
+  {
+    return;
+  }
+  polycube_vtk::WriteDeformation(run.deformation, this->tets, this->polycubeSurface);
+  WriteData(this->tets, this->Path("tets.vtu"));
+  WriteData(this->polycubeSurface, this->Path("polycube.vtp"));
+  if (!reached("extract"))
+  {
+    return;
+  }
+  polycube::QualityVerdict verdict;
+  polycube_vtk::WriteHexes(run.hexes, this->options.hex, this->hexes, verdict);
+  WriteData(this->hexes, this->Path("hexes.vtu"));
+}
+
+std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
+{
+  std::ostringstream out;
+  auto field = [](vtkDataObject* data, const char* name) { return JsonNumber(FieldValue(data, name)); };
+  auto flag = [](vtkDataObject* data, const char* name) { return FieldValue(data, name) > 0 ? "true" : "false"; };
+  if (this->classified->GetNumberOfCells() > 0)
+  {
+    vtkPolyData* c = this->classified;
+    vtkPolyData* o = this->optimized;
+    out << ",\n  \"labeling\": {\"charts\": " << field(c, names::NumberOfCharts)
+        << ", \"corners\": " << field(c, names::NumberOfCorners) << ", \"nV3\": " << field(c, names::nV3)
+        << ", \"nV5\": " << field(c, names::nV5) << ", \"nV6\": " << field(c, names::nV6)
+        << ", \"validity_energy\": " << field(c, names::ValidityEnergy)
+        << ", \"enhanced_valid\": " << flag(c, names::EnhancedValid)
+        << ", \"traditional_valid\": " << flag(c, names::TraditionalValid)
+        << ", \"optimizer_generations\": " << field(o, names::OptimizerGenerations)
+        << ", \"changed_triangles\": " << field(o, names::OptimizerChangedTriangles)
+        << ", \"fidelity\": " << field(o, names::OptimizerFidelity) << "}";
+  }
+  if (this->tets->GetNumberOfCells() > 0)
+  {
+    vtkUnstructuredGrid* t = this->tets;
+    out << ",\n  \"map\": {\"tets\": " << t->GetNumberOfCells() << ", \"valid\": " << flag(t, names::MapValid)
+        << ", \"inverted_tets\": " << field(t, names::InvertedTets)
+        << ", \"planarity_error\": " << field(t, names::PlanarityError)
+        << ", \"mean_stretch\": " << field(t, names::MeanStretch)
+        << ", \"max_stretch\": " << field(t, names::MaxStretch) << "}";
+  }
+  if (this->hexes->GetNumberOfCells() > 0)
+  {
+    vtkUnstructuredGrid* h = this->hexes;
+    out << ",\n  \"hexes\": {\"count\": " << field(h, names::NumberOfHexes)
+        << ", \"min_scaled_jacobian\": " << field(h, names::MinScaledJacobian)
+        << ", \"mean_scaled_jacobian\": " << field(h, names::MeanScaledJacobian)
+        << ", \"inverted\": " << field(h, names::InvertedHexes)
+        << ", \"relative_hausdorff\": " << field(h, names::RelativeHausdorffDistance)
+        << ", \"relative_hausdorff_uncertainty\": " << field(h, names::RelativeHausdorffUncertainty)
+        << ", \"hausdorff_certified\": " << flag(h, names::HausdorffCertified)
+        << ", \"scale\": " << field(h, names::HexScale) << ", \"padded\": " << flag(h, names::Padded)
+        << ", \"padding_hexes\": " << field(h, names::PaddingHexes) << "}";
+    out << ",\n  \"quality_gates\": {\"passed\": " << flag(h, names::QualityGatesPassed)
+        << ", \"max_inverted_hexes\": " << this->options.hex.maximumInvertedHexes
+        << ", \"max_relative_hausdorff\": " << JsonNumber(this->options.hex.maximumRelativeHausdorff)
+        << ", \"failures\": [";
+    for (size_t i = 0; i < run.verdict.failures.size(); ++i)
+    {
+      out << (i ? ", " : "") << JsonString(run.verdict.failures[i]);
+    }
+    out << "]}";
+  }
+  return out.str();
+}
+
+std::string RunCommand::AttemptSection(const polycube::SearchResult& search) const
+{
+  std::ostringstream out;
+  out << ",\n  \"search\": {\"best_attempt\": " << search.bestAttempt
+      << ", \"budget_seconds\": " << JsonNumber(search.budgetSeconds) << ", \"seconds\": " << JsonNumber(search.seconds)
+      << ", \"stop_reason\": " << JsonString(search.stopReason) << ", \"attempts\": [";
+  for (size_t i = 0; i < search.attempts.size(); ++i)
+  {
+    const polycube::SearchAttempt& a = search.attempts[i];
+    out << (i ? ",\n" : "\n") << "    {\"attempt\": " << a.index << ", \"change\": " << JsonString(a.change)
+        << ", \"meshed\": " << (a.meshed ? "true" : "false") << ", \"passed\": " << (a.passed ? "true" : "false")
+        << ", \"seconds\": " << JsonNumber(a.seconds);
+    if (a.meshed)
+    {
+      out << ", \"hexes\": " << a.hexes << ", \"inverted\": " << a.invertedHexes
+          << ", \"min_scaled_jacobian\": " << JsonNumber(a.minimumScaledJacobian)
+          << ", \"relative_hausdorff\": " << JsonNumber(a.relativeHausdorff);
+    }
+    else
+    {
+      out << ", \"failed_stage\": " << JsonString(a.failedStage);
+    }
+    out << ", \"message\": " << JsonString(a.message) << "}";
+  }
+  out << "\n  ]}";
+  return out.str();
+}
+
+void RunCommand::WriteReport(const polycube::SearchResult& search) const
+{
+  const polycube::PipelineResult& run = search.best;
+  std::ofstream report(this->Path("report.json"));
+  report << "{\n  \"input\": " << JsonString(this->args.positional[0]) << ",\n  \"ok\": " << (run.ok ? "true" : "false");
+  if (!run.ok)
+  {
+    report << ",\n  \"failed_stage\": " << JsonString(run.failedStage) << ",\n  \"message\": " << JsonString(run.message);
+  }
+  report << ",\n  \"total_seconds\": " << run.seconds << ",\n  \"stages\": [\n";
+  for (size_t i = 0; i < run.stages.size(); ++i)
+  {
+    const polycube::PipelineStageRecord& stage = run.stages[i];
+    if (stage.name == "input")
+    {
+      continue; // the input checks are part of the labeling stage as the filters run them
+    }
+    report << (i > 1 ? ",\n" : "") << "    {\"stage\": " << JsonString(stage.name) << ", \"seconds\": " << stage.seconds
+           << ", \"ok\": " << (stage.ok ? "true" : "false") << "}";
+  }
+  report << "\n  ]" << this->StageSection(run) << this->AttemptSection(search) << "\n}\n";
 }
 
 int RunCommand::Execute()
 {
-  vtkSmartPointer<vtkPolyData> surface = ReadSurface(this->args.positional[0]);
-  if (!surface)
+  vtkSmartPointer<vtkPolyData> input = ReadSurface(this->args.positional[0]);
+  if (!input)
   {
     return 1;
   }
-  std::cout << "polycube run " << this->args.positional[0] << " (" << surface->GetNumberOfCells() << " cells) -> "
+  std::cout << "polycube run " << this->args.positional[0] << " (" << input->GetNumberOfCells() << " cells) -> "
             << this->outdir << std::endl;
-  if (this->args.Has("--remesh"))
+  // Checked as the filters check it (the pipeline checks it again, finding it oriented).
+  polycube::TriangleMesh mesh;
+  std::string error;
+  if (!polycube_vtk::ReadSurfaceMesh(input, mesh, this->inputChecks, error))
   {
-    this->remeshing->SetInputData(surface);
-    if (!this->Stage("remesh", this->remeshing))
+    std::cerr << "polycube: error: " << error << "\n";
+    return 1;
+  }
+  for (const std::string& warning : this->inputChecks.warnings)
+  {
+    std::cerr << "polycube: warning: " << warning << "\n";
+  }
+  polycube::PipelineSearch search(this->options, this->searchOptions);
+  this->WatchProgress(search);
+  const polycube::SearchResult result = search.Run(mesh);
+  const polycube::PipelineResult& run = result.best;
+  for (const std::string& warning : run.warnings)
+  {
+    std::cerr << "polycube: warning: " << warning << "\n";
+  }
+  this->WriteOutputs(input, run);
+  this->WriteReport(result);
+  if (!run.ok)
+  {
+    std::cerr << "polycube: error: " << run.message << "\n";
+    if (result.attempts.size() > 1)
     {
-      return this->Stop();
+      std::cerr << "polycube: error: " << result.attempts.size() << " attempts, none made a mesh (report "
+                << this->Path("report.json") << ")\n";
     }
-    this->labeling->SetInputConnection(this->remeshing->GetOutputPort());
-    WriteData(this->remeshing->GetOutput(), this->Path("remeshed.vtp"));
+    return 1;
   }
-  else
-  {
-    this->labeling->SetInputData(surface);
-  }
-  if (!this->Stage("label", this->labeling))
-  {
-    return this->Stop();
-  }
-  WriteData(this->labeling->GetOutput(), this->Path("labeled.vtp"));
-
-  this->optimizer->SetInputConnection(this->labeling->GetOutputPort());
-  if (!this->Stage("optimize", this->optimizer))
-  {
-    return this->Stop();
-  }
-  WriteData(this->optimizer->GetOutput(), this->Path("optimized.vtp"));
-  WriteTable(this->optimizer->GetRunTableOutput(), this->Path("optimizer_run.csv"));
-
-  this->classifier->SetInputConnection(this->optimizer->GetOutputPort());
-  this->Stage("classify", this->classifier);
-  WriteData(this->classifier->GetLoopsOutput(), this->Path("loops.vtp"));
-  WriteData(this->classifier->GetCornersOutput(), this->Path("corners.vtp"));
-  this->AddLabelingSection();
-
-  this->deformation->SetInputConnection(this->optimizer->GetOutputPort());
-  if (!this->Stage("deform", this->deformation))
-  {
-    return this->Stop();
-  }
-  WriteData(this->deformation->GetOutput(), this->Path("tets.vtu"));
-  WriteData(this->deformation->GetPolycubeSurfaceOutput(), this->Path("polycube.vtp"));
-  this->AddMapSection();
-
-  this->extraction->SetInputConnection(this->deformation->GetOutputPort(0));
-  if (!this->Stage("extract", this->extraction))
-  {
-    return this->Stop();
-  }
-  vtkUnstructuredGrid* hexes = this->extraction->GetOutput();
-  WriteData(hexes, this->Path("hexes.vtu"));
-  this->AddHexSection();
-  this->WriteReport();
-  auto value = [&](const char* field) { return FieldValue(hexes, field); };
+  auto value = [&](const char* field) { return FieldValue(this->hexes, field); };
   std::cout << "hexes " << value(names::NumberOfHexes) << ", scaled Jacobian min " << value(names::MinScaledJacobian)
             << " mean " << value(names::MeanScaledJacobian) << ", inverted " << value(names::InvertedHexes)
             << ", Hausdorff " << 100 * value(names::RelativeHausdorffDistance) << "% of the diagonal"
-            << HausdorffUncertainty(hexes) << (value(names::Padded) > 0 ? ", padded" : "") << "; total "
-            << this->totalSeconds << " s; report " << this->Path("report.json") << "\n"
-            << "the hex mesh " << QualityVerdictText(hexes) << std::endl;
-  return PassesQualityGates(hexes) ? 0 : 3;
+            << HausdorffUncertainty(this->hexes) << (value(names::Padded) > 0 ? ", padded" : "") << "; attempt "
+            << result.bestAttempt << " of " << result.attempts.size() << " (" << result.attempts[result.bestAttempt - 1].change
+            << "); total " << result.seconds << " s; report " << this->Path("report.json") << "\n"
+            << "the hex mesh " << QualityVerdictText(this->hexes) << std::endl;
+  return PassesQualityGates(this->hexes) ? 0 : 3;
 }
 
 } // namespace
@@ -262,9 +373,9 @@ int RunCommand::Execute()
 int RunPipelineCommand(int argc, char** argv)
 {
   Arguments args;
-  const std::vector<std::string> valueOptions = Concat(
-    { { "-o", "--output", "--edge-length" }, LabelOptions, OptimizeOptions, DeformOptions, ExtractOptions });
-  if (!Parse(argc, argv, 2, valueOptions, Concat({ { "--remesh" }, ExtractFlags }), args))
+  const std::vector<std::string> valueOptions = Concat({ { "-o", "--output", "--edge-length", "--time-budget",
+    "--attempts" }, LabelOptions, OptimizeOptions, DeformOptions, ExtractOptions });
+  if (!Parse(argc, argv, 2, valueOptions, Concat({ { "--remesh", "--no-retries" }, ExtractFlags }), args))
   {
     return 2;
   }

@@ -5,6 +5,7 @@
 #include "vtkPolycubeInitialLabeling.h"
 #include "vtkPolycubeLabelOptimizer.h"
 #include "vtkPolycubeSurfaceRemeshing.h"
+#include "PipelineSearch.h"
 #include "PolycubeArrayNames.h"
 
 #include <vtkFieldData.h>
@@ -211,6 +212,13 @@ std::string UsageText()
        "                                mesh passes the quality gates, 3 when it is written but fails\n"
        "                                one, 1 on errors\n"
        "      --remesh                    remesh the surface first (CAD exports with long thin triangles)\n"
+       "      --time-budget S             seconds for the run and its retries (default: 120 per 20,000\n"
+       "                                  triangles, at least 120); a stage still running then stops\n"
+       "      --attempts N                attempts at most: when the mesh misses a gate or a stage fails,\n"
+       "                                  retry remeshed (CAD exports), with other seeds, with twice the\n"
+       "                                  hexes; keep the best (default "
+    << polycube::SearchOptions().maximumAttempts << ")\n"
+       "      --no-retries                the given options only (--attempts 1)\n"
        "      (and the options of the stages above)\n"
        "  validate LABELED.vtp         corners, loops and validity of a labeling (exit 0 valid, 3 invalid)\n"
        "      --json                      the report as JSON\n"

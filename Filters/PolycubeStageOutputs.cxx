@@ -147,6 +147,12 @@ void WritePolycubeSurface(const polycube::DeformationResult& stage, vtkPolyData*
 }
 } // namespace
 
+bool ReadSurfaceMesh(
+  vtkPolyData* input, polycube::TriangleMesh& mesh, polycube::ValidationReport& report, std::string& error)
+{
+  return A::PrepareSurface(input, mesh, report, error);
+}
+
 void WriteLabeling(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented, int genus,
   const polycube::LabelingResult& labeling, vtkPolyData* output)
 {

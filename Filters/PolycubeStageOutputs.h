@@ -11,6 +11,7 @@
 #include "HexStage.h"
 #include "InitialLabeling.h"
 #include "LabelOptimizer.h"
+#include "MeshValidator.h"
 #include "SurfaceRemesher.h"
 #include "ValidityReport.h"
 
@@ -22,6 +23,12 @@ class vtkUnstructuredGrid;
 
 namespace polycube_vtk
 {
+
+/// `input` as a core surface, checked (closed, connected, manifold, finite, triangles only) and
+/// oriented outward as every filter checks its input. Returns false with a message naming each
+/// defect and its count; `report` holds the warnings (repaired orientation) and the genus.
+POLYCUBEFILTERS_EXPORT bool ReadSurfaceMesh(vtkPolyData* input, polycube::TriangleMesh& mesh,
+  polycube::ValidationReport& report, std::string& error);
 
 /// The labeled surface: `input`'s data with cell array PolycubeLabel and the labeling's field
 /// data. `mesh` is the checked surface (`reoriented` when the checks turned triangles around,

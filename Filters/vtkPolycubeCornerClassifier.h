@@ -28,6 +28,7 @@
 #define vtkPolycubeCornerClassifier_h
 
 #include "PolycubeFiltersModule.h" // for export macro
+#include "vtkWrappingHints.h"    // for VTK_WRAPEXCLUDE
 #include "PolycubeArrayNames.h"
 
 #include "ValidityChecker.h" // for the core options
@@ -61,6 +62,10 @@ public:
   /// The three outputs (surface, loops, corners).
   vtkPolyData* GetLoopsOutput();
   vtkPolyData* GetCornersOutput();
+
+  /// The core options the setters above write (C++ only: for the whole-pipeline mesher and the
+  /// `polycube` tool).
+  VTK_WRAPEXCLUDE const polycube::ValidityChecker::Options& GetCoreOptions() const { return this->Options; }
 
 protected:
   vtkPolycubeCornerClassifier();

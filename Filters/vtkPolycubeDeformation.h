@@ -37,6 +37,7 @@
 #define vtkPolycubeDeformation_h
 
 #include "PolycubeFiltersModule.h" // for export macro
+#include "vtkWrappingHints.h"    // for VTK_WRAPEXCLUDE
 #include "PolycubeArrayNames.h"
 
 #include "DeformationStage.h" // for the core options
@@ -150,6 +151,10 @@ public:
 
   /// Output 1: the polycube surface (output 0, GetOutput(), is the tetrahedral mesh).
   vtkPolyData* GetPolycubeSurfaceOutput();
+
+  /// The core options the setters above write (C++ only: for the whole-pipeline mesher and the
+  /// `polycube` tool).
+  VTK_WRAPEXCLUDE const polycube::DeformationOptions& GetCoreOptions() const { return this->Options; }
 
 protected:
   vtkPolycubeDeformation();

@@ -36,6 +36,7 @@
 #define vtkPolycubeHexExtraction_h
 
 #include "PolycubeFiltersModule.h" // for export macro
+#include "vtkWrappingHints.h"    // for VTK_WRAPEXCLUDE
 
 #include "HexStage.h" // for the core options
 
@@ -174,6 +175,10 @@ public:
   void SetMaximumRelativeHausdorff(double value);
   double GetMaximumRelativeHausdorff();
   ///@}
+
+  /// The core options the setters above write (C++ only: for the whole-pipeline mesher and the
+  /// `polycube` tool).
+  VTK_WRAPEXCLUDE const polycube::HexStageOptions& GetCoreOptions() const { return this->Options; }
 
 protected:
   vtkPolycubeHexExtraction() = default;

@@ -21,6 +21,7 @@
 #define vtkPolycubeInitialLabeling_h
 
 #include "PolycubeFiltersModule.h" // for export macro
+#include "vtkWrappingHints.h"    // for VTK_WRAPEXCLUDE
 
 #include "InitialLabeling.h" // for the core options
 
@@ -80,6 +81,10 @@ public:
   void SetMaximumSweeps(int value);
   int GetMaximumSweeps();
   ///@}
+
+  /// The core options the setters above write (C++ only: for the whole-pipeline mesher and the
+  /// `polycube` tool).
+  VTK_WRAPEXCLUDE const polycube::LabelingOptions& GetCoreOptions() const { return this->Options; }
 
 protected:
   vtkPolycubeInitialLabeling();

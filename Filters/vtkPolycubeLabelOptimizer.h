@@ -26,6 +26,7 @@
 #define vtkPolycubeLabelOptimizer_h
 
 #include "PolycubeFiltersModule.h" // for export macro
+#include "vtkWrappingHints.h"    // for VTK_WRAPEXCLUDE
 #include "PolycubeArrayNames.h"
 
 #include "LabelOptimizer.h" // for the core options
@@ -148,6 +149,10 @@ public:
 
   /// Output 1: the run table.
   vtkTable* GetRunTableOutput();
+
+  /// The core options the setters above write (C++ only: for the whole-pipeline mesher and the
+  /// `polycube` tool).
+  VTK_WRAPEXCLUDE const polycube::LabelOptimizer::Options& GetCoreOptions() const { return this->Options; }
 
 protected:
   vtkPolycubeLabelOptimizer();

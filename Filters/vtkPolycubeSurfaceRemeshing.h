@@ -19,6 +19,7 @@
 #define vtkPolycubeSurfaceRemeshing_h
 
 #include "PolycubeFiltersModule.h" // for export macro
+#include "vtkWrappingHints.h"    // for VTK_WRAPEXCLUDE
 
 #include "SurfaceRemesher.h" // for the core options
 
@@ -71,6 +72,10 @@ public:
   void SetMaximumNumberOfTriangles(int value);
   int GetMaximumNumberOfTriangles();
   ///@}
+
+  /// The core options the setters above write (C++ only: for the whole-pipeline mesher and the
+  /// `polycube` tool).
+  VTK_WRAPEXCLUDE const polycube::RemeshOptions& GetCoreOptions() const { return this->Options; }
 
 protected:
   vtkPolycubeSurfaceRemeshing();

@@ -2,5 +2,6 @@
 polycube_core_stage(PolycubePipeline
   SOURCES
     Pipeline.cpp Pipeline.h
+    PipelineSearch.cpp PipelineSearch.h
   DEPENDS PolycubeMesh PolycubeRemeshing PolycubeLabeling PolycubeValidity PolycubeOptimization
     PolycubeDeformation PolycubeHex)

@@ -12,8 +12,9 @@ namespace
 class StageClock
 {
 public:
-  explicit StageClock(PipelineResult& result)
+  StageClock(PipelineResult& result, const std::function<void(const PipelineStageRecord&, bool)>& callback)
     : result(result)
+    , callback(callback)
     , runStart(std::chrono::steady_clock::now())
   {
   }
@@ -22,6 +23,10 @@ public:
   {
     this->name = name;
     this->stageStart = std::chrono::steady_clock::now();
+    if (this->callback)
+    {
+      this->callback({ this->name, false, 0.0 }, false);
+    }
   }
 
   /// Records the running stage; on failure, it becomes the run's failed stage with `message`.
@@ -31,6 +36,10 @@ public:
     this->result.stages.push_back(
       { this->name, ok, std::chrono::duration<double>(now - this->stageStart).count() });
     this->result.seconds = std::chrono::duration<double>(now - this->runStart).count();
+    if (this->callback)
+    {
+      this->callback(this->result.stages.back(), true);
+    }
     if (!ok)
     {
       this->result.failedStage = this->name;
@@ -51,6 +60,7 @@ public:
 
 private:
   PipelineResult& result;
+  const std::function<void(const PipelineStageRecord&, bool)>& callback;
   std::chrono::steady_clock::time_point runStart, stageStart;
   std::string name;
 };
@@ -85,7 +95,7 @@ HexStageInput HandOff(const DeformationResult& deformation)
 PipelineResult Pipeline::Run(const TriangleMesh& input) const
 {
   PipelineResult result;
-  StageClock clock(result);
+  StageClock clock(result, this->stageCallback);
   auto report = [&](double value) { return !this->progress || this->progress(clock.Name(), value); };
 
   clock.Start("input");
@@ -106,7 +116,19 @@ PipelineResult Pipeline::Run(const TriangleMesh& input) const
     {
       return result;
     }
+    // Checked and oriented again, as the labeling filter checks the remeshing filter's output.
     result.surface = std::move(remeshed);
+    result.surfaceValidation = MeshValidator().CheckAndOrient(result.surface);
+    if (!result.surfaceValidation.IsValid())
+    {
+      result.failedStage = "remesh";
+      result.message = "the remeshed surface is invalid: " + result.surfaceValidation.ErrorSummary();
+      return result;
+    }
+  }
+  else
+  {
+    result.surfaceValidation = result.validation;
   }
 
   clock.Start("label");

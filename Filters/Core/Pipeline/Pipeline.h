@@ -53,9 +53,12 @@ struct PipelineResult
   std::vector<PipelineStageRecord> stages;
   double seconds = 0.0;
 
+  /// The input's checks.
   ValidationReport validation;
-  /// The surface the labeling ran on (the input, oriented outward, or its remeshing).
+  /// The surface the labeling ran on (the input, oriented outward, or its remeshing) and its
+  /// checks (the input's when not remeshed).
   TriangleMesh surface;
+  ValidationReport surfaceValidation;
   RemeshResult remeshing;
   LabelingResult labeling;
   LabelOptimizer::Result optimization;
@@ -87,6 +90,13 @@ public:
     this->progress = std::move(callback);
   }
 
+  /// Called when a stage starts (finished false, its record holding only the name) and when it
+  /// ends (its record complete).
+  void SetStageCallback(std::function<void(const PipelineStageRecord&, bool finished)> callback)
+  {
+    this->stageCallback = std::move(callback);
+  }
+
   /// Runs every stage on `surface` (a closed, connected, manifold triangle surface; it is checked
   /// and oriented outward first).
   PipelineResult Run(const TriangleMesh& surface) const;
@@ -94,6 +104,7 @@ public:
 private:
   PipelineOptions options;
   std::function<bool(const std::string&, double)> progress;
+  std::function<void(const PipelineStageRecord&, bool)> stageCallback;
 };
 
 } // namespace polycube

@@ -1,0 +1,239 @@
+#include "PipelineSearch.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace polycube
+{
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+// A CAD export: few triangles, or many needles (a corner below 10 degrees). Labeling and
+// tetrahedralisation need well-shaped triangles; the remesher makes them, keeping sharp edges.
+bool LooksLikeCadExport(const TriangleMesh& surface)
+{
+  const int n = surface.NumberOfTriangles();
+  if (n < 2000)
+  {
+    return true;
+  }
+  int needles = 0;
+  for (int t = 0; t < n; ++t)
+  {
+    const Triangle& tri = surface.Tri(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3 a = surface.Point(tri[(k + 1) % 3]) - surface.Point(tri[k]);
+      const Vec3 b = surface.Point(tri[(k + 2) % 3]) - surface.Point(tri[k]);
+      const double cosine = a.dot(b) / std::max(1e-300, a.norm() * b.norm());
+      if (std::acos(std::clamp(cosine, -1.0, 1.0)) < 10.0 * Pi / 180.0)
+      {
+        ++needles;
+        break;
+      }
+    }
+  }
+  return needles > 0.05 * n;
+}
+
+// The index of the last stage a run reached (a run that gets further is closer to a mesh).
+int StageReached(const PipelineResult& run)
+{
+  static const char* const order[] = { "input", "remesh", "label", "optimize", "classify", "deform", "extract" };
+  if (run.ok)
+  {
+    return 100;
+  }
+  for (int i = 0; i < 7; ++i)
+  {
+    if (run.failedStage == order[i])
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+
+// Whether attempt a is better than b: it passes the gates; else it made a mesh; else it got
+// further; among meshes, fewer inverted hexes, then a smaller distance to the surface.
+bool Better(const SearchAttempt& a, const PipelineResult& runA, const SearchAttempt& b, const PipelineResult& runB)
+{
+  if (a.passed != b.passed)
+  {
+    return a.passed;
+  }
+  if (a.meshed != b.meshed)
+  {
+    return a.meshed;
+  }
+  if (!a.meshed)
+  {
+    return StageReached(runA) > StageReached(runB);
+  }
+  if (a.invertedHexes != b.invertedHexes)
+  {
+    return a.invertedHexes < b.invertedHexes;
+  }
+  return a.relativeHausdorff < b.relativeHausdorff;
+}
+
+void Summarise(const PipelineResult& run, SearchAttempt& attempt)
+{
+  attempt.meshed = run.ok;
+  attempt.passed = run.ok && run.verdict.passed;
+  attempt.failedStage = run.failedStage;
+  attempt.seconds = run.seconds;
+  if (!run.ok)
+  {
+    attempt.message = run.message;
+    return;
+  }
+  attempt.hexes = run.hexes.built.extraction.mesh.NumberOfHexes();
+  attempt.invertedHexes = run.quality.inverted;
+  attempt.minimumScaledJacobian = run.quality.minimum;
+  attempt.meanScaledJacobian = run.quality.mean;
+  attempt.relativeHausdorff = run.hexes.distance.relativeHausdorff;
+  for (const std::string& failure : run.verdict.failures)
+  {
+    attempt.message += (attempt.message.empty() ? "" : "; ") + failure;
+  }
+}
+
+// What to try next, given the best attempt so far: the first move of the list that applies and
+// has not been tried. Each move changes the best attempt's options in one respect.
+bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadExport, std::vector<std::string>& tried,
+  SearchAttempt& next)
+{
+  const std::uint64_t seed = given.optimization.seed;
+  const bool hausdorffMissed = best.meshed && best.message.find("Hausdorff") != std::string::npos;
+  const bool countDriven = best.options.hex.scale == 0.0 && best.options.hex.targetHexSize == 0.0;
+  struct Move
+  {
+    std::string name;
+    bool applies;
+  };
+  const Move moves[] = {
+    { "remeshed", cadExport && !best.options.remesh },
+    { "seed " + std::to_string(seed + 1), true },
+    { "twice the hexes", hausdorffMissed && countDriven },
+    { "seed " + std::to_string(seed + 2), true },
+    { "seed " + std::to_string(seed + 3), true },
+  };
+  for (int m = 0; m < static_cast<int>(sizeof(moves) / sizeof(moves[0])); ++m)
+  {
+    const Move& move = moves[m];
+    if (!move.applies || std::find(tried.begin(), tried.end(), move.name) != tried.end())
+    {
+      continue;
+    }
+    tried.push_back(move.name);
+    next.options = best.options;
+    next.change = move.name;
+    if (m == 0)
+    {
+      next.options.remesh = true;
+    }
+    else if (m == 2)
+    {
+      next.options.hex.targetHexCount = 2 * best.options.hex.targetHexCount;
+    }
+    else
+    {
+      next.options.optimization.seed = seed + (m == 1 ? 1 : (m == 3 ? 2 : 3));
+    }
+    return true;
+  }
+  return false;
+}
+
+} // namespace
+
+double PipelineSearch::AutomaticBudget(int triangles)
+{
+  return std::max(120.0, 120.0 * triangles / 20000.0);
+}
+
+SearchResult PipelineSearch::Run(const TriangleMesh& surface) const
+{
+  SearchResult result;
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  result.budgetSeconds =
+    this->search.timeBudgetSeconds > 0 ? this->search.timeBudgetSeconds : AutomaticBudget(surface.NumberOfTriangles());
+  const bool cadExport = LooksLikeCadExport(surface);
+  std::vector<std::string> tried;
+  bool stopped = false;
+  double longest = 0.0;
+
+  SearchAttempt attempt;
+  attempt.change = "the given options";
+  attempt.options = this->pipeline;
+  while (true)
+  {
+    attempt.index = static_cast<int>(result.attempts.size()) + 1;
+    if (this->attemptCallback)
+    {
+      this->attemptCallback(attempt, false);
+    }
+    Pipeline pipeline(attempt.options);
+    pipeline.SetStageCallback(this->stageCallback);
+    const int index = attempt.index;
+    pipeline.SetProgressCallback([&](const std::string& stage, double value) {
+      // Past the budget the running attempt stops: a run that cannot succeed ends in time.
+      const bool go = (!this->progress || this->progress(index, stage, value)) && elapsed() <= result.budgetSeconds;
+      stopped = stopped || !go;
+      return go;
+    });
+    PipelineResult run = pipeline.Run(surface);
+    if (!run.ok && stopped)
+    {
+      run.message = elapsed() > result.budgetSeconds ? "stopped: the time budget (" +
+          std::to_string(static_cast<int>(result.budgetSeconds)) + " s) ran out in this stage" : "stopped";
+    }
+    Summarise(run, attempt);
+    longest = std::max(longest, attempt.seconds);
+    if (this->attemptCallback)
+    {
+      this->attemptCallback(attempt, true);
+    }
+    const bool best = result.bestAttempt == 0 ||
+      Better(attempt, run, result.attempts[result.bestAttempt - 1], result.best);
+    result.attempts.push_back(attempt);
+    if (best)
+    {
+      result.best = std::move(run);
+      result.bestAttempt = attempt.index;
+    }
+    const SearchAttempt& bestAttempt = result.attempts[result.bestAttempt - 1];
+    if (bestAttempt.passed)
+    {
+      result.stopReason = "passed";
+      break;
+    }
+    if (stopped)
+    {
+      result.stopReason = elapsed() > result.budgetSeconds ? "time budget" : "stopped";
+      break;
+    }
+    SearchAttempt next;
+    if (static_cast<int>(result.attempts.size()) >= this->search.maximumAttempts ||
+      !NextMove(this->pipeline, bestAttempt, cadExport, tried, next))
+    {
+      result.stopReason = "no more attempts";
+      break;
+    }
+    if (elapsed() + longest > result.budgetSeconds)
+    {
+      result.stopReason = "time budget";
+      break;
+    }
+    attempt = next;
+  }
+  result.seconds = elapsed();
+  return result;
+}
+
+} // namespace polycube

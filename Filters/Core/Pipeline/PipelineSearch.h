@@ -1,0 +1,96 @@
+// The pipeline that searches before it gives up: runs Pipeline with the user's options, and when
+// the run fails (no valid labeling, no injective map) or its mesh misses a quality gate, tries
+// what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, a
+// finer grid for a mesh that is too far from the surface -- within a time budget, and keeps the
+// best result. The attempts and their order depend only on the outcomes before them, so for a
+// given input and options the same attempts run in the same order; the budget decides only how
+// many of them there is time for.
+#pragma once
+
+#include "Pipeline.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+
+struct SearchOptions
+{
+  /// Seconds the search may take; 0: automatic, 120 s per 20,000 triangles (at least 60 s). An
+  /// attempt starts only when the longest attempt so far would still fit.
+  double timeBudgetSeconds = 0.0;
+  /// Attempts at most; 1 runs the user's options only.
+  int maximumAttempts = 6;
+};
+
+/// One attempt: what it changed and how it ended.
+struct SearchAttempt
+{
+  int index = 0;               ///< 1, 2, ...
+  std::string change;          ///< "the given options", "remeshed", "seed 2", "twice the hexes", ...
+  PipelineOptions options;     ///< what it ran with
+  bool meshed = false;         ///< a hex mesh was made
+  bool passed = false;         ///< ... and it meets the quality gates
+  std::string failedStage;     ///< when no mesh was made
+  std::string message;         ///< why it failed, or which gates the mesh misses
+  double seconds = 0.0;
+  int hexes = 0;
+  int invertedHexes = 0;
+  double minimumScaledJacobian = 0.0, meanScaledJacobian = 0.0;
+  double relativeHausdorff = 0.0;
+};
+
+struct SearchResult
+{
+  /// The best attempt's run (the first that passes, else the one closest to passing).
+  PipelineResult best;
+  int bestAttempt = 0; ///< its index (1-based; 0 when none ran)
+  std::vector<SearchAttempt> attempts;
+  double budgetSeconds = 0.0;
+  double seconds = 0.0;
+  /// Why the search stopped: "passed", "no more attempts", "time budget".
+  std::string stopReason;
+};
+
+class PipelineSearch
+{
+public:
+  PipelineSearch(const PipelineOptions& pipeline, const SearchOptions& search)
+    : pipeline(pipeline)
+    , search(search)
+  {
+  }
+
+  /// Called with the attempt (1-based), the running stage and its progress in [0,1]; returning
+  /// false stops the search after the running attempt.
+  void SetProgressCallback(std::function<bool(int, const std::string&, double)> callback)
+  {
+    this->progress = std::move(callback);
+  }
+  /// Called when a stage of an attempt starts and ends (see Pipeline::SetStageCallback).
+  void SetStageCallback(std::function<void(const PipelineStageRecord&, bool finished)> callback)
+  {
+    this->stageCallback = std::move(callback);
+  }
+  /// Called when an attempt starts (its index and change) and when it ends (its record).
+  void SetAttemptCallback(std::function<void(const SearchAttempt&, bool finished)> callback)
+  {
+    this->attemptCallback = std::move(callback);
+  }
+
+  SearchResult Run(const TriangleMesh& surface) const;
+
+  /// The automatic budget for a surface of `triangles` triangles.
+  static double AutomaticBudget(int triangles);
+
+private:
+  PipelineOptions pipeline;
+  SearchOptions search;
+  std::function<bool(int, const std::string&, double)> progress;
+  std::function<void(const SearchAttempt&, bool)> attemptCallback;
+  std::function<void(const PipelineStageRecord&, bool)> stageCallback;
+};
+
+} // namespace polycube
