@@ -2,13 +2,16 @@
 # certified distance to the input surface (stage 5).
 polycube_core_stage(PolycubeHex
   SOURCES
+    HexBoundaryStructure.cpp HexBoundaryStructure.h
     HexCornerJacobian.h
     HexExtraction.cpp HexExtraction.h
     HexMesh.cpp HexMesh.h
     HexMeshBuilder.cpp HexMeshBuilder.h
     HexQuality.cpp HexQuality.h
+    HexSmoother.cpp HexSmoother.h
     HexSmoothing.cpp HexSmoothing.h
     HexSurfaceDistance.cpp HexSurfaceDistance.h
+    HexSurfaceFidelity.cpp HexSurfaceFidelity.h
     MovingVertexQuality.cpp MovingVertexQuality.h
     PolycubeQuantization.cpp PolycubeQuantization.h
   DEPENDS PolycubeMesh PolycubeDeformation)
