@@ -75,6 +75,166 @@ double EnclosedVolume(const TriangleMesh& surface, const std::vector<Vec3>& poin
   }
   return v / 6.0;
 }
+
+// Per chart, its box in the polycube (min x y z, max x y z) over the chart's vertices; `lo`/`hi`
+// receive the box of the whole polycube.
+std::vector<std::array<double, 6>> ChartBoxes(
+  const TriangleMesh& surface, const ChartSet& charts, const std::vector<Vec3>& polycubePoints, Vec3& lo, Vec3& hi)
+{
+  std::vector<std::array<double, 6>> box(charts.NumberOfCharts(), { 1e300, 1e300, 1e300, -1e300, -1e300, -1e300 });
+  lo = polycubePoints[surface.Tri(0)[0]];
+  hi = lo;
+  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
+  {
+    const int c = charts.triangleChart[t];
+    for (int v : surface.Tri(t))
+    {
+      const Vec3& p = polycubePoints[v];
+      for (int d = 0; d < 3; ++d)
+      {
+        box[c][d] = std::min(box[c][d], p[d]);
+        box[c][d + 3] = std::max(box[c][d + 3], p[d]);
+      }
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  return box;
+}
+
+// The distinct plane values per axis into out.planes (values closer than `tolerance` are one
+// plane) and each chart's plane into out.chartPlaneIndex; why not, or empty when they exist.
+std::string FindPlanes(
+  const ChartSet& charts, const std::vector<std::array<double, 6>>& box, double tolerance, QuantizedPolycube& out)
+{
+  const int nc = charts.NumberOfCharts();
+  std::vector<double> chartPlane(nc);
+  std::array<std::vector<double>, 3> values;
+  for (int c = 0; c < nc; ++c)
+  {
+    const int d = LabelAxis(charts.chartLabel[c]);
+    if (box[c][d + 3] - box[c][d] > tolerance)
+    {
+      return "chart " + std::to_string(c) + " (" + LabelName(charts.chartLabel[c]) +
+        ") is not planar in the polycube (spread " + std::to_string(box[c][d + 3] - box[c][d]) + ")";
+    }
+    chartPlane[c] = 0.5 * (box[c][d] + box[c][d + 3]);
+    values[d].push_back(chartPlane[c]);
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    std::vector<double>& v = values[d];
+    if (v.size() < 2)
+    {
+      return std::string("fewer than two planes along ") + "XYZ"[d];
+    }
+    std::sort(v.begin(), v.end());
+    // Group values closer than the tolerance (a chain of close values is one plane).
+    size_t begin = 0;
+    for (size_t i = 1; i <= v.size(); ++i)
+    {
+      if (i == v.size() || v[i] - v[i - 1] > tolerance)
+      {
+        out.planes[d].push_back(0.5 * (v[begin] + v[i - 1]));
+        begin = i;
+      }
+    }
+    if (out.planes[d].size() < 2)
+    {
+      return std::string("all charts of axis ") + "XYZ"[d] + " lie on one plane";
+    }
+  }
+  out.chartPlaneIndex.resize(nc);
+  for (int c = 0; c < nc; ++c)
+  {
+    const std::vector<double>& p = out.planes[LabelAxis(charts.chartLabel[c])];
+    size_t i = std::lower_bound(p.begin(), p.end(), chartPlane[c] - tolerance) - p.begin();
+    out.chartPlaneIndex[c] = static_cast<int>(std::min(i, p.size() - 1));
+  }
+  return std::string();
+}
+
+// The extent keep-extents mode keeps for planes p (increasing) at polycube scale s.
+int KeptExtent(const std::vector<double>& p, double s)
+{
+  return std::max(1, static_cast<int>(std::lround(s * (p.back() - p.front()))));
+}
+
+// The integers of planes p (increasing) at polycube scale s into `integers`, raising `maxShift`
+// to how far the repair moved a plane. With keepExtents the end planes stay KeptExtent apart:
+// false, with nothing set, when that leaves fewer integers than planes.
+bool PlaneIntegers(const std::vector<double>& p, double s, bool keepExtents, std::vector<int>& integers, double& maxShift)
+{
+  const int n = static_cast<int>(p.size());
+  std::vector<double> y(n);
+  for (int i = 0; i < n; ++i)
+  {
+    y[i] = s * (p[i] - p[0]) - i;
+  }
+  std::vector<double> z = IsotonicFit(y);
+  int offset = 0;
+  if (keepExtents)
+  {
+    const int extent = KeptExtent(p, s);
+    if (extent < n - 1)
+    {
+      return false;
+    }
+    const double top = extent - (n - 1);
+    for (double& v : z)
+    {
+      v = std::min(std::max(v, 0.0), top);
+    }
+    z.front() = 0.0;
+    z.back() = top;
+  }
+  else
+  {
+    offset = -static_cast<int>(std::lround(z.front()));
+  }
+  integers.resize(n);
+  for (int i = 0; i < n; ++i)
+  {
+    integers[i] = static_cast<int>(std::lround(z[i])) + i + offset;
+    maxShift = std::max(maxShift, std::abs(integers[i] - integers[0] - s * (p[i] - p[0])));
+  }
+  return true;
+}
+
+// The charts to blame when axis d has more planes than integers at polycube scale s: those that
+// round to zero hexes along d (thinner than half a hex), else those on the two closest planes.
+std::vector<int> ChartsTooThin(const ChartSet& charts, const std::vector<std::array<double, 6>>& box,
+  const QuantizedPolycube& out, int d, double s)
+{
+  const int nc = charts.NumberOfCharts();
+  const std::vector<double>& p = out.planes[d];
+  const int n = static_cast<int>(p.size());
+  std::vector<int> blamed;
+  for (int c = 0; c < nc; ++c)
+  {
+    if (LabelAxis(charts.chartLabel[c]) != d && s * (box[c][d + 3] - box[c][d]) < 0.5)
+    {
+      blamed.push_back(c);
+    }
+  }
+  if (blamed.empty())
+  {
+    int closest = 0;
+    for (int i = 1; i + 1 < n; ++i)
+    {
+      if (p[i + 1] - p[i] < p[closest + 1] - p[closest]) closest = i;
+    }
+    for (int c = 0; c < nc; ++c)
+    {
+      const int i = out.chartPlaneIndex[c];
+      if (LabelAxis(charts.chartLabel[c]) == d && (i == closest || i == closest + 1))
+      {
+        blamed.push_back(c);
+      }
+    }
+  }
+  return blamed;
+}
 } // namespace
 
 double QuantizedPolycube::ToInteger(int axis, double value) const
@@ -121,69 +281,14 @@ bool PolycubeQuantization::Quantize(const TriangleMesh& surface, const ChartSet&
     return fail("charts or polycube points do not match the surface");
   }
 
-  // Chart extents in the polycube (per axis min / max over the chart's vertices).
-  std::vector<std::array<double, 6>> box(nc, { 1e300, 1e300, 1e300, -1e300, -1e300, -1e300 });
-  Vec3 lo = polycubePoints[surface.Tri(0)[0]], hi = lo;
-  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
-  {
-    const int c = charts.triangleChart[t];
-    for (int v : surface.Tri(t))
-    {
-      const Vec3& p = polycubePoints[v];
-      for (int d = 0; d < 3; ++d)
-      {
-        box[c][d] = std::min(box[c][d], p[d]);
-        box[c][d + 3] = std::max(box[c][d + 3], p[d]);
-      }
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
+  // Chart extents in the polycube, then the distinct planes per axis.
+  Vec3 lo, hi;
+  const std::vector<std::array<double, 6>> box = ChartBoxes(surface, charts, polycubePoints, lo, hi);
   const double tolerance = 1e-9 * (hi - lo).norm();
-
-  // Distinct planes per axis.
-  std::vector<double> chartPlane(nc);
-  std::array<std::vector<double>, 3> values;
-  for (int c = 0; c < nc; ++c)
+  const std::string noPlanes = FindPlanes(charts, box, tolerance, out);
+  if (!noPlanes.empty())
   {
-    const int d = LabelAxis(charts.chartLabel[c]);
-    if (box[c][d + 3] - box[c][d] > tolerance)
-    {
-      return fail("chart " + std::to_string(c) + " (" + LabelName(charts.chartLabel[c]) +
-        ") is not planar in the polycube (spread " + std::to_string(box[c][d + 3] - box[c][d]) + ")");
-    }
-    chartPlane[c] = 0.5 * (box[c][d] + box[c][d + 3]);
-    values[d].push_back(chartPlane[c]);
-  }
-  for (int d = 0; d < 3; ++d)
-  {
-    std::vector<double>& v = values[d];
-    if (v.size() < 2)
-    {
-      return fail(std::string("fewer than two planes along ") + "XYZ"[d]);
-    }
-    std::sort(v.begin(), v.end());
-    // Group values closer than the tolerance (a chain of close values is one plane).
-    size_t begin = 0;
-    for (size_t i = 1; i <= v.size(); ++i)
-    {
-      if (i == v.size() || v[i] - v[i - 1] > tolerance)
-      {
-        out.planes[d].push_back(0.5 * (v[begin] + v[i - 1]));
-        begin = i;
-      }
-    }
-    if (out.planes[d].size() < 2)
-    {
-      return fail(std::string("all charts of axis ") + "XYZ"[d] + " lie on one plane");
-    }
-  }
-  out.chartPlaneIndex.resize(nc);
-  for (int c = 0; c < nc; ++c)
-  {
-    const std::vector<double>& p = out.planes[LabelAxis(charts.chartLabel[c])];
-    size_t i = std::lower_bound(p.begin(), p.end(), chartPlane[c] - tolerance) - p.begin();
-    out.chartPlaneIndex[c] = static_cast<int>(std::min(i, p.size() - 1));
+    return fail(noPlanes);
   }
   // Scale.
   const double originalVolume = surface.SignedVolume();
@@ -220,75 +325,22 @@ bool PolycubeQuantization::Quantize(const TriangleMesh& surface, const ChartSet&
   for (int d = 0; d < 3; ++d)
   {
     const std::vector<double>& p = out.planes[d];
+    if (PlaneIntegers(p, s, this->keepExtents, out.integers[d], out.maxShift))
+    {
+      continue;
+    }
+    // Not enough integers: name the charts that cannot be realised and the scale that would.
     const int n = static_cast<int>(p.size());
-    std::vector<double> y(n);
-    for (int i = 0; i < n; ++i)
+    const double needed = (n - 1) / (p[n - 1] - p[0]);
+    suggested = std::max(suggested, needed * lambda);
+    problems << "axis " << "XYZ"[d] << " has " << n << " planes but only " << KeptExtent(p, s)
+             << " hexes at this scale; charts";
+    for (int c : ChartsTooThin(charts, box, out, d, s))
     {
-      y[i] = s * (p[i] - p[0]) - i;
+      problems << " " << c << " (" << LabelName(charts.chartLabel[c]) << ")";
+      out.unrealisableCharts.push_back(c);
     }
-    std::vector<double> z = IsotonicFit(y);
-    int offset = 0;
-    if (this->keepExtents)
-    {
-      const int extent = std::max(1, static_cast<int>(std::lround(s * (p[n - 1] - p[0]))));
-      if (extent < n - 1)
-      {
-        // Not enough integers: blame the charts that round to zero hexes along d (thinner
-        // than half a hex), else the charts on the two closest planes.
-        const double needed = (n - 1) / (p[n - 1] - p[0]);
-        suggested = std::max(suggested, needed * lambda);
-        std::vector<int> blamed;
-        for (int c = 0; c < nc; ++c)
-        {
-          if (LabelAxis(charts.chartLabel[c]) != d && s * (box[c][d + 3] - box[c][d]) < 0.5)
-          {
-            blamed.push_back(c);
-          }
-        }
-        if (blamed.empty())
-        {
-          int closest = 0;
-          for (int i = 1; i + 1 < n; ++i)
-          {
-            if (p[i + 1] - p[i] < p[closest + 1] - p[closest]) closest = i;
-          }
-          for (int c = 0; c < nc; ++c)
-          {
-            const int i = out.chartPlaneIndex[c];
-            if (LabelAxis(charts.chartLabel[c]) == d && (i == closest || i == closest + 1))
-            {
-              blamed.push_back(c);
-            }
-          }
-        }
-        problems << "axis " << "XYZ"[d] << " has " << n << " planes but only " << extent
-                 << " hexes at this scale; charts";
-        for (int c : blamed)
-        {
-          problems << " " << c << " (" << LabelName(charts.chartLabel[c]) << ")";
-          out.unrealisableCharts.push_back(c);
-        }
-        problems << " cannot be realised; ";
-        continue;
-      }
-      const double top = extent - (n - 1);
-      for (double& v : z)
-      {
-        v = std::min(std::max(v, 0.0), top);
-      }
-      z.front() = 0.0;
-      z.back() = top;
-    }
-    else
-    {
-      offset = -static_cast<int>(std::lround(z.front()));
-    }
-    out.integers[d].resize(n);
-    for (int i = 0; i < n; ++i)
-    {
-      out.integers[d][i] = static_cast<int>(std::lround(z[i])) + i + offset;
-      out.maxShift = std::max(out.maxShift, std::abs(out.integers[d][i] - out.integers[d][0] - s * (p[i] - p[0])));
-    }
+    problems << " cannot be realised; ";
   }
   if (!out.unrealisableCharts.empty())
   {
