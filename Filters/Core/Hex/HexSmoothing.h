@@ -1,38 +1,43 @@
 // HexSmoothing: quality-guarded Laplacian smoothing of a hex mesh that keeps its boundary on the
 // input surface.
 //
-// The boundary structure comes from HexMesh::polycubePoints: each boundary quad gets the label of
-// its polycube normal; a boundary vertex with one label is a face vertex, with two a crease
-// vertex, with three or more (or a crease vertex without exactly two crease neighbours) a corner,
-// which stays fixed. Per sweep every free vertex moves by Relaxation x (neighbour average -
-// position), over hex edges for interior vertices, boundary edges for face vertices, crease edges
-// for crease vertices. Face vertices are then projected to the closest point of the input
-// triangles (of their own label when labels are given); crease vertices to the closest point of
-// their initial crease polyline (the two initial segments at the vertex). A move is kept only if
-// every incident hex keeps a scaled Jacobian >= the mesh minimum at the start of the sweep and
-// > 0, so the minimum never decreases and no hex inverts.
-// Then a worst-hex optimisation: each movable vertex of a hex whose scaled Jacobian is below a
-// threshold tries moves towards its neighbour average and along the 26 lattice directions (at
-// 0.2, 0.05 and 0.01 of its mean edge length), projected as above, and keeps the one that best
-// raises the minimum scaled Jacobian of its incident hexes (plus 0.2 x their mean; the minimum
-// never drops). This also repairs inverted hexes, which the Laplacian pass cannot move.
+// The boundary structure comes from HexMesh::polycubePoints (HexBoundaryStructure.h): each
+// boundary quad gets the label of its polycube normal; a boundary vertex with one label is a face
+// vertex, with two a crease vertex, with three or more (or a crease vertex without exactly two
+// crease neighbours) a corner, which the Laplacian and worst-hex passes do not move. Face
+// vertices are projected to the closest point of the input triangles (of their own label when
+// labels are given); crease vertices to the closest point of their initial crease polyline (the
+// two initial segments at the vertex). The passes, in order (HexSmoother.h runs them):
 //
-// Surface fidelity (fitting tolerance > 0, default 0.4 % of the surface's bounding-box diagonal).
-// The deviation of a boundary quad is the larger of the distances from its 4 x 4 parameter grid,
-// centre and edge midpoints to the surface and from the surface samples (vertices, triangle
-// centroids) whose closest quad it is to the quad (a fan of four triangles around its centre).
-// A Laplacian move of a boundary vertex must leave every quad of the vertex within the
-// tolerance; a worst-hex move may not raise their largest deviation past max(before,
-// tolerance), unless it repairs an inverted hex. Before them, corners go to their closest
-// surface point and crease vertices are projected back onto the surface after their polyline.
-// Between them, the fitting pass moves the boundary vertices (corners included) of quads above the tolerance along
-// their worst gap and the lattice directions, keeping the move that most lowers the deviation
-// while no incident hex drops below min(its value before, the quality floor 0.2). Without this
-// guard the Laplacian moves slide quads across fillets and off thin parts (rocker-arm's
-// Hausdorff distance 1.27 % before smoothing, 1.69 % after, 1.30 % with the guard and fitting).
-// After the optimisation a final fitting pass (same moves) keeps every incident hex at or above
-// the worst of them before the move, so the minimum cannot drop, and brings back the quads that
-// the repair of inverted hexes pushed off the surface.
+// Laplacian sweeps. Per sweep every free vertex moves by Relaxation x (neighbour average -
+// position), over hex edges for interior vertices, boundary edges for face vertices, crease
+// edges for crease vertices, then is projected. A move is kept only if every incident hex keeps a
+// scaled Jacobian >= the mesh minimum at the start of the sweep and > 0, so the minimum never
+// decreases and no hex inverts.
+//
+// Worst-hex optimisation. Each movable vertex of a hex whose scaled Jacobian is below a threshold
+// tries moves towards its neighbour average and along the 26 lattice directions (at 0.2, 0.05 and
+// 0.01 of its mean edge length), projected as above, and keeps the one that best raises the
+// minimum scaled Jacobian of its incident hexes (plus 0.2 x their mean; the minimum never drops).
+// This also repairs inverted hexes, which the Laplacian pass cannot move; while some remain after
+// the regular sweeps, the inversion repair's sweeps work on the hexes around them only.
+//
+// Surface fidelity (fitting tolerance > 0, default 0.4 % of the surface's bounding-box diagonal;
+// HexSurfaceFidelity.h). The deviation of a boundary quad is the larger of the distances from its
+// 4 x 4 parameter grid, centre and edge midpoints to the surface and from the surface samples
+// (vertices, triangle centroids) whose closest quad it is to the quad (a fan of four triangles
+// around its centre). A Laplacian move of a boundary vertex must leave every quad of the vertex
+// within the tolerance; a worst-hex move may not raise their largest deviation past max(before,
+// tolerance), unless it repairs an inverted hex. Without this guard the Laplacian moves slide
+// quads across fillets and off thin parts. Before the sweeps, corners go to their closest surface
+// point and crease vertices are projected back onto the surface after their polyline. Between
+// the Laplacian sweeps and the optimisation, the fitting pass moves the boundary vertices
+// (corners included) of quads above the tolerance along their worst gap and the lattice
+// directions, keeping the move that most lowers the deviation while no incident hex drops below
+// min(its value before, the quality floor 0.2). After the optimisation a final fitting pass (same
+// moves) keeps every incident hex at or above the worst of them before the move, so the minimum
+// cannot drop, and brings back the quads that the repair of inverted hexes pushed off the
+// surface.
 #pragma once
 
 #include "HexMesh.h"
@@ -87,8 +92,8 @@ public:
   void SetInversionRepairIterations(int n) { this->inversionRepairIterations = n; }
   int GetInversionRepairIterations() const { return this->inversionRepairIterations; }
   /// Hexes with a scaled Jacobian below this have their vertices optimised (default 1: every
-  /// hex; above 0.5 the pass raises the mean: with 0.5 rocker-arm 0.836, spot 0.824, with 1 0.874,
-  /// 0.857).
+  /// hex; a threshold above 0.5 reaches the fair hexes too, so the pass raises the mean as well as
+  /// the minimum).
   void SetOptimizationThreshold(double q) { this->optimizationThreshold = q; }
   double GetOptimizationThreshold() const { return this->optimizationThreshold; }
 
@@ -104,7 +109,7 @@ public:
   /// After the optimisation, fit once more (same moves and sweeps), now keeping every incident
   /// hex at or above the worst of them before the move, so the minimum cannot drop (default on).
   /// The optimisation's repair of inverted hexes puts quality before fidelity and can push quads
-  /// off the surface; this brings them back (rocker-arm's hub quads: 1.26 % of the diagonal -> below 1 %).
+  /// off the surface; this brings them back.
   void SetFinalFitting(bool on) { this->finalFitting = on; }
   bool GetFinalFitting() const { return this->finalFitting; }
   /// A fitting move may lower an incident hex's scaled Jacobian down to this floor, never below
