@@ -40,8 +40,8 @@ struct HexBoundaryStructure
   /// The boundary quads (HexMesh::BoundaryQuads) and the polycube label (0..5) of each.
   std::vector<Quad> quads;
   std::vector<int> quadLabel;
-  /// Per vertex: its kind, and the label of its quads for face vertices (one of them otherwise,
-  /// -1 for interior vertices).
+  /// Per vertex: its kind, and the label of its quads for face vertices (the largest of its
+  /// quads' labels for other boundary vertices, -1 for interior vertices).
   std::vector<HexVertexKind> kind;
   std::vector<int> faceLabel;
   /// Sorted neighbours over hex edges, boundary edges and crease edges.

@@ -113,8 +113,7 @@ HexSmoothingResult HexSmoother::Run()
     this->SnapCorners();
     this->fidelity.Refresh();
   }
-  // The first sweep's floor is the minimum before the corners moved (snapping keeps every hex at
-  // or above min(its worst before, the quality floor), not above the mesh minimum).
+  // The first sweep's threshold is the mesh minimum before the corners were snapped.
   this->LaplacianSweeps(before.minimum);
   this->Fit(false);
   this->OptimizeWorstHexes();

@@ -59,7 +59,8 @@ private:
 
   // Progress after a sweep; false (and info.aborted) when the callback asks to stop.
   bool KeepGoing(double fraction);
-  // Whether the settings let v move at all (corners never move outside the fitting).
+  // Whether the Laplacian and worst-hex passes may move v: never a corner, interior and other
+  // boundary vertices as the settings say.
   bool IsMovable(int v) const;
   // The average of v's smoothing neighbours; false when it has none.
   bool NeighbourAverage(int v, Eigen::Vector3d& average) const;

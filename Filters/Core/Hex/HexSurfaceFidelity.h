@@ -12,7 +12,9 @@
 // quad keeps its last full patch measurement (reused while its corners stay put) and, per patch
 // point, the triangle that was closest at its last query, whose distance bounds the point's from
 // above; each sample keeps its last closest fan triangle. Per quad the tracker also keeps an
-// upper bound of its deviation, exact after Refresh and raised by every recorded move.
+// upper bound of its deviation: exact after Refresh, raised by the length of every recorded move
+// of one of its corners (a corner moving by d moves no point of its quads by more than d), and
+// recomputed where a bound above the tolerance would decide a move.
 #pragma once
 
 #include "HexBoundaryStructure.h"
@@ -38,9 +40,6 @@ public:
   /// first Refresh.
   HexSurfaceFidelity(const HexMesh& mesh, const HexBoundaryStructure& boundary, const TriangleMesh& surface,
     const TriangleClosestPoint& surfaceTree, double tolerance);
-
-  /// The fitting tolerance in model units.
-  double Tolerance() const { return this->tolerance; }
 
   /// Reassigns the far surface samples to their closest quads and recomputes every quad's
   /// deviation exactly (the bounds become exact).
