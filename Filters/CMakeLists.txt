@@ -6,6 +6,7 @@ set(classes
   vtkPolycubeHexExtraction
   vtkPolycubeInitialLabeling
   vtkPolycubeLabelOptimizer
+  vtkPolycubeMesher
   vtkPolycubeSurfaceRemeshing
   vtkPolycubeXMLPolyDataReader
   vtkPolycubeXMLUnstructuredGridReader

@@ -25,6 +25,7 @@ paraview_add_plugin(PolycubePlugin
     PolycubeHexExtraction.xml
     PolycubeInitialLabeling.xml
     PolycubeLabelOptimizer.xml
+    PolycubeMesher.xml
     PolycubeReaders.xml
     PolycubeSurfaceRemeshing.xml)
 

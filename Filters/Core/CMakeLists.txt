@@ -14,11 +14,12 @@ set(POLYCUBE_CORE_STAGES "" CACHE INTERNAL "the stage libraries of PolycubeCore"
 set(POLYCUBE_CORE_HEADERS "" CACHE INTERNAL "the public headers of PolycubeCore")
 set(POLYCUBE_CORE_INCLUDE_DIRS "" CACHE INTERNAL "the stage folders of PolycubeCore")
 
-# polycube_core_stage(NAME SOURCES ... [DEPENDS stage ...]): one stage's object library; its
-# folder is its public include directory.
+# polycube_core_stage(NAME SOURCES ... [INTERNAL header ...] [DEPENDS stage ...]): one stage's
+# object library; its folder is its public include directory. SOURCES' headers are installed;
+# INTERNAL headers (the stage's own pieces, no other stage includes them) are not.
 function(polycube_core_stage name)
-  cmake_parse_arguments(PARSE_ARGV 1 stage "" "" "SOURCES;DEPENDS")
-  add_library(${name} OBJECT ${stage_SOURCES})
+  cmake_parse_arguments(PARSE_ARGV 1 stage "" "" "SOURCES;INTERNAL;DEPENDS")
+  add_library(${name} OBJECT ${stage_SOURCES} ${stage_INTERNAL})
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
   target_link_libraries(${name} PUBLIC Eigen3::Eigen Threads::Threads ${stage_DEPENDS})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)

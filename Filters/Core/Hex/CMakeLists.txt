@@ -2,17 +2,19 @@
 # certified distance to the input surface (stage 5).
 polycube_core_stage(PolycubeHex
   SOURCES
-    HexBoundaryStructure.cpp HexBoundaryStructure.h
+    HexBoundaryStructure.cpp
     HexCornerJacobian.h
     HexExtraction.cpp HexExtraction.h
     HexMesh.cpp HexMesh.h
     HexMeshBuilder.cpp HexMeshBuilder.h
     HexQuality.cpp HexQuality.h
-    HexSmoother.cpp HexSmoother.h
+    HexSmoother.cpp
     HexSmoothing.cpp HexSmoothing.h
     HexStage.cpp HexStage.h
     HexSurfaceDistance.cpp HexSurfaceDistance.h
-    HexSurfaceFidelity.cpp HexSurfaceFidelity.h
+    HexSurfaceFidelity.cpp
     MovingVertexQuality.cpp MovingVertexQuality.h
     PolycubeQuantization.cpp PolycubeQuantization.h
+  INTERNAL
+    HexBoundaryStructure.h HexSmoother.h HexSurfaceFidelity.h
   DEPENDS PolycubeMesh PolycubeDeformation)
