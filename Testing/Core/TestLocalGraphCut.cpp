@@ -1,5 +1,7 @@
 // LocalGraphCut on exact polycubes: a scrambled band is restored, energies never rise, forced and
-// forbidden labels are obeyed, triangles outside the band are untouched.
+// forbidden labels are obeyed, triangles outside the band are untouched; on the whole surface it
+// evaluates the initial labeling's energy.
+#include "InitialLabeling.h"
 #include "Labels.h"
 #include "LocalGraphCut.h"
 #include "PolycubeGenerator.h"
@@ -103,5 +105,46 @@ TEST(LocalGraphCut, ForcedAndForbiddenLabelsAreObeyed)
   for (int t = 0; t < nt; ++t)
   {
     EXPECT_NE(labels[t], 4);
+  }
+}
+
+TEST(LocalGraphCut, WholeSurfaceBandEnergyIsTheInitialLabelingEnergy)
+{
+  const polycube::testing::ExactPolycube shape = LShape();
+  const int nt = shape.mesh.NumberOfTriangles();
+  std::vector<int> all(nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    all[t] = t;
+  }
+  std::mt19937 rng(3);
+  for (const auto& weights : { std::make_pair(3.0, 1.0), std::make_pair(0.5, 2.5) })
+  {
+    LabelingOptions labelingOptions;
+    labelingOptions.fidelity = weights.first;
+    labelingOptions.compactness = weights.second;
+    LocalGraphCut::Options cutOptions;
+    cutOptions.fidelity = weights.first;
+    cutOptions.compactness = weights.second;
+    const LocalGraphCut cut(shape.mesh, cutOptions);
+    LocalGraphCut::Scratch scratch;
+    std::vector<int> labels = shape.labels;
+    for (int t = 0; t < nt; t += 3)
+    {
+      labels[t] = static_cast<int>(rng() % NumberOfLabels);
+    }
+    // One label everywhere: data terms only.
+    for (int l = 0; l < NumberOfLabels; ++l)
+    {
+      const std::vector<int> uniform(nt, l);
+      double data = 0, smoothness = 0;
+      InitialLabeling::EvaluateEnergy(shape.mesh, labelingOptions, uniform, data, smoothness);
+      EXPECT_EQ(smoothness, 0.0);
+      EXPECT_NEAR(data, cut.BandEnergy(uniform, all, {}, 1.0, scratch), 1e-12 * data);
+    }
+    double data = 0, smoothness = 0;
+    InitialLabeling::EvaluateEnergy(shape.mesh, labelingOptions, labels, data, smoothness);
+    EXPECT_GT(smoothness, 0.0);
+    EXPECT_NEAR(data + smoothness, cut.BandEnergy(labels, all, {}, 1.0, scratch), 1e-12 * (data + smoothness));
   }
 }

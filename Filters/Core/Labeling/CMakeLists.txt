@@ -1,8 +1,9 @@
 # Labeling: the graph-cut labeling (stage 1) and the local graph cut the optimiser re-solves
-# bands with; both use the Boykov-Kolmogorov max-flow library.
+# bands with, on one labeling energy; both use the Boykov-Kolmogorov max-flow library.
 polycube_core_stage(PolycubeLabeling
   SOURCES
     InitialLabeling.cpp InitialLabeling.h
+    LabelingEnergy.cpp LabelingEnergy.h
     LocalGraphCut.cpp LocalGraphCut.h
   DEPENDS PolycubeMesh)
 target_link_libraries(PolycubeLabeling PRIVATE PkgConfig::MAXFLOW)

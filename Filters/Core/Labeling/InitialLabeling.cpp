@@ -1,10 +1,12 @@
 #include "InitialLabeling.h"
 
+#include "LabelingEnergy.h"
 #include "Labels.h"
 
 #include <maxflow/graph.h>
 
 #include <cmath>
+#include <utility>
 
 namespace polycube
 {
@@ -13,7 +15,8 @@ namespace
 
 using FlowGraph = maxflow::Graph<double, double, double>;
 
-// Per-triangle data costs and per-edge smoothness weights, computed once.
+// The energy terms in the layout the expansion moves read: data costs per triangle, the
+// manifold edges with their weights in one list.
 struct EnergyTerms
 {
   std::vector<std::array<double, NumberOfLabels>> data;
@@ -23,43 +26,16 @@ struct EnergyTerms
 
 EnergyTerms BuildTerms(const TriangleMesh& mesh, const LabelingOptions& options)
 {
-  const int nt = mesh.NumberOfTriangles();
+  LabelingEnergy energy(mesh, options.Weights());
   EnergyTerms terms;
-  terms.data.resize(nt);
-  std::vector<Vec3> normals(nt);
-  double meanArea = 0;
-  for (int t = 0; t < nt; ++t)
-  {
-    normals[t] = mesh.TriangleNormal(t);
-    meanArea += mesh.TriangleArea(t);
-  }
-  meanArea = nt > 0 ? meanArea / nt : 1.0;
-  for (int t = 0; t < nt; ++t)
-  {
-    const double areaWeight = options.weightByArea && meanArea > 0 ? mesh.TriangleArea(t) / meanArea : 1.0;
-    for (int l = 0; l < NumberOfLabels; ++l)
-    {
-      const double x = (LabelSign(l) * normals[t][LabelAxis(l)] - 1.0) / 0.2;
-      terms.data[t][l] = areaWeight * options.fidelity * 100.0 * (1.0 - std::exp(-0.5 * x * x));
-    }
-  }
-  const double meanLength = options.weightByEdgeLength ? mesh.MeanEdgeLength() : 1.0;
+  terms.data = std::move(energy.data);
   for (int e = 0; e < mesh.NumberOfEdges(); ++e)
   {
-    if (mesh.EdgeValence(e) != 2)
+    if (mesh.EdgeValence(e) == 2)
     {
-      continue;
+      terms.edgeTriangles.push_back({ mesh.EdgeTriangle(e, 0), mesh.EdgeTriangle(e, 1) });
+      terms.edgeWeight.push_back(energy.edgeWeight[e]);
     }
-    const int s = mesh.EdgeTriangle(e, 0);
-    const int t = mesh.EdgeTriangle(e, 1);
-    const double x = (normals[s].dot(normals[t]) - 1.0) / 0.25;
-    double w = options.compactness * 100.0 * std::exp(-0.5 * x * x);
-    if (options.weightByEdgeLength && meanLength > 0)
-    {
-      w *= mesh.EdgeLength(e) / meanLength;
-    }
-    terms.edgeTriangles.push_back({ s, t });
-    terms.edgeWeight.push_back(w);
   }
   return terms;
 }

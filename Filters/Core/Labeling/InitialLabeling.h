@@ -1,14 +1,12 @@
 // InitialLabeling: the first polycube labeling of a surface, by multi-label graph cut.
 //
-// Energy over labels l_t (0:+X 1:-X 2:+Y 3:-Y 4:+Z 5:-Z):
-//   E = sum_t a_t D_t(l_t) + sum_(s,t) w_st [l_s != l_t]
-// D_t(l) = fidelity * 100 * (1 - exp(-((n_t . d_l - 1) / 0.2)^2 / 2)) penalises labels far from
-// the normal; w_st = compactness * 100 * exp(-((n_s . n_t - 1) / 0.25)^2 / 2) * len_st / mean_len
-// makes cuts cheap along sharp edges and expensive across flat regions. a_t = area_t / mean area
-// keeps the two terms in proportion on irregular meshes. The Potts term is a metric, so
-// alpha-expansion (Boykov, Veksler, Zabih 2001) solves each move exactly with one max-flow.
+// Minimises the labeling energy of LabelingEnergy.h (data term from the angle between normal and
+// label axis, Potts smoothness term from neighbouring normals) over the whole surface. The Potts
+// term is a metric, so alpha-expansion (Boykov, Veksler, Zabih 2001) solves each move exactly
+// with one max-flow.
 #pragma once
 
+#include "LabelingEnergy.h"
 #include "TriangleMesh.h"
 
 #include <vector>
@@ -20,10 +18,11 @@ struct LabelingOptions
 {
   enum class Method
   {
-    GraphCut = 0,    // alpha-expansion on the energy above
+    GraphCut = 0,    // alpha-expansion on the labeling energy
     ClosestAxis = 1, // each triangle takes the label closest to its normal (baseline)
   };
   Method method = Method::GraphCut;
+  /// Weights of the data and smoothness terms (see LabelingEnergy.h).
   double fidelity = 3.0;
   double compactness = 1.0;
   /// Scale the smoothness weight by the shared edge length over the mean edge length.
@@ -33,6 +32,17 @@ struct LabelingOptions
   /// Upper bound on full sweeps over the six labels; expansion stops earlier when a sweep
   /// changes nothing.
   int maximumSweeps = 5;
+
+  /// The energy's weights among these options.
+  LabelingWeights Weights() const
+  {
+    LabelingWeights weights;
+    weights.fidelity = this->fidelity;
+    weights.compactness = this->compactness;
+    weights.weightByArea = this->weightByArea;
+    weights.weightByEdgeLength = this->weightByEdgeLength;
+    return weights;
+  }
 };
 
 struct LabelingResult

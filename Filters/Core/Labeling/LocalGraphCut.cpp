@@ -1,10 +1,12 @@
 #include "LocalGraphCut.h"
 
+#include "LabelingEnergy.h"
 #include "Labels.h"
 
 #include <maxflow/graph.h>
 
 #include <cmath>
+#include <utility>
 
 namespace polycube
 {
@@ -16,39 +18,18 @@ LocalGraphCut::Scratch::~Scratch() = default;
 
 LocalGraphCut::LocalGraphCut(const TriangleMesh& mesh, const Options& options) : mesh(&mesh), options(options)
 {
+  LabelingWeights weights;
+  weights.fidelity = options.fidelity;
+  weights.compactness = options.compactness;
+  LabelingEnergy energy(mesh, weights);
+  this->data = std::move(energy.data);
   const int nt = mesh.NumberOfTriangles();
-  this->data.resize(nt);
   this->weight.resize(nt);
-  std::vector<Vec3> normals(nt);
-  double meanArea = 0.0;
   for (int t = 0; t < nt; ++t)
   {
-    normals[t] = mesh.TriangleNormal(t);
-    meanArea += mesh.TriangleArea(t);
-  }
-  meanArea = nt > 0 && meanArea > 0 ? meanArea / nt : 1.0;
-  double meanLength = mesh.MeanEdgeLength();
-  meanLength = meanLength > 0 ? meanLength : 1.0;
-  for (int t = 0; t < nt; ++t)
-  {
-    const double areaWeight = mesh.TriangleArea(t) / meanArea;
-    for (int l = 0; l < NumberOfLabels; ++l)
-    {
-      const double x = (LabelSign(l) * normals[t][LabelAxis(l)] - 1.0) / 0.2;
-      this->data[t][l] = areaWeight * options.fidelity * 100.0 * (1.0 - std::exp(-0.5 * x * x));
-    }
-    const Triangle& tri = mesh.Tri(t);
     for (int k = 0; k < 3; ++k)
     {
-      const int n = mesh.TriangleNeighbor(t, k);
-      if (n < 0)
-      {
-        this->weight[t][k] = 0.0;
-        continue;
-      }
-      const double x = (normals[t].dot(normals[n]) - 1.0) / 0.25;
-      const double length = (mesh.Point(tri[(k + 1) % 3]) - mesh.Point(tri[k])).norm();
-      this->weight[t][k] = options.compactness * 100.0 * std::exp(-0.5 * x * x) * length / meanLength;
+      this->weight[t][k] = mesh.TriangleNeighbor(t, k) < 0 ? 0.0 : energy.edgeWeight[mesh.TriangleEdge(t, k)];
     }
   }
 }

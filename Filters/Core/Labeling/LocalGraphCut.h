@@ -1,11 +1,10 @@
 // LocalGraphCut: multi-label graph cut (alpha-expansion) on a band of triangles, the others
 // fixed; the I-GA's mutation that changes a region the way the graph-cut start labeling would.
 //
-// Energy, as InitialLabeling's (so an untouched region keeps the start labeling's balance):
+// Energy: the labeling energy of LabelingEnergy.h (area and edge-length normalisations on), so
+// that an untouched region keeps the start labeling's balance, written for the band:
 //   E = sum_t a_t D_t(l_t) + s sum_(p,q) w_pq V(l_p, l_q)
-// D_t(l) = fidelity * 100 * (1 - exp(-((n_t . d_l - 1) / 0.2)^2 / 2)), a_t = area_t / mean area,
-// w_pq = compactness * 100 * exp(-((n_p . n_q - 1) / 0.25)^2 / 2) * len_pq / mean length; s is a
-// per-call compactness scale. V is 0 for equal labels, 1 for different ones and
+// s is a per-call compactness scale. V is 0 for equal labels, 1 for different ones and
 // `oppositePenalty` for opposite ones (>= 1). A label a triangle may not take costs
 // `forbiddenCost`. Edges from the band to fixed triangles become unary terms. Where a move's
 // pairwise term is not submodular (opposite penalty above 2), it is truncated: the move may be
@@ -32,7 +31,8 @@ class LocalGraphCut
 public:
   struct Options
   {
-    /// Weights of the data and smoothness terms (InitialLabeling's defaults).
+    /// Weights of the data and smoothness terms (defaults: InitialLabeling's); give the ones the
+    /// start labeling was made with.
     double fidelity = 3.0;
     double compactness = 1.0;
     /// Multiple of the edge weight charged for opposite labels across an edge.
