@@ -81,7 +81,11 @@ public:
   static constexpr double forbiddenCost = 1e9;
 
 private:
+  class BandSolver;
+
   double Pair(int a, int b) const;
+  /// Sizes the scratch buffers and the max-flow graph for a band of `bandSize` triangles.
+  void PrepareScratch(int bandSize, Scratch& scratch) const;
 
   const TriangleMesh* mesh = nullptr;
   Options options;
