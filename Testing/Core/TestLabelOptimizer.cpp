@@ -176,6 +176,24 @@ TEST(LabelOptimizer, SameSeedGivesSameLabelsForAnyThreadCount)
   EXPECT_NE(other.labels, two.labels);
 }
 
+TEST(LabelOptimizer, LabelingWeightsReachTheLocalGraphCut)
+{
+  const Model& model = LoadModel("fandisk.obj");
+  LabelOptimizer::Options options;
+  options.maximumGenerations = 4;
+  options.graphCutProbability = 1.0;
+  const LabelOptimizer::Result defaults = Optimize(model, options);
+  // InitialLabeling's weights are the defaults.
+  options.labelingFidelity = LabelingOptions().fidelity;
+  options.labelingCompactness = LabelingOptions().compactness;
+  const LabelOptimizer::Result same = Optimize(model, options);
+  EXPECT_EQ(same.labels, defaults.labels);
+  // Re-solved bands with a much stiffer smoothness term come out otherwise.
+  options.labelingCompactness = 20.0;
+  const LabelOptimizer::Result stiff = Optimize(model, options);
+  EXPECT_NE(stiff.labels, defaults.labels);
+}
+
 TEST(LabelOptimizer, TraditionalModeAgainstTheTheorem)
 {
   for (const char* name : { "fandisk.obj", "spot.obj" })

@@ -178,6 +178,8 @@ public:
   static LocalGraphCut::Options CutOptions(const LabelOptimizer::Options& options)
   {
     LocalGraphCut::Options o;
+    o.fidelity = options.labelingFidelity;
+    o.compactness = options.labelingCompactness;
     // Opposite labels side by side are what realisability forbids most often: make the cut
     // pay for them (the pairwise term stays submodular by truncation).
     o.oppositePenalty = options.requireRealisable ? 4.0 : 1.0;

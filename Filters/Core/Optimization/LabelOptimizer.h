@@ -77,6 +77,12 @@ public:
     /// only smoothed, or a chart's label forbidden to dissolve it) instead of relabeling a
     /// region by normal thresholds.
     double graphCutProbability = 0.5;
+    /// Fidelity and compactness weights of the labeling energy (LabelingEnergy.h) that the
+    /// local graph cut re-solves bands with. Give those the start labeling was made with (the
+    /// defaults are InitialLabeling's), so that a re-solved band keeps the start's balance
+    /// between following the normals and short chart boundaries.
+    double labelingFidelity = 3.0;
+    double labelingCompactness = 1.0;
     /// Probability that a mutation of a valid parent gives a random region where the labeling
     /// differs from the start back its start labels (undoing changes validity does not need;
     /// before validity such moves pull the search back into the start's local minimum).
