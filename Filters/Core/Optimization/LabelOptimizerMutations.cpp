@@ -1,0 +1,506 @@
+#include "LabelOptimizerEngine.h"
+
+#include "Labels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace polycube
+{
+namespace optimizer
+{
+
+void Engine::MakeChild(Workspace& ws, std::uint64_t generation, int index, const std::vector<Individual>& population,
+  Individual& child, int level) const
+{
+  Random random(this->options.seed, generation, static_cast<std::uint64_t>(index));
+  const int size = static_cast<int>(population.size());
+  const int parentIndex = SelectRank(random, size);
+  const Individual& parent = population[parentIndex];
+  child.labels = parent.labels;
+  ws.changed.clear();
+  if (size >= 2 && random.Uniform() < this->options.crossoverProbability)
+  {
+    int otherIndex = SelectRank(random, size);
+    if (otherIndex == parentIndex)
+    {
+      otherIndex = (otherIndex + 1) % size;
+    }
+    this->Crossover(ws, random, child.labels, population[otherIndex].labels);
+  }
+  else
+  {
+    const int mutations = 1 + random.Int(std::max(1, this->options.maximumMutations) + level);
+    for (int m = 0; m < mutations; ++m)
+    {
+      this->Mutate(ws, random, parent, child.labels, level);
+    }
+  }
+  this->CleanUp(ws, child.labels);
+  this->Evaluate(ws, child, false);
+  // A few repair rounds, since a relabeled triangle can leave a neighbour flattened. Whether
+  // to go on only needs the realisability check (children often use all three rounds), so only
+  // the labels the rounds end with are evaluated in full.
+  if (this->options.requireRealisable && child.fitness.flattenedTriangles > 0)
+  {
+    const int rounds = 3;
+    for (int round = 0; round < rounds; ++round)
+    {
+      this->RepairFlattened(ws.realisability.GetReport(), child.labels);
+      if (round + 1 == rounds || ws.realisability.Evaluate(this->mesh, child.labels).flattenedTriangles == 0)
+      {
+        break;
+      }
+    }
+    this->Evaluate(ws, child, false);
+  }
+}
+
+int Engine::SelectRank(Random& random, int size)
+{
+  const double u = random.Uniform();
+  return std::min(size - 1, static_cast<int>(u * u * size));
+}
+
+void Engine::Mutate(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels, int level) const
+{
+  const int groups = parent.NumberOfGroups();
+  const int maxRadius = std::max(1, this->options.maximumMutationRadius) * (1 + level);
+  // Reverting only pays once valid: before, it pulls back into the start's local minimum.
+  if (this->start && parent.fitness.valid && random.Uniform() < this->options.revertProbability &&
+    this->RevertTowardStart(ws, random, labels))
+  {
+    return;
+  }
+  int vertex = -1;
+  const Defect* defect = nullptr;
+  const double u = random.Uniform();
+  if (groups > 0 && u < 0.85)
+  {
+    const int g = random.Int(groups);
+    const int begin = parent.groupStart[g];
+    const int end = parent.groupStart[g + 1];
+    defect = &parent.defects[begin + random.Int(end - begin)];
+    vertex = defect->vertex;
+  }
+  else if (!parent.turningPoints.empty() && random.Uniform() < 0.5)
+  {
+    vertex = parent.turningPoints[random.Int(static_cast<int>(parent.turningPoints.size()))];
+    // Straighten: relabel a small fan with one of the two labels there.
+    int candidates[8];
+    const int count = this->CandidateLabels(vertex, labels, candidates);
+    this->RelabelRegion(ws, labels, vertex, candidates[random.Int(count)], random.Int(3), -0.2);
+    return;
+  }
+  else
+  {
+    vertex = this->RandomBoundaryVertex(random, labels);
+  }
+  // Charts named by a defect may be dissolved into their neighbours.
+  if (defect && defect->triangle >= 0 && labels[defect->triangle] == parent.labels[defect->triangle])
+  {
+    const double pDissolve =
+      defect->kind == DefectKind::ChartDeficit || defect->kind == DefectKind::MissingAxis ? 0.6 : 0.25;
+    if (random.Uniform() < pDissolve && this->CollectChart(ws, labels, defect->triangle, this->nt / 20))
+    {
+      if (random.Uniform() < this->options.graphCutProbability)
+      {
+        this->CutDissolveChart(ws, labels, std::exp2(2.0 * random.Uniform() - 1.0));
+      }
+      else
+      {
+        this->DissolveChart(ws, labels);
+      }
+      return;
+    }
+  }
+  int candidates[8];
+  const int count = this->CandidateLabels(vertex, labels, candidates);
+  int label = candidates[random.Int(count)];
+  if (defect && defect->triangle >= 0 && random.Uniform() < 0.3)
+  {
+    label = parent.labels[defect->triangle]; // grow the chart of the defect
+  }
+  if (random.Uniform() < this->options.graphCutProbability)
+  {
+    const int mode = random.Int(3);
+    const int radius = 2 + random.Int(maxRadius + 2);
+    this->CutAroundVertex(ws, labels, vertex, label, mode, radius, std::exp2(3.0 * random.Uniform() - 1.0));
+    return;
+  }
+  const double s = random.Uniform();
+  const int radius = static_cast<int>(s * s * maxRadius) + (defect && defect->kind == DefectKind::ErrorVertex ? 0 : 1);
+  static const double thresholds[] = { -0.5, 0.0, 0.3 };
+  this->RelabelRegion(ws, labels, vertex, label, radius, thresholds[random.Int(3)]);
+}
+
+bool Engine::RevertTowardStart(Workspace& ws, Random& random, std::vector<int>& labels) const
+{
+  const std::vector<int>& original = *this->start;
+  const int offset = random.Int(this->nt);
+  int seed = -1;
+  for (int i = 0; i < this->nt && seed < 0; ++i)
+  {
+    const int t = (offset + i) % this->nt;
+    seed = labels[t] != original[t] ? t : -1;
+  }
+  if (seed < 0)
+  {
+    return false;
+  }
+  ws.band.assign(1, seed);
+  this->GrowBand(ws, random.Int(2 * std::max(1, this->options.maximumMutationRadius) + 1));
+  for (int t : ws.band)
+  {
+    if (labels[t] != original[t])
+    {
+      labels[t] = original[t];
+      ws.changed.push_back(t);
+    }
+  }
+  return true;
+}
+
+int Engine::RandomBoundaryVertex(Random& random, const std::vector<int>& labels) const
+{
+  for (int attempt = 0; attempt < 200; ++attempt)
+  {
+    const int t = random.Int(this->nt);
+    const int k = random.Int(3);
+    const int n = this->mesh.TriangleNeighbor(t, k);
+    if (n >= 0 && labels[n] != labels[t])
+    {
+      return this->mesh.Tri(t)[k];
+    }
+  }
+  return this->mesh.Tri(random.Int(this->nt))[0];
+}
+
+int Engine::CandidateLabels(int v, const std::vector<int>& labels, int* out) const
+{
+  int count = 0;
+  Vec3 mean = Vec3::Zero();
+  auto add = [&](int l) {
+    for (int i = 0; i < count; ++i)
+    {
+      if (out[i] == l)
+      {
+        return;
+      }
+    }
+    out[count++] = l;
+  };
+  for (const int* it = this->mesh.VertexTrianglesBegin(v); it != this->mesh.VertexTrianglesEnd(v); ++it)
+  {
+    if (IsValidLabel(labels[*it]))
+    {
+      add(labels[*it]);
+    }
+    mean += this->geometry.areas[*it] * this->geometry.normals[*it];
+  }
+  if (mean.squaredNorm() > 0)
+  {
+    add(ClosestLabel(mean));
+  }
+  return count;
+}
+
+void Engine::RelabelRegion(Workspace& ws, std::vector<int>& labels, int v, int label, int radius, double threshold) const
+{
+  const int stamp = ws.NewStamp(this->nt);
+  ws.queue.clear();
+  ws.depth.clear();
+  for (const int* it = this->mesh.VertexTrianglesBegin(v); it != this->mesh.VertexTrianglesEnd(v); ++it)
+  {
+    ws.stampOf[*it] = stamp;
+    ws.queue.push_back(*it);
+    ws.depth.push_back(0);
+  }
+  const Vec3 d = LabelDirection(label);
+  for (size_t head = 0; head < ws.queue.size(); ++head)
+  {
+    const int t = ws.queue[head];
+    const int depth = ws.depth[head];
+    if (labels[t] != label && this->geometry.normals[t].dot(d) >= threshold)
+    {
+      labels[t] = label;
+      ws.changed.push_back(t);
+    }
+    if (depth >= radius)
+    {
+      continue;
+    }
+    for (int n : this->mesh.TriangleNeighbors(t))
+    {
+      if (n >= 0 && ws.stampOf[n] != stamp)
+      {
+        ws.stampOf[n] = stamp;
+        ws.queue.push_back(n);
+        ws.depth.push_back(depth + 1);
+      }
+    }
+  }
+}
+
+bool Engine::CollectChart(Workspace& ws, const std::vector<int>& labels, int seed, int limit) const
+{
+  const int stamp = ws.NewStamp(this->nt);
+  const int label = labels[seed];
+  ws.chartTriangles.assign(1, seed);
+  ws.stampOf[seed] = stamp;
+  for (size_t head = 0; head < ws.chartTriangles.size(); ++head)
+  {
+    if (static_cast<int>(ws.chartTriangles.size()) > limit)
+    {
+      return false;
+    }
+    for (int n : this->mesh.TriangleNeighbors(ws.chartTriangles[head]))
+    {
+      if (n >= 0 && ws.stampOf[n] != stamp && labels[n] == label)
+      {
+        ws.stampOf[n] = stamp;
+        ws.chartTriangles.push_back(n);
+      }
+    }
+  }
+  return static_cast<int>(ws.chartTriangles.size()) <= limit;
+}
+
+void Engine::DissolveChart(Workspace& ws, std::vector<int>& labels) const
+{
+  const int stamp = ws.stamp;
+  const int own = labels[ws.chartTriangles[0]];
+  ws.queue.clear();
+  ws.region.clear(); // region[i]: the label that queue[i] takes
+  for (int t : ws.chartTriangles)
+  {
+    int best = -1;
+    double bestDot = -std::numeric_limits<double>::infinity();
+    for (int n : this->mesh.TriangleNeighbors(t))
+    {
+      if (n >= 0 && ws.stampOf[n] != stamp && labels[n] != own)
+      {
+        const double dot = this->geometry.normals[t].dot(LabelDirection(labels[n]));
+        if (dot > bestDot)
+        {
+          bestDot = dot;
+          best = labels[n];
+        }
+      }
+    }
+    if (best >= 0)
+    {
+      ws.queue.push_back(t);
+      ws.region.push_back(best); // label to assign, parallel to queue
+    }
+  }
+  for (size_t head = 0; head < ws.queue.size(); ++head)
+  {
+    const int t = ws.queue[head];
+    const int label = ws.region[head];
+    if (labels[t] != own)
+    {
+      continue; // already taken
+    }
+    labels[t] = label;
+    ws.changed.push_back(t);
+    for (int n : this->mesh.TriangleNeighbors(t))
+    {
+      if (n >= 0 && ws.stampOf[n] == stamp && labels[n] == own)
+      {
+        ws.queue.push_back(n);
+        ws.region.push_back(label);
+      }
+    }
+  }
+}
+
+void Engine::GrowBand(Workspace& ws, int radius) const
+{
+  const int stamp = ws.NewStamp(this->nt);
+  ws.depth.assign(ws.band.size(), 0);
+  for (int t : ws.band)
+  {
+    ws.stampOf[t] = stamp;
+  }
+  for (size_t head = 0; head < ws.band.size(); ++head)
+  {
+    const int t = ws.band[head];
+    const int depth = ws.depth[head];
+    if (depth >= radius)
+    {
+      continue;
+    }
+    for (int n : this->mesh.TriangleNeighbors(t))
+    {
+      if (n >= 0 && ws.stampOf[n] != stamp)
+      {
+        ws.stampOf[n] = stamp;
+        ws.band.push_back(n);
+        ws.depth.push_back(depth + 1);
+      }
+    }
+  }
+}
+
+void Engine::CutBand(Workspace& ws, std::vector<int>& labels, unsigned extraLabels, unsigned excludedLabels, double scale) const
+{
+  unsigned mask = extraLabels;
+  for (int t : ws.band)
+  {
+    for (int n : this->mesh.TriangleNeighbors(t))
+    {
+      if (n >= 0 && IsValidLabel(labels[n]))
+      {
+        mask |= 1u << labels[n];
+      }
+    }
+  }
+  mask &= ~excludedLabels;
+  ws.bandLabels.resize(ws.band.size());
+  for (size_t i = 0; i < ws.band.size(); ++i)
+  {
+    ws.bandLabels[i] = labels[ws.band[i]];
+  }
+  if (this->cut.Solve(labels, ws.band, mask, ws.forbidden, scale, ws.cut) == 0)
+  {
+    return;
+  }
+  for (size_t i = 0; i < ws.band.size(); ++i)
+  {
+    if (labels[ws.band[i]] != ws.bandLabels[i])
+    {
+      ws.changed.push_back(ws.band[i]);
+    }
+  }
+}
+
+void Engine::CutAroundVertex(Workspace& ws, std::vector<int>& labels, int v, int label, int mode, int radius, double scale) const
+{
+  ws.band.assign(this->mesh.VertexTrianglesBegin(v), this->mesh.VertexTrianglesEnd(v));
+  const size_t fan = ws.band.size();
+  this->GrowBand(ws, radius);
+  ws.forbidden.assign(ws.band.size(), 0);
+  const unsigned all = (1u << NumberOfLabels) - 1u;
+  for (size_t i = 0; i < ws.band.size(); ++i)
+  {
+    if (mode == 0 && i < fan)
+    {
+      ws.forbidden[i] = static_cast<unsigned char>(all & ~(1u << label));
+    }
+    else if (mode == 1 && ws.depth[i] <= 1)
+    {
+      ws.forbidden[i] = static_cast<unsigned char>(1u << label);
+    }
+  }
+  this->CutBand(ws, labels, mode == 0 ? 1u << label : 0u, 0u, scale);
+}
+
+void Engine::CutDissolveChart(Workspace& ws, std::vector<int>& labels, double scale) const
+{
+  const int own = labels[ws.chartTriangles[0]];
+  ws.band = ws.chartTriangles;
+  this->GrowBand(ws, 2);
+  ws.forbidden.assign(ws.band.size(), static_cast<unsigned char>(1u << own));
+  this->CutBand(ws, labels, 0u, 1u << own, scale);
+}
+
+void Engine::Crossover(Workspace& ws, Random& random, std::vector<int>& labels, const std::vector<int>& other) const
+{
+  ComputeCharts(this->mesh, labels, ws.charts);
+  const int nc = ws.charts.NumberOfCharts();
+  ws.region.assign(nc, 0);
+  for (int c = 0; c < nc; ++c)
+  {
+    ws.region[c] = random.Uniform() < 0.5;
+  }
+  for (int t = 0; t < this->nt; ++t)
+  {
+    if (ws.region[ws.charts.triangleChart[t]] && labels[t] != other[t])
+    {
+      labels[t] = other[t];
+      ws.changed.push_back(t);
+    }
+  }
+}
+
+void Engine::CleanUp(Workspace& ws, std::vector<int>& labels) const
+{
+  const int limit = this->options.minimumIslandSize - 1;
+  if (limit < 1)
+  {
+    return;
+  }
+  for (int pass = 0; pass < 2 && !ws.changed.empty(); ++pass)
+  {
+    std::vector<int> seeds;
+    seeds.swap(ws.changed);
+    ws.changed.clear();
+    for (int t0 : seeds)
+    {
+      for (int j = -1; j < 3; ++j)
+      {
+        const int t = j < 0 ? t0 : this->mesh.TriangleNeighbor(t0, j);
+        if (t < 0 || !this->CollectChart(ws, labels, t, limit))
+        {
+          continue;
+        }
+        double length[NumberOfLabels] = { 0, 0, 0, 0, 0, 0 };
+        for (int c : ws.chartTriangles)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            const int n = this->mesh.TriangleNeighbor(c, k);
+            if (n >= 0 && labels[n] != labels[c] && IsValidLabel(labels[n]))
+            {
+              length[labels[n]] += this->geometry.edgeLengths[c][k];
+            }
+          }
+        }
+        const int best = static_cast<int>(std::max_element(length, length + NumberOfLabels) - length);
+        if (length[best] <= 0)
+        {
+          continue;
+        }
+        for (int c : ws.chartTriangles)
+        {
+          labels[c] = best;
+          ws.changed.push_back(c);
+        }
+      }
+    }
+  }
+  ws.changed.clear();
+}
+
+void Engine::RepairFlattened(const RealisabilityReport& rr, std::vector<int>& labels) const
+{
+  for (size_t i = 0; i < rr.flattenedTriangleIds.size(); ++i)
+  {
+    const int t = rr.flattenedTriangleIds[i];
+    const int axis = rr.flattenedTriangleAxis[i];
+    int votes[2] = { 0, 0 };
+    for (int n : this->mesh.TriangleNeighbors(t))
+    {
+      if (n >= 0 && IsValidLabel(labels[n]) && LabelAxis(labels[n]) == axis)
+      {
+        votes[labels[n] & 1] += 4;
+      }
+    }
+    for (const int v : this->mesh.Tri(t))
+    {
+      for (const int* it = this->mesh.VertexTrianglesBegin(v); it != this->mesh.VertexTrianglesEnd(v); ++it)
+      {
+        if (IsValidLabel(labels[*it]) && LabelAxis(labels[*it]) == axis)
+        {
+          votes[labels[*it] & 1] += 1;
+        }
+      }
+    }
+    labels[t] = MakeLabel(axis, votes[1] > votes[0] ? -1 : 1);
+  }
+}
+
+} // namespace optimizer
+} // namespace polycube
