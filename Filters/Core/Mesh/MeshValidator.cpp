@@ -18,6 +18,397 @@ std::string Count(int n, const char* singular, const char* plural)
   return out.str();
 }
 
+// One run of the checks on one mesh. Each step fills its counts of the report and adds its
+// errors and warnings; later steps rely on what earlier ones found (the points used, the
+// adjacency, whether the topology allows orienting the surface).
+class MeshChecks
+{
+public:
+  MeshChecks(TriangleMesh& mesh, double degeneracyTolerance, bool repair, ValidationReport& report)
+    : mesh(mesh), degeneracyTolerance(degeneracyTolerance), repair(repair), r(report), nv(mesh.NumberOfPoints()),
+      nt(mesh.NumberOfTriangles())
+  {
+  }
+
+  /// False when a triangle corner refers to no point: nothing else can be checked safely.
+  bool CheckIndices();
+  /// Points: used, finite.
+  void CheckPoints();
+  /// Degenerate and duplicate triangles.
+  void CheckTriangles();
+  /// Boundary and non-manifold edges (builds the adjacency).
+  void CheckEdges();
+  /// Pinched vertices: the triangles around a vertex must form one fan through manifold edges.
+  void CheckPinchedVertices();
+  /// Components over shared vertices (so that pieces joined only at a vertex or a non-manifold
+  /// edge still count as one; those defects are reported by the checks above).
+  void CountComponents();
+  /// Orientation: neighbours across a manifold edge must traverse it in opposite directions;
+  /// repairs it when the surface is orientable and repair is on.
+  void CheckOrientation();
+  /// The enclosed volume must be positive (flipped when negative and repair is on).
+  void CheckVolume();
+  /// Euler characteristic, and the genus when the surface passed.
+  void Finish();
+
+private:
+  // Used points at exactly the position of another used point.
+  int CountCoincidentPoints() const;
+  // Does neighbour n of t (across t's edge k) run that edge the other way?
+  bool Agrees(int t, int k, int n) const
+  {
+    const int a = this->mesh.Tri(t)[k];
+    const int b = this->mesh.Tri(t)[(k + 1) % 3];
+    const int la = this->mesh.LocalIndex(n, a);
+    return this->mesh.Tri(n)[(la + 2) % 3] == b; // n runs b -> a
+  }
+  // Per triangle, whether to reverse it so that the orientation of triangle 0 propagates to
+  // all; sets r.nonOrientable on a contradiction.
+  std::vector<signed char> ConsistentFlips();
+  bool TopologyOk() const
+  {
+    return this->r.boundaryEdges == 0 && this->r.nonManifoldEdges == 0 && this->r.nonManifoldVertices == 0 &&
+      this->r.components == 1 && this->r.degenerateTriangles == 0 && this->r.duplicateTriangles == 0;
+  }
+
+  TriangleMesh& mesh;
+  const double degeneracyTolerance;
+  const bool repair;
+  ValidationReport& r;
+  const int nv;
+  const int nt;
+  std::vector<char> used;
+};
+
+bool MeshChecks::CheckIndices()
+{
+  for (const Triangle& tri : this->mesh.Triangles())
+  {
+    for (int v : tri)
+    {
+      this->r.invalidIndices += (v < 0 || v >= this->nv);
+    }
+  }
+  if (this->r.invalidIndices > 0)
+  {
+    this->r.errors.push_back(Count(this->r.invalidIndices, "triangle corner refers", "triangle corners refer") +
+      " to no point");
+    return false;
+  }
+  return true;
+}
+
+void MeshChecks::CheckPoints()
+{
+  this->used.assign(this->nv, 0);
+  for (const Triangle& tri : this->mesh.Triangles())
+  {
+    for (int v : tri)
+    {
+      this->used[v] = 1;
+    }
+  }
+  for (int v = 0; v < this->nv; ++v)
+  {
+    if (!this->used[v])
+    {
+      ++this->r.unusedPoints;
+    }
+    else if (!this->mesh.Point(v).allFinite())
+    {
+      ++this->r.nonFinitePoints;
+    }
+  }
+  if (this->r.nonFinitePoints > 0)
+  {
+    this->r.errors.push_back(Count(this->r.nonFinitePoints, "point has", "points have") + " a NaN or infinite coordinate");
+  }
+  if (this->r.unusedPoints > 0)
+  {
+    this->r.warnings.push_back(Count(this->r.unusedPoints, "point is", "points are") + " used by no triangle (ignored)");
+  }
+}
+
+void MeshChecks::CheckTriangles()
+{
+  std::vector<std::array<int, 3>> sortedTriangles(this->nt);
+  for (int t = 0; t < this->nt; ++t)
+  {
+    const Triangle& tri = this->mesh.Tri(t);
+    std::array<int, 3> s = tri;
+    std::sort(s.begin(), s.end());
+    sortedTriangles[t] = s;
+    if (s[0] == s[1] || s[1] == s[2])
+    {
+      ++this->r.degenerateTriangles;
+      continue;
+    }
+    if (this->r.nonFinitePoints > 0)
+    {
+      continue;
+    }
+    const Vec3& a = this->mesh.Point(tri[0]);
+    const Vec3& b = this->mesh.Point(tri[1]);
+    const Vec3& c = this->mesh.Point(tri[2]);
+    const double longest = std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+    const double twiceArea = (b - a).cross(c - a).norm();
+    if (!(twiceArea > this->degeneracyTolerance * longest))
+    {
+      ++this->r.degenerateTriangles;
+    }
+  }
+  std::sort(sortedTriangles.begin(), sortedTriangles.end());
+  for (int t = 1; t < this->nt; ++t)
+  {
+    this->r.duplicateTriangles += sortedTriangles[t] == sortedTriangles[t - 1];
+  }
+  if (this->r.degenerateTriangles > 0)
+  {
+    this->r.errors.push_back(Count(this->r.degenerateTriangles, "degenerate triangle", "degenerate triangles") +
+      " (repeated vertex or zero area)");
+  }
+  if (this->r.duplicateTriangles > 0)
+  {
+    this->r.errors.push_back(Count(this->r.duplicateTriangles, "duplicate triangle", "duplicate triangles"));
+  }
+}
+
+void MeshChecks::CheckEdges()
+{
+  this->mesh.BuildAdjacency();
+  for (int e = 0; e < this->mesh.NumberOfEdges(); ++e)
+  {
+    const int valence = this->mesh.EdgeValence(e);
+    this->r.boundaryEdges += valence == 1;
+    this->r.nonManifoldEdges += valence > 2;
+  }
+  if (this->r.boundaryEdges > 0)
+  {
+    // Readers that split vertices along texture seams (OBJ) leave coincident points behind:
+    // say so, since merging them is the fix.
+    this->r.coincidentPoints = this->CountCoincidentPoints();
+    std::string message = "open surface: " + Count(this->r.boundaryEdges, "boundary edge", "boundary edges");
+    if (this->r.coincidentPoints > 0)
+    {
+      message += " (" + Count(this->r.coincidentPoints, "point coincides", "points coincide") +
+        " with another: merge coincident points, e.g. with ParaView's Clean filter, if the surface is closed)";
+    }
+    this->r.errors.push_back(message);
+  }
+  if (this->r.nonManifoldEdges > 0)
+  {
+    this->r.errors.push_back(Count(this->r.nonManifoldEdges, "non-manifold edge", "non-manifold edges") +
+      " (shared by three or more triangles)");
+  }
+}
+
+int MeshChecks::CountCoincidentPoints() const
+{
+  std::vector<int> order;
+  for (int v = 0; v < this->nv; ++v)
+  {
+    if (this->used[v])
+    {
+      order.push_back(v);
+    }
+  }
+  const TriangleMesh& m = this->mesh;
+  auto less = [&m](int a, int b) {
+    const Vec3& p = m.Point(a);
+    const Vec3& q = m.Point(b);
+    return p.x() != q.x() ? p.x() < q.x() : (p.y() != q.y() ? p.y() < q.y() : p.z() < q.z());
+  };
+  std::sort(order.begin(), order.end(), less);
+  int coincident = 0;
+  for (size_t i = 1; i < order.size(); ++i)
+  {
+    coincident += m.Point(order[i]) == m.Point(order[i - 1]);
+  }
+  return coincident;
+}
+
+void MeshChecks::CheckPinchedVertices()
+{
+  std::vector<int> fanParent;
+  for (int v = 0; v < this->nv; ++v)
+  {
+    const int* begin = this->mesh.VertexTrianglesBegin(v);
+    const int valence = this->mesh.VertexValence(v);
+    if (valence < 2)
+    {
+      continue;
+    }
+    fanParent.resize(valence);
+    std::iota(fanParent.begin(), fanParent.end(), 0);
+    for (int i = 0; i < valence; ++i)
+    {
+      const int t = begin[i];
+      for (int k = 0; k < 3; ++k)
+      {
+        const int n = this->mesh.TriangleNeighbor(t, k);
+        const bool edgeHasV = this->mesh.Tri(t)[k] == v || this->mesh.Tri(t)[(k + 1) % 3] == v;
+        if (n < 0 || !edgeHasV)
+        {
+          continue;
+        }
+        const int j = static_cast<int>(std::find(begin, begin + valence, n) - begin);
+        if (j < valence)
+        {
+          fanParent[FindRoot(fanParent, i)] = FindRoot(fanParent, j);
+        }
+      }
+    }
+    int fans = 0;
+    for (int i = 0; i < valence; ++i)
+    {
+      fans += FindRoot(fanParent, i) == i;
+    }
+    this->r.nonManifoldVertices += fans > 1;
+  }
+  if (this->r.nonManifoldVertices > 0)
+  {
+    this->r.errors.push_back(
+      Count(this->r.nonManifoldVertices, "non-manifold (pinched) vertex", "non-manifold (pinched) vertices"));
+  }
+}
+
+void MeshChecks::CountComponents()
+{
+  std::vector<int> parent(this->nv);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const Triangle& tri : this->mesh.Triangles())
+  {
+    parent[FindRoot(parent, tri[0])] = FindRoot(parent, tri[1]);
+    parent[FindRoot(parent, tri[1])] = FindRoot(parent, tri[2]);
+  }
+  for (int v = 0; v < this->nv; ++v)
+  {
+    this->r.components += this->used[v] && FindRoot(parent, v) == v;
+  }
+  if (this->r.components > 1)
+  {
+    this->r.errors.push_back("the surface has " + std::to_string(this->r.components) + " connected components (expected 1)");
+  }
+}
+
+void MeshChecks::CheckOrientation()
+{
+  for (int t = 0; t < this->nt; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int n = this->mesh.TriangleNeighbor(t, k);
+      if (n > t && !this->Agrees(t, k, n))
+      {
+        ++this->r.inconsistentEdges;
+      }
+    }
+  }
+  if (this->r.inconsistentEdges == 0 || !this->TopologyOk())
+  {
+    return;
+  }
+  const std::vector<signed char> flip = this->ConsistentFlips();
+  if (this->r.nonOrientable)
+  {
+    this->r.errors.push_back("non-orientable surface (" +
+      Count(this->r.inconsistentEdges, "edge with inconsistent orientation", "edges with inconsistent orientation") + ")");
+  }
+  else if (this->repair)
+  {
+    std::vector<Vec3> points = this->mesh.Points();
+    std::vector<Triangle> triangles = this->mesh.Triangles();
+    int flipped = 0;
+    for (int t = 0; t < this->nt; ++t)
+    {
+      if (flip[t])
+      {
+        std::swap(triangles[t][1], triangles[t][2]);
+        ++flipped;
+      }
+    }
+    this->mesh.SetGeometry(std::move(points), std::move(triangles));
+    this->mesh.BuildAdjacency();
+    this->r.reorientedConsistently = true;
+    this->r.warnings.push_back("inconsistent orientation on " + Count(this->r.inconsistentEdges, "edge", "edges") + ": " +
+      Count(flipped, "triangle was", "triangles were") + " reversed");
+  }
+  else
+  {
+    this->r.errors.push_back("inconsistent orientation on " + Count(this->r.inconsistentEdges, "edge", "edges"));
+  }
+}
+
+std::vector<signed char> MeshChecks::ConsistentFlips()
+{
+  std::vector<signed char> flip(this->nt, -1);
+  std::vector<int> stack = { 0 };
+  flip[0] = 0;
+  while (!stack.empty() && !this->r.nonOrientable)
+  {
+    const int t = stack.back();
+    stack.pop_back();
+    for (int k = 0; k < 3; ++k)
+    {
+      const int n = this->mesh.TriangleNeighbor(t, k);
+      const signed char want = static_cast<signed char>(flip[t] ^ (this->Agrees(t, k, n) ? 0 : 1));
+      if (flip[n] < 0)
+      {
+        flip[n] = want;
+        stack.push_back(n);
+      }
+      else if (flip[n] != want)
+      {
+        this->r.nonOrientable = true;
+        break;
+      }
+    }
+  }
+  return flip;
+}
+
+void MeshChecks::CheckVolume()
+{
+  if (!this->TopologyOk() || this->r.nonOrientable || this->r.nonFinitePoints != 0 ||
+    (this->r.inconsistentEdges != 0 && !this->r.reorientedConsistently))
+  {
+    return;
+  }
+  // A closed surface that encloses no volume (two layers on top of each other, e.g. an
+  // octahedron with its two apexes at one point) has no inside: orientation is undefined.
+  const double volume = this->mesh.SignedVolume();
+  const double diagonal = this->mesh.BoundingBoxDiagonal();
+  if (!(std::abs(volume) > 1e-12 * diagonal * diagonal * diagonal))
+  {
+    std::ostringstream message;
+    message << "the surface encloses no volume (signed volume " << volume << "): it is flat or overlaps itself";
+    this->r.errors.push_back(message.str());
+  }
+  else if (volume < 0)
+  {
+    if (this->repair)
+    {
+      this->mesh.FlipOrientation();
+      this->r.flippedInward = true;
+      this->r.warnings.push_back("the surface was oriented inward (negative volume): every triangle was reversed");
+    }
+    else
+    {
+      this->r.errors.push_back("the surface is oriented inward (negative volume)");
+    }
+  }
+}
+
+void MeshChecks::Finish()
+{
+  const int usedPoints = this->nv - this->r.unusedPoints;
+  this->r.eulerCharacteristic = usedPoints - this->mesh.NumberOfEdges() + this->nt;
+  if (this->r.errors.empty())
+  {
+    this->r.genus = (2 - this->r.eulerCharacteristic) / 2;
+  }
+}
+
 } // namespace
 
 std::string ValidationReport::ErrorSummary() const
@@ -46,317 +437,24 @@ ValidationReport MeshValidator::Run(TriangleMesh& mesh, bool repair) const
   ValidationReport r;
   r.numberOfPoints = mesh.NumberOfPoints();
   r.numberOfTriangles = mesh.NumberOfTriangles();
-  const int nv = r.numberOfPoints;
-  const int nt = r.numberOfTriangles;
-
-  if (nt == 0)
+  if (r.numberOfTriangles == 0)
   {
     r.errors.push_back("empty mesh: 0 triangles");
     return r;
   }
-  for (const Triangle& tri : mesh.Triangles())
+  MeshChecks checks(mesh, this->DegeneracyTolerance, repair, r);
+  if (!checks.CheckIndices())
   {
-    for (int v : tri)
-    {
-      r.invalidIndices += (v < 0 || v >= nv);
-    }
+    return r;
   }
-  if (r.invalidIndices > 0)
-  {
-    r.errors.push_back(Count(r.invalidIndices, "triangle corner refers", "triangle corners refer") +
-      " to no point");
-    return r; // nothing else can be checked safely
-  }
-
-  // Points: used, finite.
-  std::vector<char> used(nv, 0);
-  for (const Triangle& tri : mesh.Triangles())
-  {
-    for (int v : tri)
-    {
-      used[v] = 1;
-    }
-  }
-  for (int v = 0; v < nv; ++v)
-  {
-    if (!used[v])
-    {
-      ++r.unusedPoints;
-    }
-    else if (!mesh.Point(v).allFinite())
-    {
-      ++r.nonFinitePoints;
-    }
-  }
-  if (r.nonFinitePoints > 0)
-  {
-    r.errors.push_back(Count(r.nonFinitePoints, "point has", "points have") + " a NaN or infinite coordinate");
-  }
-  if (r.unusedPoints > 0)
-  {
-    r.warnings.push_back(Count(r.unusedPoints, "point is", "points are") + " used by no triangle (ignored)");
-  }
-
-  // Degenerate and duplicate triangles.
-  std::vector<std::array<int, 3>> sortedTriangles(nt);
-  for (int t = 0; t < nt; ++t)
-  {
-    const Triangle& tri = mesh.Tri(t);
-    std::array<int, 3> s = tri;
-    std::sort(s.begin(), s.end());
-    sortedTriangles[t] = s;
-    if (s[0] == s[1] || s[1] == s[2])
-    {
-      ++r.degenerateTriangles;
-      continue;
-    }
-    if (r.nonFinitePoints > 0)
-    {
-      continue;
-    }
-    const Vec3& a = mesh.Point(tri[0]);
-    const Vec3& b = mesh.Point(tri[1]);
-    const Vec3& c = mesh.Point(tri[2]);
-    const double longest = std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
-    const double twiceArea = (b - a).cross(c - a).norm();
-    if (!(twiceArea > this->DegeneracyTolerance * longest))
-    {
-      ++r.degenerateTriangles;
-    }
-  }
-  std::sort(sortedTriangles.begin(), sortedTriangles.end());
-  for (int t = 1; t < nt; ++t)
-  {
-    r.duplicateTriangles += sortedTriangles[t] == sortedTriangles[t - 1];
-  }
-  if (r.degenerateTriangles > 0)
-  {
-    r.errors.push_back(Count(r.degenerateTriangles, "degenerate triangle", "degenerate triangles") +
-      " (repeated vertex or zero area)");
-  }
-  if (r.duplicateTriangles > 0)
-  {
-    r.errors.push_back(Count(r.duplicateTriangles, "duplicate triangle", "duplicate triangles"));
-  }
-
-  // Edges.
-  mesh.BuildAdjacency();
-  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
-  {
-    const int valence = mesh.EdgeValence(e);
-    r.boundaryEdges += valence == 1;
-    r.nonManifoldEdges += valence > 2;
-  }
-  if (r.boundaryEdges > 0)
-  {
-    // Readers that split vertices along texture seams (OBJ) leave coincident points behind:
-    // say so, since merging them is the fix.
-    std::vector<int> order;
-    for (int v = 0; v < nv; ++v)
-    {
-      if (used[v])
-      {
-        order.push_back(v);
-      }
-    }
-    auto less = [&mesh](int a, int b) {
-      const Vec3& p = mesh.Point(a);
-      const Vec3& q = mesh.Point(b);
-      return p.x() != q.x() ? p.x() < q.x() : (p.y() != q.y() ? p.y() < q.y() : p.z() < q.z());
-    };
-    std::sort(order.begin(), order.end(), less);
-    for (size_t i = 1; i < order.size(); ++i)
-    {
-      r.coincidentPoints += mesh.Point(order[i]) == mesh.Point(order[i - 1]);
-    }
-    std::string message = "open surface: " + Count(r.boundaryEdges, "boundary edge", "boundary edges");
-    if (r.coincidentPoints > 0)
-    {
-      message += " (" + Count(r.coincidentPoints, "point coincides", "points coincide") +
-        " with another: merge coincident points, e.g. with ParaView's Clean filter, if the surface is closed)";
-    }
-    r.errors.push_back(message);
-  }
-  if (r.nonManifoldEdges > 0)
-  {
-    r.errors.push_back(Count(r.nonManifoldEdges, "non-manifold edge", "non-manifold edges") +
-      " (shared by three or more triangles)");
-  }
-
-  // Pinched vertices: the triangles around a vertex must form one fan through manifold edges.
-  std::vector<int> fanParent;
-  for (int v = 0; v < nv; ++v)
-  {
-    const int* begin = mesh.VertexTrianglesBegin(v);
-    const int valence = mesh.VertexValence(v);
-    if (valence < 2)
-    {
-      continue;
-    }
-    fanParent.resize(valence);
-    std::iota(fanParent.begin(), fanParent.end(), 0);
-    for (int i = 0; i < valence; ++i)
-    {
-      const int t = begin[i];
-      for (int k = 0; k < 3; ++k)
-      {
-        const int n = mesh.TriangleNeighbor(t, k);
-        const bool edgeHasV = mesh.Tri(t)[k] == v || mesh.Tri(t)[(k + 1) % 3] == v;
-        if (n < 0 || !edgeHasV)
-        {
-          continue;
-        }
-        const int j = static_cast<int>(std::find(begin, begin + valence, n) - begin);
-        if (j < valence)
-        {
-          fanParent[FindRoot(fanParent, i)] = FindRoot(fanParent, j);
-        }
-      }
-    }
-    int fans = 0;
-    for (int i = 0; i < valence; ++i)
-    {
-      fans += FindRoot(fanParent, i) == i;
-    }
-    r.nonManifoldVertices += fans > 1;
-  }
-  if (r.nonManifoldVertices > 0)
-  {
-    r.errors.push_back(Count(r.nonManifoldVertices, "non-manifold (pinched) vertex", "non-manifold (pinched) vertices"));
-  }
-
-  // Components over shared vertices (so that pieces joined only at a vertex or a non-manifold
-  // edge still count as one; those defects are reported above).
-  {
-    std::vector<int> parent(nv);
-    std::iota(parent.begin(), parent.end(), 0);
-    for (const Triangle& tri : mesh.Triangles())
-    {
-      parent[FindRoot(parent, tri[0])] = FindRoot(parent, tri[1]);
-      parent[FindRoot(parent, tri[1])] = FindRoot(parent, tri[2]);
-    }
-    for (int v = 0; v < nv; ++v)
-    {
-      r.components += used[v] && FindRoot(parent, v) == v;
-    }
-  }
-  if (r.components > 1)
-  {
-    r.errors.push_back("the surface has " + std::to_string(r.components) + " connected components (expected 1)");
-  }
-
-  // Orientation: neighbours across a manifold edge must traverse it in opposite directions.
-  auto agrees = [&mesh](int t, int k, int n) {
-    const int a = mesh.Tri(t)[k];
-    const int b = mesh.Tri(t)[(k + 1) % 3];
-    const int la = mesh.LocalIndex(n, a);
-    return mesh.Tri(n)[(la + 2) % 3] == b; // n runs b -> a
-  };
-  for (int t = 0; t < nt; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int n = mesh.TriangleNeighbor(t, k);
-      if (n > t && !agrees(t, k, n))
-      {
-        ++r.inconsistentEdges;
-      }
-    }
-  }
-
-  const bool topologyOk = r.boundaryEdges == 0 && r.nonManifoldEdges == 0 && r.nonManifoldVertices == 0 &&
-    r.components == 1 && r.degenerateTriangles == 0 && r.duplicateTriangles == 0;
-
-  if (r.inconsistentEdges > 0 && topologyOk)
-  {
-    // Propagate the orientation of triangle 0; a contradiction means the surface is non-orientable.
-    std::vector<signed char> flip(nt, -1);
-    std::vector<int> stack = { 0 };
-    flip[0] = 0;
-    while (!stack.empty() && !r.nonOrientable)
-    {
-      const int t = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k)
-      {
-        const int n = mesh.TriangleNeighbor(t, k);
-        const signed char want = static_cast<signed char>(flip[t] ^ (agrees(t, k, n) ? 0 : 1));
-        if (flip[n] < 0)
-        {
-          flip[n] = want;
-          stack.push_back(n);
-        }
-        else if (flip[n] != want)
-        {
-          r.nonOrientable = true;
-          break;
-        }
-      }
-    }
-    if (r.nonOrientable)
-    {
-      r.errors.push_back("non-orientable surface (" +
-        Count(r.inconsistentEdges, "edge with inconsistent orientation", "edges with inconsistent orientation") + ")");
-    }
-    else if (repair)
-    {
-      std::vector<Vec3> points = mesh.Points();
-      std::vector<Triangle> triangles = mesh.Triangles();
-      int flipped = 0;
-      for (int t = 0; t < nt; ++t)
-      {
-        if (flip[t])
-        {
-          std::swap(triangles[t][1], triangles[t][2]);
-          ++flipped;
-        }
-      }
-      mesh.SetGeometry(std::move(points), std::move(triangles));
-      mesh.BuildAdjacency();
-      r.reorientedConsistently = true;
-      r.warnings.push_back("inconsistent orientation on " + Count(r.inconsistentEdges, "edge", "edges") + ": " +
-        Count(flipped, "triangle was", "triangles were") + " reversed");
-    }
-    else
-    {
-      r.errors.push_back("inconsistent orientation on " + Count(r.inconsistentEdges, "edge", "edges"));
-    }
-  }
-
-  if (topologyOk && !r.nonOrientable && r.nonFinitePoints == 0 &&
-    (r.inconsistentEdges == 0 || r.reorientedConsistently))
-  {
-    // A closed surface that encloses no volume (two layers on top of each other, e.g. an
-    // octahedron with its two apexes at one point) has no inside: orientation is undefined.
-    const double volume = mesh.SignedVolume();
-    const double diagonal = mesh.BoundingBoxDiagonal();
-    if (!(std::abs(volume) > 1e-12 * diagonal * diagonal * diagonal))
-    {
-      std::ostringstream message;
-      message << "the surface encloses no volume (signed volume " << volume << "): it is flat or overlaps itself";
-      r.errors.push_back(message.str());
-    }
-    else if (volume < 0)
-    {
-      if (repair)
-      {
-        mesh.FlipOrientation();
-        r.flippedInward = true;
-        r.warnings.push_back("the surface was oriented inward (negative volume): every triangle was reversed");
-      }
-      else
-      {
-        r.errors.push_back("the surface is oriented inward (negative volume)");
-      }
-    }
-  }
-
-  const int usedPoints = nv - r.unusedPoints;
-  r.eulerCharacteristic = usedPoints - mesh.NumberOfEdges() + nt;
-  if (r.errors.empty())
-  {
-    r.genus = (2 - r.eulerCharacteristic) / 2;
-  }
+  checks.CheckPoints();
+  checks.CheckTriangles();
+  checks.CheckEdges();
+  checks.CheckPinchedVertices();
+  checks.CountComponents();
+  checks.CheckOrientation();
+  checks.CheckVolume();
+  checks.Finish();
   return r;
 }
 

@@ -163,6 +163,160 @@ bool VertexSharingTrianglesMayMeet(const std::array<V3, 3>& s, int si, const std
   }
   return false;
 }
+// The bounding boxes of the triangles, grown by the tolerance, on a uniform grid: each triangle
+// is listed in every cell its box touches.
+class BoxGrid
+{
+public:
+  /// False when a box is not finite (then nothing can be certain).
+  bool Build(const TriangleMesh& mesh, double tolerance)
+  {
+    const int nt = mesh.NumberOfTriangles();
+    this->low.resize(nt);
+    this->high.resize(nt);
+    this->boxLow = V3::Constant(std::numeric_limits<double>::infinity());
+    V3 boxHigh = -this->boxLow;
+    double meanExtent = 0.0;
+    for (int t = 0; t < nt; ++t)
+    {
+      const Triangle& tri = mesh.Tri(t);
+      this->low[t] = mesh.Point(tri[0]).cwiseMin(mesh.Point(tri[1])).cwiseMin(mesh.Point(tri[2])) - V3::Constant(tolerance);
+      this->high[t] = mesh.Point(tri[0]).cwiseMax(mesh.Point(tri[1])).cwiseMax(mesh.Point(tri[2])) + V3::Constant(tolerance);
+      if (!this->low[t].allFinite() || !this->high[t].allFinite())
+      {
+        return false;
+      }
+      this->boxLow = this->boxLow.cwiseMin(this->low[t]);
+      boxHigh = boxHigh.cwiseMax(this->high[t]);
+      meanExtent += (this->high[t] - this->low[t]).maxCoeff();
+    }
+    meanExtent /= nt;
+    this->ChooseCells(boxHigh - this->boxLow, meanExtent, nt);
+    const long long cells = this->dims[0] * this->dims[1] * this->dims[2];
+    this->offsets.assign(cells + 1, 0);
+    for (int t = 0; t < nt; ++t)
+    {
+      this->ForEachCell(t, [this](long long c) {
+        ++this->offsets[c + 1];
+        return true;
+      });
+    }
+    for (long long c = 0; c < cells; ++c)
+    {
+      this->offsets[c + 1] += this->offsets[c];
+    }
+    std::vector<int> fill(this->offsets.begin(), this->offsets.end() - 1);
+    this->entries.assign(this->offsets[cells], 0);
+    for (int t = 0; t < nt; ++t)
+    {
+      this->ForEachCell(t, [this, &fill, t](long long c) {
+        this->entries[fill[c]++] = t;
+        return true;
+      });
+    }
+    return true;
+  }
+
+  /// Calls visit(cell) for every cell the box of t touches until a call returns false, and then
+  /// returns false.
+  template <typename Visit>
+  bool ForEachCell(int t, const Visit& visit) const
+  {
+    std::array<long long, 3> from, to;
+    for (int d = 0; d < 3; ++d)
+    {
+      from[d] = std::clamp(static_cast<long long>((this->low[t][d] - this->boxLow[d]) / this->cell), 0LL, this->dims[d] - 1);
+      to[d] = std::clamp(static_cast<long long>((this->high[t][d] - this->boxLow[d]) / this->cell), 0LL, this->dims[d] - 1);
+    }
+    for (long long i = from[0]; i <= to[0]; ++i)
+      for (long long j = from[1]; j <= to[1]; ++j)
+        for (long long k = from[2]; k <= to[2]; ++k)
+          if (!visit((i * this->dims[1] + j) * this->dims[2] + k))
+          {
+            return false;
+          }
+    return true;
+  }
+
+  /// The triangles listed in cell c are entries[offsets[c] .. offsets[c + 1]).
+  std::vector<int> offsets;
+  std::vector<int> entries;
+  /// The grown box of each triangle.
+  std::vector<V3> low, high;
+
+private:
+  // Cells about twice the mean triangle extent, at most ~8 per triangle in all.
+  void ChooseCells(const V3& size, double meanExtent, int nt)
+  {
+    this->cell = std::max(2.0 * meanExtent, std::cbrt(size.prod() / (8.0 * nt)));
+    this->cell = std::max(this->cell, 1e-300);
+    for (int d = 0; d < 3; ++d)
+    {
+      this->dims[d] = std::clamp(static_cast<long long>(size[d] / this->cell) + 1, 1LL, 1LL << 20);
+    }
+    while (this->dims[0] * this->dims[1] * this->dims[2] > 16LL * nt + 64)
+    {
+      this->cell *= 1.5;
+      for (int d = 0; d < 3; ++d)
+      {
+        this->dims[d] = std::clamp(static_cast<long long>(size[d] / this->cell) + 1, 1LL, 1LL << 20);
+      }
+    }
+  }
+
+  V3 boxLow;
+  double cell = 1.0;
+  std::array<long long, 3> dims;
+};
+
+// Triangles t (corners s) and u of the mesh, whose grown boxes overlap: may they meet anywhere
+// but in the vertices or the edge they share?
+bool PairMayIntersect(const TriangleMesh& mesh, int t, const std::array<V3, 3>& s, int u, double tolerance, double tol2)
+{
+  const Triangle& ta = mesh.Tri(t);
+  const Triangle& tb = mesh.Tri(u);
+  const std::array<V3, 3> q = { mesh.Point(tb[0]), mesh.Point(tb[1]), mesh.Point(tb[2]) };
+  int shared = 0, si = -1, ti = -1;
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y)
+      if (ta[x] == tb[y])
+      {
+        ++shared;
+        si = x;
+        ti = y;
+      }
+  if (shared == 0)
+  {
+    return DisjointTrianglesClose(s, q, tol2);
+  }
+  if (shared == 1)
+  {
+    return VertexSharingTrianglesMayMeet(s, si, q, ti, tolerance);
+  }
+  if (shared == 3)
+  {
+    return true; // duplicate triangle
+  }
+  // Sharing edge a-b: they meet beyond it only when u's far vertex d lies in t's plane on the
+  // same side of a-b as t's far vertex c (folded flat onto t).
+  int far = 0, farU = 0;
+  for (int x = 0; x < 3; ++x)
+  {
+    far = (ta[x] != tb[0] && ta[x] != tb[1] && ta[x] != tb[2]) ? x : far;
+    farU = (tb[x] != ta[0] && tb[x] != ta[1] && tb[x] != ta[2]) ? x : farU;
+  }
+  const V3& a = s[(far + 1) % 3];
+  const V3& b = s[(far + 2) % 3];
+  const V3 n = (b - a).cross(s[far] - a);
+  const double length = n.norm();
+  if (!(length > 0.0))
+  {
+    return true;
+  }
+  const V3 side = n.cross(b - a); // in t's plane, across a-b
+  return std::abs(n.dot(q[farU] - a)) <= tolerance * length && side.dot(q[farU] - a) * side.dot(s[far] - a) >= 0.0;
+}
+
 } // namespace
 
 bool SurfaceIsCertainlySimple(const TriangleMesh& mesh, double tolerance)
@@ -173,167 +327,40 @@ bool SurfaceIsCertainlySimple(const TriangleMesh& mesh, double tolerance)
     return true;
   }
   const double tol2 = tolerance * tolerance;
-  std::vector<V3> low(nt), high(nt);
-  V3 boxLow = V3::Constant(std::numeric_limits<double>::infinity()), boxHigh = -boxLow;
-  double meanExtent = 0.0;
+  BoxGrid grid;
+  if (!grid.Build(mesh, tolerance))
+  {
+    return false;
+  }
+  // Every pair of triangles whose boxes overlap, once: u > t, found in the first cell they share.
+  std::vector<int> seen(nt, -1);
   for (int t = 0; t < nt; ++t)
   {
-    const Triangle& tri = mesh.Tri(t);
-    low[t] = mesh.Point(tri[0]).cwiseMin(mesh.Point(tri[1])).cwiseMin(mesh.Point(tri[2])) - V3::Constant(tolerance);
-    high[t] = mesh.Point(tri[0]).cwiseMax(mesh.Point(tri[1])).cwiseMax(mesh.Point(tri[2])) + V3::Constant(tolerance);
-    if (!low[t].allFinite() || !high[t].allFinite())
+    const Triangle& ta = mesh.Tri(t);
+    const std::array<V3, 3> s = { mesh.Point(ta[0]), mesh.Point(ta[1]), mesh.Point(ta[2]) };
+    const bool certain = grid.ForEachCell(t, [&](long long c) {
+      for (int e = grid.offsets[c]; e < grid.offsets[c + 1]; ++e)
+      {
+        const int u = grid.entries[e];
+        if (u <= t || seen[u] == t)
+        {
+          continue;
+        }
+        seen[u] = t;
+        if ((grid.low[t].array() > grid.high[u].array()).any() || (grid.low[u].array() > grid.high[t].array()).any())
+        {
+          continue;
+        }
+        if (PairMayIntersect(mesh, t, s, u, tolerance, tol2))
+        {
+          return false;
+        }
+      }
+      return true;
+    });
+    if (!certain)
     {
       return false;
-    }
-    boxLow = boxLow.cwiseMin(low[t]);
-    boxHigh = boxHigh.cwiseMax(high[t]);
-    meanExtent += (high[t] - low[t]).maxCoeff();
-  }
-  meanExtent /= nt;
-  // Cells about twice the mean triangle extent, at most ~8 per triangle in all.
-  const V3 size = boxHigh - boxLow;
-  double cell = std::max(2.0 * meanExtent, std::cbrt(size.prod() / (8.0 * nt)));
-  cell = std::max(cell, 1e-300);
-  std::array<long long, 3> dims;
-  for (int d = 0; d < 3; ++d)
-  {
-    dims[d] = std::clamp(static_cast<long long>(size[d] / cell) + 1, 1LL, 1LL << 20);
-  }
-  while (dims[0] * dims[1] * dims[2] > 16LL * nt + 64)
-  {
-    cell *= 1.5;
-    for (int d = 0; d < 3; ++d)
-    {
-      dims[d] = std::clamp(static_cast<long long>(size[d] / cell) + 1, 1LL, 1LL << 20);
-    }
-  }
-  auto cellRange = [&](int t, std::array<long long, 3>& from, std::array<long long, 3>& to) {
-    for (int d = 0; d < 3; ++d)
-    {
-      from[d] = std::clamp(static_cast<long long>((low[t][d] - boxLow[d]) / cell), 0LL, dims[d] - 1);
-      to[d] = std::clamp(static_cast<long long>((high[t][d] - boxLow[d]) / cell), 0LL, dims[d] - 1);
-    }
-  };
-  const long long cells = dims[0] * dims[1] * dims[2];
-  std::vector<int> offsets(cells + 1, 0);
-  std::array<long long, 3> from, to;
-  std::vector<int> entries;
-  for (int pass = 0; pass < 2; ++pass)
-  {
-    std::vector<int> fill;
-    if (pass == 1)
-    {
-      for (long long c = 0; c < cells; ++c)
-      {
-        offsets[c + 1] += offsets[c];
-      }
-      fill.assign(offsets.begin(), offsets.end() - 1);
-    }
-    if (pass == 1)
-    {
-      entries.assign(offsets[cells], 0);
-    }
-    for (int t = 0; t < nt; ++t)
-    {
-      cellRange(t, from, to);
-      for (long long i = from[0]; i <= to[0]; ++i)
-        for (long long j = from[1]; j <= to[1]; ++j)
-          for (long long k = from[2]; k <= to[2]; ++k)
-          {
-            const long long c = (i * dims[1] + j) * dims[2] + k;
-            if (pass == 0)
-            {
-              ++offsets[c + 1];
-            }
-            else
-            {
-              entries[fill[c]++] = t;
-            }
-          }
-    }
-    if (pass == 0)
-    {
-      continue;
-    }
-    std::vector<int> seen(nt, -1);
-    for (int t = 0; t < nt; ++t)
-    {
-      const Triangle& ta = mesh.Tri(t);
-      const std::array<V3, 3> s = { mesh.Point(ta[0]), mesh.Point(ta[1]), mesh.Point(ta[2]) };
-      cellRange(t, from, to);
-      for (long long i = from[0]; i <= to[0]; ++i)
-        for (long long j = from[1]; j <= to[1]; ++j)
-          for (long long k = from[2]; k <= to[2]; ++k)
-          {
-            const long long c = (i * dims[1] + j) * dims[2] + k;
-            for (int e = offsets[c]; e < offsets[c + 1]; ++e)
-            {
-              const int u = entries[e];
-              if (u <= t || seen[u] == t)
-              {
-                continue;
-              }
-              seen[u] = t;
-              if ((low[t].array() > high[u].array()).any() || (low[u].array() > high[t].array()).any())
-              {
-                continue;
-              }
-              const Triangle& tb = mesh.Tri(u);
-              const std::array<V3, 3> q = { mesh.Point(tb[0]), mesh.Point(tb[1]), mesh.Point(tb[2]) };
-              int shared = 0, si = -1, ti = -1;
-              for (int x = 0; x < 3; ++x)
-                for (int y = 0; y < 3; ++y)
-                  if (ta[x] == tb[y])
-                  {
-                    ++shared;
-                    si = x;
-                    ti = y;
-                  }
-              if (shared == 0)
-              {
-                if (DisjointTrianglesClose(s, q, tol2))
-                {
-                  return false;
-                }
-              }
-              else if (shared == 1)
-              {
-                if (VertexSharingTrianglesMayMeet(s, si, q, ti, tolerance))
-                {
-                  return false;
-                }
-              }
-              else if (shared == 3)
-              {
-                return false; // duplicate triangle
-              }
-              else
-              {
-                // Sharing edge a-b: they meet beyond it only when u's far vertex d lies in t's
-                // plane on the same side of a-b as t's far vertex c (folded flat onto t).
-                int far = 0, farU = 0;
-                for (int x = 0; x < 3; ++x)
-                {
-                  far = (ta[x] != tb[0] && ta[x] != tb[1] && ta[x] != tb[2]) ? x : far;
-                  farU = (tb[x] != ta[0] && tb[x] != ta[1] && tb[x] != ta[2]) ? x : farU;
-                }
-                const V3& a = s[(far + 1) % 3];
-                const V3& b = s[(far + 2) % 3];
-                const V3 n = (b - a).cross(s[far] - a);
-                const double length = n.norm();
-                if (!(length > 0.0))
-                {
-                  return false;
-                }
-                const V3 side = n.cross(b - a); // in t's plane, across a-b
-                if (std::abs(n.dot(q[farU] - a)) <= tolerance * length &&
-                  side.dot(q[farU] - a) * side.dot(s[far] - a) >= 0.0)
-                {
-                  return false;
-                }
-              }
-            }
-          }
     }
   }
   return true;
