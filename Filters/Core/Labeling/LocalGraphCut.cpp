@@ -133,7 +133,8 @@ public:
         const int j = this->scratch.localIndex[nb];
         if (j < 0 || j > i)
         {
-          e += this->compactnessScale * this->cut.weight[t][k] * this->cut.Pair(local[i], j < 0 ? this->labels[nb] : local[j]);
+          const int neighbourLabel = j < 0 ? this->labels[nb] : local[j];
+          e += this->compactnessScale * this->cut.weight[t][k] * this->cut.Pair(local[i], neighbourLabel);
         }
       }
     }

@@ -121,11 +121,13 @@ void MeshChecks::CheckPoints()
   }
   if (this->r.nonFinitePoints > 0)
   {
-    this->r.errors.push_back(Count(this->r.nonFinitePoints, "point has", "points have") + " a NaN or infinite coordinate");
+    this->r.errors.push_back(
+      Count(this->r.nonFinitePoints, "point has", "points have") + " a NaN or infinite coordinate");
   }
   if (this->r.unusedPoints > 0)
   {
-    this->r.warnings.push_back(Count(this->r.unusedPoints, "point is", "points are") + " used by no triangle (ignored)");
+    this->r.warnings.push_back(
+      Count(this->r.unusedPoints, "point is", "points are") + " used by no triangle (ignored)");
   }
 }
 
@@ -287,7 +289,8 @@ void MeshChecks::CountComponents()
   }
   if (this->r.components > 1)
   {
-    this->r.errors.push_back("the surface has " + std::to_string(this->r.components) + " connected components (expected 1)");
+    this->r.errors.push_back(
+      "the surface has " + std::to_string(this->r.components) + " connected components (expected 1)");
   }
 }
 
@@ -312,7 +315,8 @@ void MeshChecks::CheckOrientation()
   if (this->r.nonOrientable)
   {
     this->r.errors.push_back("non-orientable surface (" +
-      Count(this->r.inconsistentEdges, "edge with inconsistent orientation", "edges with inconsistent orientation") + ")");
+      Count(this->r.inconsistentEdges, "edge with inconsistent orientation", "edges with inconsistent orientation") +
+      ")");
   }
   else if (this->repair)
   {
@@ -330,8 +334,8 @@ void MeshChecks::CheckOrientation()
     this->mesh.SetGeometry(std::move(points), std::move(triangles));
     this->mesh.BuildAdjacency();
     this->r.reorientedConsistently = true;
-    this->r.warnings.push_back("inconsistent orientation on " + Count(this->r.inconsistentEdges, "edge", "edges") + ": " +
-      Count(flipped, "triangle was", "triangles were") + " reversed");
+    this->r.warnings.push_back("inconsistent orientation on " + Count(this->r.inconsistentEdges, "edge", "edges") +
+      ": " + Count(flipped, "triangle was", "triangles were") + " reversed");
   }
   else
   {

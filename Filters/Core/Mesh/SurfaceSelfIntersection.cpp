@@ -180,8 +180,11 @@ public:
     for (int t = 0; t < nt; ++t)
     {
       const Triangle& tri = mesh.Tri(t);
-      this->low[t] = mesh.Point(tri[0]).cwiseMin(mesh.Point(tri[1])).cwiseMin(mesh.Point(tri[2])) - V3::Constant(tolerance);
-      this->high[t] = mesh.Point(tri[0]).cwiseMax(mesh.Point(tri[1])).cwiseMax(mesh.Point(tri[2])) + V3::Constant(tolerance);
+      const V3& a = mesh.Point(tri[0]);
+      const V3& b = mesh.Point(tri[1]);
+      const V3& c = mesh.Point(tri[2]);
+      this->low[t] = a.cwiseMin(b).cwiseMin(c) - V3::Constant(tolerance);
+      this->high[t] = a.cwiseMax(b).cwiseMax(c) + V3::Constant(tolerance);
       if (!this->low[t].allFinite() || !this->high[t].allFinite())
       {
         return false;
@@ -225,8 +228,9 @@ public:
     std::array<long long, 3> from, to;
     for (int d = 0; d < 3; ++d)
     {
-      from[d] = std::clamp(static_cast<long long>((this->low[t][d] - this->boxLow[d]) / this->cell), 0LL, this->dims[d] - 1);
-      to[d] = std::clamp(static_cast<long long>((this->high[t][d] - this->boxLow[d]) / this->cell), 0LL, this->dims[d] - 1);
+      const long long last = this->dims[d] - 1;
+      from[d] = std::clamp(static_cast<long long>((this->low[t][d] - this->boxLow[d]) / this->cell), 0LL, last);
+      to[d] = std::clamp(static_cast<long long>((this->high[t][d] - this->boxLow[d]) / this->cell), 0LL, last);
     }
     for (long long i = from[0]; i <= to[0]; ++i)
       for (long long j = from[1]; j <= to[1]; ++j)

@@ -1,7 +1,7 @@
 // SurfaceSelfIntersection: a fast, conservative screen for self-intersecting triangle surfaces.
 //
-// TetGen's own detection pass ("d") is exact but slow: 14 s of the 18 s that TetGen spends on an
-// 84k-triangle surface, and it grows like n^1.65. This screen is O(n) on a uniform grid of the
+// TetGen's own detection pass ("d") is exact but slow: most of TetGen's time on large surfaces,
+// and it grows faster than linearly with their size. This screen is O(n) on a uniform grid of the
 // triangles' bounding boxes and answers only "certainly simple" or "maybe not": it passes when
 //  - no two triangles that share no vertex come within `tolerance` of each other (their edges
 //    do not cross the other triangle and every vertex-triangle and edge-edge distance is larger),

@@ -2,8 +2,7 @@
 //
 // A triangle with n . d < 0 (d its label direction) has to be turned over by the map. The I-GA's
 // fidelity term weighs it linearly, so a cluster of such triangles survives when removing it
-// costs compactness (spot: 22 triangles of the -Z chart facing -Y near (0, 0.11, -0.36); 2 inverted
-// hexes with it, 0 without, on the same pipeline). Each cluster of at least
+// costs compactness, and the hexes over it may come out inverted. Each cluster of at least
 // `minimumClusterSize` edge-connected facing-away triangles is relabeled to the label closest to
 // most of its normals, grown by up to `maximumRings` rings of triangles of the same labels as
 // their grown neighbours; the first candidate that is valid (the theorem, enhanced or traditional),

@@ -4,8 +4,8 @@
 // fitness(l) = w1 Ev(l) + w2 Ew(l) + w3 Ef(l) + w4 Ec(l)
 //   Ev: ValidityReport::validityEnergy (0 exactly when valid), or Evocube's invalidity score in
 //       the traditional mode; plus, with requireRealisable, the RealisabilityChecker defects;
-//   Ew: distortion of the fast surface polycube (SurfacePolycubeMap). It costs 10-70 ms per
-//       labeling, 50-200 times a validity evaluation (0.2-1.5 ms), and cannot change the order
+//   Ew: distortion of the fast surface polycube (SurfacePolycubeMap). It costs a least-squares
+//       solve per labeling, far more than a validity evaluation, and cannot change the order
 //       between labelings of different Ev (w1 dominates). So the search ranks by the other
 //       three terms, an archive keeps the `archiveSize` best distinct valid labelings, and Ew
 //       is computed for those at the end: the one with the best full fitness is returned.

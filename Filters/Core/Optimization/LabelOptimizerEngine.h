@@ -208,11 +208,13 @@ private:
   void GrowBand(Workspace& ws, int radius) const;
   // Runs the local graph cut on ws.band with ws.forbidden over the labels present in the band
   // and around it plus `extraLabels`; records the changed triangles.
-  void CutBand(Workspace& ws, std::vector<int>& labels, unsigned extraLabels, unsigned excludedLabels, double scale) const;
+  void CutBand(
+    Workspace& ws, std::vector<int>& labels, unsigned extraLabels, unsigned excludedLabels, double scale) const;
   // Local graph cut around vertex v: force `label` on its fan (mode 0), forbid it on the fan
   // and the ring around (mode 1), or only smooth (mode 2), within `radius` rings, with the
   // compactness scaled by `scale`.
-  void CutAroundVertex(Workspace& ws, std::vector<int>& labels, int v, int label, int mode, int radius, double scale) const;
+  void CutAroundVertex(
+    Workspace& ws, std::vector<int>& labels, int v, int label, int mode, int radius, double scale) const;
   // Dissolves the chart in ws.chartTriangles by a graph cut on it and two rings around, its
   // label forbidden everywhere there.
   void CutDissolveChart(Workspace& ws, std::vector<int>& labels, double scale) const;

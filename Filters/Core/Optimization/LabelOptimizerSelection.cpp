@@ -88,7 +88,8 @@ void Archive::Offer(const Individual& ind)
       return;
     }
   }
-  if (static_cast<int>(this->entries.size()) >= this->capacity && !(ind.fitness.total < this->entries.back().fitness.total))
+  const bool full = static_cast<int>(this->entries.size()) >= this->capacity;
+  if (full && !(ind.fitness.total < this->entries.back().fitness.total))
   {
     return;
   }

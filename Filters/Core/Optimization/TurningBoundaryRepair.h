@@ -3,14 +3,14 @@
 // A polycube edge (chart-boundary chain between two corners) is a straight segment along its
 // axis in the polycube; when the chain on the surface runs backwards along that axis for more than
 // RealisabilityChecker's threshold (a hairpin), the tets between the hairpin and the corner have
-// to be turned inside out by any map (fandisk: 20 inverted tets). The repair grows a chart at
-// the corner end of the edge along the hairpin: for each end of the chain and each chart at that
-// corner other than the edge's own two, the chain vertices from the corner to `extra` vertices
-// past the turning point, widened by `rings` triangle rings, are relabeled to that chart's label.
-// Among the candidates that are valid (the theorem, enhanced or traditional) and realisable and
-// have fewer turning boundaries, the one with the smallest sum of retreats over all polycube
-// edges wins (then the fewest changed triangles). Measured on fandisk: the sum of retreats
-// orders the candidates as their maps do (0.26, 0.22, 0.12, 0 -> 5, 3, 0, 0 inverted tets).
+// to be turned inside out by any map. The repair grows a chart at the corner end of the edge
+// along the hairpin: for each end of the chain and each chart at that corner other than the
+// edge's own two, the chain vertices from the corner to `extra` vertices past the turning point,
+// widened by `rings` triangle rings, are relabeled to that chart's label. Among the candidates
+// that are valid (the theorem, enhanced or traditional) and realisable and have fewer turning
+// boundaries, the one with the smallest sum of retreats over all polycube edges wins (then the
+// fewest changed triangles): a cheap stand-in for the inverted tets of each candidate's map,
+// which it orders alike.
 #pragma once
 
 #include "TriangleMesh.h"

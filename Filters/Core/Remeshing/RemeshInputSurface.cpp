@@ -216,7 +216,8 @@ void InputSurface::MarkCorners(const TriangleMesh& input, double cosFeature, con
   }
 }
 
-void InputSurface::TraceCurves(const TriangleMesh& input, const std::vector<char>& isFeature, const FeatureIncidence& incidence)
+void InputSurface::TraceCurves(
+  const TriangleMesh& input, const std::vector<char>& isFeature, const FeatureIncidence& incidence)
 {
   const int ne = input.NumberOfEdges();
   this->edgeCurve.assign(ne, -1);

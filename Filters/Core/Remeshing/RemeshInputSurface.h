@@ -48,7 +48,8 @@ private:
   /// edgesAt[offsets[v] .. offsets[v + 1]).
   struct FeatureIncidence
   {
-    FeatureIncidence(const TriangleMesh& input, const std::vector<char>& isFeature, const std::vector<int>& featureDegree);
+    FeatureIncidence(
+      const TriangleMesh& input, const std::vector<char>& isFeature, const std::vector<int>& featureDegree);
     std::vector<int> offsets;
     std::vector<int> edgesAt;
   };
