@@ -4,8 +4,8 @@
 // fitness(l) = w1 Ev(l) + w2 Ew(l) + w3 Ef(l) + w4 Ec(l)
 //   Ev: ValidityReport::validityEnergy (0 exactly when valid), or Evocube's invalidity score in
 //       the traditional mode; plus, with requireRealisable, the RealisabilityChecker defects;
-//   Ew: distortion of the fast surface polycube (SurfacePolycubeMap). It costs 10-70 ms per
-//       labeling, 50-200 times a validity evaluation (0.2-1.5 ms), and cannot change the order
+//   Ew: distortion of the fast surface polycube (SurfacePolycubeMap). It costs a least-squares
+//       solve per labeling, far more than a validity evaluation, and cannot change the order
 //       between labelings of different Ev (w1 dominates). So the search ranks by the other
 //       three terms, an archive keeps the `archiveSize` best distinct valid labelings, and Ew
 //       is computed for those at the end: the one with the best full fitness is returned.
@@ -77,6 +77,12 @@ public:
     /// only smoothed, or a chart's label forbidden to dissolve it) instead of relabeling a
     /// region by normal thresholds.
     double graphCutProbability = 0.5;
+    /// Fidelity and compactness weights of the labeling energy (LabelingEnergy.h) that the
+    /// local graph cut re-solves bands with. Give those the start labeling was made with (the
+    /// defaults are InitialLabeling's), so that a re-solved band keeps the start's balance
+    /// between following the normals and short chart boundaries.
+    double labelingFidelity = 3.0;
+    double labelingCompactness = 1.0;
     /// Probability that a mutation of a valid parent gives a random region where the labeling
     /// differs from the start back its start labels (undoing changes validity does not need;
     /// before validity such moves pull the search back into the start's local minimum).
