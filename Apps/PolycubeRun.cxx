@@ -181,7 +181,7 @@ void RunCommand::WriteOutputs(vtkPolyData* input, const polycube::PipelineResult
   {
     return;
   }
-  polycube_vtk::WriteLabeling(labelingInput, run.surface, reoriented, checks.genus, run.labeling, this->labeled);
+  polycube_vtk::WriteLabeling(labelingInput, run.surface, reoriented, checks.genus, run.options.labeling, run.labeling, this->labeled);
   WriteData(this->labeled, this->Path("labeled.vtp"));
   if (!reached("optimize"))
   {

@@ -154,7 +154,7 @@ bool ReadSurfaceMesh(
 }
 
 void WriteLabeling(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented, int genus,
-  const polycube::LabelingResult& labeling, vtkPolyData* output)
+  const polycube::LabelingOptions& options, const polycube::LabelingResult& labeling, vtkPolyData* output)
 {
   A::CopySurface(input, mesh, reoriented, output);
   output->GetCellData()->AddArray(A::MakeIntArray(names::PolycubeLabel, labeling.labels));
@@ -166,6 +166,8 @@ void WriteLabeling(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool 
   A::SetField(fields, names::LabelingSweeps, labeling.sweeps);
   A::SetField(fields, names::NumberOfCharts, polycube::ComputeCharts(mesh, labeling.labels).NumberOfCharts());
   A::SetField(fields, names::Genus, genus);
+  A::SetField(fields, names::LabelingFidelity, options.fidelity);
+  A::SetField(fields, names::LabelingCompactness, options.compactness);
 }
 
 void WriteClassification(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented,

@@ -31,10 +31,11 @@ POLYCUBEFILTERS_EXPORT bool ReadSurfaceMesh(vtkPolyData* input, polycube::Triang
   polycube::ValidationReport& report, std::string& error);
 
 /// The labeled surface: `input`'s data with cell array PolycubeLabel and the labeling's field
-/// data. `mesh` is the checked surface (`reoriented` when the checks turned triangles around,
-/// whose cells then replace input's), `genus` its genus.
+/// data, the graph-cut weights `options` used among them. `mesh` is the checked surface
+/// (`reoriented` when the checks turned triangles around, whose cells then replace input's),
+/// `genus` its genus.
 POLYCUBEFILTERS_EXPORT void WriteLabeling(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented,
-  int genus, const polycube::LabelingResult& labeling, vtkPolyData* output);
+  int genus, const polycube::LabelingOptions& options, const polycube::LabelingResult& labeling, vtkPolyData* output);
 
 /// The classifier's three outputs: the surface with charts, corners and validity field data; the
 /// boundary loops as closed polylines; the corners as vertices.

@@ -55,7 +55,7 @@ int vtkPolycubeInitialLabeling::RequestData(
     this->UpdateProgress(0.9);
 
     polycube_vtk::WriteLabeling(
-      input, mesh, report.flippedInward || report.reorientedConsistently, report.genus, result, output);
+      input, mesh, report.flippedInward || report.reorientedConsistently, report.genus, this->Options, result, output);
     return 1;
   }
   catch (const std::exception& e)

@@ -8,6 +8,7 @@
 #include "vtkPolycubeSurfaceAdapter.h"
 
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -68,7 +69,18 @@ int vtkPolycubeLabelOptimizer::RequestData(
     }
     vtkPolycubeSurfaceAdapter::EmitWarnings(this, validation);
 
-    polycube::LabelOptimizer optimizer(this->Options);
+    // The local graph cuts use the weights the input's labeling used, when it says.
+    polycube::LabelOptimizer::Options options = this->Options;
+    vtkFieldData* inputFields = input->GetFieldData();
+    if (vtkDataArray* fidelity = inputFields->GetArray(polycube::names::LabelingFidelity))
+    {
+      options.labelingFidelity = fidelity->GetTuple1(0);
+    }
+    if (vtkDataArray* compactness = inputFields->GetArray(polycube::names::LabelingCompactness))
+    {
+      options.labelingCompactness = compactness->GetTuple1(0);
+    }
+    polycube::LabelOptimizer optimizer(options);
     optimizer.SetProgressCallback([this](double progress) {
       this->UpdateProgress(progress);
       return !this->GetAbortExecute();

@@ -156,7 +156,8 @@ int vtkPolycubeMesher::RequestData(
     const polycube::ValidationReport& surfaceChecks = remeshed ? best.surfaceValidation : checks;
     vtkNew<vtkPolyData> labeled;
     polycube_vtk::WriteLabeling(labelingInput, best.surface,
-      surfaceChecks.flippedInward || surfaceChecks.reorientedConsistently, surfaceChecks.genus, best.labeling, labeled);
+      surfaceChecks.flippedInward || surfaceChecks.reorientedConsistently, surfaceChecks.genus, best.options.labeling,
+      best.labeling, labeled);
     vtkNew<vtkTable> runTable;
     polycube_vtk::WriteOptimization(
       labeled, names::PolycubeLabel, best.surface, false, best.optimization, best.validity, labelOutput, runTable);

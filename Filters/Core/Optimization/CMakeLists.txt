@@ -4,10 +4,11 @@ polycube_core_stage(PolycubeOptimization
   SOURCES
     FacingAwayRepair.cpp FacingAwayRepair.h
     LabelOptimizer.cpp LabelOptimizer.h
-    LabelOptimizerEngine.h
     LabelOptimizerFitness.cpp
     LabelOptimizerMutations.cpp
     LabelOptimizerSelection.cpp
     SurfacePolycubeMap.cpp SurfacePolycubeMap.h
     TurningBoundaryRepair.cpp TurningBoundaryRepair.h
+  INTERNAL
+    LabelOptimizerEngine.h
   DEPENDS PolycubeMesh PolycubeLabeling PolycubeValidity)

@@ -95,6 +95,7 @@ HexStageInput HandOff(const DeformationResult& deformation)
 PipelineResult Pipeline::Run(const TriangleMesh& input) const
 {
   PipelineResult result;
+  result.options = this->options;
   StageClock clock(result, this->stageCallback);
   auto report = [&](double value) { return !this->progress || this->progress(clock.Name(), value); };
 
@@ -136,7 +137,11 @@ PipelineResult Pipeline::Run(const TriangleMesh& input) const
   clock.Finish(true);
 
   clock.Start("optimize");
-  LabelOptimizer optimizer(this->options.optimization);
+  // The optimiser's local graph cuts use the weights the labeling used.
+  LabelOptimizer::Options optimization = this->options.optimization;
+  optimization.labelingFidelity = this->options.labeling.fidelity;
+  optimization.labelingCompactness = this->options.labeling.compactness;
+  LabelOptimizer optimizer(optimization);
   optimizer.SetProgressCallback(report);
   result.optimization = optimizer.Run(result.surface, result.labeling.labels);
   if (!clock.Finish(!result.optimization.aborted, "aborted"))

@@ -52,6 +52,8 @@ struct PipelineResult
   std::vector<std::string> warnings;
   std::vector<PipelineStageRecord> stages;
   double seconds = 0.0;
+  /// The options the run used.
+  PipelineOptions options;
 
   /// The input's checks.
   ValidationReport validation;

@@ -2,8 +2,10 @@
 # input's feature graph and closest points, the corner-table work mesh and its operations.
 polycube_core_stage(PolycubeRemeshing
   SOURCES
-    RemeshInputSurface.cpp RemeshInputSurface.h
+    RemeshInputSurface.cpp
     RemeshSmoothing.cpp
-    RemeshWorkMesh.cpp RemeshWorkMesh.h
+    RemeshWorkMesh.cpp
     SurfaceRemesher.cpp SurfaceRemesher.h
+  INTERNAL
+    RemeshInputSurface.h RemeshWorkMesh.h
   DEPENDS PolycubeMesh)
