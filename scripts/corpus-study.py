@@ -8,7 +8,9 @@ Data/). Each run gets --timeout seconds (default 900); the table gives its exit 
 mesh passes the quality gates, 3: written but fails one, 1: a stage failed, "timeout", or the
 signal that killed it), the gates, the hexes and their quality, the time and, when it failed,
 the stage and the first error line. --update-doc replaces the text between the markers
-<!-- corpus-study:begin --> and <!-- corpus-study:end --> of that file with the table.
+<!-- corpus-study:begin --> and <!-- corpus-study:end --> of that file with the table. The exit
+status is 1 when a run exits 0 with a mesh that fails a gate, crashes or times out, or when a
+model of --expect-pass does not pass.
 """
 import argparse
 import datetime
@@ -31,13 +33,14 @@ def first_error(text):
     return ""
 
 
-def run_model(polycube, path, out, timeout):
+def run_model(polycube, path, out, timeout, extra):
     name = os.path.splitext(os.path.basename(path))[0]
     folder = os.path.join(out, name)
     record = {"model": os.path.basename(path), "name": name}
     start = time.monotonic()
     try:
-        proc = subprocess.run([polycube, "run", path, "-o", folder], capture_output=True, text=True, timeout=timeout)
+        proc = subprocess.run([polycube, "run", path, "-o", folder] + extra, capture_output=True, text=True,
+                              timeout=timeout)
         record["exit"] = proc.returncode if proc.returncode >= 0 else "signal %d" % -proc.returncode
         text = proc.stdout + "\n" + proc.stderr
     except subprocess.TimeoutExpired as e:
@@ -83,10 +86,10 @@ def markdown(records, args):
             failure.replace("|", "/")[:220]))
     passed = sum(1 for r in records if r["exit"] == 0)
     lines += ["", "%d of %d models pass both gates with exit 0; every other run exits non-zero with its reason. "
-              "`python3 scripts/corpus-study.py --polycube build/bin/polycube --update-doc Documentation/results.md`, "
-              "%s, %s, %d-core %s." % (passed, len(records), datetime.date.today().isoformat(),
-                                       "timeout %d s per model" % args.timeout, os.cpu_count() or 0,
-                                       platform.machine())]
+              "Regenerate: `bash scripts/corpus-study.sh --update-doc Documentation/results.md` (%s, %s, %d cores, %s)."
+              % (passed, len(records), datetime.date.today().isoformat(),
+                 "time budget %s" % ("%g s" % args.time_budget if args.time_budget else "automatic"),
+                 os.cpu_count() or 0, platform.machine())]
     return "\n".join(lines)
 
 
@@ -96,8 +99,11 @@ def main():
     parser.add_argument("--corpus", action="append",
                         help="folder of models (repeatable; default ../shared/data/corpus and Data)")
     parser.add_argument("--models", help="comma-separated file names to run (default: all)")
-    parser.add_argument("--timeout", type=float, default=900)
+    parser.add_argument("--timeout", type=float, default=900, help="seconds after which a run is killed")
+    parser.add_argument("--time-budget", type=float, help="polycube run --time-budget (default: its own)")
     parser.add_argument("--out", default=os.path.join(HERE, "build", "corpus-study"))
+    parser.add_argument("--expect-pass", default="",
+                        help="comma-separated models that must pass both gates (exit 0), for tests")
     parser.add_argument("--json")
     parser.add_argument("--markdown")
     parser.add_argument("--update-doc")
@@ -113,7 +119,8 @@ def main():
                 paths.append(os.path.join(folder, file))
     records = []
     for path in paths:
-        record = run_model(args.polycube, path, args.out, args.timeout)
+        extra = ["--time-budget", "%g" % args.time_budget] if args.time_budget else []
+        record = run_model(args.polycube, path, args.out, args.timeout, extra)
         print("%-26s exit %-8s %6.1f s  %s" % (record["model"], record["exit"], record["seconds"],
                                                record["message"][:150]), flush=True)
         records.append(record)
@@ -137,7 +144,15 @@ def main():
     # A run that exits 0 must pass the gates; anything else (crash, hang) is the study's failure.
     bad = [r for r in records if r["exit"] == 0 and not r["gates_passed"]]
     crashed = [r for r in records if isinstance(r["exit"], str)]
-    sys.exit(1 if bad or crashed else 0)
+    expected = [m for m in args.expect_pass.split(",") if m]
+    missed = [r for r in records if r["model"] in expected and r["exit"] != 0]
+    for r in bad:
+        print("FAILED: %s exits 0 with a mesh that fails a gate" % r["model"])
+    for r in crashed:
+        print("FAILED: %s ended by %s" % (r["model"], r["exit"]))
+    for r in missed:
+        print("FAILED: %s should pass both gates (exit %s: %s)" % (r["model"], r["exit"], r["message"]))
+    sys.exit(1 if bad or crashed or missed else 0)
 
 
 if __name__ == "__main__":

@@ -113,7 +113,16 @@ set_tests_properties(CLI.ExtractFromLegacyVTK PROPERTIES LABELS cli PASS_REGULAR
 # which gate and by how much (mambo_B0's 0.29 % against a gate of 0.1 %).
 add_test(NAME CLI.RunFailsQualityGate
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli}
-    "-DARGS=run;${POLYCUBE_DATA_DIR}/mambo_B0.obj;-o;${out}/run_gate;--max-hausdorff;0.001" -DEXPECT_STATUS=3
+    "-DARGS=run;${POLYCUBE_DATA_DIR}/mambo_B0.obj;-o;${out}/run_gate;--max-hausdorff;0.001;--no-retries" -DEXPECT_STATUS=3
     "-DEXPECT=FAILS the quality gates: Hausdorff distance to the surface 0.289 % of the diagonal \\(at most 0.1 % allowed\\)"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 set_tests_properties(CLI.RunFailsQualityGate PROPERTIES LABELS cli TIMEOUT 300)
+
+# The search: with a gate no mesh of mambo_B0 meets and two attempts, the second is the next
+# seed, and the run ends with the better of the two, exit 3.
+add_test(NAME CLI.RunRetriesAndListsTheAttempts
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli}
+    "-DARGS=run;${POLYCUBE_DATA_DIR}/mambo_B0.obj;-o;${out}/run_search;--max-hausdorff;0.001;--attempts;2;--hexes;1000"
+    -DEXPECT_STATUS=3 "-DEXPECT=attempt 2 \\(seed 2\\).*attempt 1 of 2|attempt 2 \\(seed 2\\).*attempt 2 of 2"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+set_tests_properties(CLI.RunRetriesAndListsTheAttempts PROPERTIES LABELS cli TIMEOUT 300)

@@ -162,6 +162,24 @@ add_test(NAME Integration.RunOutputsOpen
 set_tests_properties(Integration.RunOutputsOpen PROPERTIES
   LABELS integration TIMEOUT 300 FAIL_REGULAR_EXPRESSION "${polycube_fail_regex}")
 
+# 8. The small models of the field corpus (../shared/data/corpus beside the checkout, when it is
+# there): each run ends in a mesh that passes the gates (exit 0) or exits non-zero with its
+# reason -- never exit 0 with a failing mesh, never a crash or a hang.
+set(polycube_corpus "${PROJECT_SOURCE_DIR}/../shared/data/corpus")
+if(EXISTS "${polycube_corpus}/M1.obj")
+  add_test(NAME Corpus.SmallModels
+    COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/scripts/corpus-study.py"
+      --polycube "$<TARGET_FILE:polycube>" --corpus "${polycube_corpus}"
+      --models M1.obj,7-connected.stl,conjoined_twins.stl,in-volume_knot.stl
+      --time-budget 90 --timeout 240 --out "${CMAKE_CURRENT_BINARY_DIR}/corpus"
+      --expect-pass M1.obj,7-connected.stl,conjoined_twins.stl
+      --json "${CMAKE_CURRENT_BINARY_DIR}/corpus.json")
+  set_tests_properties(Corpus.SmallModels PROPERTIES LABELS corpus TIMEOUT 900 PROCESSORS 2
+    FAIL_REGULAR_EXPRESSION "FAILED")
+else()
+  message(STATUS "Corpus.SmallModels skipped: no field corpus at ${polycube_corpus}")
+endif()
+
 # Tests that render share one X display (xvfb-run); two ParaView processes rendering at once
 # on it were seen to abort now and then, so they take turns.
 foreach(rendering_test IN ITEMS Integration.ClientServer Integration.GUIScreenshot Integration.GUIMeshFandisk

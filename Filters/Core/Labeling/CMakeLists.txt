@@ -5,5 +5,7 @@ polycube_core_stage(PolycubeLabeling
     InitialLabeling.cpp InitialLabeling.h
     LabelingEnergy.cpp LabelingEnergy.h
     LocalGraphCut.cpp LocalGraphCut.h
+  INTERNAL
+    MaxFlowErrors.h
   DEPENDS PolycubeMesh)
 target_link_libraries(PolycubeLabeling PRIVATE PkgConfig::MAXFLOW)

@@ -1,4 +1,5 @@
 #include "InitialLabeling.h"
+#include "MaxFlowErrors.h"
 
 #include "LabelingEnergy.h"
 #include "Labels.h"
@@ -125,7 +126,7 @@ LabelingResult InitialLabeling::Compute(const TriangleMesh& mesh, const Labeling
   const EnergyTerms terms = BuildTerms(mesh, options);
   if (options.method == LabelingOptions::Method::GraphCut && nt > 0)
   {
-    FlowGraph graph(nt, static_cast<int>(terms.edgeWeight.size()));
+    FlowGraph graph(nt, static_cast<int>(terms.edgeWeight.size()), ThrowMaxFlowError);
     double data = 0, smooth = 0;
     Evaluate(terms, result.labels, data, smooth);
     double energy = data + smooth;
@@ -170,7 +171,7 @@ bool InitialLabeling::ExpansionMove(const TriangleMesh& mesh, const LabelingOpti
   int alpha, std::vector<int>& labels)
 {
   const EnergyTerms terms = BuildTerms(mesh, options);
-  FlowGraph graph(mesh.NumberOfTriangles(), static_cast<int>(terms.edgeWeight.size()));
+  FlowGraph graph(mesh.NumberOfTriangles(), static_cast<int>(terms.edgeWeight.size()), ThrowMaxFlowError);
   return ExpandLabel(terms, alpha, labels, graph);
 }
 

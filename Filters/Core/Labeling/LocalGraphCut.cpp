@@ -1,4 +1,5 @@
 #include "LocalGraphCut.h"
+#include "MaxFlowErrors.h"
 
 #include "LabelingEnergy.h"
 #include "Labels.h"
@@ -292,7 +293,7 @@ void LocalGraphCut::PrepareScratch(int bandSize, Scratch& scratch) const
   {
     scratch.nodeCapacity = std::max(bandSize, 2 * scratch.nodeCapacity);
     scratch.edgeCapacity = 3 * scratch.nodeCapacity;
-    scratch.graph = std::make_unique<FlowGraph>(scratch.nodeCapacity, scratch.edgeCapacity);
+    scratch.graph = std::make_unique<FlowGraph>(scratch.nodeCapacity, scratch.edgeCapacity, ThrowMaxFlowError);
   }
 }
 

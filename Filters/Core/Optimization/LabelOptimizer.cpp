@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <exception>
+#include <mutex>
 #include <thread>
 
 namespace polycube
@@ -42,20 +44,37 @@ public:
 
   Workspace& First() { return *this->workspaces[0]; }
 
-  /// Runs task(i, workspace) for i = 0..count-1 on the worker threads.
+  /// Runs task(i, workspace) for i = 0..count-1 on the worker threads. An exception of a task
+  /// (out of memory in a max-flow, say) stops the others and is rethrown here: an exception
+  /// leaving a thread would end the process.
   void For(int count, const std::function<void(int, Workspace&)>& task)
   {
     std::atomic<int> next(0);
+    std::exception_ptr failure;
+    std::mutex failureMutex;
     auto work = [&](int w) {
-      for (int i = next++; i < count; i = next++)
+      try
       {
-        task(i, *this->workspaces[w]);
+        for (int i = next++; i < count; i = next++)
+        {
+          task(i, *this->workspaces[w]);
+        }
+      }
+      catch (...)
+      {
+        std::lock_guard<std::mutex> lock(failureMutex);
+        failure = failure ? failure : std::current_exception();
+        next = count;
       }
     };
     const int used = std::min(this->threads, count);
     if (used <= 1)
     {
       work(0);
+      if (failure)
+      {
+        std::rethrow_exception(failure);
+      }
       return;
     }
     std::vector<std::thread> pool;
@@ -66,6 +85,10 @@ public:
     for (std::thread& th : pool)
     {
       th.join();
+    }
+    if (failure)
+    {
+      std::rethrow_exception(failure);
     }
   }
 

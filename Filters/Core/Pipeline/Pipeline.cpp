@@ -1,11 +1,11 @@
 #include "Pipeline.h"
 
 #include <algorithm>
+#include <exception>
+#include <new>
 #include <chrono>
 
 namespace polycube
-{
-namespace
 {
 
 // Times the stages of one run and records how each ended.
@@ -65,8 +65,6 @@ private:
   std::string name;
 };
 
-} // namespace
-
 HexStageInput HandOff(const DeformationResult& deformation)
 {
   // As the VTK filters hand it on (PolycubeArrayNames.h): the boundary's vertices are the tet
@@ -97,6 +95,25 @@ PipelineResult Pipeline::Run(const TriangleMesh& input) const
   PipelineResult result;
   result.options = this->options;
   StageClock clock(result, this->stageCallback);
+  try
+  {
+    this->RunStages(input, result, clock);
+  }
+  catch (const std::bad_alloc&)
+  {
+    clock.Finish(false, "out of memory");
+    result.ok = false;
+  }
+  catch (const std::exception& e)
+  {
+    clock.Finish(false, e.what());
+    result.ok = false;
+  }
+  return result;
+}
+
+void Pipeline::RunStages(const TriangleMesh& input, PipelineResult& result, StageClock& clock) const
+{
   auto report = [&](double value) { return !this->progress || this->progress(clock.Name(), value); };
 
   clock.Start("input");
@@ -105,7 +122,7 @@ PipelineResult Pipeline::Run(const TriangleMesh& input) const
   clock.Warn(result.validation.warnings);
   if (!clock.Finish(result.validation.IsValid(), "invalid surface: " + result.validation.ErrorSummary()))
   {
-    return result;
+    return;
   }
 
   if (this->options.remesh)
@@ -115,7 +132,7 @@ PipelineResult Pipeline::Run(const TriangleMesh& input) const
     result.remeshing = RemeshSurface(result.surface, this->options.remeshing, remeshed);
     if (!clock.Finish(result.remeshing.ok, "remeshing failed: " + result.remeshing.message))
     {
-      return result;
+      return;
     }
     // Checked and oriented again, as the labeling filter checks the remeshing filter's output.
     result.surface = std::move(remeshed);
@@ -124,7 +141,7 @@ PipelineResult Pipeline::Run(const TriangleMesh& input) const
     {
       result.failedStage = "remesh";
       result.message = "the remeshed surface is invalid: " + result.surfaceValidation.ErrorSummary();
-      return result;
+      return;
     }
   }
   else
@@ -146,7 +163,7 @@ PipelineResult Pipeline::Run(const TriangleMesh& input) const
   result.optimization = optimizer.Run(result.surface, result.labeling.labels);
   if (!clock.Finish(!result.optimization.aborted, "aborted"))
   {
-    return result;
+    return;
   }
 
   clock.Start("classify");
@@ -160,7 +177,7 @@ PipelineResult Pipeline::Run(const TriangleMesh& input) const
   clock.Warn(result.deformation.warnings);
   if (!clock.Finish(result.deformation.ok, result.deformation.message))
   {
-    return result;
+    return;
   }
 
   clock.Start("extract");
@@ -169,12 +186,12 @@ PipelineResult Pipeline::Run(const TriangleMesh& input) const
   clock.Warn(result.hexes.warnings);
   if (!clock.Finish(result.hexes.ok, result.hexes.message))
   {
-    return result;
+    return;
   }
   result.quality = ComputeHexQuality(result.hexes.built.extraction.mesh);
   result.verdict = EvaluateQualityGates(this->options.hex, result.quality.inverted, result.hexes.distance);
   result.ok = true;
-  return result;
+  return;
 }
 
 } // namespace polycube

@@ -77,6 +77,8 @@ struct PipelineResult
 /// deformation filter to the hex extraction filter.
 HexStageInput HandOff(const DeformationResult& deformation);
 
+class StageClock;
+
 class Pipeline
 {
 public:
@@ -100,10 +102,13 @@ public:
   }
 
   /// Runs every stage on `surface` (a closed, connected, manifold triangle surface; it is checked
-  /// and oriented outward first).
+  /// and oriented outward first). An exception of a stage (out of memory, ...) ends the run as
+  /// that stage's failure.
   PipelineResult Run(const TriangleMesh& surface) const;
 
 private:
+  void RunStages(const TriangleMesh& input, PipelineResult& result, StageClock& clock) const;
+
   PipelineOptions options;
   std::function<bool(const std::string&, double)> progress;
   std::function<void(const PipelineStageRecord&, bool)> stageCallback;

@@ -1,0 +1,123 @@
+// The searching pipeline (PipelineSearch): which attempts it makes and in what order, that it
+// keeps the best, stops when one passes, and ends within its time budget -- on an exact L-shaped
+// polycube (three unit voxels, each subdivided), which meshes in about a second per attempt.
+#include "PipelineSearch.h"
+#include "PolycubeGenerator.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+namespace
+{
+
+TriangleMesh LShape()
+{
+  testing::ExactPolycube polycube;
+  std::string why;
+  EXPECT_TRUE(testing::MakeVoxelPolycube({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, 4, polycube, &why)) << why;
+  return polycube.mesh;
+}
+
+PipelineOptions Quick()
+{
+  PipelineOptions options;
+  options.optimization.numberOfThreads = 2;
+  options.hex.targetHexCount = 300;
+  return options;
+}
+
+std::vector<std::string> Changes(const SearchResult& result)
+{
+  std::vector<std::string> changes;
+  for (const SearchAttempt& attempt : result.attempts)
+  {
+    changes.push_back(attempt.change);
+  }
+  return changes;
+}
+
+} // namespace
+
+// An exact polycube meshes at once: one attempt, the given options.
+TEST(PipelineSearch, StopsAtTheFirstAttemptThatPasses)
+{
+  const SearchResult result = PipelineSearch(Quick(), SearchOptions()).Run(LShape());
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_EQ(result.attempts[0].change, "the given options");
+  EXPECT_TRUE(result.attempts[0].passed);
+  EXPECT_EQ(result.bestAttempt, 1);
+  EXPECT_EQ(result.stopReason, "passed");
+  EXPECT_TRUE(result.best.ok && result.best.verdict.passed);
+  EXPECT_EQ(result.best.quality.inverted, 0);
+}
+
+// A gate no mesh can meet: the moves in their order -- remeshed (the L has under 2,000
+// triangles, as CAD exports do), the next seed, twice the hexes (the distance gate is the one
+// missed), two more seeds -- each on the best attempt so far, then it stops with the best.
+TEST(PipelineSearch, TriesTheMovesInOrderAndKeepsTheBest)
+{
+  PipelineOptions options = Quick();
+  options.hex.maximumRelativeHausdorff = -1.0; // nothing is that close
+  SearchOptions search;
+  search.timeBudgetSeconds = 600;
+  const SearchResult result = PipelineSearch(options, search).Run(LShape());
+  const std::vector<std::string> expected = { "the given options", "remeshed", "seed 2", "twice the hexes", "seed 3",
+    "seed 4" };
+  EXPECT_EQ(Changes(result), expected);
+  EXPECT_EQ(result.stopReason, "no more attempts");
+  for (const SearchAttempt& attempt : result.attempts)
+  {
+    EXPECT_TRUE(attempt.meshed) << attempt.change << ": " << attempt.message;
+    EXPECT_FALSE(attempt.passed);
+    EXPECT_NE(attempt.message.find("Hausdorff distance"), std::string::npos) << attempt.message;
+  }
+  // The best: no attempt has fewer inverted hexes, none with as many has a smaller distance.
+  const SearchAttempt& best = result.attempts[result.bestAttempt - 1];
+  for (const SearchAttempt& attempt : result.attempts)
+  {
+    EXPECT_GE(attempt.invertedHexes, best.invertedHexes);
+    if (attempt.invertedHexes == best.invertedHexes)
+    {
+      EXPECT_GE(attempt.relativeHausdorff, best.relativeHausdorff);
+    }
+  }
+  EXPECT_EQ(result.best.hexes.built.extraction.mesh.NumberOfHexes(), best.hexes);
+  // Twice the hexes doubled the target of the attempt it started from.
+  EXPECT_EQ(result.attempts[3].options.hex.targetHexCount, 2 * result.attempts[2].options.hex.targetHexCount);
+  EXPECT_EQ(result.attempts[1].options.remesh, true);
+}
+
+// MaximumAttempts 1: the given options only.
+TEST(PipelineSearch, OneAttemptWhenAskedFor)
+{
+  PipelineOptions options = Quick();
+  options.hex.maximumRelativeHausdorff = -1.0;
+  SearchOptions search;
+  search.maximumAttempts = 1;
+  const SearchResult result = PipelineSearch(options, search).Run(LShape());
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_EQ(result.stopReason, "no more attempts");
+  EXPECT_TRUE(result.best.ok);
+  EXPECT_FALSE(result.best.verdict.passed);
+}
+
+// A budget that is used up during the first attempt stops the running stage: the search ends
+// at once, saying so, with no mesh.
+TEST(PipelineSearch, EndsWithinItsTimeBudget)
+{
+  PipelineOptions options = Quick();
+  SearchOptions search;
+  search.timeBudgetSeconds = 1e-6;
+  const SearchResult result = PipelineSearch(options, search).Run(LShape());
+  ASSERT_EQ(result.attempts.size(), 1u);
+  EXPECT_EQ(result.stopReason, "time budget");
+  EXPECT_FALSE(result.best.ok);
+  EXPECT_NE(result.best.message.find("time budget"), std::string::npos) << result.best.message;
+  EXPECT_LT(result.seconds, 30.0);
+}
+
+} // namespace polycube

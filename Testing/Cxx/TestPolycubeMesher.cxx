@@ -1,0 +1,105 @@
+// vtkPolycubeMesher: the whole searching pipeline as one VTK filter -- its outputs (hexes with
+// the quality gates' verdict, the labeling, one row per attempt), its retries, and its failures.
+#include "FilterTestUtilities.h"
+
+#include "PolycubeGenerator.h"
+#include "vtkPolycubeMesher.h"
+
+#include <vtkAbstractArray.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkTable.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkVariant.h>
+
+#include <gtest/gtest.h>
+
+namespace
+{
+
+vtkSmartPointer<vtkPolyData> LShape()
+{
+  polycube::testing::ExactPolycube polycube;
+  std::string why;
+  EXPECT_TRUE(polycube::testing::MakeVoxelPolycube({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, 4, polycube, &why));
+  return polycube_test::ToPolyData(polycube.mesh);
+}
+
+double Field(vtkDataObject* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array ? array->GetTuple1(0) : -1.0;
+}
+
+} // namespace
+
+TEST(Mesher, MeshesAnExactPolycubeInOneAttempt)
+{
+  vtkNew<vtkPolycubeMesher> mesher;
+  mesher->SetInputData(LShape());
+  mesher->SetTargetHexCount(300);
+  polycube_test::MessageCapture capture(mesher);
+  mesher->Update();
+  ASSERT_TRUE(capture.errors.empty()) << capture.errors;
+  vtkUnstructuredGrid* hexes = mesher->GetOutput();
+  EXPECT_GT(hexes->GetNumberOfCells(), 100);
+  ASSERT_NE(hexes->GetCellData()->GetArray("ScaledJacobian"), nullptr);
+  EXPECT_EQ(Field(hexes, "QualityGatesPassed"), 1.0);
+  EXPECT_EQ(Field(hexes, "InvertedHexes"), 0.0);
+  EXPECT_EQ(Field(hexes, "BestAttempt"), 1.0);
+  EXPECT_EQ(Field(hexes, "Attempts"), 1.0);
+  vtkPolyData* labeling = mesher->GetLabelingOutput();
+  EXPECT_EQ(labeling->GetNumberOfCells(), LShape()->GetNumberOfCells());
+  EXPECT_NE(labeling->GetCellData()->GetArray("PolycubeLabel"), nullptr);
+  EXPECT_EQ(Field(labeling, "EnhancedValid"), 1.0);
+  vtkTable* attempts = mesher->GetAttemptsOutput();
+  ASSERT_EQ(attempts->GetNumberOfRows(), 1);
+  EXPECT_EQ(attempts->GetValueByName(0, "Change").ToString(), "the given options");
+  EXPECT_EQ(attempts->GetValueByName(0, "Passed").ToInt(), 1);
+}
+
+TEST(Mesher, RetriesAndReportsTheGateItMisses)
+{
+  vtkNew<vtkPolycubeMesher> mesher;
+  mesher->SetInputData(LShape());
+  mesher->SetTargetHexCount(300);
+  mesher->SetMaximumRelativeHausdorff(0.0); // an exact L meshes within 0.0 only by luck
+  mesher->SetMaximumAttempts(2);
+  polycube_test::MessageCapture capture(mesher);
+  mesher->Update();
+  vtkUnstructuredGrid* hexes = mesher->GetOutput();
+  vtkTable* attempts = mesher->GetAttemptsOutput();
+  if (Field(hexes, "QualityGatesPassed") == 1.0)
+  {
+    GTEST_SKIP() << "the mesh is exactly on the surface";
+  }
+  ASSERT_EQ(attempts->GetNumberOfRows(), 2);
+  EXPECT_EQ(attempts->GetValueByName(1, "Change").ToString(), "remeshed");
+  EXPECT_GT(hexes->GetNumberOfCells(), 0); // the best attempt's mesh is still the output
+  EXPECT_NE(capture.warnings.find("fails the quality gates: Hausdorff distance"), std::string::npos)
+    << capture.warnings;
+}
+
+TEST(Mesher, FailsOnAnOpenSurfaceNamingTheDefect)
+{
+  // A unit cube (2 x 2 squares per face) with one triangle left out.
+  polycube::testing::ExactPolycube polycube;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube({ { 0, 0, 0 } }, 2, polycube));
+  vtkSmartPointer<vtkPolyData> cube = polycube_test::ToPolyData(polycube.mesh);
+  vtkNew<vtkCellArray> polys;
+  for (int t = 1; t < polycube.mesh.NumberOfTriangles(); ++t)
+  {
+    const polycube::Triangle& tri = polycube.mesh.Tri(t);
+    const vtkIdType ids[3] = { tri[0], tri[1], tri[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  vtkNew<vtkPolyData> holed;
+  holed->SetPoints(cube->GetPoints());
+  holed->SetPolys(polys);
+  vtkNew<vtkPolycubeMesher> mesher;
+  mesher->SetInputData(holed);
+  polycube_test::MessageCapture capture(mesher);
+  mesher->Update();
+  EXPECT_NE(capture.errors.find("open surface: 3 boundary edges"), std::string::npos) << capture.errors;
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+}
