@@ -2,6 +2,7 @@
 polycube_core_stage(PolycubeDeformation
   SOURCES
     PolycubeDeformation.cpp PolycubeDeformation.h
+    SimplexKeys.h
     Tetrahedralizer.cpp Tetrahedralizer.h
   DEPENDS PolycubeMesh PolycubeValidity)
 target_include_directories(PolycubeDeformation PRIVATE ${TETGEN_INCLUDE_DIR})

@@ -1,11 +1,11 @@
 #include "Tetrahedralizer.h"
 
+#include "SimplexKeys.h"
 #include "SurfaceSelfIntersection.h"
 
 #include <tetgen.h>
 
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <unordered_map>
 
@@ -14,15 +14,6 @@ namespace polycube
 
 namespace
 {
-// Key of an unordered vertex triple; 21 bits per index (checked by the caller).
-uint64_t FaceKey(int a, int b, int c)
-{
-  if (a > b) std::swap(a, b);
-  if (b > c) std::swap(b, c);
-  if (a > b) std::swap(a, b);
-  return (static_cast<uint64_t>(a) << 42) | (static_cast<uint64_t>(b) << 21) | static_cast<uint64_t>(c);
-}
-
 const char* TetGenErrorText(int code)
 {
   switch (code)
@@ -36,76 +27,57 @@ const char* TetGenErrorText(int code)
     default: return "unknown error";
   }
 }
-} // namespace
 
-bool Tetrahedralizer::Fail(TetMesh& out, const std::string& why)
+// Why TetGen cannot be given `surface` (empty when it can): too small, too many points for the
+// face keys, bad or repeated vertex indices, not a closed 2-manifold, or no positive volume.
+std::string CheckSurface(const TriangleMesh& surface)
 {
-  out = TetMesh();
-  this->message = why;
-  return false;
-}
-
-bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out)
-{
-  this->message.clear();
-  TriangleMesh copy;
-  const TriangleMesh* surface = &surfaceIn;
-  if (!surfaceIn.HasAdjacency())
-  {
-    copy = surfaceIn;
-    copy.BuildAdjacency();
-    surface = &copy;
-  }
-  const int nv = surface->NumberOfPoints();
-  const int nt = surface->NumberOfTriangles();
+  const int nv = surface.NumberOfPoints();
+  const int nt = surface.NumberOfTriangles();
   if (nv < 4 || nt < 4)
   {
-    return this->Fail(out, "Tetrahedralizer: the surface has fewer than 4 points or triangles.");
+    return "Tetrahedralizer: the surface has fewer than 4 points or triangles.";
   }
   if (nv >= (1 << 21))
   {
-    return this->Fail(out, "Tetrahedralizer: more than 2^21 surface points are not supported.");
+    return "Tetrahedralizer: more than 2^21 surface points are not supported.";
   }
-  for (const Triangle& tri : surface->Triangles())
+  for (const Triangle& tri : surface.Triangles())
   {
     for (int k = 0; k < 3; ++k)
     {
       if (tri[k] < 0 || tri[k] >= nv)
       {
-        return this->Fail(out, "Tetrahedralizer: a triangle has an out-of-range vertex index.");
+        return "Tetrahedralizer: a triangle has an out-of-range vertex index.";
       }
     }
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
     {
-      return this->Fail(out, "Tetrahedralizer: the surface has a triangle with a repeated vertex.");
+      return "Tetrahedralizer: the surface has a triangle with a repeated vertex.";
     }
   }
-  for (int e = 0; e < surface->NumberOfEdges(); ++e)
+  for (int e = 0; e < surface.NumberOfEdges(); ++e)
   {
-    if (surface->EdgeValence(e) != 2)
+    if (surface.EdgeValence(e) != 2)
     {
-      return this->Fail(out, "Tetrahedralizer: the surface is not a closed 2-manifold (edge " +
-          std::to_string(e) + " has " + std::to_string(surface->EdgeValence(e)) + " triangles).");
+      return "Tetrahedralizer: the surface is not a closed 2-manifold (edge " + std::to_string(e) + " has " +
+        std::to_string(surface.EdgeValence(e)) + " triangles).";
     }
   }
-  const double enclosed = surface->SignedVolume();
+  const double enclosed = surface.SignedVolume();
   if (!(enclosed > 0.0))
   {
-    return this->Fail(out, "Tetrahedralizer: the surface encloses no positive volume (inward or degenerate).");
+    return "Tetrahedralizer: the surface encloses no positive volume (inward or degenerate).";
   }
+  return std::string();
+}
 
-  double volume = this->maxVolume;
-  if (volume <= 0.0)
-  {
-    const double h = std::max(surface->MeanEdgeLength() * this->edgeLengthFactor,
-      this->minimumEdgeFraction * surface->BoundingBoxDiagonal());
-    volume = h * h * h / (6.0 * std::sqrt(2.0));
-  }
-  char buffer[128];
-  std::snprintf(buffer, sizeof(buffer), "pzq%.6ga%.9gYQ", this->qualityRatio, volume);
-  this->switches = buffer;
-
-  tetgenio in, result;
+// The points and triangles of `surface` as a piecewise linear complex, one facet per triangle
+// (marker: triangle + 1).
+void FillTetGenInput(const TriangleMesh& surface, tetgenio& in)
+{
+  const int nv = surface.NumberOfPoints();
+  const int nt = surface.NumberOfTriangles();
   in.firstnumber = 0;
   in.numberofpoints = nv;
   in.pointlist = new REAL[3 * nv];
@@ -113,7 +85,7 @@ bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out
   {
     for (int d = 0; d < 3; ++d)
     {
-      in.pointlist[3 * v + d] = surface->Point(v)[d];
+      in.pointlist[3 * v + d] = surface.Point(v)[d];
     }
   }
   in.numberoffacets = nt;
@@ -131,11 +103,16 @@ bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out
     p.vertexlist = new int[3];
     for (int k = 0; k < 3; ++k)
     {
-      p.vertexlist[k] = surface->Tri(t)[k];
+      p.vertexlist[k] = surface.Tri(t)[k];
     }
     in.facetmarkerlist[t] = t + 1;
   }
+}
 
+// Runs TetGen with `switches` on `in` into `result`. Returns why it failed (empty on success):
+// the surface intersects itself, or TetGen threw.
+std::string RunTetGen(const TriangleMesh& surface, std::string& switches, tetgenio& in, tetgenio& result)
+{
   try
   {
     // Debian's TetGen 1.5 frees its memory twice when it throws (terminatetetgen frees, then
@@ -143,36 +120,44 @@ bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out
     // instead of throwing. The "d" pass only detects intersecting facets and returns normally.
     // The exact detection pass is slow on large surfaces (n^1.65); a fast conservative screen
     // skips it when the surface is certainly simple.
-    if (!SurfaceIsCertainlySimple(*surface, 1e-9 * surface->BoundingBoxDiagonal()))
+    if (!SurfaceIsCertainlySimple(surface, 1e-9 * surface.BoundingBoxDiagonal()))
     {
       tetgenio check;
       char detect[] = "pdzQ";
       tetrahedralize(detect, &in, &check);
       if (check.numberoftrifaces > 0)
       {
-        return this->Fail(out, "Tetrahedralizer: the surface intersects itself (" +
-            std::to_string(check.numberoftrifaces) + " intersecting triangles).");
+        return "Tetrahedralizer: the surface intersects itself (" + std::to_string(check.numberoftrifaces) +
+          " intersecting triangles).";
       }
     }
-    tetrahedralize(this->switches.data(), &in, &result);
+    tetrahedralize(switches.data(), &in, &result);
   }
   catch (int code)
   {
-    return this->Fail(out, std::string("Tetrahedralizer: TetGen stopped with ") + TetGenErrorText(code) +
-        " (code " + std::to_string(code) + ").");
+    return std::string("Tetrahedralizer: TetGen stopped with ") + TetGenErrorText(code) + " (code " +
+      std::to_string(code) + ").";
   }
   catch (const std::exception& e)
   {
-    return this->Fail(out, std::string("Tetrahedralizer: TetGen threw: ") + e.what());
+    return std::string("Tetrahedralizer: TetGen threw: ") + e.what();
   }
   catch (...)
   {
-    return this->Fail(out, "Tetrahedralizer: TetGen threw an unknown exception.");
+    return "Tetrahedralizer: TetGen threw an unknown exception.";
   }
+  return std::string();
+}
 
+// Copies TetGen's points and tets into `out`, every tet positively oriented. Returns why the
+// output is unusable (empty when it is not): no tets, input vertices moved, corners out of range
+// or a flat tet.
+std::string CopyTets(const TriangleMesh& surface, const tetgenio& result, TetMesh& out)
+{
+  const int nv = surface.NumberOfPoints();
   if (result.numberoftetrahedra <= 0 || result.numberofcorners < 4 || result.numberofpoints < nv)
   {
-    return this->Fail(out, "Tetrahedralizer: TetGen returned no tetrahedra.");
+    return "Tetrahedralizer: TetGen returned no tetrahedra.";
   }
   out = TetMesh();
   out.numberOfSurfacePoints = nv;
@@ -184,10 +169,10 @@ bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out
   // Y must keep the input vertices first, bit for bit; anything else breaks the label transfer.
   for (int v = 0; v < nv; ++v)
   {
-    if (out.points[v] != surface->Point(v))
+    if (out.points[v] != surface.Point(v))
     {
-      return this->Fail(out, "Tetrahedralizer: TetGen moved or merged input vertex " + std::to_string(v) +
-          " (duplicate points in the input?).");
+      return "Tetrahedralizer: TetGen moved or merged input vertex " + std::to_string(v) +
+        " (duplicate points in the input?).";
     }
   }
   out.tets.resize(result.numberoftetrahedra);
@@ -200,7 +185,7 @@ bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out
       tet[k] = result.tetrahedronlist[corners * t + k];
       if (tet[k] < 0 || tet[k] >= result.numberofpoints)
       {
-        return this->Fail(out, "Tetrahedralizer: TetGen returned an out-of-range tet corner.");
+        return "Tetrahedralizer: TetGen returned an out-of-range tet corner.";
       }
     }
     const double vol = TetMesh::SignedVolume(out.points, tet);
@@ -210,18 +195,25 @@ bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out
     }
     if (vol == 0.0)
     {
-      return this->Fail(out, "Tetrahedralizer: TetGen returned a flat tetrahedron.");
+      return "Tetrahedralizer: TetGen returned a flat tetrahedron.";
     }
     out.tets[t] = tet;
   }
+  return std::string();
+}
 
-  // Boundary faces are the tet faces used once; each must be one input triangle.
+// Sets the boundary faces of `out` to the input triangles with the tet owning each. The boundary
+// faces are the tet faces used once; each must be one input triangle, facing out. Returns why
+// they do not match (empty when they do).
+std::string MatchBoundaryFaces(const TriangleMesh& surface, TetMesh& out)
+{
+  const int nt = surface.NumberOfTriangles();
   static const int faceCorners[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
   std::unordered_map<uint64_t, int> triangleOfFace;
   triangleOfFace.reserve(2 * nt);
   for (int t = 0; t < nt; ++t)
   {
-    const Triangle& tri = surface->Tri(t);
+    const Triangle& tri = surface.Tri(t);
     triangleOfFace.emplace(FaceKey(tri[0], tri[1], tri[2]), t);
   }
   std::unordered_map<uint64_t, int> faceUse;
@@ -233,7 +225,7 @@ bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out
       ++faceUse[FaceKey(tet[fc[0]], tet[fc[1]], tet[fc[2]])];
     }
   }
-  out.boundaryFaces = surface->Triangles();
+  out.boundaryFaces = surface.Triangles();
   out.boundaryFaceTriangle.resize(nt);
   out.boundaryFaceTet.assign(nt, -1);
   for (int t = 0; t < nt; ++t)
@@ -255,32 +247,85 @@ bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out
       const auto it = triangleOfFace.find(key);
       if (it == triangleOfFace.end())
       {
-        return this->Fail(out, "Tetrahedralizer: a boundary face of the tet mesh is not an input triangle.");
+        return "Tetrahedralizer: a boundary face of the tet mesh is not an input triangle.";
       }
       out.boundaryFaceTet[it->second] = t;
       // The input triangle is outward, so the tet's remaining corner must lie behind it.
-      const Triangle& tri = surface->Tri(it->second);
+      const Triangle& tri = surface.Tri(it->second);
       const int opposite = tet[0] + tet[1] + tet[2] + tet[3] - tri[0] - tri[1] - tri[2];
       if (TetMesh::SignedVolume(out.points, { tri[0], tri[1], tri[2], opposite }) >= 0.0)
       {
-        return this->Fail(out, "Tetrahedralizer: input triangle " + std::to_string(it->second) +
-            " faces into the volume (inconsistent orientation).");
+        return "Tetrahedralizer: input triangle " + std::to_string(it->second) +
+          " faces into the volume (inconsistent orientation).";
       }
     }
   }
   if (boundaryCount != nt)
   {
-    return this->Fail(out, "Tetrahedralizer: the tet mesh has " + std::to_string(boundaryCount) +
-        " boundary faces for " + std::to_string(nt) + " input triangles.");
+    return "Tetrahedralizer: the tet mesh has " + std::to_string(boundaryCount) + " boundary faces for " +
+      std::to_string(nt) + " input triangles.";
   }
   for (int t = 0; t < nt; ++t)
   {
     if (out.boundaryFaceTet[t] < 0)
     {
-      return this->Fail(out, "Tetrahedralizer: input triangle " + std::to_string(t) + " is not on the tet mesh boundary.");
+      return "Tetrahedralizer: input triangle " + std::to_string(t) + " is not on the tet mesh boundary.";
     }
   }
-  return true;
+  return std::string();
+}
+} // namespace
+
+bool Tetrahedralizer::Fail(TetMesh& out, const std::string& why)
+{
+  out = TetMesh();
+  this->message = why;
+  return false;
+}
+
+std::string Tetrahedralizer::MakeSwitches(const TriangleMesh& surface) const
+{
+  double volume = this->maxVolume;
+  if (volume <= 0.0)
+  {
+    const double h = std::max(surface.MeanEdgeLength() * this->edgeLengthFactor,
+      this->minimumEdgeFraction * surface.BoundingBoxDiagonal());
+    volume = h * h * h / (6.0 * std::sqrt(2.0));
+  }
+  char buffer[128];
+  std::snprintf(buffer, sizeof(buffer), "pzq%.6ga%.9gYQ", this->qualityRatio, volume);
+  return buffer;
+}
+
+bool Tetrahedralizer::Tetrahedralize(const TriangleMesh& surfaceIn, TetMesh& out)
+{
+  this->message.clear();
+  TriangleMesh copy;
+  const TriangleMesh* surface = &surfaceIn;
+  if (!surfaceIn.HasAdjacency())
+  {
+    copy = surfaceIn;
+    copy.BuildAdjacency();
+    surface = &copy;
+  }
+  std::string problem = CheckSurface(*surface);
+  if (!problem.empty())
+  {
+    return this->Fail(out, problem);
+  }
+  this->switches = this->MakeSwitches(*surface);
+  tetgenio in, result;
+  FillTetGenInput(*surface, in);
+  problem = RunTetGen(*surface, this->switches, in, result);
+  if (problem.empty())
+  {
+    problem = CopyTets(*surface, result, out);
+  }
+  if (problem.empty())
+  {
+    problem = MatchBoundaryFaces(*surface, out);
+  }
+  return problem.empty() ? true : this->Fail(out, problem);
 }
 
 } // namespace polycube

@@ -54,6 +54,9 @@ public:
 
 private:
   bool Fail(TetMesh& out, const std::string& why);
+  /// TetGen's switches for `surface`: "pzq<ratio>a<volume>YQ" with the volume bound of the
+  /// settings.
+  std::string MakeSwitches(const TriangleMesh& surface) const;
 
   double qualityRatio = 1.5;
   double maxVolume = 0.0;
