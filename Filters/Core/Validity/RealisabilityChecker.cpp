@@ -1,6 +1,7 @@
 #include "RealisabilityChecker.h"
 
 #include "Labels.h"
+#include "UnionFind.h"
 
 #include <algorithm>
 #include <limits>
@@ -8,17 +9,6 @@
 
 namespace polycube
 {
-
-int RealisabilityChecker::Find(int c)
-{
-  std::vector<int>& parent = this->chartParent;
-  while (parent[c] != c)
-  {
-    parent[c] = parent[parent[c]]; // path halving
-    c = parent[c];
-  }
-  return c;
-}
 
 const RealisabilityReport& RealisabilityChecker::Evaluate(const TriangleMesh& mesh, const std::vector<int>& labels)
 {
@@ -34,9 +24,34 @@ const RealisabilityReport& RealisabilityChecker::Evaluate(
 const RealisabilityReport& RealisabilityChecker::Run(
   const TriangleMesh& mesh, const std::vector<int>& input, const ChartSet* givenCharts)
 {
+  this->ClearReport();
+  const std::vector<int>& labels = this->CleanLabels(mesh.NumberOfTriangles(), input);
+  if (&labels != &input)
+  {
+    givenCharts = nullptr; // the caller's charts may group the invalid values differently
+  }
+  this->CountLabels(labels);
+  if (givenCharts)
+  {
+    this->report.charts = *givenCharts;
+  }
+  else
+  {
+    ComputeCharts(mesh, labels, this->report.charts);
+  }
+  this->CheckChartNeighbours(mesh, labels);
+  this->BuildPlaneSets(mesh, labels);
+  this->FindFlattenedTriangles(mesh, labels);
+  if (this->reportTurningBoundaries)
+  {
+    this->FindTurningBoundaries(mesh);
+  }
+  return this->report;
+}
+
+void RealisabilityChecker::ClearReport()
+{
   RealisabilityReport& r = this->report;
-  const int nt = mesh.NumberOfTriangles();
-  const int nv = mesh.NumberOfPoints();
   r.missingLabels = r.oppositeEdges = r.chartsMissingAxis = r.flattenedTriangles = r.invalidLabels = 0;
   r.turningBoundaries = 0;
   r.turningCharts.clear();
@@ -48,56 +63,60 @@ const RealisabilityReport& RealisabilityChecker::Run(
   r.chartsMissingAxisIds.clear();
   r.flattenedTriangleIds.clear();
   r.flattenedTriangleAxis.clear();
+}
 
-  // Out-of-range or missing labels become -1 and take part in no rule.
-  const std::vector<int>* labelsPtr = &input;
-  bool clean = static_cast<int>(input.size()) == nt;
-  for (int t = 0; clean && t < nt; ++t)
+const std::vector<int>& RealisabilityChecker::CleanLabels(int numberOfTriangles, const std::vector<int>& input)
+{
+  bool clean = static_cast<int>(input.size()) == numberOfTriangles;
+  for (int t = 0; clean && t < numberOfTriangles; ++t)
   {
     clean = IsValidLabel(input[t]);
   }
-  if (!clean)
+  if (clean)
   {
-    this->labelBuffer.assign(nt, -1);
-    for (int t = 0; t < nt && t < static_cast<int>(input.size()); ++t)
-    {
-      this->labelBuffer[t] = IsValidLabel(input[t]) ? input[t] : -1;
-    }
-    labelsPtr = &this->labelBuffer;
-    givenCharts = nullptr; // the caller's charts may group the invalid values differently
+    return input;
   }
-  const std::vector<int>& labels = *labelsPtr;
-
-  bool present[NumberOfLabels] = { false, false, false, false, false, false };
-  for (int t = 0; t < nt; ++t)
+  // Out-of-range or missing labels become -1 and take part in no rule.
+  this->labelBuffer.assign(numberOfTriangles, -1);
+  for (int t = 0; t < numberOfTriangles && t < static_cast<int>(input.size()); ++t)
   {
-    if (labels[t] < 0)
+    this->labelBuffer[t] = IsValidLabel(input[t]) ? input[t] : -1;
+  }
+  return this->labelBuffer;
+}
+
+void RealisabilityChecker::CountLabels(const std::vector<int>& labels)
+{
+  RealisabilityReport& r = this->report;
+  bool present[NumberOfLabels] = { false, false, false, false, false, false };
+  for (int label : labels)
+  {
+    if (label < 0)
     {
       ++r.invalidLabels;
     }
     else
     {
-      present[labels[t]] = true;
+      present[label] = true;
     }
   }
-  for (bool p : present)
+  for (int label = 0; label < NumberOfLabels; ++label)
   {
-    r.missingLabels += p ? 0 : 1;
+    if (!present[label])
+    {
+      ++r.missingLabels;
+    }
   }
+}
 
-  if (givenCharts)
-  {
-    r.charts = *givenCharts;
-  }
-  else
-  {
-    ComputeCharts(mesh, labels, r.charts);
-  }
+void RealisabilityChecker::CheckChartNeighbours(const TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  RealisabilityReport& r = this->report;
   const std::vector<int>& chartOf = r.charts.triangleChart;
   const int nc = r.charts.NumberOfCharts();
   // Bit a of chartAxes[c]: chart c borders a chart of axis a.
   this->chartAxes.assign(nc, 0);
-  for (int t = 0; t < nt; ++t)
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
     const int ls = labels[t];
     if (ls < 0)
@@ -141,22 +160,26 @@ const RealisabilityReport& RealisabilityChecker::Run(
       r.chartsMissingAxisIds.push_back(c);
     }
   }
+}
 
-  // Plane sets: charts of one axis sharing a vertex are merged (their vertices get one
-  // coordinate along the axis); a vertex's set per axis is that of any chart of the axis on it.
-  this->chartParent.resize(nc);
+void RealisabilityChecker::BuildPlaneSets(const TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  // Charts of one axis sharing a vertex are merged (their vertices get one coordinate along the
+  // axis); a vertex's set per axis is that of any chart of the axis on it.
+  const std::vector<int>& chartOf = this->report.charts.triangleChart;
+  this->chartParent.resize(this->report.charts.NumberOfCharts());
   std::iota(this->chartParent.begin(), this->chartParent.end(), 0);
   for (int d = 0; d < 3; ++d)
   {
-    this->vertexChart[d].assign(nv, -1);
+    this->planeSets[d].assign(mesh.NumberOfPoints(), -1);
   }
-  for (int t = 0; t < nt; ++t)
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
     if (labels[t] < 0)
     {
       continue;
     }
-    std::vector<int>& onVertex = this->vertexChart[LabelAxis(labels[t])];
+    std::vector<int>& onVertex = this->planeSets[LabelAxis(labels[t])];
     const int c = chartOf[t];
     for (const int v : mesh.Tri(t))
     {
@@ -166,8 +189,8 @@ const RealisabilityReport& RealisabilityChecker::Run(
       }
       else if (onVertex[v] != c)
       {
-        const int a = this->Find(onVertex[v]);
-        const int b = this->Find(c);
+        const int a = FindRoot(this->chartParent, onVertex[v]);
+        const int b = FindRoot(this->chartParent, c);
         if (a != b)
         {
           this->chartParent[b] = a;
@@ -177,12 +200,17 @@ const RealisabilityReport& RealisabilityChecker::Run(
   }
   for (int d = 0; d < 3; ++d)
   {
-    for (int& c : this->vertexChart[d])
+    for (int& c : this->planeSets[d])
     {
-      c = c < 0 ? -1 : this->Find(c);
+      c = c < 0 ? -1 : FindRoot(this->chartParent, c);
     }
   }
-  for (int t = 0; t < nt; ++t)
+}
+
+void RealisabilityChecker::FindFlattenedTriangles(const TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  RealisabilityReport& r = this->report;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
     if (labels[t] < 0)
     {
@@ -192,7 +220,7 @@ const RealisabilityReport& RealisabilityChecker::Run(
     const int own = LabelAxis(labels[t]);
     for (int d = 0; d < 3; ++d)
     {
-      const std::vector<int>& set = this->vertexChart[d];
+      const std::vector<int>& set = this->planeSets[d];
       const int s0 = set[tri[0]];
       if (d != own && s0 >= 0 && s0 == set[tri[1]] && s0 == set[tri[2]])
       {
@@ -203,12 +231,11 @@ const RealisabilityReport& RealisabilityChecker::Run(
       }
     }
   }
+}
 
-  if (!this->reportTurningBoundaries)
-  {
-    return r;
-  }
-  // Polycube edges that turn back along their axis.
+void RealisabilityChecker::FindTurningBoundaries(const TriangleMesh& mesh)
+{
+  RealisabilityReport& r = this->report;
   const double allowedRetreat = std::max(2.0 * mesh.MeanEdgeLength(), 0.005 * mesh.BoundingBoxDiagonal());
   for (const ChartBoundaryChain& chain : TraceChartBoundaryChains(mesh, r.charts))
   {
@@ -216,6 +243,7 @@ const RealisabilityReport& RealisabilityChecker::Run(
     {
       continue;
     }
+    // The retreat is measured against the direction from the chain's first to its last vertex.
     const int d = chain.axis;
     const double sign = mesh.Point(chain.vertices.back())[d] >= mesh.Point(chain.vertices.front())[d] ? 1.0 : -1.0;
     double furthest = -std::numeric_limits<double>::infinity();
@@ -241,7 +269,6 @@ const RealisabilityReport& RealisabilityChecker::Run(
       r.turningRetreat.push_back(retreat);
     }
   }
-  return r;
 }
 
 } // namespace polycube

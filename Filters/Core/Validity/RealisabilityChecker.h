@@ -100,14 +100,29 @@ public:
 
 private:
   const RealisabilityReport& Run(const TriangleMesh& mesh, const std::vector<int>& labels, const ChartSet* charts);
-  int Find(int c);
+  /// Zeroes the counts and empties the lists of the report.
+  void ClearReport();
+  /// `input` when it has one label 0..5 per triangle; else a copy in labelBuffer with every
+  /// missing or out-of-range label set to -1.
+  const std::vector<int>& CleanLabels(int numberOfTriangles, const std::vector<int>& input);
+  /// Invalid and missing labels.
+  void CountLabels(const std::vector<int>& labels);
+  /// Opposite labels across an edge, and charts not bordering both other axes (report.charts
+  /// computed).
+  void CheckChartNeighbours(const TriangleMesh& mesh, const std::vector<int>& labels);
+  /// planeSets from report.charts.
+  void BuildPlaneSets(const TriangleMesh& mesh, const std::vector<int>& labels);
+  /// Triangles with all three vertices in one plane set of another axis (planeSets built).
+  void FindFlattenedTriangles(const TriangleMesh& mesh, const std::vector<int>& labels);
+  /// Polycube edges that turn back along their axis, and the retreat figures.
+  void FindTurningBoundaries(const TriangleMesh& mesh);
 
   RealisabilityReport report;
   std::vector<int> labelBuffer;
-  // Plane sets are unions of same-axis charts that share a vertex: a disjoint set over charts,
-  // and per axis and vertex one chart of that axis using the vertex (-1: none).
+  // Plane sets are unions of same-axis charts that share a vertex: a disjoint set over charts
+  // (chartParent), and per axis and vertex the representative chart of its set (-1: none).
   std::vector<int> chartParent;
-  std::array<std::vector<int>, 3> vertexChart;
+  std::array<std::vector<int>, 3> planeSets;
   std::vector<unsigned char> chartAxes;
   bool reportTurningBoundaries = false;
 };
