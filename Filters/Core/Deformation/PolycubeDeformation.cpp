@@ -617,43 +617,6 @@ int MinimizeLbfgs(const Problem& problem, VecX& x, double eps, double theta, int
   return iteration;
 }
 
-// Per axis d, a disjoint-set over the surface vertices of the charts of axis d: the vertices of
-// one set share their d-coordinate in the polycube (-1 for vertices on no chart of axis d).
-std::array<std::vector<int>, 3> ComputePlaneSets(const TriangleMesh& surface, const std::vector<int>& labels)
-{
-  const int nt = surface.NumberOfTriangles();
-  const int nsv = surface.NumberOfPoints();
-  std::array<std::vector<int>, 3> setOf;
-  for (int d = 0; d < 3; ++d)
-  {
-    std::vector<int> parent(nsv);
-    std::iota(parent.begin(), parent.end(), 0);
-    std::vector<char> used(nsv, 0);
-    for (int t = 0; t < nt; ++t)
-    {
-      if (LabelAxis(labels[t]) == d)
-      {
-        const Triangle& tri = surface.Tri(t);
-        const int r0 = FindRoot(parent, tri[0]);
-        const int r1 = FindRoot(parent, tri[1]);
-        const int r2 = FindRoot(parent, tri[2]);
-        parent[r1] = r0;
-        parent[r2] = r0;
-        used[tri[0]] = used[tri[1]] = used[tri[2]] = 1;
-      }
-    }
-    setOf[d].assign(nsv, -1);
-    for (int v = 0; v < nsv; ++v)
-    {
-      if (used[v])
-      {
-        setOf[d][v] = FindRoot(parent, v);
-      }
-    }
-  }
-  return setOf;
-}
-
 // Triangles that alone cover their chart's angle at a chart corner (a vertex with three or more
 // labels around it) while both other vertices lie on the chart's boundary: the triangle is then
 // fixed by the two polycube edges it spans and flips where the chart's angle there is reflex in
@@ -698,25 +661,9 @@ std::vector<int> FindCornerSpanningTriangles(const TriangleMesh& surface, const 
   return found;
 }
 
-// Triangles whose three vertices lie in one plane set of an axis other than their label's.
-std::vector<int> FindDegenerateTriangles(
-  const TriangleMesh& surface, const std::vector<int>& labels, const std::array<std::vector<int>, 3>& setOf)
+bool AllLabelsValid(const std::vector<int>& labels)
 {
-  std::vector<int> degenerate;
-  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
-  {
-    const Triangle& tri = surface.Tri(t);
-    for (int d = 0; d < 3; ++d)
-    {
-      if (setOf[d][tri[0]] >= 0 && setOf[d][tri[0]] == setOf[d][tri[1]] && setOf[d][tri[0]] == setOf[d][tri[2]] &&
-        d != LabelAxis(labels[t]))
-      {
-        degenerate.push_back(t);
-        break;
-      }
-    }
-  }
-  return degenerate;
+  return std::all_of(labels.begin(), labels.end(), IsValidLabel);
 }
 
 uint64_t EdgeKey(int a, int b)
@@ -896,7 +843,8 @@ std::string JoinIds(const std::vector<int>& ids, size_t limit = 12)
 
 int PolycubeDeformation::RelabelDegenerateTriangles(const TriangleMesh& surface, std::vector<int>& labels)
 {
-  if (!surface.HasAdjacency() || static_cast<int>(labels.size()) != surface.NumberOfTriangles())
+  if (!surface.HasAdjacency() || static_cast<int>(labels.size()) != surface.NumberOfTriangles() ||
+    !AllLabelsValid(labels))
   {
     return -1;
   }
@@ -905,11 +853,13 @@ int PolycubeDeformation::RelabelDegenerateTriangles(const TriangleMesh& surface,
   options.describeFailures = false;
   checker.SetOptions(options);
   const int startEnergy = checker.Evaluate(surface, labels).validityEnergy;
+  RealisabilityChecker realisability;
   int relabeled = 0;
   for (int pass = 0; pass < 4; ++pass)
   {
-    const std::array<std::vector<int>, 3> setOf = ComputePlaneSets(surface, labels);
-    const std::vector<int> degenerate = FindDegenerateTriangles(surface, labels, setOf);
+    // The plane sets and flattened triangles of the labels as the pass starts.
+    const std::vector<int>& degenerate = realisability.Evaluate(surface, labels).flattenedTriangleIds;
+    const std::array<std::vector<int>, 3>& setOf = realisability.GetPlaneSets();
     int changed = 0;
     for (int t : degenerate)
     {
@@ -1042,9 +992,14 @@ static int SplitInPasses(TriangleMesh& surface, std::vector<int>& labels, int pa
 
 int PolycubeDeformation::RefineDegenerateTriangles(TriangleMesh& surface, std::vector<int>& labels)
 {
+  if (!AllLabelsValid(labels))
+  {
+    return -1;
+  }
   // The new vertex of a split belongs to charts of the triangle's own axis only.
-  return SplitInPasses(surface, labels, 8, [](const TriangleMesh& mesh, const std::vector<int>& l) {
-    return FindDegenerateTriangles(mesh, l, ComputePlaneSets(mesh, l));
+  RealisabilityChecker realisability;
+  return SplitInPasses(surface, labels, 8, [&realisability](const TriangleMesh& mesh, const std::vector<int>& l) {
+    return realisability.Evaluate(mesh, l).flattenedTriangleIds;
   });
 }
 
@@ -1168,71 +1123,76 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
   ComputeCharts(surface, labels, result.charts);
   const ChartSet& charts = result.charts;
   const int nc = charts.NumberOfCharts();
+  // The labeling's rules are RealisabilityChecker's; its plane sets are the variable sharing.
+  RealisabilityChecker checker;
+  const RealisabilityReport& realisability = checker.Evaluate(surface, labels, charts);
+  const std::array<std::vector<int>, 3>& setOf = checker.GetPlaneSets();
+  if (realisability.missingLabels > 0)
   {
-    std::array<bool, 6> present{};
-    for (int c = 0; c < nc; ++c)
-    {
-      present[charts.chartLabel[c]] = true;
-    }
     std::string missing;
-    for (int l = 0; l < 6; ++l)
+    for (int l : realisability.missingLabelIds)
     {
-      if (!present[l])
+      missing += std::string(missing.empty() ? "" : " ") + LabelName(l);
+    }
+    return finish(false, "PolycubeDeformation: invalid labeling, no chart has label " + missing +
+        " (a polycube needs all six).");
+  }
+  // An open edge and opposite labels across an edge are reported in the order a scan of the
+  // triangles' edges meets them (an edge first from its lower triangle). Opposite labels would
+  // fold the surface flat there.
+  std::pair<int, int> open(nt, 0), opposite(nt, 0);
+  for (int t = 0; t < nt && open.first == nt; ++t)
+  {
+    for (int k = 0; k < 3 && open.first == nt; ++k)
+    {
+      if (surface.TriangleNeighbor(t, k) < 0)
       {
-        missing += std::string(missing.empty() ? "" : " ") + LabelName(l);
+        open = { t, k };
       }
     }
-    if (!missing.empty())
-    {
-      return finish(false, "PolycubeDeformation: invalid labeling, no chart has label " + missing +
-          " (a polycube needs all six).");
-    }
   }
-  // Opposite labels across an edge would fold the surface flat there; every chart must border
-  // charts of both other axes, or its polygon has edges in one direction only and collapses.
-  std::vector<std::array<bool, 3>> neighbourAxes(nc, std::array<bool, 3>{ false, false, false });
-  for (int t = 0; t < nt; ++t)
+  for (int e : realisability.oppositeEdgeIds)
   {
+    const int t = std::min(surface.EdgeTriangle(e, 0), surface.EdgeTriangle(e, 1));
     for (int k = 0; k < 3; ++k)
     {
-      const int n = surface.TriangleNeighbor(t, k);
-      if (n < 0)
+      if (surface.TriangleEdge(t, k) == e)
       {
-        return finish(false, "PolycubeDeformation: the surface is not closed and manifold (triangle " +
-            std::to_string(t) + ").");
+        opposite = std::min(opposite, std::pair<int, int>(t, k));
       }
-      if (labels[n] == OppositeLabel(labels[t]))
-      {
-        result.collapsedCharts = { charts.triangleChart[t], charts.triangleChart[n] };
-        return finish(false, "PolycubeDeformation: invalid labeling, charts " + std::to_string(result.collapsedCharts[0]) +
-            " (" + LabelName(labels[t]) + ") and " + std::to_string(result.collapsedCharts[1]) + " (" +
-            LabelName(labels[n]) + ") have opposite labels across an edge.");
-      }
-      neighbourAxes[charts.triangleChart[t]][LabelAxis(labels[n])] = true;
     }
   }
-  for (int c = 0; c < nc; ++c)
+  if (open < opposite)
   {
-    const int axis = LabelAxis(charts.chartLabel[c]);
-    if (!neighbourAxes[c][(axis + 1) % 3] || !neighbourAxes[c][(axis + 2) % 3])
-    {
-      result.collapsedCharts = { c };
-      return finish(false, "PolycubeDeformation: invalid labeling, chart " + std::to_string(c) + " (" +
-          LabelName(charts.chartLabel[c]) + ") does not border charts of both other axes, so it would collapse.");
-    }
+    return finish(false, "PolycubeDeformation: the surface is not closed and manifold (triangle " +
+        std::to_string(open.first) + ").");
   }
-
-  // --- Plane sets: per axis, a disjoint-set over the surface vertices of that axis' charts ----
+  if (opposite.first < nt)
+  {
+    const int t = opposite.first;
+    const int n = surface.TriangleNeighbor(t, opposite.second);
+    result.collapsedCharts = { charts.triangleChart[t], charts.triangleChart[n] };
+    return finish(false, "PolycubeDeformation: invalid labeling, charts " + std::to_string(result.collapsedCharts[0]) +
+        " (" + LabelName(labels[t]) + ") and " + std::to_string(result.collapsedCharts[1]) + " (" +
+        LabelName(labels[n]) + ") have opposite labels across an edge.");
+  }
+  // A chart that does not border both other axes has edges in one direction only.
+  if (realisability.chartsMissingAxis > 0)
+  {
+    const int c = realisability.chartsMissingAxisIds[0];
+    result.collapsedCharts = { c };
+    return finish(false, "PolycubeDeformation: invalid labeling, chart " + std::to_string(c) + " (" +
+        LabelName(charts.chartLabel[c]) + ") does not border charts of both other axes, so it would collapse.");
+  }
   if (nsv >= (1 << 21))
   {
     return finish(false, "PolycubeDeformation: more than 2^21 surface points are not supported.");
   }
-  const std::array<std::vector<int>, 3> setOf = ComputePlaneSets(surface, labels);
   // A triangle whose three vertices share a plane of another axis than its own becomes a
   // segment: the surface is too coarse along that chart boundary for this labeling
   // (RefineDegenerateTriangles splits such triangles).
   {
-    const std::vector<int> degenerate = FindDegenerateTriangles(surface, labels, setOf);
+    const std::vector<int>& degenerate = realisability.flattenedTriangleIds;
     if (!degenerate.empty())
     {
       for (int t : degenerate)
@@ -1279,7 +1239,8 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
   problem.index.resize(np);
   for (int d = 0, offset = 0; d < 3; ++d)
   {
-    std::vector<int> rootVariable(nsv, -1);
+    // Plane sets are named by chart ids; variables are numbered in order of first vertex.
+    std::vector<int> rootVariable(nc, -1);
     int count = 0;
     for (int v = 0; v < np; ++v)
     {
@@ -1894,15 +1855,14 @@ bool PolycubeDeformation::Map(const TriangleMesh& surface, const std::vector<int
       summary << "; collapsed or affected charts: " << JoinIds(collapsed);
     }
     // Name the likely cause when the labeling has it: a polycube edge that turns back.
-    RealisabilityChecker checker;
     checker.SetReportTurningBoundaries(true);
-    const RealisabilityReport& realisability = checker.Evaluate(surface, labels, charts);
-    for (int i = 0; i < realisability.turningBoundaries && i < 4; ++i)
+    const RealisabilityReport& turning = checker.Evaluate(surface, labels, charts);
+    for (int i = 0; i < turning.turningBoundaries && i < 4; ++i)
     {
-      summary << (i == 0 ? "; the edge between charts " : ", between charts ") << realisability.turningCharts[i][0]
-              << " and " << realisability.turningCharts[i][1] << " turns back by " << realisability.turningRetreat[i]
-              << " at surface vertex " << realisability.turningVertexIds[i];
-      if (i + 1 == realisability.turningBoundaries || i == 3)
+      summary << (i == 0 ? "; the edge between charts " : ", between charts ") << turning.turningCharts[i][0]
+              << " and " << turning.turningCharts[i][1] << " turns back by " << turning.turningRetreat[i]
+              << " at surface vertex " << turning.turningVertexIds[i];
+      if (i + 1 == turning.turningBoundaries || i == 3)
       {
         summary << " (relabel there so that the boundary runs one way along its axis)";
       }

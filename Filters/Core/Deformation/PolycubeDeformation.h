@@ -170,7 +170,8 @@ public:
   /// (ValidityChecker). Such a triangle is a tooth on the boundary of the neighbour's chart;
   /// joining that chart keeps its vertices where the map puts them anyway, while splitting it
   /// (RefineDegenerateTriangles) leaves a strip that the map must squeeze to zero width.
-  /// Returns the number of relabeled triangles (-1 on bad input).
+  /// Returns the number of relabeled triangles (-1 on bad input: no adjacency, a label count
+  /// that does not match or a label outside 0..5).
   static int RelabelDegenerateTriangles(const TriangleMesh& surface, std::vector<int>& labels);
 
   /// Refines `surface` (adjacency built) so that no triangle has all three vertices on one plane
@@ -181,7 +182,8 @@ public:
   /// free along the other axes. The geometry is unchanged, the triangulation refined: new points
   /// and triangles are appended (triangle t keeps its index for its first part), new triangles
   /// inherit their label. Call it before tetrahedralising. Returns the number of inserted
-  /// points (-1 on bad input: no adjacency or a label count that does not match).
+  /// points (-1 on bad input: no adjacency, a label count that does not match or a label
+  /// outside 0..5).
   static int RefineDegenerateTriangles(TriangleMesh& surface, std::vector<int>& labels);
 
   /// Splits, as RefineDegenerateTriangles does, every triangle that alone covers its chart's

@@ -59,6 +59,7 @@ void RealisabilityChecker::ClearReport()
   r.turningRetreat.clear();
   r.maximumRetreat = 0.0;
   r.retreatSum = 0.0;
+  r.missingLabelIds.clear();
   r.oppositeEdgeIds.clear();
   r.chartsMissingAxisIds.clear();
   r.flattenedTriangleIds.clear();
@@ -105,6 +106,7 @@ void RealisabilityChecker::CountLabels(const std::vector<int>& labels)
     if (!present[label])
     {
       ++r.missingLabels;
+      r.missingLabelIds.push_back(label);
     }
   }
 }

@@ -2,7 +2,8 @@
 //
 // A labeling can be valid by the validity theorem (its polycube exists as an immersion, the
 // "expanded solvable space" even allows opposite labels side by side) and still be one the
-// volumetric map rejects before solving. The map needs:
+// volumetric map rejects before solving. The map rejects through this checker, and its plane
+// sets (GetPlaneSets) are the map's variable sharing. The map needs:
 //  - all six labels present;
 //  - no mesh edge between opposite labels (+X next to -X would fold the surface flat there);
 //  - every chart bordering charts of both other axes (else its polygon has edges in one
@@ -50,7 +51,9 @@ struct RealisabilityReport
   /// with RealisabilityChecker::SetReportTurningBoundaries).
   int turningBoundaries = 0;
 
-  /// Where: mesh edge ids, chart ids (in `charts`), triangle ids; all in increasing order.
+  /// Where: labels, mesh edge ids, chart ids (in `charts`), triangle ids; all in increasing
+  /// order.
+  std::vector<int> missingLabelIds;
   std::vector<int> oppositeEdgeIds;
   std::vector<int> chartsMissingAxisIds;
   std::vector<int> flattenedTriangleIds;
@@ -92,6 +95,12 @@ public:
 
   /// The report of the last Evaluate() call.
   const RealisabilityReport& GetReport() const { return this->report; }
+
+  /// The plane sets of the last Evaluate() call: per axis d and vertex, the set of vertices
+  /// that share their d-coordinate in the polycube (the vertices of charts of axis d, merged
+  /// across shared vertices), named by one of its charts (an id in report.charts); -1 for a
+  /// vertex on no chart of axis d.
+  const std::array<std::vector<int>, 3>& GetPlaneSets() const { return this->planeSets; }
 
   /// Also trace the chart-boundary chains and report those that turn back (turningBoundaries
   /// and its lists; default off, they then stay 0 and empty).
