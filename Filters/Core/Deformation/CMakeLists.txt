@@ -1,6 +1,8 @@
 # Deformation: TetGen tetrahedralisation and the volumetric polycube map (stage 4).
 polycube_core_stage(PolycubeDeformation
   SOURCES
+    ConstrainedSimplexSplit.cpp ConstrainedSimplexSplit.h
+    MapProblem.cpp MapProblem.h
     PolycubeDeformation.cpp PolycubeDeformation.h
     SimplexKeys.h
     Tetrahedralizer.cpp Tetrahedralizer.h
