@@ -314,23 +314,116 @@ MapProblem LocalProblem(const MapProblem& problem, const VecX& x, const std::vec
   return local;
 }
 
+namespace
+{
+// The curvature pairs (s, y) of L-BFGS, the newest last, with H0 y per pair when preconditioned,
+// and the scale of H0.
+struct LbfgsMemory
+{
+  std::deque<VecX> sList, yList, hyList; // hyList: H0 y (preconditioned only)
+  std::deque<double> rhoList;
+  double scale = 0.5; // H0's scale: s.y / y.H0 y of the newest pair; 0.5 before any (Hessian ~ 2 L)
+
+  // dir <- -H g by the two-loop recursion; hg = H0 g and hq (scratch) only when preconditioned.
+  // Unpreconditioned, H0 is the s.y / y.y multiple of the identity, or before any pair a step
+  // of 1e-2 along the gradient's largest component.
+  void Direction(const VecX& g, const VecX& hg, double gNorm, bool preconditioned, VecX& dir, VecX& hq) const
+  {
+    dir = -g;
+    if (preconditioned)
+    {
+      hq = -hg;
+    }
+    std::vector<double> alpha(this->sList.size());
+    for (int i = static_cast<int>(this->sList.size()) - 1; i >= 0; --i)
+    {
+      alpha[i] = this->rhoList[i] * this->sList[i].dot(dir);
+      dir -= alpha[i] * this->yList[i];
+      if (preconditioned)
+      {
+        hq -= alpha[i] * this->hyList[i];
+      }
+    }
+    if (preconditioned)
+    {
+      dir = this->scale * hq;
+    }
+    else if (!this->sList.empty())
+    {
+      dir *= this->sList.back().dot(this->yList.back()) / this->yList.back().squaredNorm();
+    }
+    else
+    {
+      dir *= 1e-2 / std::max(gNorm, 1e-30);
+    }
+    for (size_t i = 0; i < this->sList.size(); ++i)
+    {
+      const double beta = this->rhoList[i] * this->yList[i].dot(dir);
+      dir += (alpha[i] - beta) * this->sList[i];
+    }
+  }
+
+  // Keeps the pair of an accepted step when its curvature s.y is positive, dropping the oldest
+  // beyond `memory` pairs; hgNew and hg are H0 of the new and old gradients (preconditioned).
+  void Add(VecX s, VecX y, const VecX& hgNew, const VecX& hg, bool preconditioned, int memory)
+  {
+    const double sy = s.dot(y);
+    if (!(sy > 1e-16 * y.squaredNorm() && sy > 0.0))
+    {
+      return;
+    }
+    if (preconditioned)
+    {
+      VecX hy = hgNew - hg;
+      const double yhy = y.dot(hy);
+      if (yhy > 0.0)
+      {
+        this->scale = sy / yhy;
+      }
+      this->hyList.push_back(std::move(hy));
+    }
+    this->sList.push_back(std::move(s));
+    this->yList.push_back(std::move(y));
+    this->rhoList.push_back(1.0 / sy);
+    if (static_cast<int>(this->sList.size()) > memory)
+    {
+      this->sList.pop_front();
+      this->yList.pop_front();
+      this->rhoList.pop_front();
+      if (preconditioned)
+      {
+        this->hyList.pop_front();
+      }
+    }
+  }
+
+  void Clear()
+  {
+    this->sList.clear();
+    this->yList.clear();
+    this->hyList.clear();
+    this->rhoList.clear();
+    this->scale = 0.5;
+  }
+};
+} // namespace
+
 int MinimizeLbfgs(const MapProblem& problem, VecX& x, double eps, double theta, int maxIterations,
   bool stopWhenUntangled, const std::function<bool()>& keepGoing, const std::function<void(VecX&)>& precondition)
 {
   std::deque<double> history;
   int inverted = 1;
   const int memory = 8;
-  std::deque<VecX> sList, yList, hyList; // hyList: H0 y (preconditioned only)
-  std::deque<double> rhoList;
+  const bool preconditioned = static_cast<bool>(precondition);
+  LbfgsMemory pairs;
   std::vector<VecX> scratch;
   VecX g, hg; // hg: H0 g (preconditioned only)
   double e = problem.Energy(x, eps, theta, &g, scratch);
-  if (precondition)
+  if (preconditioned)
   {
     hg = g;
     precondition(hg);
   }
-  double scale = 0.5; // H0's scale: s.y / y.H0 y of the newest pair; 0.5 before any (Hessian ~ 2 L)
   VecX xNew, gNew, hgNew, dir, hq;
   int iteration = 0;
   for (; iteration < maxIterations; ++iteration)
@@ -344,49 +437,13 @@ int MinimizeLbfgs(const MapProblem& problem, VecX& x, double eps, double theta, 
     {
       break;
     }
-    // Two-loop recursion.
-    dir = -g;
-    if (precondition)
-    {
-      hq = -hg;
-    }
-    std::vector<double> alpha(sList.size());
-    for (int i = static_cast<int>(sList.size()) - 1; i >= 0; --i)
-    {
-      alpha[i] = rhoList[i] * sList[i].dot(dir);
-      dir -= alpha[i] * yList[i];
-      if (precondition)
-      {
-        hq -= alpha[i] * hyList[i];
-      }
-    }
-    if (precondition)
-    {
-      dir = scale * hq;
-    }
-    else if (!sList.empty())
-    {
-      dir *= sList.back().dot(yList.back()) / yList.back().squaredNorm();
-    }
-    else
-    {
-      dir *= 1e-2 / std::max(gNorm, 1e-30);
-    }
-    for (size_t i = 0; i < sList.size(); ++i)
-    {
-      const double beta = rhoList[i] * yList[i].dot(dir);
-      dir += (alpha[i] - beta) * sList[i];
-    }
+    pairs.Direction(g, hg, gNorm, preconditioned, dir, hq);
     double slope = g.dot(dir);
     if (!(slope < 0.0))
     {
       // Not a descent direction (bad curvature pairs): restart with steepest descent.
-      sList.clear();
-      yList.clear();
-      hyList.clear();
-      rhoList.clear();
-      dir = precondition ? VecX(-0.5 * hg) : VecX(-g * (1e-2 / std::max(gNorm, 1e-30)));
-      scale = 0.5;
+      pairs.Clear();
+      dir = preconditioned ? VecX(-0.5 * hg) : VecX(-g * (1e-2 / std::max(gNorm, 1e-30)));
       slope = g.dot(dir);
     }
     double step = 1.0;
@@ -407,40 +464,12 @@ int MinimizeLbfgs(const MapProblem& problem, VecX& x, double eps, double theta, 
     {
       break;
     }
-    if (precondition)
+    if (preconditioned)
     {
       hgNew = gNew;
       precondition(hgNew);
     }
-    VecX s = xNew - x;
-    VecX y = gNew - g;
-    const double sy = s.dot(y);
-    if (sy > 1e-16 * y.squaredNorm() && sy > 0.0)
-    {
-      if (precondition)
-      {
-        VecX hy = hgNew - hg;
-        const double yhy = y.dot(hy);
-        if (yhy > 0.0)
-        {
-          scale = sy / yhy;
-        }
-        hyList.push_back(std::move(hy));
-      }
-      sList.push_back(std::move(s));
-      yList.push_back(std::move(y));
-      rhoList.push_back(1.0 / sy);
-      if (static_cast<int>(sList.size()) > memory)
-      {
-        sList.pop_front();
-        yList.pop_front();
-        rhoList.pop_front();
-        if (precondition)
-        {
-          hyList.pop_front();
-        }
-      }
-    }
+    pairs.Add(xNew - x, gNew - g, hgNew, hg, preconditioned, memory);
     x.swap(xNew);
     g.swap(gNew);
     hg.swap(hgNew);
