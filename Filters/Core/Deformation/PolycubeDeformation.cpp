@@ -19,8 +19,7 @@ namespace
 // Triangles that alone cover their chart's angle at a chart corner (a vertex with three or more
 // labels around it) while both other vertices lie on the chart's boundary: the triangle is then
 // fixed by the two polycube edges it spans and flips where the chart's angle there is reflex in
-// the polycube (spot: two such triangles beside the ears, 2 inverted tets). Splitting its edge
-// opposite the corner gives the chart an interior vertex there.
+// the polycube. Splitting its edge opposite the corner gives the chart an interior vertex there.
 std::vector<int> FindCornerSpanningTriangles(const TriangleMesh& surface, const std::vector<int>& labels)
 {
   const int nv = surface.NumberOfPoints();

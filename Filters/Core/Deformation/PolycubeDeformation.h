@@ -20,11 +20,12 @@
 //     whole map cheap), until every det J > 0 and the energy stalls. It runs first on the
 //     vertices within 3 tet rings of the bad tets (chart planes fixed, only nearby tets
 //     evaluated) and, when that leaves something inverted, on the whole mesh.
-// Labelings that cannot be realised are rejected up front where a cheap check suffices (missing
-// label, opposite labels across an edge, a chart not bordering both other axes, a triangle whose
-// vertices all lie on one plane of another axis); otherwise the solver gives up after its
-// iteration limits and reports the charts next to the inverted tets.
-// Every stage is bounded by iteration limits; the result reports what was reached.
+// Labelings that cannot be realised are rejected up front where a cheap check suffices, by the
+// rules of RealisabilityChecker (missing label, opposite labels across an edge, a chart not
+// bordering both other axes, a triangle whose vertices all lie on one plane of another axis);
+// otherwise the solver gives up after its iteration limits and reports the charts next to the
+// inverted tets. Every stage is bounded by iteration limits; the result reports what was
+// reached. PolycubeMapSolver carries out one map step by step.
 #pragma once
 
 #include "Charts.h"
@@ -143,8 +144,8 @@ public:
   double GetBoundaryWeight() const { return this->boundaryWeight; }
 
   /// Start the global refinement's L-BFGS from the inverse of ARAP's Laplacian instead of a
-  /// multiple of the identity (default on). rocker-arm: about 300 instead of 1,005 iterations to a
-  /// lower energy, its refinement 4.7 s instead of 6.4 s; spot 98 instead of 1,370.
+  /// multiple of the identity (default on). Near a rotation the energy's Hessian is about twice
+  /// that Laplacian, so the steps follow the mesh's stiffness and far fewer iterations are needed.
   void SetPreconditionedRefinement(bool on) { this->preconditionedRefinement = on; }
   bool GetPreconditionedRefinement() const { return this->preconditionedRefinement; }
 
@@ -154,10 +155,9 @@ public:
   int GetNumberOfThreads() const { return this->numberOfThreads; }
 
   /// Axes with at most this many free variables are solved by a sparse Cholesky factorisation
-  /// (exact, factorised once), larger ones by warm-started preconditioned conjugate gradients.
-  /// Default 20000: rocker-arm's axes (10.7k-15k variables) factorise in 0.3 s and its ARAP takes
-  /// 5 s instead of 11 s with CG (150-250 iterations per solve); at 45k variables Eigen's
-  /// simplicial factorisation takes 22 s and 0.6 GB, so large meshes keep CG.
+  /// (exact, factorised once), larger ones by warm-started preconditioned conjugate gradients:
+  /// the factorisation's time and memory grow much faster than the variables (the fill of a 3D
+  /// Laplacian), so beyond some size the repeated CG solves are cheaper (default 20000).
   void SetDirectSolverLimit(int n) { this->directSolverLimit = n; }
   int GetDirectSolverLimit() const { return this->directSolverLimit; }
 
@@ -192,9 +192,8 @@ public:
   /// spans, and it flips (with the tets under it) where the map makes the chart's angle there
   /// reflex; the split gives the chart an interior vertex at the corner. TetrahedralizeAndMap
   /// (used by the deformation filter) calls it and maps again only when a map has inverted tets
-  /// or flipped boundary triangles
-  /// (spot: 2 + 2 before, an injective map after); on maps that succeed it would only add
-  /// vertices (an exact cube: 12). Returns the inserted points (-1 on bad input).
+  /// or flipped boundary triangles: on maps that succeed it would only add vertices. Returns the
+  /// inserted points (-1 on bad input).
   static int SplitCornerSpanningTriangles(TriangleMesh& surface, std::vector<int>& labels);
 
   /// Tetrahedralises `surface` and maps it (Map). When that map has inverted tets or flipped
@@ -207,9 +206,10 @@ public:
   bool TetrahedralizeAndMap(Tetrahedralizer& tetrahedralizer, TriangleMesh& surface, std::vector<int>& labels,
     PolycubeMapResult& result, TetrahedralizeAndMapRecord* record = nullptr, std::string* problem = nullptr) const;
 
-  /// Maps the solid (see PolycubeMapResult::mesh for the refined tet mesh). `surface` is the closed, outward triangle surface (adjacency built) that
-  /// `tets` was made from (TetMesh::numberOfSurfacePoints == surface points, one boundary face per
-  /// triangle); `labels` has one label 0..5 per triangle. Returns result.ok.
+  /// Maps the solid (see PolycubeMapResult::mesh for the refined tet mesh). `surface` is the
+  /// closed, outward triangle surface (adjacency built) that `tets` was made from
+  /// (TetMesh::numberOfSurfacePoints == surface points, one boundary face per triangle);
+  /// `labels` has one label 0..5 per triangle. Returns result.ok.
   bool Map(const TriangleMesh& surface, const std::vector<int>& labels, const TetMesh& tets,
     PolycubeMapResult& result) const;
 

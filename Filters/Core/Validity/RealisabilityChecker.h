@@ -18,10 +18,9 @@
 //    the charts beside it. (Small retreats, a fraction of an edge on organic models, are what
 //    the map straightens itself.) These are looked for only with SetReportTurningBoundaries
 //    (off by default: the I-GA evaluates thousands of labelings and does not use them) and are
-//    reported for diagnosis (the deformation names them when it fails), not part of Total(): the I-GA's mutations could not remove the one
-//    on fandisk (a fillet beside a small chart) and lost validity on rocker-arm when they had to.
-//    fandisk's optimised labeling has one (retreat 4.7 mean edges), rocker-arm's one (4.6), spot
-//    and mambo_B0 none (largest 0.6 mean edges).
+//    reported for diagnosis (the deformation names them when it fails), not part of Total():
+//    the I-GA's mutations cannot always remove one without losing validity (TurningBoundaryRepair
+//    grows the chart beside the hairpin instead).
 // The checker counts each kind and lists where it occurs, so the I-GA can penalise and target
 // them and the VTK layer can report them. Buffers are kept between calls.
 #pragma once
