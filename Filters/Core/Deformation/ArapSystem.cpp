@@ -23,13 +23,6 @@ ArapSystem::ArapSystem(const MapProblem& problemIn, int axisThreadsIn, int direc
 {
 }
 
-int ArapSystem::Reduced(int d, int xi) const
-{
-  const int local = xi - this->problem.offset[d];
-  const int pin = this->problem.pinned[d] - this->problem.offset[d];
-  return local == pin ? -1 : (local > pin ? local - 1 : local);
-}
-
 VecX ArapSystem::GatherAxis(int d, const VecX& full) const
 {
   const MapProblem& p = this->problem;

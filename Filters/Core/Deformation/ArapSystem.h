@@ -38,7 +38,13 @@ public:
   int Factorise(std::array<bool, 3> axes);
 
   /// Index of variable xi of axis d in the axis' reduced system (-1 for the pinned variable).
-  int Reduced(int d, int xi) const;
+  /// Inline: ARAP's right sides call it for every tet corner.
+  int Reduced(int d, int xi) const
+  {
+    const int local = xi - this->problem.offset[d];
+    const int pin = this->problem.pinned[d] - this->problem.offset[d];
+    return local == pin ? -1 : (local > pin ? local - 1 : local);
+  }
 
   /// The right side's part due to the pinned variable of axis d at its value in x.
   VecX PinnedRightSide(int d, const VecX& x) const { return -x[this->problem.pinned[d]] * this->pinnedColumn[d]; }
