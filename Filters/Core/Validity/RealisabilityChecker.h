@@ -2,7 +2,8 @@
 //
 // A labeling can be valid by the validity theorem (its polycube exists as an immersion, the
 // "expanded solvable space" even allows opposite labels side by side) and still be one the
-// volumetric map rejects before solving. The map needs:
+// volumetric map rejects before solving. The map rejects through this checker, and its plane
+// sets (GetPlaneSets) are the map's variable sharing. The map needs:
 //  - all six labels present;
 //  - no mesh edge between opposite labels (+X next to -X would fold the surface flat there);
 //  - every chart bordering charts of both other axes (else its polygon has edges in one
@@ -17,10 +18,9 @@
 //    the charts beside it. (Small retreats, a fraction of an edge on organic models, are what
 //    the map straightens itself.) These are looked for only with SetReportTurningBoundaries
 //    (off by default: the I-GA evaluates thousands of labelings and does not use them) and are
-//    reported for diagnosis (the deformation names them when it fails), not part of Total(): the I-GA's mutations could not remove the one
-//    on fandisk (a fillet beside a small chart) and lost validity on rocker-arm when they had to.
-//    fandisk's optimised labeling has one (retreat 4.7 mean edges), rocker-arm's one (4.6), spot
-//    and mambo_B0 none (largest 0.6 mean edges).
+//    reported for diagnosis (the deformation names them when it fails), not part of Total():
+//    the I-GA's mutations cannot always remove one without losing validity (TurningBoundaryRepair
+//    grows the chart beside the hairpin instead).
 // The checker counts each kind and lists where it occurs, so the I-GA can penalise and target
 // them and the VTK layer can report them. Buffers are kept between calls.
 #pragma once
@@ -50,7 +50,9 @@ struct RealisabilityReport
   /// with RealisabilityChecker::SetReportTurningBoundaries).
   int turningBoundaries = 0;
 
-  /// Where: mesh edge ids, chart ids (in `charts`), triangle ids; all in increasing order.
+  /// Where: labels, mesh edge ids, chart ids (in `charts`), triangle ids; all in increasing
+  /// order.
+  std::vector<int> missingLabelIds;
   std::vector<int> oppositeEdgeIds;
   std::vector<int> chartsMissingAxisIds;
   std::vector<int> flattenedTriangleIds;
@@ -93,6 +95,12 @@ public:
   /// The report of the last Evaluate() call.
   const RealisabilityReport& GetReport() const { return this->report; }
 
+  /// The plane sets of the last Evaluate() call: per axis d and vertex, the set of vertices
+  /// that share their d-coordinate in the polycube (the vertices of charts of axis d, merged
+  /// across shared vertices), named by one of its charts (an id in report.charts); -1 for a
+  /// vertex on no chart of axis d.
+  const std::array<std::vector<int>, 3>& GetPlaneSets() const { return this->planeSets; }
+
   /// Also trace the chart-boundary chains and report those that turn back (turningBoundaries
   /// and its lists; default off, they then stay 0 and empty).
   void SetReportTurningBoundaries(bool on) { this->reportTurningBoundaries = on; }
@@ -100,14 +108,29 @@ public:
 
 private:
   const RealisabilityReport& Run(const TriangleMesh& mesh, const std::vector<int>& labels, const ChartSet* charts);
-  int Find(int c);
+  /// Zeroes the counts and empties the lists of the report.
+  void ClearReport();
+  /// `input` when it has one label 0..5 per triangle; else a copy in labelBuffer with every
+  /// missing or out-of-range label set to -1.
+  const std::vector<int>& CleanLabels(int numberOfTriangles, const std::vector<int>& input);
+  /// Invalid and missing labels.
+  void CountLabels(const std::vector<int>& labels);
+  /// Opposite labels across an edge, and charts not bordering both other axes (report.charts
+  /// computed).
+  void CheckChartNeighbours(const TriangleMesh& mesh, const std::vector<int>& labels);
+  /// planeSets from report.charts.
+  void BuildPlaneSets(const TriangleMesh& mesh, const std::vector<int>& labels);
+  /// Triangles with all three vertices in one plane set of another axis (planeSets built).
+  void FindFlattenedTriangles(const TriangleMesh& mesh, const std::vector<int>& labels);
+  /// Polycube edges that turn back along their axis, and the retreat figures.
+  void FindTurningBoundaries(const TriangleMesh& mesh);
 
   RealisabilityReport report;
   std::vector<int> labelBuffer;
-  // Plane sets are unions of same-axis charts that share a vertex: a disjoint set over charts,
-  // and per axis and vertex one chart of that axis using the vertex (-1: none).
+  // Plane sets are unions of same-axis charts that share a vertex: a disjoint set over charts
+  // (chartParent), and per axis and vertex the representative chart of its set (-1: none).
   std::vector<int> chartParent;
-  std::array<std::vector<int>, 3> vertexChart;
+  std::array<std::vector<int>, 3> planeSets;
   std::vector<unsigned char> chartAxes;
   bool reportTurningBoundaries = false;
 };
