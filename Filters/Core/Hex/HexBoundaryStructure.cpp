@@ -2,6 +2,8 @@
 
 #include "Labels.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <map>
 

@@ -1,5 +1,5 @@
-// Union-find (disjoint sets) over element indices, as the mesh checks and the deformation use it
-// to count connected components.
+// Union-find (disjoint sets) over element indices: the mesh checks count connected components
+// with it, the realisability checks group vertices into the planes of a polycube.
 #pragma once
 
 #include <vector>
