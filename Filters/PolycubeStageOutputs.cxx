@@ -517,7 +517,7 @@ bool WriteHexes(const polycube::HexStageResult& stage, const polycube::HexStageO
   A::SetField(fields, names::InvertedHexes, inverted);
   AddStageArrays(stage, output);
   // The verdict on the reported (Verdict) figures.
-  verdict = polycube::EvaluateQualityGates(options, inverted, stage.distance);
+  verdict = polycube::EvaluateQualityGates(options, inverted, stage.hausdorffBound, stage.hausdorffBoundIsMeasured);
   A::SetField(fields, names::QualityGatesPassed, verdict.passed ? 1 : 0);
   vtkNew<vtkStringArray> failures;
   failures->SetName(names::QualityGateFailures);

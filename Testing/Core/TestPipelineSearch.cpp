@@ -42,10 +42,14 @@ std::vector<std::string> Changes(const SearchResult& result)
 
 } // namespace
 
-// An exact polycube meshes at once: one attempt, the given options.
+// An exact polycube meshes at once: one attempt, the given options. (At 3000 hexes; at a few
+// hundred its flat faces lie on input triangles too large for the distance to be certified
+// within its budget, and the search goes on to the remeshed surface.)
 TEST(PipelineSearch, StopsAtTheFirstAttemptThatPasses)
 {
-  const SearchResult result = PipelineSearch(Quick(), SearchOptions()).Run(LShape());
+  PipelineOptions options = Quick();
+  options.hex.targetHexCount = 3000;
+  const SearchResult result = PipelineSearch(options, SearchOptions()).Run(LShape());
   ASSERT_EQ(result.attempts.size(), 1u);
   EXPECT_EQ(result.attempts[0].change, "the given options");
   EXPECT_TRUE(result.attempts[0].passed);

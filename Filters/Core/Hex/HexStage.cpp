@@ -2,6 +2,7 @@
 
 #include "Charts.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -26,7 +27,7 @@ bool OptionsAreFinite(const HexStageOptions& o)
 } // namespace
 
 QualityVerdict EvaluateQualityGates(
-  const HexStageOptions& options, int invertedHexes, const HexSurfaceDistanceResult& distance)
+  const HexStageOptions& options, int invertedHexes, double hausdorffBound, bool measured)
 {
   QualityVerdict verdict;
   if (invertedHexes > options.maximumInvertedHexes)
@@ -34,12 +35,12 @@ QualityVerdict EvaluateQualityGates(
     verdict.failures.push_back(std::to_string(invertedHexes) + " inverted hexes (at most " +
       std::to_string(options.maximumInvertedHexes) + " allowed)");
   }
-  const double bound = distance.relativeHausdorff + (distance.certified ? 0.0 : distance.relativeCertifiedTolerance);
+  const double bound = hausdorffBound;
   if (!(bound <= options.maximumRelativeHausdorff))
   {
     std::ostringstream text;
     text.precision(3);
-    text << "Hausdorff distance to the surface " << (distance.certified ? "" : "up to ") << 100.0 * bound
+    text << "Hausdorff distance to the surface " << (measured ? "" : "up to ") << 100.0 * bound
          << " % of the diagonal (at most " << 100.0 * options.maximumRelativeHausdorff << " % allowed)";
     verdict.failures.push_back(text.str());
   }
@@ -123,7 +124,14 @@ HexStageResult RunHexStage(
     result.message = "hex extraction failed: " + result.built.message;
     return result;
   }
-  result.distance = ComputeHexSurfaceDistance(result.built.extraction.mesh, input.surface);
+  const HexMesh& hexes = result.built.extraction.mesh;
+  result.distance = ComputeHexSurfaceDistance(hexes, input.surface);
+  result.hausdorffBoundIsMeasured = result.distance.certified;
+  result.hausdorffBound = result.distance.relativeHausdorff + result.distance.relativeCertifiedTolerance;
+  if (result.distance.certified)
+  {
+    result.hausdorffBound = result.distance.relativeHausdorff;
+  }
   result.ok = true;
   return result;
 }

@@ -84,11 +84,11 @@ struct QualityVerdict
   std::vector<std::string> failures;
 };
 
-/// The gates of `options` applied to a mesh's inverted-hex count and its distance to the
-/// surface. A distance whose certification ran out of budget counts with its uncertainty added
-/// (the bound that is certain).
+/// The gates of `options` applied to a mesh's inverted-hex count and the certain upper bound of
+/// its Hausdorff distance to the surface (HexStageResult::hausdorffBound; `measured` when that
+/// bound is the distance itself, certified to 0.01 % of the diagonal).
 QualityVerdict EvaluateQualityGates(
-  const HexStageOptions& options, int invertedHexes, const HexSurfaceDistanceResult& distance);
+  const HexStageOptions& options, int invertedHexes, double hausdorffBound, bool measured);
 
 /// What the hex stage reads: the tets at their original positions (points
 /// 0..tets.numberOfSurfacePoints-1 are the surface's vertices), their polycube coordinates, and
@@ -114,6 +114,12 @@ struct HexStageResult
   /// The mesh (built.extraction.mesh), which candidate was kept, what the smoothing did.
   HexMeshBuilderResult built;
   HexSurfaceDistanceResult distance;
+  /// A certain upper bound of the relative Hausdorff distance, for the gate: the distance when
+  /// it is certified (to 0.01 % of the diagonal), else the distance plus its uncertainty (the
+  /// certification's budget can run out where flat hex faces lie on large input triangles: the
+  /// gate then cannot certify the mesh, and the search tries the surface remeshed).
+  double hausdorffBound = 0.0;
+  bool hausdorffBoundIsMeasured = false;
 };
 
 /// Builds the hex mesh of a polycube map. `progress` (may be empty) gets values in [0,1];

@@ -189,7 +189,8 @@ void Pipeline::RunStages(const TriangleMesh& input, PipelineResult& result, Stag
     return;
   }
   result.quality = ComputeHexQuality(result.hexes.built.extraction.mesh);
-  result.verdict = EvaluateQualityGates(this->options.hex, result.quality.inverted, result.hexes.distance);
+  result.verdict = EvaluateQualityGates(
+    this->options.hex, result.quality.inverted, result.hexes.hausdorffBound, result.hexes.hausdorffBoundIsMeasured);
   result.ok = true;
   return;
 }
