@@ -577,3 +577,26 @@ TEST(PolycubeDeformation, PreconditionedRefinementNeedsFewerIterations)
     }
   }
 }
+
+// TetGen runs in its own process: when it dies (as Debian's TetGen 1.5 does on its fatal errors,
+// freeing its memory twice), the tetrahedralisation fails with that reason and this process goes
+// on. The crash is injected (POLYCUBE_FAULT_INJECTION), since no known input reaches TetGen's
+// fatal errors past the surface checks.
+TEST(Tetrahedralizer, SurvivesTetGenDying)
+{
+  polycube::testing::ExactPolycube cube;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube({ { 0, 0, 0 } }, 2, cube));
+  setenv("POLYCUBE_FAULT_INJECTION", "tetgen-crash", 1);
+  Tetrahedralizer crashing;
+  TetMesh tets;
+  const bool ok = crashing.Tetrahedralize(cube.mesh, tets);
+  unsetenv("POLYCUBE_FAULT_INJECTION");
+  EXPECT_FALSE(ok);
+  EXPECT_NE(crashing.GetMessage().find("TetGen crashed on this surface (signal 6"), std::string::npos)
+    << crashing.GetMessage();
+  EXPECT_EQ(tets.NumberOfTets(), 0);
+  // The same surface, TetGen left alone: it is tetrahedralised, in this same process.
+  Tetrahedralizer plain;
+  ASSERT_TRUE(plain.Tetrahedralize(cube.mesh, tets)) << plain.GetMessage();
+  EXPECT_GT(tets.NumberOfTets(), 0);
+}

@@ -17,6 +17,7 @@
 
 #include <array>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <thread>
 #include <vector>
@@ -25,7 +26,9 @@ namespace polycube
 {
 
 /// Runs work(begin, end, thread) on `threads` contiguous slices of [0, n); on the calling thread
-/// alone when threads <= 1 or n < minimumSize.
+/// alone when threads <= 1 or n < minimumSize. An exception of a slice (out of memory in a
+/// solve, say) is rethrown here once every slice has ended: leaving a thread it would end the
+/// process.
 template <typename Work>
 void ParallelFor(int n, int threads, Work&& work, int minimumSize = 2000)
 {
@@ -34,15 +37,39 @@ void ParallelFor(int n, int threads, Work&& work, int minimumSize = 2000)
     work(0, n, 0);
     return;
   }
+  std::vector<std::exception_ptr> failures(threads);
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i)
   {
-    pool.emplace_back([&, i]() { work(static_cast<long long>(n) * i / threads, static_cast<long long>(n) * (i + 1) / threads, i); });
+    pool.emplace_back([&, i]() {
+      try
+      {
+        work(static_cast<long long>(n) * i / threads, static_cast<long long>(n) * (i + 1) / threads, i);
+      }
+      catch (...)
+      {
+        failures[i] = std::current_exception();
+      }
+    });
   }
-  work(0, n / threads, 0);
+  try
+  {
+    work(0, n / threads, 0);
+  }
+  catch (...)
+  {
+    failures[0] = std::current_exception();
+  }
   for (std::thread& t : pool)
   {
     t.join();
+  }
+  for (const std::exception_ptr& failure : failures)
+  {
+    if (failure)
+    {
+      std::rethrow_exception(failure);
+    }
   }
 }
 

@@ -5,6 +5,14 @@
 
 #include <tetgen.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
 #include <cmath>
 #include <cstdio>
 #include <unordered_map>
@@ -111,15 +119,14 @@ void FillTetGenInput(const TriangleMesh& surface, tetgenio& in)
 
 // Runs TetGen with `switches` on `in` into `result`. Returns why it failed (empty on success):
 // the surface intersects itself, or TetGen threw.
-std::string RunTetGen(const TriangleMesh& surface, std::string& switches, tetgenio& in, tetgenio& result)
+// TetGen's run itself, as it would run in this process. Returns why it failed (empty on success).
+std::string TetGenPasses(const TriangleMesh& surface, std::string& switches, tetgenio& in, tetgenio& result)
 {
   try
   {
-    // Debian's TetGen 1.5 frees its memory twice when it throws (terminatetetgen frees, then
-    // the unwinding destructor frees again), so a self-intersection would crash the process
-    // instead of throwing. The "d" pass only detects intersecting facets and returns normally.
-    // The exact detection pass is slow on large surfaces (n^1.65); a fast conservative screen
-    // skips it when the surface is certainly simple.
+    // The "d" pass only detects intersecting facets and returns normally. The exact detection
+    // pass is slow on large surfaces (n^1.65); a fast conservative screen skips it when the
+    // surface is certainly simple.
     if (!SurfaceIsCertainlySimple(surface, 1e-9 * surface.BoundingBoxDiagonal()))
     {
       tetgenio check;
@@ -146,6 +153,135 @@ std::string RunTetGen(const TriangleMesh& surface, std::string& switches, tetgen
   {
     return "Tetrahedralizer: TetGen threw an unknown exception.";
   }
+  return std::string();
+}
+
+bool WriteAll(int fd, const void* data, size_t size)
+{
+  const char* bytes = static_cast<const char*>(data);
+  while (size > 0)
+  {
+    const ssize_t written = write(fd, bytes, size);
+    if (written < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (written <= 0)
+    {
+      return false;
+    }
+    bytes += written;
+    size -= static_cast<size_t>(written);
+  }
+  return true;
+}
+
+// The child's side: TetGen's passes, then the outcome on `fd` -- a message, or the points and
+// tets -- and _exit (no atexit handlers, no flush of the parent's buffers).
+[[noreturn]] void RunTetGenChild(int fd, const TriangleMesh& surface, std::string& switches, tetgenio& in)
+{
+  // Fault injection for the tests of the containment: no known input reaches TetGen's fatal
+  // errors past the checks above, so the tests make the child die as TetGen's double free does.
+  if (const char* fault = std::getenv("POLYCUBE_FAULT_INJECTION"))
+  {
+    if (std::string(fault) == "tetgen-crash")
+    {
+      std::abort();
+    }
+  }
+  tetgenio result;
+  const std::string problem = TetGenPasses(surface, switches, in, result);
+  const std::int64_t header[4] = { static_cast<std::int64_t>(problem.size()), result.numberofpoints,
+    result.numberoftetrahedra, result.numberofcorners };
+  bool ok = WriteAll(fd, header, sizeof(header)) && WriteAll(fd, problem.data(), problem.size());
+  if (ok && problem.empty())
+  {
+    ok = WriteAll(fd, result.pointlist, sizeof(double) * 3 * static_cast<size_t>(std::max(0, result.numberofpoints))) &&
+      WriteAll(fd, result.tetrahedronlist,
+        sizeof(int) * static_cast<size_t>(std::max(0, result.numberofcorners)) *
+          static_cast<size_t>(std::max(0, result.numberoftetrahedra)));
+  }
+  close(fd);
+  _exit(ok ? 0 : 1);
+}
+
+// Runs TetGen in a child process and reads its points and tets into `result`. Debian's TetGen
+// 1.5 frees its memory twice when it stops on an error (terminatetetgen frees, then the
+// unwinding destructor frees again), which would end this process -- ParaView, with the user's
+// session -- instead of throwing; in a child only the child ends, and its end is the error.
+std::string RunTetGen(const TriangleMesh& surface, std::string& switches, tetgenio& in, tetgenio& result)
+{
+  int fds[2];
+  if (pipe(fds) != 0)
+  {
+    return "Tetrahedralizer: cannot create a pipe for TetGen's process.";
+  }
+  const pid_t child = fork();
+  if (child < 0)
+  {
+    close(fds[0]);
+    close(fds[1]);
+    return "Tetrahedralizer: cannot start TetGen's process.";
+  }
+  if (child == 0)
+  {
+    close(fds[0]);
+    RunTetGenChild(fds[1], surface, switches, in);
+  }
+  close(fds[1]);
+  std::vector<char> bytes;
+  char buffer[1 << 16];
+  for (;;)
+  {
+    const ssize_t got = read(fds[0], buffer, sizeof(buffer));
+    if (got < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (got <= 0)
+    {
+      break;
+    }
+    bytes.insert(bytes.end(), buffer, buffer + got);
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  if (WIFSIGNALED(status))
+  {
+    return "Tetrahedralizer: TetGen crashed on this surface (signal " + std::to_string(WTERMSIG(status)) +
+      ", in its own process; nothing else is affected): it could not tetrahedralise it. Parts of the surface "
+      "that nearly touch or tiny features are the usual cause: remesh the surface (Polycube Surface "
+      "Remeshing, polycube run --remesh).";
+  }
+  std::int64_t header[4];
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.size() < sizeof(header))
+  {
+    return "Tetrahedralizer: TetGen's process ended without a result.";
+  }
+  std::memcpy(header, bytes.data(), sizeof(header));
+  const size_t messageSize = static_cast<size_t>(header[0]);
+  if (messageSize > 0)
+  {
+    return std::string(bytes.data() + sizeof(header), std::min(messageSize, bytes.size() - sizeof(header)));
+  }
+  const size_t points = static_cast<size_t>(std::max<std::int64_t>(0, header[1]));
+  const size_t tets = static_cast<size_t>(std::max<std::int64_t>(0, header[2]));
+  const size_t corners = static_cast<size_t>(std::max<std::int64_t>(0, header[3]));
+  const size_t pointBytes = sizeof(double) * 3 * points, tetBytes = sizeof(int) * corners * tets;
+  if (bytes.size() != sizeof(header) + pointBytes + tetBytes)
+  {
+    return "Tetrahedralizer: TetGen's process sent an incomplete result.";
+  }
+  result.numberofpoints = static_cast<int>(points);
+  result.numberoftetrahedra = static_cast<int>(tets);
+  result.numberofcorners = static_cast<int>(corners);
+  result.pointlist = new REAL[3 * points];
+  std::memcpy(result.pointlist, bytes.data() + sizeof(header), pointBytes);
+  result.tetrahedronlist = new int[corners * tets];
+  std::memcpy(result.tetrahedronlist, bytes.data() + sizeof(header) + pointBytes, tetBytes);
   return std::string();
 }
 
