@@ -4,7 +4,7 @@ find_package(GTest REQUIRED)
 add_subdirectory(Generator)
 # Unit tests of the VTK-free core.
 add_subdirectory(Core)
-# Bad-input corpus and determinism (issue 9), fuzz targets.
+# Bad-input corpus and determinism, fuzz targets.
 add_subdirectory(Reliability)
 add_subdirectory(Fuzz)
 # Benchmarks (built, not run by ctest; see scripts/bench). Not in the sanitizer build, which

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sanitizer stage (issue 9): builds the VTK-free core, its tests and the fuzz smoke runs
+# The sanitizer stage: builds the VTK-free core, its tests and the fuzz smoke runs
 # with AddressSanitizer + LeakSanitizer + UBSan (-DPOLYCUBE_CORE_ONLY=ON -DPOLYCUBE_SANITIZE=ON)
 # in ./build-asan (or $POLYCUBE_ASAN_BUILD_DIR) and runs them. Called by scripts/test.sh.
 # Skipped here (they run in the main stage; see Documentation/Reliability.md): tests with a

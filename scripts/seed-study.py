@@ -2,7 +2,7 @@
 
 Runs `polycube run MODEL -o DIR --seed S` for every model and seed (every other option at its
 default) and prints, per model, one row per seed and a summary of how many seeds meet each of
-issue 6's targets (0 inverted hexes, mean scaled Jacobian >= 0.85, Hausdorff < 1 % of the
+the quality targets (0 inverted hexes, mean scaled Jacobian >= 0.85, Hausdorff < 1 % of the
 diagonal, whole pipeline < 30 s). Standard library only; run with Debian's Python:
 
     /usr/bin/python3 scripts/seed-study.py [--seeds 1,2,3,4,5] [--models spot,fandisk]

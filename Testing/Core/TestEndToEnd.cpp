@@ -341,7 +341,7 @@ void PrepareFandiskMap(TriangleMesh& mesh, std::vector<int>& labels, PolycubeMap
   ASSERT_FALSE(map.points.empty()) << map.message;
 }
 
-// Builds the hexes of `map` at `target` and checks issue 6's targets (no inverted hex, mean
+// Builds the hexes of `map` at `target` and checks the quality targets (no inverted hex, mean
 // scaled Jacobian >= 0.85, relative Hausdorff distance below `maxHausdorff`); returns the distance.
 void ExpectHexTargets(const char* model, const TriangleMesh& mesh, const std::vector<int>& labels,
   const PolycubeMapResult& map, int target, double maxHausdorff, double* hausdorff)
@@ -362,7 +362,7 @@ void ExpectHexTargets(const char* model, const TriangleMesh& mesh, const std::ve
   *hausdorff = d.relativeHausdorff;
 }
 
-// fandisk's map (PrepareFandiskMap) and its hexes at `target` against issue 6's targets (< 1 %).
+// fandisk's map (PrepareFandiskMap) and its hexes at `target` against the quality targets (< 1 %).
 struct FandiskRun
 {
   TriangleMesh mesh;

@@ -18,7 +18,7 @@ namespace testing
 /// Checks relations between the report's parts that do not depend on how corners are
 /// classified: passages per corner equal its connectivity, T sums equal V indices, one outer
 /// loop per chart, polycube edge count from the loops, symmetric chart adjacency, Ev >= 0 and
-/// Ev == 0 iff valid, and the Gauss-Bonnet identity of method.md ("How the conditions
+/// Ev == 0 iff valid, and the Gauss-Bonnet identity of Documentation/Method.md ("How the conditions
 /// relate"): sum of loop residuals = sum_corners (4 - sum T) - 8 + 8g - 8 * chart handles
 /// (+ 4 (2 - 2h) per chart without loops).
 inline void ExpectConsistentReport(const TriangleMesh& mesh, const ValidityReport& r)

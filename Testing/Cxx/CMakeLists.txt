@@ -88,7 +88,7 @@ if(SYSTEM_PYTHON3)
     "import json,sys; r=json.load(open(sys.argv[1])); assert r['ok'] and r['hexes']['count'] > 0, r"
     "${out}/run_fandisk/fandisk_report.json")
   set_tests_properties(CLI.RunReportIsJson PROPERTIES LABELS cli FIXTURES_REQUIRED fandisk_run)
-  # Issue 6's targets with every default (3000 target hexes, seed 1): no inverted hex, mean
+  # The quality targets with every default (3000 target hexes, seed 1): no inverted hex, mean
   # scaled Jacobian >= 0.85, Hausdorff distance < 1 % of the diagonal, on all four models (other
   # seeds miss some: the seed study in Documentation/results.md).
   set(check_targets "import json,sys; h=json.load(open(sys.argv[1]))['hexes']; print(h); assert h['inverted'] == 0 and h['min_scaled_jacobian'] > 0 and h['mean_scaled_jacobian'] >= 0.85 and h['relative_hausdorff'] < 0.01, h")

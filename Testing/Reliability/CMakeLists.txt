@@ -1,4 +1,4 @@
-# Reliability tests (issue 9): bad-input corpus, determinism. See Documentation/Reliability.md.
+# Reliability tests: bad-input corpus, determinism. See Documentation/Reliability.md.
 include(GoogleTest)
 
 # VTK-free: determinism of the core under threads (also built and run by the sanitizer stage).

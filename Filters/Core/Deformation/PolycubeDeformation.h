@@ -6,7 +6,8 @@
 // computed on a copy of the tet mesh in which every interior edge, interior face and tet whose
 // vertices all lie on one chart plane is split (such a simplex would be flattened onto the plane
 // or folded across it), in two phases:
-//  1. As-rigid-as-possible local/global iterations (per-tet best rotation by SVD; per axis one
+//  1. As-rigid-as-possible local/global iterations (per-tet best rotation by a scaled Newton
+//     polar iteration, SVD where it does not converge or det J <= 0; per axis one
 //     sparse solve with the cotangent tet Laplacian on the merged variables, factorised once).
 //     Then every polycube edge (chain of chart-boundary edges between two corners) that came
 //     out non-monotone along its axis, e.g. a boundary that turns back in a hairpin next to a

@@ -2,8 +2,8 @@
 //
 // Padding (HexExtraction::SetPaddingThickness) is what turns a hex with two faces on a polycube
 // edge that lies on a smooth part of the surface (flat there, scaled Jacobian ~0) into two hexes
-// with one face each; on models whose polycube edges follow sharp features it only costs quality
-// (mambo_B0: minimum 0.84 without, 0.04 with). Automatic mode therefore builds both meshes and
+// with one face each; on models whose polycube edges follow sharp features it only costs
+// quality. Automatic mode therefore builds both meshes and
 // keeps the better: fewer inverted hexes first, then the higher minimum scaled Jacobian; it
 // builds no padded mesh when every hex of the unpadded grid is already perfect (scaled Jacobian
 // 1 to 1e-9, an exact polycube), which no padded mesh can beat.

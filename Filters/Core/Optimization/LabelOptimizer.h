@@ -20,8 +20,8 @@
 // or, with `crossoverProbability`, a chart-by-chart crossover of two parents; then small new
 // islands are absorbed. The immune sort ranks parents and children by fitness and moves an
 // individual within `similarityThreshold` (Hamming distance, fraction of triangles) of a better
-// one behind all others, so the kept `populationSize` stay diverse. The best valid individual is
-// archived. Every child's random stream is derived from (seed, generation, child index) and
+// one behind all others, so the kept `populationSize` stay diverse. The best distinct valid
+// labelings are archived. Every child's random stream is derived from (seed, generation, child index) and
 // children are evaluated independently, so results are identical for any thread count.
 #pragma once
 

@@ -1,5 +1,5 @@
 // SurfacePolycubeMap: a fast surface polycube of a labeling, for the distortion term Ew of the
-// I-GA fitness (the "fast surface polycube" of algorithms.md, as in Evocube).
+// I-GA fitness (a fast surface polycube, as in Evocube; Documentation/Method.md).
 //
 // Per axis d, the vertices of all triangles whose label has axis d must share one d-coordinate
 // (they lie on one chart plane): they are merged with a disjoint set, and one unknown remains

@@ -2,12 +2,12 @@
 // He et al. (IMR 2024) and the traditional PolyCut/Evocube criterion.
 //
 // Corners are found by chart sectors around each vertex (a sector is a maximal fan of
-// same-chart triangles), classified by the rules of method.md ("Classifying corners on a
+// same-chart triangles), classified by the rules of Documentation/Method.md ("Classifying corners on a
 // triangle mesh"); each sector gets a T index, boundary loops are chained per sector and their
 // T passages counted. The checker keeps its buffers between calls, so the I-GA can call
 // Evaluate() thousands of times without reallocating.
 //
-// Decisions of ours (see method.md for the rules themselves):
+// Decisions of ours (see Documentation/Method.md for the rules themselves):
 // - Outer loop: of a chart's loops, the one with the largest signed area projected on the
 //   plane of the chart's label axis (the chart's mean normal for an out-of-range label). On a
 //   planar chart the outer loop is the only one with positive area.
