@@ -302,7 +302,8 @@ void RunCommand::WriteReport(const polycube::SearchResult& search) const
   {
     report << ",\n  \"failed_stage\": " << JsonString(run.failedStage) << ",\n  \"message\": " << JsonString(run.message);
   }
-  report << ",\n  \"total_seconds\": " << run.seconds << ",\n  \"stages\": [\n";
+  // The whole run, every attempt; "stages" are the kept attempt's.
+  report << ",\n  \"total_seconds\": " << search.seconds << ",\n  \"stages\": [\n";
   for (size_t i = 0; i < run.stages.size(); ++i)
   {
     const polycube::PipelineStageRecord& stage = run.stages[i];

@@ -1,7 +1,8 @@
 """Seed study: how much the end-to-end figures depend on the I-GA's random seed.
 
 Runs `polycube run MODEL -o DIR --seed S` for every model and seed (every other option at its
-default) and prints, per model, one row per seed and a summary of how many seeds meet each of
+default, retries included: a row gives the attempts made and the one kept, total the whole run)
+and prints, per model, one row per seed and a summary of how many seeds meet each of
 the quality targets (0 inverted hexes, mean scaled Jacobian >= 0.85, Hausdorff < 1 % of the
 diagonal, whole pipeline < 30 s). Standard library only; run with Debian's Python:
 
@@ -31,7 +32,12 @@ def run(polycube, model_path, out_dir, seed):
         data = json.load(f)
     stages = {s["stage"]: s["seconds"] for s in data.get("stages", [])}
     hexes = data.get("hexes") or {}
+    search = data.get("search") or {}
     return {
+        "exit": proc.returncode,
+        "attempts": len(search.get("attempts", [])) or 1,
+        "best_attempt": search.get("best_attempt", 1),
+        "change": (search.get("attempts") or [{}])[max(0, search.get("best_attempt", 1) - 1)].get("change", ""),
         "ok": bool(data.get("ok")) and bool(hexes),
         "total": data.get("total_seconds"),
         "deform": stages.get("deform"),
@@ -74,8 +80,8 @@ def main():
     models = [m for m in args.models.split(",") if m]
     load = os.getloadavg()[0]
     results = {}
-    lines = ["| model | seed | map | hexes | min / mean SJ | inverted | Hausdorff / diag | padded | deform (s) | extract (s) | total (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| model | seed | exit | attempts (kept) | map | hexes | min / mean SJ | inverted | Hausdorff / diag | padded | "
+             "deform (s) | extract (s) | total (s) |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     summary = ["| model | seeds | 0 inverted | mean >= 0.85 | Hausdorff < 1 % | total < 30 s | Hausdorff median (range) | total median (range) |",
                "|---|---|---|---|---|---|---|---|"]
     for model in models:
@@ -85,11 +91,12 @@ def main():
             r = run(polycube, path, os.path.join(args.output, "%s_seed%d" % (model, seed)), seed)
             rows.append(r)
             if r["ok"]:
-                line = "| %s | %d | %s | %d | %.3f / %.3f | %d | %.2f %% | %s | %.1f | %.1f | %.1f |" % (
-                    model, seed, "injective" if r["map_valid"] else "not injective", r["hexes"], r["min"], r["mean"],
-                    r["inverted"], 100 * r["hausdorff"], "yes" if r["padded"] else "no", r["deform"], r["extract"], r["total"])
+                line = "| %s | %d | %d | %d (%s) | %s | %d | %.3f / %.3f | %d | %.2f %% | %s | %.1f | %.1f | %.1f |" % (
+                    model, seed, r["exit"], r["attempts"], r["change"], "injective" if r["map_valid"] else "not injective",
+                    r["hexes"], r["min"], r["mean"], r["inverted"], 100 * r["hausdorff"], "yes" if r["padded"] else "no",
+                    r["deform"], r["extract"], r["total"])
             else:
-                line = "| %s | %d | failed: %s | | | | | | | | |" % (model, seed, " ".join(r.get("error", [])))
+                line = "| %s | %d | | | failed: %s | | | | | | | | |" % (model, seed, " ".join(r.get("error", [])))
             lines.append(line)
             print(line, flush=True)
         results[model] = rows
