@@ -332,6 +332,9 @@ int RunCommand::Execute()
   if (!polycube_vtk::ReadSurfaceMesh(input, mesh, this->inputChecks, error))
   {
     std::cerr << "polycube: error: " << error << "\n";
+    std::ofstream(this->Path("report.json")) << "{\n  \"input\": " << JsonString(this->args.positional[0])
+                                             << ",\n  \"ok\": false,\n  \"failed_stage\": \"input\",\n  \"message\": "
+                                             << JsonString(error) << "\n}\n";
     return 1;
   }
   for (const std::string& warning : this->inputChecks.warnings)

@@ -17,6 +17,7 @@ import datetime
 import json
 import os
 import platform
+import shutil
 import subprocess
 import sys
 import time
@@ -36,6 +37,7 @@ def first_error(text):
 def run_model(polycube, path, out, timeout, extra):
     name = os.path.splitext(os.path.basename(path))[0]
     folder = os.path.join(out, name)
+    shutil.rmtree(folder, ignore_errors=True)  # no report of an earlier run may be read
     record = {"model": os.path.basename(path), "name": name}
     start = time.monotonic()
     try:
