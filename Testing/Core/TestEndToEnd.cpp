@@ -5,6 +5,7 @@
 #include "HexExtraction.h"
 #include "HexMeshBuilder.h"
 #include "Pipeline.h"
+#include "PolycubeGenerator.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
@@ -465,4 +466,59 @@ TEST(EndToEnd, RockerArmMapIsInjectiveAfterStraightening)
 }
 
 } // namespace
+} // namespace polycube
+
+namespace polycube
+{
+// A solid with a cavity (a 3x3x3 block without its middle voxel): one solid, two shells. The
+// pipeline labels both, leaves the cavity out of the tets, maps both shells to polycubes and
+// fills only the solid with hexes.
+TEST(EndToEnd, PipelineMeshesASolidWithACavity)
+{
+  testing::ExactPolycube outer, inner;
+  // Fine enough triangles for the distance of the exact flat faces to be certified.
+  ASSERT_TRUE(testing::MakeVoxelPolycube(testing::shapes::Cube(3), 6, outer));
+  ASSERT_TRUE(testing::MakeVoxelPolycube({ { 1, 1, 1 } }, 6, inner));
+  PipelineOptions options;
+  options.optimization.numberOfThreads = 2;
+  options.hex.targetHexCount = 3000;
+  const PipelineResult run = Pipeline(options).Run(testing::CombineShells(outer.mesh, inner.mesh));
+  ASSERT_TRUE(run.ok) << run.failedStage << ": " << run.message;
+  EXPECT_EQ(run.validation.cavities, 1);
+  EXPECT_TRUE(run.validity.enhancedValid);
+  EXPECT_TRUE(run.verdict.passed) << (run.verdict.failures.empty() ? "" : run.verdict.failures[0]);
+  // No tet and no hex in the cavity [1,2]^3; the hexes fill the 26 voxels of the solid.
+  const TetMesh& tets = run.deformation.map.mesh;
+  int tetsInCavity = 0;
+  for (const Tet& t : tets.tets)
+  {
+    const Vec3 c = (tets.points[t[0]] + tets.points[t[1]] + tets.points[t[2]] + tets.points[t[3]]) / 4.0;
+    tetsInCavity += (c.array() > 1.0).all() && (c.array() < 2.0).all();
+  }
+  EXPECT_EQ(tetsInCavity, 0);
+  const HexMesh& hexes = run.hexes.built.extraction.mesh;
+  double volume = 0.0;
+  int hexesInCavity = 0;
+  for (int h = 0; h < hexes.NumberOfHexes(); ++h)
+  {
+    Vec3 c = Vec3::Zero();
+    for (int k = 0; k < 8; ++k)
+    {
+      c += hexes.points[hexes.hexes[h][k]] / 8.0;
+    }
+    hexesInCavity += (c.array() > 1.0).all() && (c.array() < 2.0).all();
+    // Six tets around the diagonal from corner 0 to corner 6 (VTK order).
+    const int fan[6][2] = { { 1, 2 }, { 2, 3 }, { 3, 7 }, { 7, 4 }, { 4, 5 }, { 5, 1 } };
+    const Vec3& a = hexes.points[hexes.hexes[h][0]];
+    const Vec3& d = hexes.points[hexes.hexes[h][6]];
+    for (const auto& f : fan)
+    {
+      const Vec3& b = hexes.points[hexes.hexes[h][f[0]]];
+      const Vec3& e = hexes.points[hexes.hexes[h][f[1]]];
+      volume += (b - a).cross(e - a).dot(d - a) / 6.0;
+    }
+  }
+  EXPECT_EQ(hexesInCavity, 0);
+  EXPECT_NEAR(volume, 26.0, 0.26);
+}
 } // namespace polycube

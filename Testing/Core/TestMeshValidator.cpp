@@ -1,4 +1,5 @@
 #include "MeshValidator.h"
+#include "PolycubeGenerator.h"
 #include "TestMeshIO.h"
 
 #include <gtest/gtest.h>
@@ -191,4 +192,60 @@ TEST(MeshValidator, SplitSeamIsExplained)
   EXPECT_EQ(r.boundaryEdges, 4);
   EXPECT_EQ(r.coincidentPoints, 1);
   EXPECT_TRUE(Mentions(r, "1 point coincides with another: merge coincident points")) << r.ErrorSummary();
+}
+
+namespace
+{
+// A 3x3x3 block with the middle voxel's cube as a cavity: two shells, the inner one given with
+// the orientation `innerOutward` (true: facing out of the small cube, i.e. into the solid).
+TriangleMesh BlockWithCavity(bool innerOutward, const Vec3& innerOffset = Vec3(0, 0, 0))
+{
+  polycube::testing::ExactPolycube outer, inner;
+  EXPECT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(3), 1, outer));
+  EXPECT_TRUE(polycube::testing::MakeVoxelPolycube({ { 1, 1, 1 } }, 1, inner));
+  return polycube::testing::CombineShells(outer.mesh, inner.mesh, innerOutward, innerOffset);
+}
+
+double ComponentVolume(const TriangleMesh& mesh, int firstTriangle, int lastTriangle)
+{
+  double volume = 0.0;
+  for (int t = firstTriangle; t < lastTriangle; ++t)
+  {
+    const Triangle& tri = mesh.Tri(t);
+    volume += mesh.Point(tri[0]).dot(mesh.Point(tri[1]).cross(mesh.Point(tri[2]))) / 6.0;
+  }
+  return volume;
+}
+} // namespace
+
+// A solid with a cavity is one solid: its two shells pass, the outer one faces out, the
+// cavity's faces into the cavity (away from the solid), whichever way it was given.
+TEST(MeshValidator, SolidWithCavityIsOneSolid)
+{
+  for (bool innerOutward : { true, false })
+  {
+    TriangleMesh mesh = BlockWithCavity(innerOutward);
+    const int outerTriangles = 54 * 2;
+    const ValidationReport r = MeshValidator().CheckAndOrient(mesh);
+    EXPECT_TRUE(r.IsValid()) << r.ErrorSummary();
+    EXPECT_EQ(r.components, 2);
+    EXPECT_EQ(r.cavities, 1);
+    EXPECT_EQ(r.genus, 0);
+    EXPECT_GT(ComponentVolume(mesh, 0, outerTriangles), 0.0);
+    EXPECT_LT(ComponentVolume(mesh, outerTriangles, mesh.NumberOfTriangles()), 0.0);
+    EXPECT_NEAR(mesh.SignedVolume(), 27.0 - 1.0, 1e-9);
+    EXPECT_EQ(r.flippedInward, innerOutward) << "only a cavity facing into the solid is turned around";
+  }
+  // Without repair, a cavity facing into the solid is an error that says so.
+  const ValidationReport unrepaired = MeshValidator().Check(BlockWithCavity(true));
+  EXPECT_TRUE(Mentions(unrepaired, "a cavity's shell faces into the solid")) << unrepaired.ErrorSummary();
+}
+
+// Shells side by side are separate solids: still an error.
+TEST(MeshValidator, SeparateSolidsAreRejected)
+{
+  TriangleMesh mesh = BlockWithCavity(false, Vec3(5, 0, 0)); // the small cube outside the block
+  const ValidationReport r = MeshValidator().CheckAndOrient(mesh);
+  EXPECT_FALSE(r.IsValid());
+  EXPECT_TRUE(Mentions(r, "2 connected components (expected 1)")) << r.ErrorSummary();
 }

@@ -784,5 +784,28 @@ std::vector<Voxel> FourConnectedV6()
 
 } // namespace shapes
 
+TriangleMesh CombineShells(const TriangleMesh& outer, const TriangleMesh& inner, bool keepInnerOrientation, const Vec3& offset)
+{
+  std::vector<Vec3> points = outer.Points();
+  std::vector<Triangle> triangles = outer.Triangles();
+  const int first = static_cast<int>(points.size());
+  for (const Vec3& p : inner.Points())
+  {
+    points.push_back(p + offset);
+  }
+  for (Triangle t : inner.Triangles())
+  {
+    if (!keepInnerOrientation)
+    {
+      std::swap(t[1], t[2]);
+    }
+    triangles.push_back({ t[0] + first, t[1] + first, t[2] + first });
+  }
+  TriangleMesh mesh;
+  mesh.SetGeometry(std::move(points), std::move(triangles));
+  return mesh;
+}
+
 } // namespace testing
+
 } // namespace polycube

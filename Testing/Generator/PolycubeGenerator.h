@@ -124,6 +124,12 @@ std::vector<Voxel> RandomTunnelledBlock(unsigned seed, int extent, int tunnelCou
 void DisplaceSmoothly(TriangleMesh& mesh, double amplitude, unsigned seed);
 
 /// Named shapes with known truth.
+/// The two shells of `outer` and `inner` as one mesh (inner's points after outer's, moved by
+/// `offset`; inner's triangles turned around unless `keepInnerOrientation`): with inner inside
+/// outer, a solid with a cavity.
+TriangleMesh CombineShells(const TriangleMesh& outer, const TriangleMesh& inner, bool keepInnerOrientation = false,
+  const Vec3& offset = Vec3(0, 0, 0));
+
 namespace shapes
 {
 /// n x n x n block.

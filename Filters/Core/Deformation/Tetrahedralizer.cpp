@@ -2,6 +2,7 @@
 
 #include "SimplexKeys.h"
 #include "SurfaceSelfIntersection.h"
+#include "UnionFind.h"
 
 #include <tetgen.h>
 
@@ -13,7 +14,10 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <numeric>
 #include <cstdio>
 #include <unordered_map>
 
@@ -80,8 +84,57 @@ std::string CheckSurface(const TriangleMesh& surface)
   return std::string();
 }
 
+// One point inside each cavity of a solid with cavities (a shell facing into itself: negative
+// signed volume; MeshValidator orients them so), for TetGen's hole list: without it TetGen
+// would fill the cavities with tets too. The point lies just off the cavity side of the largest
+// triangle of the shell, a hundredth of its shortest edge away.
+std::vector<Vec3> CavityPoints(const TriangleMesh& surface)
+{
+  const int nv = surface.NumberOfPoints();
+  std::vector<int> parent(nv);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const Triangle& tri : surface.Triangles())
+  {
+    parent[FindRoot(parent, tri[0])] = FindRoot(parent, tri[1]);
+    parent[FindRoot(parent, tri[1])] = FindRoot(parent, tri[2]);
+  }
+  std::map<int, double> volume, largestArea;
+  std::map<int, int> largest;
+  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
+  {
+    const Triangle& tri = surface.Tri(t);
+    const int shell = FindRoot(parent, tri[0]);
+    const Vec3& a = surface.Point(tri[0]);
+    volume[shell] += a.dot(surface.Point(tri[1]).cross(surface.Point(tri[2]))) / 6.0;
+    const double area = surface.TriangleArea(t);
+    if (area > largestArea[shell])
+    {
+      largestArea[shell] = area;
+      largest[shell] = t;
+    }
+  }
+  std::vector<Vec3> points;
+  if (volume.size() < 2)
+  {
+    return points;
+  }
+  for (const auto& shell : volume)
+  {
+    if (shell.second >= 0.0)
+    {
+      continue;
+    }
+    const Triangle& tri = surface.Tri(largest[shell.first]);
+    const Vec3 a = surface.Point(tri[0]), b = surface.Point(tri[1]), c = surface.Point(tri[2]);
+    const double shortest = std::min({ (b - a).norm(), (c - b).norm(), (a - c).norm() });
+    // The shell faces into its cavity, so its normal points into the cavity.
+    points.push_back((a + b + c) / 3.0 + 0.01 * shortest * (b - a).cross(c - a).normalized());
+  }
+  return points;
+}
+
 // The points and triangles of `surface` as a piecewise linear complex, one facet per triangle
-// (marker: triangle + 1).
+// (marker: triangle + 1), and a hole point in each cavity.
 void FillTetGenInput(const TriangleMesh& surface, tetgenio& in)
 {
   const int nv = surface.NumberOfPoints();
@@ -114,6 +167,19 @@ void FillTetGenInput(const TriangleMesh& surface, tetgenio& in)
       p.vertexlist[k] = surface.Tri(t)[k];
     }
     in.facetmarkerlist[t] = t + 1;
+  }
+  const std::vector<Vec3> cavities = CavityPoints(surface);
+  if (!cavities.empty())
+  {
+    in.numberofholes = static_cast<int>(cavities.size());
+    in.holelist = new REAL[3 * cavities.size()];
+    for (size_t h = 0; h < cavities.size(); ++h)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        in.holelist[3 * h + d] = cavities[h][d];
+      }
+    }
   }
 }
 

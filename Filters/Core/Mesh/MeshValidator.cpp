@@ -41,12 +41,16 @@ public:
   /// Pinched vertices: the triangles around a vertex must form one fan through manifold edges.
   void CheckPinchedVertices();
   /// Components over shared vertices (so that pieces joined only at a vertex or a non-manifold
-  /// edge still count as one; those defects are reported by the checks above).
+  /// edge still count as one; those defects are reported by the checks above). Several closed
+  /// components may be one solid with cavities: CheckVolume decides.
   void CountComponents();
   /// Orientation: neighbours across a manifold edge must traverse it in opposite directions;
   /// repairs it when the surface is orientable and repair is on.
   void CheckOrientation();
-  /// The enclosed volume must be positive (flipped when negative and repair is on).
+  /// The enclosed volume must be positive (flipped when negative and repair is on). Several
+  /// components must be one outer shell with the others nested inside it, not inside each
+  /// other (cavities); the outer shell is then oriented outward, the inner ones into their
+  /// cavity, so that every triangle faces away from the solid.
   void CheckVolume();
   /// Euler characteristic, and the genus when the surface passed.
   void Finish();
@@ -67,9 +71,20 @@ private:
   std::vector<signed char> ConsistentFlips();
   bool TopologyOk() const
   {
-    return this->r.boundaryEdges == 0 && this->r.nonManifoldEdges == 0 && this->r.nonManifoldVertices == 0 &&
-      this->r.components == 1 && this->r.degenerateTriangles == 0 && this->r.duplicateTriangles == 0;
+    return this->ShellsOk() && (this->r.components == 1 || this->mayBeCavities);
   }
+  // Every component closed and manifold, no degenerate or duplicate triangle.
+  bool ShellsOk() const
+  {
+    return this->r.boundaryEdges == 0 && this->r.nonManifoldEdges == 0 && this->r.nonManifoldVertices == 0 &&
+      this->r.degenerateTriangles == 0 && this->r.duplicateTriangles == 0;
+  }
+  // Several components: one solid with cavities, or an error.
+  void CheckShells();
+  // Generalised winding number of the triangles of component c around point p (1 inside a
+  // closed outward shell, 0 outside).
+  double WindingNumber(int c, const Vec3& p) const;
+  void FlipComponent(int c);
 
   TriangleMesh& mesh;
   const double degeneracyTolerance;
@@ -78,6 +93,8 @@ private:
   const int nv;
   const int nt;
   std::vector<char> used;
+  std::vector<int> triangleComponent; // component index of every triangle, 0..components-1
+  bool mayBeCavities = false;         // several closed components, nesting not checked yet
 };
 
 bool MeshChecks::CheckIndices()
@@ -283,14 +300,30 @@ void MeshChecks::CountComponents()
     parent[FindRoot(parent, tri[0])] = FindRoot(parent, tri[1]);
     parent[FindRoot(parent, tri[1])] = FindRoot(parent, tri[2]);
   }
+  std::vector<int> componentOfRoot(this->nv, -1);
   for (int v = 0; v < this->nv; ++v)
   {
-    this->r.components += this->used[v] && FindRoot(parent, v) == v;
+    if (this->used[v] && FindRoot(parent, v) == v)
+    {
+      componentOfRoot[v] = this->r.components++;
+    }
+  }
+  this->triangleComponent.resize(this->nt);
+  for (int t = 0; t < this->nt; ++t)
+  {
+    this->triangleComponent[t] = componentOfRoot[FindRoot(parent, this->mesh.Tri(t)[0])];
   }
   if (this->r.components > 1)
   {
-    this->r.errors.push_back(
-      "the surface has " + std::to_string(this->r.components) + " connected components (expected 1)");
+    if (this->ShellsOk())
+    {
+      this->mayBeCavities = true; // decided by CheckShells once the shells are oriented
+    }
+    else
+    {
+      this->r.errors.push_back(
+        "the surface has " + std::to_string(this->r.components) + " connected components (expected 1)");
+    }
   }
 }
 
@@ -348,8 +381,22 @@ std::vector<signed char> MeshChecks::ConsistentFlips()
   std::vector<signed char> flip(this->nt, -1);
   std::vector<int> stack = { 0 };
   flip[0] = 0;
-  while (!stack.empty() && !this->r.nonOrientable)
+  int nextSeed = 1; // each further component starts at its first triangle
+  while (!this->r.nonOrientable)
   {
+    if (stack.empty())
+    {
+      while (nextSeed < this->nt && flip[nextSeed] >= 0)
+      {
+        ++nextSeed;
+      }
+      if (nextSeed == this->nt)
+      {
+        break;
+      }
+      flip[nextSeed] = 0;
+      stack.push_back(nextSeed);
+    }
     const int t = stack.back();
     stack.pop_back();
     for (int k = 0; k < 3; ++k)
@@ -378,6 +425,11 @@ void MeshChecks::CheckVolume()
   {
     return;
   }
+  if (this->mayBeCavities)
+  {
+    this->CheckShells();
+    return;
+  }
   // A closed surface that encloses no volume (two layers on top of each other, e.g. an
   // octahedron with its two apexes at one point) has no inside: orientation is undefined.
   const double volume = this->mesh.SignedVolume();
@@ -403,13 +455,111 @@ void MeshChecks::CheckVolume()
   }
 }
 
+double MeshChecks::WindingNumber(int c, const Vec3& p) const
+{
+  // Van Oosterom and Strackee: the solid angle of each triangle seen from p.
+  double total = 0.0;
+  for (int t = 0; t < this->nt; ++t)
+  {
+    if (this->triangleComponent[t] != c)
+    {
+      continue;
+    }
+    const Triangle& tri = this->mesh.Tri(t);
+    const Vec3 a = this->mesh.Point(tri[0]) - p, b = this->mesh.Point(tri[1]) - p, c3 = this->mesh.Point(tri[2]) - p;
+    const double la = a.norm(), lb = b.norm(), lc = c3.norm();
+    const double numerator = a.dot(b.cross(c3));
+    const double denominator = la * lb * lc + a.dot(b) * lc + b.dot(c3) * la + c3.dot(a) * lb;
+    total += 2.0 * std::atan2(numerator, denominator);
+  }
+  return total / (4.0 * 3.14159265358979323846);
+}
+
+void MeshChecks::FlipComponent(int c)
+{
+  std::vector<Triangle> triangles = this->mesh.Triangles();
+  for (int t = 0; t < this->nt; ++t)
+  {
+    if (this->triangleComponent[t] == c)
+    {
+      std::swap(triangles[t][1], triangles[t][2]);
+    }
+  }
+  std::vector<Vec3> points = this->mesh.Points();
+  this->mesh.SetGeometry(std::move(points), std::move(triangles));
+  this->mesh.BuildAdjacency();
+}
+
+void MeshChecks::CheckShells()
+{
+  const int count = this->r.components;
+  std::vector<double> volume(count, 0.0);
+  std::vector<int> anyVertex(count, -1);
+  for (int t = 0; t < this->nt; ++t)
+  {
+    const Triangle& tri = this->mesh.Tri(t);
+    const Vec3& a = this->mesh.Point(tri[0]);
+    volume[this->triangleComponent[t]] += a.dot(this->mesh.Point(tri[1]).cross(this->mesh.Point(tri[2]))) / 6.0;
+    anyVertex[this->triangleComponent[t]] = tri[0];
+  }
+  int outer = 0;
+  for (int c = 1; c < count; ++c)
+  {
+    outer = std::abs(volume[c]) > std::abs(volume[outer]) ? c : outer;
+  }
+  // Every other shell inside the outer one and outside the other inner ones (winding numbers
+  // are +-1 inside a closed shell, 0 outside, whatever its orientation).
+  bool nested = true;
+  for (int c = 0; c < count && nested; ++c)
+  {
+    for (int d = 0; d < count && nested && c != outer; ++d)
+    {
+      if (d == c)
+      {
+        continue;
+      }
+      const double w = std::abs(this->WindingNumber(d, this->mesh.Point(anyVertex[c])));
+      nested = d == outer ? w > 0.5 : w < 0.5;
+    }
+  }
+  if (!nested)
+  {
+    this->r.errors.push_back("the surface has " + std::to_string(count) + " connected components (expected 1)");
+    return;
+  }
+  // Every triangle faces away from the solid: the outer shell outward, the cavities' inward.
+  int flipped = 0;
+  for (int c = 0; c < count; ++c)
+  {
+    if ((c == outer) != (volume[c] > 0))
+    {
+      if (!this->repair)
+      {
+        this->r.errors.push_back(c == outer ? "the surface is oriented inward (negative volume)"
+                                            : "a cavity's shell faces into the solid");
+        continue;
+      }
+      this->FlipComponent(c);
+      ++flipped;
+    }
+  }
+  if (flipped > 0)
+  {
+    this->r.flippedInward = true;
+    this->r.warnings.push_back(Count(flipped, "shell was", "shells were") + " reversed so that every triangle faces " +
+      "away from the solid (the outer shell outward, its cavities' shells into them)");
+  }
+  this->r.cavities = count - 1;
+}
+
 void MeshChecks::Finish()
 {
   const int usedPoints = this->nv - this->r.unusedPoints;
   this->r.eulerCharacteristic = usedPoints - this->mesh.NumberOfEdges() + this->nt;
   if (this->r.errors.empty())
   {
-    this->r.genus = (2 - this->r.eulerCharacteristic) / 2;
+    // Summed over the shells (each closed: chi = 2 - 2 g).
+    this->r.genus = (2 * this->r.components - this->r.eulerCharacteristic) / 2;
   }
 }
 

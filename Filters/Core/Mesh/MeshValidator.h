@@ -1,6 +1,8 @@
-// MeshValidator: checks that a triangle surface is a closed, connected, orientable 2-manifold
-// with finite, non-degenerate geometry, and fixes what can be fixed without changing the shape
-// (inconsistent or inward orientation). Every defect is reported with its count.
+// MeshValidator: checks that a triangle surface is a closed, orientable 2-manifold with finite,
+// non-degenerate geometry that bounds one solid -- connected, or an outer shell with cavities:
+// shells nested inside it, none inside another -- and fixes what can be fixed without changing
+// the shape (inconsistent or inward orientation; cavities' shells face into the cavity). Every
+// defect is reported with its count.
 #pragma once
 
 #include "TriangleMesh.h"
@@ -26,7 +28,8 @@ struct ValidationReport
   int coincidentPoints = 0;      // used points at exactly the position of another used point
   int nonManifoldEdges = 0;      // edges of three or more triangles
   int nonManifoldVertices = 0;   // pinched vertices: their triangles form several fans
-  int components = 0;            // edge-connected components
+  int components = 0;            // connected components (shells)
+  int cavities = 0;              // inner shells of a solid with cavities (components - 1)
   int inconsistentEdges = 0;     // manifold edges whose triangles disagree on orientation
   bool nonOrientable = false;
   bool reorientedConsistently = false; // inconsistent orientation was repaired
