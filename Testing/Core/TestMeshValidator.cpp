@@ -249,3 +249,17 @@ TEST(MeshValidator, SeparateSolidsAreRejected)
   EXPECT_FALSE(r.IsValid());
   EXPECT_TRUE(Mentions(r, "2 connected components (expected 1)")) << r.ErrorSummary();
 }
+
+TEST(MeshValidator, TouchingShellsAreRejected)
+{
+  // A small tetrahedron on the edge x of a long one, half outside it (found by fuzzing): the
+  // shells touch, so they bound neither one solid nor two separate ones.
+  const std::vector<Vec3> points = { { 0, 0, 0 }, { 9, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 3, 0, 0 }, { 4, 0, 0 },
+    { 3, 1, 0 }, { 3, 0, 1 } };
+  const std::vector<Triangle> triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 }, { 4, 6, 5 },
+    { 4, 5, 7 }, { 4, 7, 6 }, { 5, 6, 7 } };
+  TriangleMesh mesh(points, triangles);
+  const ValidationReport r = MeshValidator().CheckAndOrient(mesh);
+  EXPECT_FALSE(r.IsValid());
+  EXPECT_TRUE(Mentions(r, "2 connected components (expected 1) that touch or cross each other")) << r.ErrorSummary();
+}

@@ -48,6 +48,50 @@ TEST(TriangleMesh, TetrahedronAdjacency)
   EXPECT_NEAR(mesh.SignedVolume(), 1.0 / 6.0, 1e-15);
 }
 
+TEST(TriangleMesh, ShellsAndTheirEulerCharacteristics)
+{
+  // An unused point first, then a tetrahedron, then a second one sharing no vertex with it.
+  std::vector<Vec3> points = { { 9, 9, 9 } };
+  std::vector<polycube::Triangle> tris;
+  const TriangleMesh tetrahedron = MakeTetrahedron();
+  for (int copy = 0; copy < 2; ++copy)
+  {
+    const int b = static_cast<int>(points.size());
+    for (const Vec3& p : tetrahedron.Points())
+    {
+      points.push_back(p * (copy + 1.0));
+    }
+    for (const polycube::Triangle& t : tetrahedron.Triangles())
+    {
+      tris.push_back({ t[0] + b, t[1] + b, t[2] + b });
+    }
+  }
+  TriangleMesh mesh(points, tris);
+  mesh.BuildAdjacency();
+  ASSERT_EQ(mesh.NumberOfShells(), 2);
+  EXPECT_EQ(mesh.VertexShell(0), -1);
+  for (int v = 1; v < 9; ++v)
+  {
+    EXPECT_EQ(mesh.VertexShell(v), v < 5 ? 0 : 1);
+  }
+  EXPECT_EQ(mesh.ShellEulerCharacteristic(0), 2);
+  EXPECT_EQ(mesh.ShellEulerCharacteristic(1), 2);
+  // Joining them at one vertex makes one (pinched) shell of V - E + F = 7 - 12 + 8.
+  for (polycube::Triangle& t : tris)
+  {
+    for (int& v : t)
+    {
+      v = v == 5 ? 1 : v;
+    }
+  }
+  mesh.SetGeometry(points, tris);
+  EXPECT_EQ(mesh.NumberOfShells(), 0);
+  mesh.BuildAdjacency();
+  ASSERT_EQ(mesh.NumberOfShells(), 1);
+  EXPECT_EQ(mesh.VertexShell(5), -1);
+  EXPECT_EQ(mesh.ShellEulerCharacteristic(0), 3);
+}
+
 TEST(TriangleMesh, FlipKeepsAdjacencyConsistent)
 {
   TriangleMesh mesh = MakeTetrahedron();

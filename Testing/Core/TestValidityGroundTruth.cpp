@@ -187,6 +187,43 @@ TEST(ValidityGroundTruth, NamedShapeNumbers)
   EXPECT_TRUE(tunnel.enhancedValid);
 }
 
+TEST(ValidityGroundTruth, SolidWithCavity)
+{
+  // A 3x3x3 block with its centre voxel hollow: two genus-0 shells, each a polycube of 8 V3.
+  ExactPolycube outer;
+  ExactPolycube inner;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(3), 2, outer));
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube({ { 1, 1, 1 } }, 2, inner));
+  const TriangleMesh solid = polycube::testing::CombineShells(outer.mesh, inner.mesh);
+  std::vector<int> labels = outer.labels;
+  for (int label : inner.labels)
+  {
+    labels.push_back(label ^ 1); // the cavity's triangles face into it: opposite directions
+  }
+  ValidityChecker checker;
+  const ValidityReport& r = checker.Evaluate(solid, labels);
+  EXPECT_EQ(r.numberOfShells, 2);
+  EXPECT_EQ(r.genus, 0);
+  EXPECT_EQ(r.nV3, 16);
+  EXPECT_EQ(r.numberOfCharts, 12);
+  EXPECT_TRUE(r.enhancedValid) << (r.failures.empty() ? "" : r.failures.front());
+  polycube::testing::ExpectConsistentReport(solid, r);
+
+  // One label on the whole cavity: its shell has no corner; the outer shell still holds.
+  std::fill(labels.begin() + static_cast<long>(outer.labels.size()), labels.end(), 0);
+  const ValidityReport& bad = checker.Evaluate(solid, labels);
+  EXPECT_FALSE(bad.condition1);
+  EXPECT_EQ(bad.globalResidual, 8);
+  ASSERT_FALSE(bad.failures.empty());
+  bool named = false;
+  for (const std::string& failure : bad.failures)
+  {
+    named = named || failure.find("condition 1: shell 1: n(V3) = 0 is below 8") != std::string::npos;
+    EXPECT_EQ(failure.find("shell 0"), std::string::npos) << failure;
+  }
+  EXPECT_TRUE(named);
+}
+
 TEST(ValidityGroundTruth, V6ShapesExpandTheSolvableSpace)
 {
   namespace shapes = polycube::testing::shapes;

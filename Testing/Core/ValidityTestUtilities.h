@@ -109,8 +109,8 @@ inline void ExpectConsistentReport(const TriangleMesh& mesh, const ValidityRepor
   {
     closedCharts += r.chartLoopCount[c] == 0 ? 4 * (2 - 2 * r.chartGenus[c]) : 0;
   }
-  EXPECT_EQ(residualSum, curvature - 8 + 8 * r.genus - 8 * r.nChartHandles + closedCharts);
-  if (errors == 0 && r.nChartHandles == 0 && closedCharts == 0)
+  EXPECT_EQ(residualSum, curvature - 8 * r.numberOfShells + 8 * r.genus - 8 * r.nChartHandles + closedCharts);
+  if (errors == 0 && r.nChartHandles == 0 && closedCharts == 0 && r.numberOfShells == 1)
   {
     // On a consistent classification condition 3 summed over loops is condition 1's equation.
     EXPECT_EQ(residualSum, r.globalResidual);

@@ -105,7 +105,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
   Require(result.ok || !result.message.empty(), "a failed remesh says why");
   if (result.ok)
   {
-    Require(validator.Check(remeshed).IsValid(), "the remesher's output is a valid surface");
+    const ValidationReport again = validator.Check(remeshed);
+    if (!again.IsValid())
+    {
+      std::fprintf(stderr, "remeshed surface: %s\n", again.ErrorSummary().c_str());
+    }
+    Require(again.IsValid(), "the remesher's output is a valid surface");
   }
   return 0;
 }

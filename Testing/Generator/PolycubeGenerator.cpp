@@ -803,6 +803,7 @@ TriangleMesh CombineShells(const TriangleMesh& outer, const TriangleMesh& inner,
   }
   TriangleMesh mesh;
   mesh.SetGeometry(std::move(points), std::move(triangles));
+  mesh.BuildAdjacency();
   return mesh;
 }
 

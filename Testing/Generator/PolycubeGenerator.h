@@ -126,7 +126,7 @@ void DisplaceSmoothly(TriangleMesh& mesh, double amplitude, unsigned seed);
 /// Named shapes with known truth.
 /// The two shells of `outer` and `inner` as one mesh (inner's points after outer's, moved by
 /// `offset`; inner's triangles turned around unless `keepInnerOrientation`): with inner inside
-/// outer, a solid with a cavity.
+/// outer, a solid with a cavity. Adjacency built.
 TriangleMesh CombineShells(const TriangleMesh& outer, const TriangleMesh& inner, bool keepInnerOrientation = false,
   const Vec3& offset = Vec3(0, 0, 0));
 

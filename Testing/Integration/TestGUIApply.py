@@ -48,9 +48,16 @@ check("setup done" in status and "FAILED" not in status, "the set-up script ran"
 states = [line for line in status.splitlines() if line.startswith("visible ")]
 
 
+STAGES = ["PolycubeInitialLabeling", "PolycubeCornerClassifier", "PolycubeLabelOptimizer",
+          "PolycubeDeformation", "PolycubeHexExtraction"]
+
+
 def state_after(stage):
-    """The last view state in which `stage` is visible."""
-    found = [s for s in states if "'%s:" % stage in s]
+    """The view once `stage`'s Apply has settled: the last state that shows `stage` and no later
+    stage. (A render can happen while the next stage's Apply is half done -- its outputs shown,
+    its input not yet hidden -- so "the last state showing `stage`" would depend on timing.)"""
+    later = STAGES[STAGES.index(stage) + 1:]
+    found = [s for s in states if "'%s:" % stage in s and not any("'%s:" % l in s for l in later)]
     check(found, "the view showed %s" % stage)
     return found[-1]
 

@@ -90,10 +90,17 @@ def foreground_fraction(png):
 for source, png, extra in ((name + "_hexes.vtu", name + "_hexes.png", ["--array", "ScaledJacobian", "--edges"]),
                            (name + "_optimized.vtp", name + "_labels.png", [])):
     picture = os.path.join(out, png)
-    render = subprocess.run([args.pvpython, "--force-offscreen-rendering", args.render, os.path.join(out, source),
-                             picture] + extra, capture_output=True, text=True, timeout=120)
-    print(render.stdout[-2000:])
-    print(render.stderr[-2000:])
+    # Up to three tries, as run-example.sh: some virtual X servers make one pvpython launch in a
+    # few crash while opening the display; a real failure fails three times.
+    for attempt in range(3):
+        render = subprocess.run([args.pvpython, "--force-offscreen-rendering", args.render,
+                                 os.path.join(out, source), picture] + extra,
+                                capture_output=True, text=True, timeout=120)
+        print(render.stdout[-2000:])
+        print(render.stderr[-2000:])
+        if render.returncode == 0 and os.path.exists(picture):
+            break
+        print("render.py failed (attempt %d of 3)" % (attempt + 1))
     check(render.returncode == 0 and os.path.exists(picture), "render.py wrote %s" % png)
     share = foreground_fraction(picture)
     check(share >= MIN_FOREGROUND, "%s shows the model: %.1f %% of pixels off the background (at least %.0f %%)"

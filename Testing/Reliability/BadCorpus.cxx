@@ -16,6 +16,7 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -134,6 +135,36 @@ Shape Scaled(Shape s, double scale, double offset)
   return s;
 }
 
+// The cube with a cavity: a cube of a third of its size at its centre, facing into the cavity
+// when `intoCavity`, else outward like the outer shell (which the filters repair).
+Shape CubeWithCavity(bool intoCavity)
+{
+  Shape s = Cube();
+  double lo = s.points.front()[0];
+  double hi = lo;
+  for (const auto& p : s.points)
+  {
+    lo = std::min(lo, p[0]);
+    hi = std::max(hi, p[0]);
+  }
+  const Shape inner = Scaled(Cube(), 1.0 / 3.0, lo + (hi - lo) / 3.0 - lo / 3.0);
+  const vtkIdType base = static_cast<vtkIdType>(s.points.size());
+  s.points.insert(s.points.end(), inner.points.begin(), inner.points.end());
+  for (auto cell : inner.polys)
+  {
+    for (vtkIdType& id : cell)
+    {
+      id += base;
+    }
+    if (intoCavity)
+    {
+      std::swap(cell[1], cell[2]);
+    }
+    s.polys.push_back(cell);
+  }
+  return s;
+}
+
 // Replaces the label array of the cube by `array` (named PolycubeLabel).
 vtkSmartPointer<vtkPolyData> CubeWithLabelArray(vtkAbstractArray* array)
 {
@@ -223,6 +254,15 @@ const std::vector<std::pair<std::string, Builder>>& Builders()
         AddTetrahedron(s, 0);
         AddTetrahedron(s, 3);
         return ToPolyData(s);
+      } },
+    { "cube_with_cavity", [] { return ToPolyData(CubeWithCavity(true)); } },
+    { "cube_with_misoriented_cavity",
+      [] {
+        // Labels of the repaired surface: the cavity's triangles face into the cavity.
+        vtkSmartPointer<vtkPolyData> repaired = ToPolyData(CubeWithCavity(true));
+        vtkSmartPointer<vtkPolyData> data = ToPolyData(CubeWithCavity(false), false);
+        data->GetCellData()->AddArray(repaired->GetCellData()->GetArray("PolycubeLabel"));
+        return data;
       } },
     { "duplicate_triangle",
       [] {

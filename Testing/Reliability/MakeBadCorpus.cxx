@@ -63,7 +63,7 @@ int main(int argc, char** argv)
   const std::set<std::string> objCases = { "cube", "one_triangle", "open_surface", "nonmanifold_edge",
     "pinched_vertex", "two_components", "duplicate_triangle", "degenerate_zero_area", "degenerate_repeated_vertex",
     "coordinates_1e12", "coordinates_1e-12", "quads", "polygons", "lines_and_vertices", "inverted",
-    "inconsistent_orientation", "zero_volume" };
+    "inconsistent_orientation", "zero_volume", "cube_with_misoriented_cavity" };
   // Cases VTK's XML reader cannot read back (an infinite coordinate breaks the range key the
   // writer stores): written as binary legacy .vtk instead.
   const std::set<std::string> legacyCases = { "inf_points" };

@@ -95,6 +95,7 @@ private:
   std::vector<char> used;
   std::vector<int> triangleComponent; // component index of every triangle, 0..components-1
   bool mayBeCavities = false;         // several closed components, nesting not checked yet
+  std::vector<std::vector<int>> shellTriangles; // triangles of each component (CheckShells)
 };
 
 bool MeshChecks::CheckIndices()
@@ -459,12 +460,8 @@ double MeshChecks::WindingNumber(int c, const Vec3& p) const
 {
   // Van Oosterom and Strackee: the solid angle of each triangle seen from p.
   double total = 0.0;
-  for (int t = 0; t < this->nt; ++t)
+  for (int t : this->shellTriangles[c])
   {
-    if (this->triangleComponent[t] != c)
-    {
-      continue;
-    }
     const Triangle& tri = this->mesh.Tri(t);
     const Vec3 a = this->mesh.Point(tri[0]) - p, b = this->mesh.Point(tri[1]) - p, c3 = this->mesh.Point(tri[2]) - p;
     const double la = a.norm(), lb = b.norm(), lc = c3.norm();
@@ -494,33 +491,71 @@ void MeshChecks::CheckShells()
 {
   const int count = this->r.components;
   std::vector<double> volume(count, 0.0);
-  std::vector<int> anyVertex(count, -1);
+  std::vector<std::vector<int>> shellVertices(count);
+  this->shellTriangles.assign(count, {});
   for (int t = 0; t < this->nt; ++t)
   {
     const Triangle& tri = this->mesh.Tri(t);
-    const Vec3& a = this->mesh.Point(tri[0]);
-    volume[this->triangleComponent[t]] += a.dot(this->mesh.Point(tri[1]).cross(this->mesh.Point(tri[2]))) / 6.0;
-    anyVertex[this->triangleComponent[t]] = tri[0];
+    const int c = this->triangleComponent[t];
+    volume[c] += this->mesh.Point(tri[0]).dot(this->mesh.Point(tri[1]).cross(this->mesh.Point(tri[2]))) / 6.0;
+    this->shellTriangles[c].push_back(t);
+    shellVertices[c].push_back(tri[0]);
   }
   int outer = 0;
   for (int c = 1; c < count; ++c)
   {
     outer = std::abs(volume[c]) > std::abs(volume[outer]) ? c : outer;
   }
-  // Every other shell inside the outer one and outside the other inner ones (winding numbers
-  // are +-1 inside a closed shell, 0 outside, whatever its orientation).
-  bool nested = true;
-  for (int c = 0; c < count && nested; ++c)
+  const double diagonal = this->mesh.BoundingBoxDiagonal();
+  int flat = 0;
+  for (int c = 0; c < count; ++c)
   {
-    for (int d = 0; d < count && nested && c != outer; ++d)
+    flat += std::abs(volume[c]) > 1e-12 * diagonal * diagonal * diagonal ? 0 : 1;
+  }
+  if (flat > 0)
+  {
+    this->r.errors.push_back(Count(flat, "shell encloses", "shells enclose") + " no volume: flat or overlapping itself");
+    return;
+  }
+  // Every other shell strictly inside the outer one and outside the other inner ones. The
+  // winding number of a closed shell is +-1 inside, 0 outside, whatever its orientation, and
+  // in between on the shell itself: tested on up to 16 vertices of each shell, an in-between
+  // value means that two shells touch or cross.
+  const int samples = std::max(1, std::min(16, 4096 / count));
+  bool touching = false;
+  bool nested = true;
+  auto test = [&](int c, int d) {
+    const std::vector<int>& vertices = shellVertices[c];
+    for (int k = 0; k < samples && nested && !touching; ++k)
     {
-      if (d == c)
-      {
-        continue;
-      }
-      const double w = std::abs(this->WindingNumber(d, this->mesh.Point(anyVertex[c])));
-      nested = d == outer ? w > 0.5 : w < 0.5;
+      const int v = vertices[vertices.size() * k / samples];
+      const double w = std::abs(this->WindingNumber(d, this->mesh.Point(v)));
+      touching = w > 0.01 && std::abs(w - 1.0) > 0.01;
+      nested = nested && (d == outer ? w > 0.5 : w < 0.5);
     }
+  };
+  for (int c = 0; c < count && nested && !touching; ++c)
+  {
+    if (c != outer)
+    {
+      test(c, outer);
+    }
+  }
+  for (int c = 0; c < count && nested && !touching; ++c)
+  {
+    for (int d = 0; d < count && nested && !touching; ++d)
+    {
+      if (c != outer && d != outer && c != d)
+      {
+        test(c, d);
+      }
+    }
+  }
+  if (touching)
+  {
+    this->r.errors.push_back("the surface has " + std::to_string(count) +
+      " connected components (expected 1) that touch or cross each other");
+    return;
   }
   if (!nested)
   {

@@ -1,5 +1,7 @@
 #include "TriangleMesh.h"
 
+#include "UnionFind.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -26,6 +28,8 @@ void TriangleMesh::SetGeometry(std::vector<Vec3> pts, std::vector<Triangle> tris
   this->edgeTriangleOffsets.clear();
   this->edgeTriangleIds.clear();
   this->vertexTriangleOffsets.clear();
+  this->vertexShell.clear();
+  this->shellEulerCharacteristic.clear();
   this->vertexTriangleIds.clear();
 }
 
@@ -107,7 +111,56 @@ void TriangleMesh::BuildAdjacency()
     }
     i = j;
   }
+  this->BuildShells();
   this->adjacencyBuilt = true;
+}
+
+void TriangleMesh::BuildShells()
+{
+  // Union-find over the edges; unused vertices keep parent -1 and belong to no shell.
+  const int nv = this->NumberOfPoints();
+  std::vector<int> parent(nv, -1);
+  for (const Triangle& tri : this->triangles)
+  {
+    for (int v : tri)
+    {
+      parent[v] = v;
+    }
+  }
+  for (const std::array<int, 2>& ends : this->edgeVertices)
+  {
+    const int a = FindRoot(parent, ends[0]);
+    const int b = FindRoot(parent, ends[1]);
+    parent[std::max(a, b)] = std::min(a, b);
+  }
+  // Number the shells (a root is the smallest vertex of its shell, so it comes first) and sum
+  // V - E + F on each.
+  std::vector<int>& shell = this->vertexShell;
+  std::vector<int>& chi = this->shellEulerCharacteristic;
+  shell.assign(nv, -1);
+  chi.clear();
+  for (int v = 0; v < nv; ++v)
+  {
+    if (parent[v] >= 0)
+    {
+      const int root = FindRoot(parent, v);
+      if (root == v)
+      {
+        shell[v] = static_cast<int>(chi.size());
+        chi.push_back(0);
+      }
+      shell[v] = shell[root];
+      ++chi[shell[v]];
+    }
+  }
+  for (const std::array<int, 2>& ends : this->edgeVertices)
+  {
+    --chi[shell[ends[0]]];
+  }
+  for (const Triangle& tri : this->triangles)
+  {
+    ++chi[shell[tri[0]]];
+  }
 }
 
 int TriangleMesh::LocalIndex(int t, int v) const

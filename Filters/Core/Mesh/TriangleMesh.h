@@ -2,7 +2,7 @@
 //
 // The points and triangles are plain vectors; BuildAdjacency() derives the unique undirected
 // edges, the triangles around each edge, each triangle's neighbour across each of its edges and
-// the triangles around each vertex (compressed rows). Every stage of the pipeline works on it.
+// the triangles around each vertex (compressed rows) and the shells. Every stage of the pipeline works on it.
 #pragma once
 
 #include <Eigen/Core>
@@ -60,6 +60,12 @@ public:
   const int* VertexTrianglesBegin(int v) const { return this->vertexTriangleIds.data() + this->vertexTriangleOffsets[v]; }
   const int* VertexTrianglesEnd(int v) const { return this->vertexTriangleIds.data() + this->vertexTriangleOffsets[v + 1]; }
 
+  /// Shells: the connected components (a solid with cavities has several), each vertex's shell
+  /// (-1 for a vertex without triangles) and each shell's V - E + F (2 - 2g when closed).
+  int NumberOfShells() const { return static_cast<int>(this->shellEulerCharacteristic.size()); }
+  int VertexShell(int v) const { return this->vertexShell[v]; }
+  int ShellEulerCharacteristic(int shell) const { return this->shellEulerCharacteristic[shell]; }
+
   /// Index (0..2) of vertex v in triangle t, or -1.
   int LocalIndex(int t, int v) const;
 
@@ -81,6 +87,8 @@ public:
   void FlipOrientation();
 
 private:
+  void BuildShells();
+
   std::vector<Vec3> points;
   std::vector<Triangle> triangles;
 
@@ -92,6 +100,8 @@ private:
   std::vector<int> edgeTriangleIds;
   std::vector<int> vertexTriangleOffsets;
   std::vector<int> vertexTriangleIds;
+  std::vector<int> vertexShell;
+  std::vector<int> shellEulerCharacteristic;
 };
 
 } // namespace polycube

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <string>
 
 namespace polycube
 {
@@ -135,7 +136,10 @@ void ValidityChecker::ResetForUnusableMesh(const TriangleMesh& mesh)
   r.nV6ByConnectivity.fill(0);
   r.nVByValence.assign(7, 0);
   r.nErrorVertices = r.nIsolatedSingularities = r.nTurningPoints = r.nChartHandles = 0;
-  r.genus = r.numberOfCharts = r.numberOfCorners = r.numberOfPolycubeEdges = 0;
+  this->shellGenus.clear();
+  this->shellCurvature.clear();
+  this->shellV3.clear();
+  r.genus = r.numberOfShells = r.numberOfCharts = r.numberOfCorners = r.numberOfPolycubeEdges = 0;
   r.globalResidual = -8;
   r.condition1 = r.condition2 = r.condition3 = r.enhancedValid = r.traditionalValid = false;
   r.nCornersNot3Connected = r.nOppositeLabelBoundaries = r.chartNeighborDeficit = r.invalidityScore = 0;
@@ -631,14 +635,15 @@ void ValidityChecker::Summarize(const TriangleMesh& mesh)
   const int nc = r.numberOfCharts;
   const std::vector<int>& tc = r.charts.triangleChart;
 
-  // Genus of the mesh (vertices without triangles do not count).
-  int usedVertices = 0;
-  for (int v = 0; v < nv; ++v)
+  // Genus of each shell (a solid with cavities has several) and their sum.
+  r.numberOfShells = mesh.NumberOfShells();
+  this->shellGenus.resize(r.numberOfShells);
+  r.genus = 0;
+  for (int c = 0; c < r.numberOfShells; ++c)
   {
-    usedVertices += mesh.VertexValence(v) > 0 ? 1 : 0;
+    this->shellGenus[c] = (2 - mesh.ShellEulerCharacteristic(c)) / 2;
+    r.genus += this->shellGenus[c];
   }
-  const int chi = usedVertices - mesh.NumberOfEdges() + nt;
-  r.genus = (2 - chi) / 2;
 
   // Genus of every chart as an open surface: chi = F - E_inside + V_inside = 2 - 2h - loops.
   this->chartInteriorEdges.assign(nc, 0);
@@ -706,14 +711,31 @@ void ValidityChecker::Summarize(const TriangleMesh& mesh)
   r.nV5 = r.nVByValence[5];
   r.nV6 = r.nVByValence[6];
 
-  // Condition 1: sum_k (4 - k) n(V_k) = 8 - 8g (only k = 3, 5, 6 without the general option).
-  int curvature = 0;
-  for (size_t k = 0; k < r.nVByValence.size(); ++k)
+  // Condition 1 on every shell (Gauss-Bonnet holds on each closed surface):
+  // sum_k (4 - k) n(V_k) = 8 - 8g (only k = 3, 5, 6 without the general option).
+  const int shells = static_cast<int>(this->shellGenus.size());
+  std::vector<int>& shellCurvature = this->shellCurvature;
+  std::vector<int>& shellV3 = this->shellV3;
+  shellCurvature.assign(shells, 0);
+  shellV3.assign(shells, 0);
+  for (int v = 0; v < nv; ++v)
   {
-    curvature += (4 - static_cast<int>(k)) * r.nVByValence[k];
+    const int type = r.cornerType[v];
+    if (type > 0)
+    {
+      shellCurvature[mesh.VertexShell(v)] += 4 - type;
+      shellV3[mesh.VertexShell(v)] += type == 3 ? 1 : 0;
+    }
   }
-  r.globalResidual = curvature - 8 + 8 * r.genus;
-  const bool boundsHold = r.nV3 >= 8 && r.nV3 != 9;
+  r.globalResidual = 0;
+  bool boundsHold = shells > 0;
+  for (int c = 0; c < shells; ++c)
+  {
+    const int residual = shellCurvature[c] - 8 + 8 * this->shellGenus[c];
+    // One shell keeps its sign; several add their magnitudes so that they cannot cancel.
+    r.globalResidual += shells == 1 ? residual : std::abs(residual);
+    boundsHold = boundsHold && shellV3[c] >= 8 && shellV3[c] != 9;
+  }
   r.condition1 = r.globalResidual == 0 && boundsHold;
   r.condition2 = r.nErrorVertices == 0 && r.nIsolatedSingularities == 0;
 
@@ -765,18 +787,30 @@ void ValidityChecker::Describe()
   {
     std::ostringstream s;
     s << "condition 1: ";
-    if (r.nV3 < 8 || r.nV3 == 9)
+    const int shells = static_cast<int>(this->shellGenus.size());
+    bool first = true;
+    for (int c = 0; c < shells; ++c)
     {
-      s << "n(V3) = " << r.nV3 << (r.nV3 < 8 ? " is below 8" : " must not be 9") << "; ";
+      const int genus = this->shellGenus[c];
+      const int v3 = this->shellV3[c];
+      if (this->shellCurvature[c] == 8 - 8 * genus && v3 >= 8 && v3 != 9)
+      {
+        continue;
+      }
+      s << (first ? "" : "; ") << (shells > 1 ? "shell " + std::to_string(c) + ": " : "");
+      first = false;
+      if (v3 < 8 || v3 == 9)
+      {
+        s << "n(V3) = " << v3 << (v3 < 8 ? " is below 8" : " must not be 9") << "; ";
+      }
+      s << "n(V3) - n(V5) - 2 n(V6)";
+      if (r.nVByValence.size() > 7)
+      {
+        s << " + sum_k (4 - k) n(V_k)";
+      }
+      s << " = " << this->shellCurvature[c] << " but genus " << genus << " needs " << 8 - 8 * genus;
     }
-    s << "n(V3) - n(V5) - 2 n(V6)";
-    if (r.nVByValence.size() > 7)
-    {
-      s << " + sum_k (4 - k) n(V_k)";
-    }
-    s << " = " << r.globalResidual + 8 - 8 * r.genus << " but genus " << r.genus << " needs "
-      << 8 - 8 * r.genus << " (V3 " << r.nV3 << ", V5 " << r.nV5 << ", V6 " << r.nV6
-      << ", error vertices " << r.nErrorVertices << ")";
+    s << " (V3 " << r.nV3 << ", V5 " << r.nV5 << ", V6 " << r.nV6 << ", error vertices " << r.nErrorVertices << ")";
     out.push_back(s.str());
   }
 

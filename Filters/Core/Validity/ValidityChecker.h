@@ -107,6 +107,9 @@ private:
   std::vector<int> rotated;
   std::vector<int> chartInteriorVertices;
   std::vector<int> chartInteriorEdges;
+  std::vector<int> shellGenus;
+  std::vector<int> shellCurvature; // sum_k (4 - k) n(V_k) on each shell
+  std::vector<int> shellV3;
   std::vector<int> chartOuterLoop;
   std::vector<long long> chartPairs;
   std::vector<Vec3> chartNormal;

@@ -62,8 +62,10 @@ struct ValidityReport
   int nInvalidLabels = 0;
   /// Sum of chartGenus over the charts.
   int nChartHandles = 0;
-  /// Genus of the mesh, from its Euler characteristic.
+  /// Genus of the mesh: the sum over its shells of their genus, from their Euler characteristic.
   int genus = 0;
+  /// Closed shells: 1, or more for a solid with cavities (condition 1 holds on each).
+  int numberOfShells = 0;
   int numberOfCharts = 0;
   /// Corners: vertices with three or more sectors (error vertices included).
   int numberOfCorners = 0;
@@ -73,6 +75,7 @@ struct ValidityReport
 
   // ---- The validity theorem -----------------------------------------------------------------
   /// sum_k (4 - k) n(V_k) - (8 - 8g); with the paper's valences n(V3) - n(V5) - 2 n(V6) - 8 + 8g.
+  /// With several shells, the sum of the magnitudes of each shell's residual.
   int globalResidual = 0;
   /// Condition 1: globalResidual == 0, n(V3) >= 8 and n(V3) != 9.
   bool condition1 = false;
