@@ -229,6 +229,8 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
         << ", \"traditional_valid\": " << flag(c, names::TraditionalValid)
         << ", \"optimizer_generations\": " << field(o, names::OptimizerGenerations)
         << ", \"changed_triangles\": " << field(o, names::OptimizerChangedTriangles)
+        << ", \"proxy_triangles\": " << field(o, names::OptimizerProxyTriangles)
+        << ", \"proxy_generations\": " << field(o, names::OptimizerProxyGenerations)
         << ", \"fidelity\": " << field(o, names::OptimizerFidelity) << "}";
   }
   if (this->tets->GetNumberOfCells() > 0)

@@ -18,7 +18,8 @@ namespace polycube_cli
 {
 
 const std::vector<std::string> LabelOptions = { "--method", "--fidelity", "--compactness" };
-const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table" };
+const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table",
+  "--proxy-triangles" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
   "--padding", "--padding-thickness", "--fitting-tolerance", "--fitting-iterations",
@@ -68,6 +69,10 @@ bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimi
   if (args.Has("--threads"))
   {
     optimizer->SetNumberOfThreads(static_cast<int>(args.GetNumber("--threads", 0, ok)));
+  }
+  if (args.Has("--proxy-triangles"))
+  {
+    optimizer->SetProxyTriangles(static_cast<int>(args.GetNumber("--proxy-triangles", 0, ok)));
   }
   const std::string mode = args.Get("--mode", "enhanced");
   if (mode == "enhanced")
@@ -172,6 +177,10 @@ std::string UsageText()
     << optimizer.maximumGenerations << ")\n"
        "      --mode enhanced|traditional solvable space to search (default enhanced)\n"
        "      --threads K                 fitness threads (default: all cores; results do not depend on it)\n"
+       "      --proxy-triangles P         search a surface of more than 1.5 P triangles on a remeshed proxy of\n"
+       "                                  about P triangles, then check the result on the surface; 0: never\n"
+       "                                  (default "
+    << optimizer.proxyTriangles << ")\n"
        "      --table RUN.csv             also write the run table (one row per generation)\n"
        "  deform LABELED -o OUT.vtu     tetrahedral polycube map (PolycubeCoordinates); valid labelings only\n"
        "      --edge-length-factor F      interior tet size / mean surface edge (default "

@@ -273,7 +273,13 @@ int Optimize(int argc, char** argv)
   std::cout << "optimised in " << FieldValue(result, polycube::names::OptimizerGenerations) << " generations ("
             << FieldValue(result, polycube::names::OptimizerSeconds) << " s): " << (valid ? "valid" : "NOT valid") << ", validity energy "
             << FieldValue(result, polycube::names::ValidityEnergy) << ", " << FieldValue(result, polycube::names::NumberOfCharts) << " charts, "
-            << FieldValue(result, polycube::names::OptimizerChangedTriangles) << " triangles changed -> " << output << "\n";
+            << FieldValue(result, polycube::names::OptimizerChangedTriangles) << " triangles changed";
+  if (FieldValue(result, polycube::names::OptimizerProxyTriangles) > 0)
+  {
+    std::cout << " (searched on a proxy of " << FieldValue(result, polycube::names::OptimizerProxyTriangles)
+              << " triangles, checked on the surface)";
+  }
+  std::cout << " -> " << output << "\n";
   return valid ? 0 : 3;
 }
 

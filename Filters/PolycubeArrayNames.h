@@ -71,6 +71,8 @@ constexpr const char* OptimizerRepairedTriangles = "OptimizerRepairedTriangles";
 constexpr const char* OptimizerFacingAwayRepairs = "OptimizerFacingAwayRepairs";
 constexpr const char* OptimizerSeconds = "OptimizerSeconds";
 constexpr const char* OptimizerValid = "OptimizerValid";
+constexpr const char* OptimizerProxyTriangles = "OptimizerProxyTriangles";
+constexpr const char* OptimizerProxyGenerations = "OptimizerProxyGenerations";
 // Its run table (one row per generation), columns.
 constexpr const char* Generation = "Generation";
 constexpr const char* BestFitness = "BestFitness";

@@ -263,6 +263,8 @@ void WriteOptimization(vtkPolyData* input, const char* inputLabelArray, const po
   A::SetField(fields, names::OptimizerFacingAwayRepairs, result.facingAwayClustersRepaired);
   A::SetField(fields, names::OptimizerSeconds, result.seconds);
   A::SetField(fields, names::OptimizerValid, static_cast<int>(result.valid));
+  A::SetField(fields, names::OptimizerProxyTriangles, result.proxyTriangles);
+  A::SetField(fields, names::OptimizerProxyGenerations, result.proxyGenerations);
 
   // The run table, one row per generation.
   table->Initialize();

@@ -18,6 +18,8 @@
 #include <vtkPolyData.h>
 #include <vtkTable.h>
 
+#include <algorithm>
+
 #include <exception>
 
 vtkStandardNewMacro(vtkPolycubeLabelOptimizer);
@@ -191,6 +193,16 @@ void vtkPolycubeLabelOptimizer::SetRepairFacingAway(bool value)
   A::SetOption(this, this->Options.repairFacingAway, value);
 }
 
+void vtkPolycubeLabelOptimizer::SetProxyTriangles(int value)
+{
+  A::SetOption(this, this->Options.proxyTriangles, std::max(0, value));
+}
+
+int vtkPolycubeLabelOptimizer::GetProxyTriangles()
+{
+  return this->Options.proxyTriangles;
+}
+
 int vtkPolycubeLabelOptimizer::GetPopulationSize()
 {
   return this->Options.populationSize;
@@ -316,5 +328,6 @@ void vtkPolycubeLabelOptimizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GeneralValence: " << (this->GetGeneralValence() ? "On" : "Off") << "\n";
   os << indent << "RepairTurningBoundaries: " << (this->GetRepairTurningBoundaries() ? "On" : "Off") << "\n";
   os << indent << "RepairFacingAway: " << (this->GetRepairFacingAway() ? "On" : "Off") << "\n";
+  os << indent << "ProxyTriangles: " << this->GetProxyTriangles() << "\n";
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
 }

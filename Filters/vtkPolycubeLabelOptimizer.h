@@ -12,6 +12,9 @@
  * After the search two repairs run on the winner, each kept only when the labeling stays valid:
  * polycube edges that turn back along their axis are straightened (RepairTurningBoundaries) and
  * clusters of triangles labeled against their normal are relabeled (RepairFacingAway).
+ * A surface of more than 1.5 x ProxyTriangles triangles is searched on a proxy of about
+ * ProxyTriangles triangles (the surface remeshed, features kept) and the result carried back
+ * and checked on the surface, so the search's cost follows the shape, not the tessellation.
  * Deterministic for a given Seed whatever NumberOfThreads.
  *
  * Output 0: the optimised surface with `PolycubeLabel` and the classifier's arrays and field
@@ -19,7 +22,7 @@
  * `OptimizerFitness`, `OptimizerDistortion`, `OptimizerFidelity`, `OptimizerCompactness`,
  * `OptimizerGenerations`, `OptimizerEvaluations`, `OptimizerChangedTriangles`,
  * `OptimizerSeconds`, `OptimizerValid`, `OptimizerTurningBoundaries`, `OptimizerRepairedTriangles`,
- * `OptimizerFacingAwayRepairs`. Output 1 (vtkTable): one row per generation with columns
+ * `OptimizerFacingAwayRepairs`, `OptimizerProxyTriangles`, `OptimizerProxyGenerations`. Output 1 (vtkTable): one row per generation with columns
  * Generation, BestFitness, ValidityEnergy, Distortion, Fidelity, Compactness, Charts, Seconds.
  */
 #ifndef vtkPolycubeLabelOptimizer_h
@@ -139,6 +142,16 @@ public:
   bool GetRepairFacingAway();
   void RepairFacingAwayOn() { this->SetRepairFacingAway(true); }
   void RepairFacingAwayOff() { this->SetRepairFacingAway(false); }
+  ///@}
+
+  ///@{
+  /// Triangles of the proxy a large surface is searched on (default 20000): a surface of more
+  /// than 1.5 times this many is remeshed to about this many, the search runs there and its
+  /// labeling is carried back and checked on the surface (a search on the surface follows only
+  /// when it is not valid there). 0 searches on the surface itself. Field data
+  /// `OptimizerProxyTriangles` (0 when no proxy was used) and `OptimizerProxyGenerations`.
+  void SetProxyTriangles(int value);
+  int GetProxyTriangles();
   ///@}
 
   ///@{

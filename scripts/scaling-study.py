@@ -8,6 +8,12 @@ least-squares slopes of log(seconds) against log(triangles) over the sizes in th
 
     /usr/bin/python3 scripts/scaling-study.py [--build DIR] [--model NAME] [--sizes 5000,20000,80000,320000]
         [--fit 20000,320000] [--runs 1] [--output DIR] [--plots DIR]
+    /usr/bin/python3 scripts/scaling-study.py --model rocker-arm --subdivide 0,1,2 ...
+
+With --subdivide the sizes are the model split by vtkLinearSubdivisionFilter that many times
+(1x, 4x, 16x the triangles): the same surface, exactly, only finer, so every size should give
+the same polycube (the charts and corners of each size are in the table), and the fit spans
+every size.
 
 Writes OUTPUT/scaling.json, OUTPUT/scaling.md and PLOTS/scaling.png. The hex extraction keeps its
 default target of 3000 hexes at every size (it then scales with the tet mesh it samples).
@@ -43,6 +49,33 @@ def remesh(polycube, model, path, edge_length=None):
     out = reader.GetOutput()
     length = out.GetFieldData().GetArray("RemeshTargetEdgeLength")
     return out.GetNumberOfCells(), (length.GetValue(0) if length else edge_length)
+
+
+def subdivide(model, path, levels):
+    """Writes model split `levels` times by vtkLinearSubdivisionFilter to path; returns its triangles."""
+    from vtkmodules.vtkFiltersCore import vtkCleanPolyData
+    from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
+    from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    reader = vtkSTLReader() if model.lower().endswith(".stl") else vtkOBJReader()
+    reader.SetFileName(model)
+    clean = vtkCleanPolyData()
+    clean.SetInputConnection(reader.GetOutputPort())
+    clean.Update()
+    surface = clean.GetOutput()
+    if levels > 0:
+        split = vtkLinearSubdivisionFilter()
+        split.SetInputData(surface)
+        split.SetNumberOfSubdivisions(levels)
+        split.Update()
+        surface = split.GetOutput()
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(surface)
+    writer.SetDataModeToBinary()  # inline: Debian 12's current expat cannot read appended data
+    if not writer.Write():
+        raise RuntimeError("cannot write " + path)
+    return surface.GetNumberOfCells()
 
 
 def slope(points):
@@ -99,6 +132,7 @@ def main():
     parser.add_argument("--data", default=os.path.join(HERE, "Data"))
     parser.add_argument("--model", default="mambo_B0")
     parser.add_argument("--sizes", default="5000,20000,80000,320000")
+    parser.add_argument("--subdivide", default="", help="linear subdivision levels instead of remeshed sizes, e.g. 0,1,2")
     parser.add_argument("--fit", default="20000,320000", help="triangle range of the fitted exponents")
     parser.add_argument("--runs", type=int, default=1, help="runs per size (median)")
     parser.add_argument("--output", default=os.path.join(HERE, "bench-out"))
@@ -123,17 +157,26 @@ def main():
     work = os.path.join(args.output, "scaling")
     os.makedirs(work, exist_ok=True)
 
-    # Calibrate: the automatic edge length gives n0 triangles; triangles ~ 1 / L^2.
-    n0, l0 = remesh(polycube, model, os.path.join(work, "calibration.vtp"))
-    print("calibration: automatic edge length %.4g -> %d triangles" % (l0, n0), flush=True)
+    levels = [int(s) for s in args.subdivide.split(",")] if args.subdivide else []
+    if levels:
+        sizes = levels
+    else:
+        # Calibrate: the automatic edge length gives n0 triangles; triangles ~ 1 / L^2.
+        n0, l0 = remesh(polycube, model, os.path.join(work, "calibration.vtp"))
+        print("calibration: automatic edge length %.4g -> %d triangles" % (l0, n0), flush=True)
     rows = []
     for target in sizes:
-        surface = os.path.join(work, "%s_%d.vtp" % (args.model, target))
-        length = l0 * math.sqrt(n0 / target)
-        n, _ = remesh(polycube, model, surface, length)
-        if abs(n - target) > 0.15 * target:  # one correction with the measured density
-            length *= math.sqrt(n / target)
+        if levels:
+            surface = os.path.join(work, "%s_x%d.vtp" % (args.model, 4 ** target))
+            n, length = subdivide(model, surface, target), 0.0
+            target = n
+        else:
+            surface = os.path.join(work, "%s_%d.vtp" % (args.model, target))
+            length = l0 * math.sqrt(n0 / target)
             n, _ = remesh(polycube, model, surface, length)
+            if abs(n - target) > 0.15 * target:  # one correction with the measured density
+                length *= math.sqrt(n / target)
+                n, _ = remesh(polycube, model, surface, length)
         runs = []
         for run in range(args.runs):
             out = os.path.join(work, "%s_%d_run%d" % (args.model, target, run))
@@ -158,7 +201,11 @@ def main():
                "peak_rss_mib": statistics.median(r["peak_rss_mib"] for r in runs),
                "tets": first["report"].get("map", {}).get("tets"), "hexes": first["report"].get("hexes", {}).get("count"),
                "min_sj": first["report"].get("hexes", {}).get("min_scaled_jacobian"),
-               "charts": first["report"].get("labeling", {}).get("charts")}
+               "charts": first["report"].get("labeling", {}).get("charts"),
+               "corners": first["report"].get("labeling", {}).get("corners"),
+               "proxy_triangles": first["report"].get("labeling", {}).get("proxy_triangles"),
+               "max_inverted_hex": first["report"].get("hexes", {}).get("inverted"),
+               "hausdorff": first["report"].get("hexes", {}).get("relative_hausdorff")}
         if not first["ok"]:
             row["failed_stage"] = first["report"].get("failed_stage", "?")
             row["message"] = first.get("message", "")
@@ -168,11 +215,13 @@ def main():
         rows.append(row)
     info["load_average_end"] = list(os.getloadavg())
 
-    finish(rows, info, args.model, args.runs, fit, args.output, args.plots or args.output)
+    if levels:
+        fit = [min(r["triangles"] for r in rows), max(r["triangles"] for r in rows)]
+    finish(rows, info, args.model, args.runs, fit, args.output, args.plots or args.output,
+           "subdivided" if levels else "remeshed")
 
 
-
-def finish(rows, info, model, runs, fit, output, plots):
+def finish(rows, info, model, runs, fit, output, plots, how="remeshed"):
     """Exponents, JSON, Markdown table and plot of measured rows."""
     in_fit = [r for r in rows if fit[0] * 0.85 <= r["triangles"] <= fit[1] * 1.15]
     exponents, exponent_sizes = {}, {}
@@ -190,14 +239,18 @@ def finish(rows, info, model, runs, fit, output, plots):
                    "exponent_sizes": exponent_sizes,
                    "dominant_stage_at_largest": dominant}, f, indent=1)
 
-    lines = ["| triangles | edge length | charts | tets | hexes | min SJ | " + " | ".join(STAGES) + " | total (s) | peak RSS (MiB) | result |",
-             "|---" * (len(STAGES) + 9) + "|"]
+    lines = ["| triangles | proxy | charts | corners | tets | hexes | min SJ | inverted | Hausdorff | " + " | ".join(STAGES)
+             + " | total (s) | peak RSS (MiB) | result |",
+             "|---" * (len(STAGES) + 12) + "|"]
     for r in rows:
         cell = lambda s: "%.2f" % r["seconds"][s] if s in r["seconds"] else "-"
-        lines.append("| %d | %.3g | %s | %s | %s | %s | %s | %s | %.0f | %s |" % (
-            r["triangles"], r["edge_length"], r["charts"] or "", r["tets"] or "", r["hexes"] or "",
-            "%.3f" % r["min_sj"] if r["min_sj"] is not None else "", " | ".join(cell(s) for s in STAGES), cell("total"),
-            r["peak_rss_mib"], "ok" if "failed_stage" not in r else "failed in %s: %s" % (r["failed_stage"], r["message"][:200])))
+        text = lambda v, f="%s": f % v if v is not None else ""
+        lines.append("| %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f | %s |" % (
+            r["triangles"], text(r.get("proxy_triangles")) or "-", text(r["charts"]), text(r.get("corners")),
+            text(r["tets"]), text(r["hexes"]), text(r["min_sj"], "%.3f"), text(r.get("max_inverted_hex")),
+            text(r.get("hausdorff") and 100 * r["hausdorff"], "%.2f %%"), " | ".join(cell(s) for s in STAGES),
+            cell("total"), r["peak_rss_mib"],
+            "ok" if "failed_stage" not in r else "failed in %s: %s" % (r["failed_stage"], r["message"][:200])))
     lines.append("")
     lines.append("Exponents (log-log slope over the sizes from %d to %d triangles where the stage ran): %s."
                  " Dominant stage at the largest size that reached it: %s." % (
@@ -207,8 +260,8 @@ def finish(rows, info, model, runs, fit, output, plots):
     with open(os.path.join(output, "scaling.md"), "w") as f:
         f.write(text)
     print(text)
-    title = ("%s remeshed; %d run(s) per size; %d cores (%s) shared, load average %.1f-%.1f"
-             % (model, runs, info["cores"], info["cpu"], info["load_average"][0], info["load_average_end"][0]))
+    title = ("%s %s; %d run(s) per size; %d cores (%s) shared, load average %.1f-%.1f"
+             % (model, how, runs, info["cores"], info["cpu"], info["load_average"][0], info["load_average_end"][0]))
     if plot(rows, exponents, fit, os.path.join(plots, "scaling.png"), title):
         print("plot: " + os.path.join(plots, "scaling.png"))
 

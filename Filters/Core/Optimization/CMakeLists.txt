@@ -1,5 +1,5 @@
 # Optimization: the immune genetic algorithm over labelings (stage 3), its repairs and the
-# surface polycube map behind the distortion term.
+# surface polycube map behind the distortion term, the proxy search of large surfaces.
 polycube_core_stage(PolycubeOptimization
   SOURCES
     FacingAwayRepair.cpp FacingAwayRepair.h
@@ -7,8 +7,9 @@ polycube_core_stage(PolycubeOptimization
     LabelOptimizerFitness.cpp
     LabelOptimizerMutations.cpp
     LabelOptimizerSelection.cpp
+    LabelTransfer.cpp LabelTransfer.h
     SurfacePolycubeMap.cpp SurfacePolycubeMap.h
     TurningBoundaryRepair.cpp TurningBoundaryRepair.h
   INTERNAL
     LabelOptimizerEngine.h
-  DEPENDS PolycubeMesh PolycubeLabeling PolycubeValidity)
+  DEPENDS PolycubeMesh PolycubeRemeshing PolycubeLabeling PolycubeValidity)

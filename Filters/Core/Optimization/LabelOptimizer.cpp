@@ -1,10 +1,13 @@
 // LabelOptimizer's run loop: generations of children made in parallel, the immune sort, the stop
 // rules, then the final choice by the full fitness and the repairs of the chosen labeling. The
 // evaluation, the mutations and the selection are in LabelOptimizer{Fitness,Mutations,Selection}.cpp.
+// A large surface is searched on a remeshed proxy (SearchOnProxy).
 #include "LabelOptimizer.h"
 
 #include "FacingAwayRepair.h"
 #include "LabelOptimizerEngine.h"
+#include "LabelTransfer.h"
+#include "SurfaceRemesher.h"
 #include "TurningBoundaryRepair.h"
 
 #include <algorithm>
@@ -237,6 +240,137 @@ LabelOptimizer::Fitness LabelOptimizer::Evaluate(const TriangleMesh& mesh, const
 }
 
 LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::vector<int>& start) const
+{
+  if (this->options.proxyTriangles > 0 && mesh.NumberOfTriangles() > 1.5 * this->options.proxyTriangles &&
+    static_cast<int>(start.size()) == mesh.NumberOfTriangles())
+  {
+    return this->SearchOnProxy(mesh, start);
+  }
+  return this->Search(mesh, start);
+}
+
+LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, const std::vector<int>& start) const
+{
+  const auto begin = std::chrono::steady_clock::now();
+  auto elapsed = [&begin]() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  };
+  Options direct = this->options;
+  direct.proxyTriangles = 0;
+  LabelOptimizer onSurface(direct);
+
+  // The proxy: the surface remeshed at the edge length of equilateral triangles that tile its
+  // area about proxyTriangles times.
+  double area = 0.0;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    area += mesh.TriangleArea(t);
+  }
+  RemeshOptions remeshing;
+  remeshing.targetEdgeLength = std::sqrt(4.0 * area / (std::sqrt(3.0) * this->options.proxyTriangles));
+  TriangleMesh proxy;
+  const RemeshResult remeshed = RemeshSurface(mesh, remeshing, proxy);
+  const double proxySeconds = elapsed();
+  if (!remeshed.ok)
+  {
+    onSurface.SetProgressCallback(this->progress);
+    Result result = onSurface.Search(mesh, start);
+    result.proxyMessage = "no proxy (" + remeshed.message + "); searched on the surface";
+    result.proxySeconds = proxySeconds;
+    result.seconds = elapsed();
+    return result;
+  }
+
+  LabelTransferOptions transfer;
+  transfer.fidelity = this->options.labelingFidelity;
+  transfer.compactness = this->options.labelingCompactness;
+  const std::vector<int> proxyStart = TransferLabeling(mesh, start, proxy, transfer).labels;
+  // The proxy search with the seed given, and the next ones while it finds no valid labeling
+  // (a search on the proxy costs what one at the size the defaults were tuned on does).
+  bool aborted = false;
+  Result proxyResult;
+  std::vector<GenerationRecord> proxyHistory;
+  long long proxyEvaluations = 0;
+  for (int attempt = 0; attempt < std::max(1, this->options.proxySeeds) && !aborted; ++attempt)
+  {
+    Options seeded = direct;
+    seeded.seed = this->options.seed + static_cast<std::uint64_t>(attempt);
+    LabelOptimizer onProxy(seeded);
+    const double offset = proxyHistory.empty() ? 0.0 : proxyHistory.back().seconds;
+    const double share = 0.9 / std::max(1, this->options.proxySeeds);
+    onProxy.SetProgressCallback([this, &aborted, attempt, share](double done) {
+      aborted = this->progress && !this->progress(share * (attempt + done));
+      return !aborted;
+    });
+    proxyResult = onProxy.Search(proxy, proxyStart);
+    for (GenerationRecord record : proxyResult.history)
+    {
+      record.generation = static_cast<int>(proxyHistory.size()) + 1;
+      record.evaluations += proxyEvaluations;
+      record.seconds += offset;
+      proxyHistory.push_back(record);
+    }
+    proxyEvaluations += proxyResult.evaluations;
+    if (proxyResult.valid)
+    {
+      break;
+    }
+  }
+  proxyResult.history = std::move(proxyHistory);
+  proxyResult.generations = static_cast<int>(proxyResult.history.size());
+  proxyResult.evaluations = proxyEvaluations;
+
+  // Back on the surface; when the carried labeling is not valid there, a short search from it.
+  const LabelTransferResult back = TransferLabeling(proxy, proxyResult.labels, mesh, transfer);
+  Result result;
+  result.labels = back.labels;
+  result.fitness = onSurface.Evaluate(mesh, result.labels);
+  result.valid = result.fitness.valid;
+  if (result.valid)
+  {
+    if (this->options.requireRealisable && (this->options.repairTurningBoundaries || this->options.repairFacingAway))
+    {
+      RepairChosenLabeling(onSurface, mesh, result);
+    }
+  }
+  else if (!aborted)
+  {
+    // What is left are local defects of the carried boundaries (a few triangles the map would
+    // flatten, next to corners): a short search from them that stops soon after validity,
+    // since the proxy's search has already weighed fidelity and compactness.
+    Options local = direct;
+    local.invalidStallGenerations = std::min(local.invalidStallGenerations, 20);
+    local.stallGenerations = std::min(local.stallGenerations, 3);
+    LabelOptimizer nearby(local);
+    nearby.SetProgressCallback([this](double done) { return !this->progress || this->progress(0.9 + 0.1 * done); });
+    Result fine = nearby.Search(mesh, result.labels);
+    for (GenerationRecord& record : fine.history)
+    {
+      record.generation += proxyResult.generations;
+      record.evaluations += proxyResult.evaluations;
+      record.seconds += elapsed() - fine.seconds;
+    }
+    result = std::move(fine);
+  }
+  result.history.insert(result.history.begin(), proxyResult.history.begin(), proxyResult.history.end());
+  result.generations = static_cast<int>(result.history.size());
+  result.evaluations += proxyResult.evaluations;
+  result.aborted = aborted || result.aborted;
+  result.startFitness = onSurface.Evaluate(mesh, start);
+  result.changedTriangles = 0;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    result.changedTriangles += result.labels[t] != start[t];
+  }
+  result.proxyTriangles = proxy.NumberOfTriangles();
+  result.proxyValid = proxyResult.valid;
+  result.proxyGenerations = proxyResult.generations;
+  result.proxySeconds = proxySeconds;
+  result.seconds = elapsed();
+  return result;
+}
+
+LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const std::vector<int>& start) const
 {
   const auto begin = std::chrono::steady_clock::now();
   auto elapsed = [&begin]() {

@@ -29,6 +29,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace polycube
@@ -117,6 +118,15 @@ public:
     /// With requireRealisable: then relabel clusters of triangles whose label faces away from
     /// their normal (FacingAwayRepair), keeping the labeling valid and realisable.
     bool repairFacingAway = true;
+    /// A surface of more than 1.5 times this many triangles is optimised on a proxy: the
+    /// surface remeshed (feature-preserving) to about this many triangles. The start labeling
+    /// is carried to the proxy, the search runs there, and its result is carried back
+    /// (LabelTransfer.h) and checked on the surface itself; only when it is not valid there
+    /// does a search run on the surface, from it. So the search's cost and its result follow
+    /// the shape, not the tessellation. 0: always search on the surface itself.
+    int proxyTriangles = 20000;
+    /// Seeds tried on the proxy (seed, seed + 1, ...) until one gives a valid labeling there.
+    int proxySeeds = 3;
   };
 
   /// The terms of one labeling's fitness.
@@ -178,6 +188,15 @@ public:
     int repairedTriangles = 0;
     /// FacingAwayRepair: clusters relabeled.
     int facingAwayClustersRepaired = 0;
+    /// The proxy's triangles when the search ran on one (0: on the surface itself), whether
+    /// its labeling was valid on the proxy, the generations on the proxy (the rest of
+    /// `generations` ran on the surface), and the seconds the proxy took to build. When
+    /// remeshing failed, `proxyMessage` says why and the search ran on the surface.
+    int proxyTriangles = 0;
+    bool proxyValid = false;
+    int proxyGenerations = 0;
+    double proxySeconds = 0.0;
+    std::string proxyMessage;
   };
 
   /// Called after every generation with the fraction of maximumGenerations done; return false
@@ -193,12 +212,18 @@ public:
 
   /// Optimises from `start` (one label 0..5 per triangle). The mesh must be closed, manifold,
   /// connected and outward oriented with its adjacency built (MeshValidator::CheckAndOrient).
+  /// Searches on a proxy when the surface is large (see proxyTriangles).
   Result Run(const TriangleMesh& mesh, const std::vector<int>& start) const;
 
   /// The fitness of one labeling under the options (Ew computed when it is valid and w2 > 0).
   Fitness Evaluate(const TriangleMesh& mesh, const std::vector<int>& labels) const;
 
 private:
+  /// The search on the surface itself.
+  Result Search(const TriangleMesh& mesh, const std::vector<int>& start) const;
+  /// The search on a proxy of the surface, its result carried back (see proxyTriangles).
+  Result SearchOnProxy(const TriangleMesh& mesh, const std::vector<int>& start) const;
+
   Options options;
   ProgressCallback progress;
 };

@@ -1,4 +1,5 @@
 #include "LabelOptimizerEngine.h"
+#include "LabelTransfer.h"
 
 #include "Labels.h"
 
@@ -476,30 +477,7 @@ void Engine::CleanUp(Workspace& ws, std::vector<int>& labels) const
 
 void Engine::RepairFlattened(const RealisabilityReport& rr, std::vector<int>& labels) const
 {
-  for (size_t i = 0; i < rr.flattenedTriangleIds.size(); ++i)
-  {
-    const int t = rr.flattenedTriangleIds[i];
-    const int axis = rr.flattenedTriangleAxis[i];
-    int votes[2] = { 0, 0 };
-    for (int n : this->mesh.TriangleNeighbors(t))
-    {
-      if (n >= 0 && IsValidLabel(labels[n]) && LabelAxis(labels[n]) == axis)
-      {
-        votes[labels[n] & 1] += 4;
-      }
-    }
-    for (const int v : this->mesh.Tri(t))
-    {
-      for (const int* it = this->mesh.VertexTrianglesBegin(v); it != this->mesh.VertexTrianglesEnd(v); ++it)
-      {
-        if (IsValidLabel(labels[*it]) && LabelAxis(labels[*it]) == axis)
-        {
-          votes[labels[*it] & 1] += 1;
-        }
-      }
-    }
-    labels[t] = MakeLabel(axis, votes[1] > votes[0] ? -1 : 1);
-  }
+  RelabelFlattenedTriangles(this->mesh, rr, labels);
 }
 
 } // namespace optimizer
