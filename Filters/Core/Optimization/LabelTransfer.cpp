@@ -310,7 +310,7 @@ int MatchCornerSectors(const TriangleMesh& source, const std::vector<int>& sourc
       // A fan triangle of the largest sector next to the wanted chart's sector joins it, unless
       // it is the last of its sector.
       const int from = c.charts[largestIndex];
-      int moved = -1, left = 0;
+      int moved = -1, far = -1, left = 0;
       for (const int* t = target.VertexTrianglesBegin(v); t != target.VertexTrianglesEnd(v); ++t)
       {
         if (targetChart[*t] != from)
@@ -326,6 +326,7 @@ int MatchCornerSectors(const TriangleMesh& source, const std::vector<int>& sourc
           if (n >= 0 && throughV && targetChart[n] == want)
           {
             moved = *t;
+            far = nt[(k + 2) % 3]; // the vertex not on the shared edge
           }
         }
       }
@@ -333,9 +334,24 @@ int MatchCornerSectors(const TriangleMesh& source, const std::vector<int>& sourc
       {
         break;
       }
-      targetChart[moved] = want;
-      labels[moved] = chartLabel[want];
-      ++relabeled;
+      // The far vertex goes over whole: every triangle of `from` around it joins too, except
+      // those around v (v's fan changes one triangle per step). Else the moved triangle would
+      // have its three vertices on the plane of `from` and be flattened by the map.
+      std::vector<int> joining(1, moved);
+      for (const int* t = target.VertexTrianglesBegin(far); t != target.VertexTrianglesEnd(far); ++t)
+      {
+        const Triangle& tri = target.Tri(*t);
+        if (*t != moved && targetChart[*t] == from && tri[0] != v && tri[1] != v && tri[2] != v)
+        {
+          joining.push_back(*t);
+        }
+      }
+      for (const int t : joining)
+      {
+        targetChart[t] = want;
+        labels[t] = chartLabel[want];
+        ++relabeled;
+      }
     }
   }
   return relabeled;
