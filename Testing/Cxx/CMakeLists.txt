@@ -51,6 +51,12 @@ set_tests_properties(CLI.LabelForValidation PROPERTIES FIXTURES_SETUP labeled_mo
 add_test(NAME CLI.ValidateValid COMMAND ${cli} validate "${out}/mambo_labeled.vtp" --json)
 set_tests_properties(CLI.ValidateValid PROPERTIES FIXTURES_REQUIRED labeled_models LABELS cli
   PASS_REGULAR_EXPRESSION "\"EnhancedValid\": true")
+# A proxy search that keeps an exact CAD labeling: mambo_B0's labeling goes to a 5,000-triangle
+# proxy and back without one triangle changed.
+add_test(NAME CLI.OptimizeOnAProxy
+  COMMAND ${cli} optimize "${out}/mambo_labeled.vtp" -o "${out}/mambo_proxy.vtp" --proxy-triangles 5000)
+set_tests_properties(CLI.OptimizeOnAProxy PROPERTIES FIXTURES_REQUIRED labeled_models LABELS cli
+  PASS_REGULAR_EXPRESSION "valid, validity energy 0, 10 charts, 0 triangles changed \\(searched on a proxy of [0-9]+ triangles")
 add_test(NAME CLI.ValidateInvalid
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli} "-DARGS=validate;${out}/fandisk_closest.vtp" -DEXPECT_STATUS=3
     "-DEXPECT=validity theorem: INVALID.*condition 3" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
