@@ -237,6 +237,7 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
   {
     vtkUnstructuredGrid* t = this->tets;
     out << ",\n  \"map\": {\"tets\": " << t->GetNumberOfCells() << ", \"valid\": " << flag(t, names::MapValid)
+        << ", \"on_proxy\": " << (run.mapOnProxy ? "true" : "false")
         << ", \"inverted_tets\": " << field(t, names::InvertedTets)
         << ", \"planarity_error\": " << field(t, names::PlanarityError)
         << ", \"mean_stretch\": " << field(t, names::MeanStretch)

@@ -522,3 +522,38 @@ TEST(EndToEnd, PipelineMeshesASolidWithACavity)
   EXPECT_NEAR(volume, 26.0, 0.26);
 }
 } // namespace polycube
+
+namespace polycube
+{
+
+TEST(EndToEnd, LargeSurfaceIsMappedOnTheProxyAndMeshedOnTheSurface)
+{
+  // A smooth, displaced staircase of 7,200 triangles, searched on a proxy of about 900: the map
+  // is built on the proxy, the hexes are fitted to and measured against the surface itself.
+  testing::ExactPolycube shape;
+  ASSERT_TRUE(testing::MakeVoxelPolycube(testing::shapes::Staircase(), 10, shape));
+  testing::DisplaceSmoothly(shape.mesh, 0.2, 5);
+  PipelineOptions options;
+  options.optimization.numberOfThreads = 2;
+  options.optimization.proxyTriangles = 900;
+  options.hex.targetHexCount = 2000;
+  const PipelineResult run = Pipeline(options).Run(shape.mesh);
+  ASSERT_TRUE(run.ok) << run.failedStage << ": " << run.message;
+  EXPECT_TRUE(run.mapOnProxy);
+  EXPECT_EQ(run.deformation.surface.NumberOfTriangles(), run.optimization.proxyTriangles);
+  EXPECT_EQ(run.quality.inverted, 0);
+  std::cout << "proxy " << run.optimization.proxyTriangles << " triangles, " << run.hexes.built.extraction.mesh.NumberOfHexes() << " hexes, Hausdorff bound "
+            << run.hexes.hausdorffBound << (run.hexes.distance.certified ? " (certified)" : "") << "\n";
+  EXPECT_LT(run.hexes.hausdorffBound, 0.01);
+  // Measured against the surface: its far side from the proxy's flat facets is within reach.
+  const HexSurfaceDistanceResult toSurface = ComputeHexSurfaceDistance(run.hexes.built.extraction.mesh, run.surface);
+  EXPECT_NEAR(toSurface.relativeHausdorff, run.hexes.distance.relativeHausdorff, 1e-9);
+
+  options.mapOnProxy = false;
+  const PipelineResult onSurface = Pipeline(options).Run(shape.mesh);
+  ASSERT_TRUE(onSurface.ok) << onSurface.failedStage << ": " << onSurface.message;
+  EXPECT_FALSE(onSurface.mapOnProxy);
+  EXPECT_EQ(onSurface.deformation.surface.NumberOfTriangles(), shape.mesh.NumberOfTriangles());
+}
+
+} // namespace polycube

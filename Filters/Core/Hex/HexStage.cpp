@@ -111,8 +111,11 @@ HexStageResult RunHexStage(
   {
     builder.SetProgressCallback([&progress](double p) { return progress(0.1 + 0.8 * p); });
   }
-  const bool built = builder.Build(
-    input.tets, input.polycubePoints, result.quantized, input.surface, input.labels, result.built);
+  const bool fitToOther = input.fittingSurface && input.fittingLabels;
+  const TriangleMesh& fitting = fitToOther ? *input.fittingSurface : input.surface;
+  const std::vector<int>& fittingLabels = fitToOther ? *input.fittingLabels : input.labels;
+  const bool built =
+    builder.Build(input.tets, input.polycubePoints, result.quantized, fitting, fittingLabels, result.built);
   if (result.built.aborted)
   {
     result.aborted = true;
@@ -125,7 +128,7 @@ HexStageResult RunHexStage(
     return result;
   }
   const HexMesh& hexes = result.built.extraction.mesh;
-  result.distance = ComputeHexSurfaceDistance(hexes, input.surface);
+  result.distance = ComputeHexSurfaceDistance(hexes, fitting);
   result.hausdorffBoundIsMeasured = result.distance.certified;
   result.hausdorffBound = result.distance.relativeHausdorff + result.distance.relativeCertifiedTolerance;
   if (result.distance.certified)

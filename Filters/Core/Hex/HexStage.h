@@ -97,8 +97,13 @@ struct HexStageInput
 {
   TetMesh tets;
   std::vector<Eigen::Vector3d> polycubePoints;
+  /// The map's boundary (the tets' first points) and its labels.
   TriangleMesh surface;
   std::vector<int> labels;
+  /// The surface the hexes are fitted to and measured against, with its labels, when it is not
+  /// the map's boundary (a map built on a proxy of a large input); null: `surface`.
+  const TriangleMesh* fittingSurface = nullptr;
+  const std::vector<int>* fittingLabels = nullptr;
 };
 
 struct HexStageResult

@@ -333,7 +333,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
       RepairChosenLabeling(onSurface, mesh, result);
     }
   }
-  else if (!aborted)
+  else if (!aborted && (this->options.searchSurfaceAfterProxy || !proxyResult.valid))
   {
     // What is left are local defects of the carried boundaries (a few triangles the map would
     // flatten, next to corners): a short search from them that stops soon after validity,
@@ -363,9 +363,22 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
     result.changedTriangles += result.labels[t] != start[t];
   }
   result.proxyTriangles = proxy.NumberOfTriangles();
+  result.proxyLabels = proxyResult.labels;
   result.proxyValid = proxyResult.valid;
+  if (!proxyResult.valid && result.valid)
+  {
+    // The search on the surface found what the proxy's did not: carried to the proxy, it may
+    // be valid there too, and a map can then be built on the proxy.
+    std::vector<int> carried = TransferLabeling(mesh, result.labels, proxy, transfer).labels;
+    if (onSurface.Evaluate(proxy, carried).valid)
+    {
+      result.proxyLabels = std::move(carried);
+      result.proxyValid = true;
+    }
+  }
   result.proxyGenerations = proxyResult.generations;
   result.proxySeconds = proxySeconds;
+  result.proxy = std::move(proxy);
   result.seconds = elapsed();
   return result;
 }

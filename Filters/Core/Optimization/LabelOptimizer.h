@@ -127,6 +127,10 @@ public:
     int proxyTriangles = 20000;
     /// Seeds tried on the proxy (seed, seed + 1, ...) until one gives a valid labeling there.
     int proxySeeds = 3;
+    /// When the labeling carried back from a valid proxy labeling is not valid on the surface,
+    /// search on the surface from it. Off: return it as it is (for a caller that builds the
+    /// map on the proxy, where the labeling is valid).
+    bool searchSurfaceAfterProxy = true;
   };
 
   /// The terms of one labeling's fitness.
@@ -189,7 +193,7 @@ public:
     /// FacingAwayRepair: clusters relabeled.
     int facingAwayClustersRepaired = 0;
     /// The proxy's triangles when the search ran on one (0: on the surface itself), whether
-    /// its labeling was valid on the proxy, the generations on the proxy (the rest of
+    /// proxyLabels is valid on the proxy, the generations on the proxy (the rest of
     /// `generations` ran on the surface), and the seconds the proxy took to build. When
     /// remeshing failed, `proxyMessage` says why and the search ran on the surface.
     int proxyTriangles = 0;
@@ -197,6 +201,11 @@ public:
     int proxyGenerations = 0;
     double proxySeconds = 0.0;
     std::string proxyMessage;
+    /// The proxy and its labeling (empty when the search ran on the surface itself); when the
+    /// proxy's search found no valid labeling but the surface's did, proxyLabels is that one
+    /// carried back to the proxy, and proxyValid says whether it is valid there.
+    TriangleMesh proxy;
+    std::vector<int> proxyLabels;
   };
 
   /// Called after every generation with the fraction of maximumGenerations done; return false

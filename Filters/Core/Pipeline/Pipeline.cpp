@@ -156,6 +156,7 @@ void Pipeline::RunStages(const TriangleMesh& input, PipelineResult& result, Stag
   clock.Start("optimize");
   // The optimiser's local graph cuts use the weights the labeling used.
   LabelOptimizer::Options optimization = this->options.optimization;
+  optimization.searchSurfaceAfterProxy = !this->options.mapOnProxy;
   optimization.labelingFidelity = this->options.labeling.fidelity;
   optimization.labelingCompactness = this->options.labeling.compactness;
   LabelOptimizer optimizer(optimization);
@@ -173,7 +174,12 @@ void Pipeline::RunStages(const TriangleMesh& input, PipelineResult& result, Stag
   clock.Finish(true);
 
   clock.Start("deform");
-  result.deformation = RunDeformation(result.surface, result.optimization.labels, this->options.deformation, report);
+  const bool onProxy = this->options.mapOnProxy && result.optimization.proxyTriangles > 0 &&
+    result.optimization.proxyValid && !result.optimization.proxyLabels.empty();
+  result.mapOnProxy = onProxy;
+  result.deformation = onProxy
+    ? RunDeformation(result.optimization.proxy, result.optimization.proxyLabels, this->options.deformation, report)
+    : RunDeformation(result.surface, result.optimization.labels, this->options.deformation, report);
   clock.Warn(result.deformation.warnings);
   if (!clock.Finish(result.deformation.ok, result.deformation.message))
   {
@@ -181,7 +187,12 @@ void Pipeline::RunStages(const TriangleMesh& input, PipelineResult& result, Stag
   }
 
   clock.Start("extract");
-  const HexStageInput hexInput = HandOff(result.deformation);
+  HexStageInput hexInput = HandOff(result.deformation);
+  if (onProxy)
+  {
+    hexInput.fittingSurface = &result.surface;
+    hexInput.fittingLabels = &result.optimization.labels;
+  }
   result.hexes = RunHexStage(hexInput, this->options.hex, report);
   clock.Warn(result.hexes.warnings);
   if (!clock.Finish(result.hexes.ok, result.hexes.message))

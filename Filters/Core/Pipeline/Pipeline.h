@@ -30,6 +30,10 @@ struct PipelineOptions
   RemeshOptions remeshing;
   LabelingOptions labeling;
   LabelOptimizer::Options optimization;
+  /// When the optimiser searched a large surface on a proxy and its labeling is valid there,
+  /// build the map on the proxy and fit the hexes to the surface: the map's cost then follows
+  /// the shape, not the tessellation. Off: the map is built on the surface itself.
+  bool mapOnProxy = true;
   DeformationOptions deformation;
   HexStageOptions hex;
 };
@@ -65,6 +69,9 @@ struct PipelineResult
   LabelingResult labeling;
   LabelOptimizer::Result optimization;
   ValidityReport validity;
+  /// The map was built on the optimiser's proxy (result.optimization.proxy) and the hexes fitted
+  /// to `surface`.
+  bool mapOnProxy = false;
   DeformationResult deformation;
   HexStageResult hexes;
   /// The core's scaled Jacobian of the final mesh (the filters report Verdict's, vtkMeshQuality).

@@ -83,6 +83,7 @@ bool Better(const SearchAttempt& a, const PipelineResult& runA, const SearchAtte
 void Summarise(const PipelineResult& run, SearchAttempt& attempt)
 {
   attempt.meshed = run.ok;
+  attempt.mapOnProxy = run.mapOnProxy;
   attempt.passed = run.ok && run.verdict.passed;
   attempt.failedStage = run.failedStage;
   attempt.seconds = run.seconds;
@@ -117,6 +118,7 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
   };
   const Move moves[] = {
     { "remeshed", cadExport && !best.options.remesh },
+    { "the map on the surface itself", best.mapOnProxy },
     { "seed " + std::to_string(seed + 1), true },
     { "twice the hexes", hausdorffMissed && countDriven },
     { "seed " + std::to_string(seed + 2), true },
@@ -136,13 +138,17 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
     {
       next.options.remesh = true;
     }
-    else if (m == 2)
+    else if (m == 1)
+    {
+      next.options.mapOnProxy = false;
+    }
+    else if (m == 3)
     {
       next.options.hex.targetHexCount = 2 * best.options.hex.targetHexCount;
     }
     else
     {
-      next.options.optimization.seed = seed + (m == 1 ? 1 : (m == 3 ? 2 : 3));
+      next.options.optimization.seed = seed + (m == 2 ? 1 : (m == 4 ? 2 : 3));
     }
     return true;
   }

@@ -1,7 +1,8 @@
 // The pipeline that searches before it gives up: runs Pipeline with the user's options, and when
 // the run fails (no valid labeling, no injective map) or its mesh misses a quality gate, tries
-// what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, a
-// finer grid for a mesh that is too far from the surface -- within a time budget, and keeps the
+// what an expert would -- remeshing a coarse CAD triangulation, the map on the surface itself
+// when it was built on the optimiser's proxy, other seeds of the optimiser, a finer grid for a
+// mesh that is too far from the surface -- within a time budget, and keeps the
 // best result. The attempts and their order depend only on the outcomes before them, so for a
 // given input and options the same attempts run in the same order; the budget decides only how
 // many of them there is time for.
@@ -33,6 +34,7 @@ struct SearchAttempt
   PipelineOptions options;     ///< what it ran with
   bool meshed = false;         ///< a hex mesh was made
   bool passed = false;         ///< ... and it meets the quality gates
+  bool mapOnProxy = false;     ///< the map was built on the optimiser's proxy
   std::string failedStage;     ///< when no mesh was made
   std::string message;         ///< why it failed, or which gates the mesh misses
   double seconds = 0.0;
