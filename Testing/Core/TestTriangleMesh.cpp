@@ -92,6 +92,35 @@ TEST(TriangleMesh, ShellsAndTheirEulerCharacteristics)
   EXPECT_EQ(mesh.ShellEulerCharacteristic(0), 3);
 }
 
+TEST(TriangleMesh, OrderedFanIsCounterClockwiseFromOutside)
+{
+  const TriangleMesh mesh = MakeTetrahedron();
+  std::vector<int> fan, local;
+  for (int v = 0; v < 4; ++v)
+  {
+    ASSERT_TRUE(mesh.OrderedFan(v, fan, local));
+    ASSERT_EQ(fan.size(), 3u);
+    for (size_t i = 0; i < fan.size(); ++i)
+    {
+      ASSERT_EQ(mesh.Tri(fan[i])[local[i]], v);
+      // Triangle (v, a, b) is followed by the one that has (b, v): counter-clockwise around v
+      // seen from outside.
+      const int b = mesh.Tri(fan[i])[(local[i] + 2) % 3];
+      const int next = fan[(i + 1) % fan.size()];
+      const int k = mesh.LocalIndex(next, v);
+      EXPECT_EQ(mesh.Tri(next)[(k + 1) % 3], b);
+    }
+  }
+  // Open: one face removed, the fan of its vertices ends at the hole.
+  std::vector<Vec3> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  TriangleMesh open(points, { { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } });
+  open.BuildAdjacency();
+  EXPECT_FALSE(open.OrderedFan(0, fan, local));
+  EXPECT_LE(fan.size(), 2u);
+  EXPECT_TRUE(open.OrderedFan(3, fan, local));
+  EXPECT_EQ(fan.size(), 3u);
+}
+
 TEST(TriangleMesh, FlipKeepsAdjacencyConsistent)
 {
   TriangleMesh mesh = MakeTetrahedron();

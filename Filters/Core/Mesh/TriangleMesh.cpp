@@ -169,6 +169,41 @@ int TriangleMesh::LocalIndex(int t, int v) const
   return tri[0] == v ? 0 : (tri[1] == v ? 1 : (tri[2] == v ? 2 : -1));
 }
 
+bool TriangleMesh::OrderedFan(int v, std::vector<int>& fanTriangles, std::vector<int>& fanLocal) const
+{
+  fanTriangles.clear();
+  fanLocal.clear();
+  const int* begin = this->VertexTrianglesBegin(v);
+  const int valence = static_cast<int>(this->VertexTrianglesEnd(v) - begin);
+  if (valence == 0)
+  {
+    return false;
+  }
+  int t = *begin;
+  int k = this->LocalIndex(t, v);
+  for (int step = 0; step < valence; ++step)
+  {
+    fanTriangles.push_back(t);
+    fanLocal.push_back(k);
+    const int n = this->TriangleNeighbor(t, (k + 2) % 3);
+    if (n < 0)
+    {
+      return false;
+    }
+    if (n == *begin)
+    {
+      return static_cast<int>(fanTriangles.size()) == valence;
+    }
+    t = n;
+    k = this->LocalIndex(n, v);
+    if (k < 0)
+    {
+      return false;
+    }
+  }
+  return false;
+}
+
 Vec3 TriangleMesh::TriangleAreaVector(int t) const
 {
   const Triangle& tri = this->triangles[t];

@@ -69,6 +69,12 @@ public:
   /// Index (0..2) of vertex v in triangle t, or -1.
   int LocalIndex(int t, int v) const;
 
+  /// The triangles around vertex v in order, counter-clockwise seen from outside (triangle
+  /// (v, a, b) is followed by the one across its edge (b, v)), with v's local index in each.
+  /// True when they close into a disk around v; false (the fan walked so far in the vectors)
+  /// at a boundary or non-manifold vertex. The vectors are cleared first, so they can be reused.
+  bool OrderedFan(int v, std::vector<int>& fanTriangles, std::vector<int>& fanLocal) const;
+
   /// Unit normal (zero for a degenerate triangle), area and centroid.
   Vec3 TriangleNormal(int t) const;
   Vec3 TriangleAreaVector(int t) const; // (b - a) x (c - a) / 2

@@ -369,11 +369,25 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
   {
     // The search on the surface found what the proxy's did not: carried to the proxy, it may
     // be valid there too, and a map can then be built on the proxy.
+    // When it is not, its defects are local again, and a short search on the proxy (a fraction
+    // of one on the surface) usually removes them.
     std::vector<int> carried = TransferLabeling(mesh, result.labels, proxy, transfer).labels;
     if (onSurface.Evaluate(proxy, carried).valid)
     {
       result.proxyLabels = std::move(carried);
       result.proxyValid = true;
+    }
+    else if (!aborted)
+    {
+      Options local = direct;
+      local.invalidStallGenerations = std::min(local.invalidStallGenerations, 20);
+      local.stallGenerations = std::min(local.stallGenerations, 3);
+      const Result repaired = LabelOptimizer(local).Search(proxy, carried);
+      if (repaired.valid)
+      {
+        result.proxyLabels = repaired.labels;
+        result.proxyValid = true;
+      }
     }
   }
   result.proxyGenerations = proxyResult.generations;

@@ -195,40 +195,24 @@ std::vector<ThreeChartCorner> FindConcaveCorners(
   const TriangleMesh& mesh, const std::vector<int>& chart, const std::vector<int>& chartLabel)
 {
   std::vector<ThreeChartCorner> corners;
+  std::vector<int> fanTriangles, fanLocal, runChart;
+  std::vector<double> runAngle;
   for (int v = 0; v < mesh.NumberOfPoints(); ++v)
   {
-    const int* begin = mesh.VertexTrianglesBegin(v);
-    const int valence = static_cast<int>(mesh.VertexTrianglesEnd(v) - begin);
-    if (valence < 3)
-    {
-      continue;
-    }
     // The fan counter-clockwise seen from outside (as ValidityChecker walks it), its runs of
     // one chart, their angles.
-    std::vector<int> runChart;
-    std::vector<double> runAngle;
-    int t = *begin;
-    bool closed = false;
-    for (int step = 0; step < valence; ++step)
+    const bool closed = mesh.OrderedFan(v, fanTriangles, fanLocal);
+    runChart.clear();
+    runAngle.clear();
+    for (size_t i = 0; i < fanTriangles.size(); ++i)
     {
-      const int k = mesh.LocalIndex(t, v);
+      const int t = fanTriangles[i];
       if (runChart.empty() || runChart.back() != chart[t])
       {
         runChart.push_back(chart[t]);
         runAngle.push_back(0.0);
       }
-      runAngle.back() += mesh.CornerAngle(t, k);
-      const int n = mesh.TriangleNeighbor(t, (k + 2) % 3);
-      if (n < 0)
-      {
-        break;
-      }
-      if (n == *begin)
-      {
-        closed = true;
-        break;
-      }
-      t = n;
+      runAngle.back() += mesh.CornerAngle(t, fanLocal[i]);
     }
     if (closed && runChart.size() > 1 && runChart.front() == runChart.back())
     {

@@ -116,13 +116,18 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
     std::string name;
     bool applies;
   };
+  // The map on the surface itself costs many times the proxy's on a large surface (the
+  // refinement's iterations grow with the tet count): first when the map on the proxy failed,
+  // last when it made a mesh that only missed a gate, which other labelings often pass.
+  const std::string onSurface = "the map on the surface itself";
   const Move moves[] = {
     { "remeshed", cadExport && !best.options.remesh },
-    { "the map on the surface itself", best.mapOnProxy },
+    { onSurface, best.mapOnProxy && !best.meshed },
     { "seed " + std::to_string(seed + 1), true },
     { "twice the hexes", hausdorffMissed && countDriven },
     { "seed " + std::to_string(seed + 2), true },
     { "seed " + std::to_string(seed + 3), true },
+    { onSurface, best.mapOnProxy },
   };
   for (int m = 0; m < static_cast<int>(sizeof(moves) / sizeof(moves[0])); ++m)
   {
@@ -138,7 +143,7 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
     {
       next.options.remesh = true;
     }
-    else if (m == 1)
+    else if (move.name == onSurface)
     {
       next.options.mapOnProxy = false;
     }

@@ -1,8 +1,9 @@
 // The pipeline that searches before it gives up: runs Pipeline with the user's options, and when
 // the run fails (no valid labeling, no injective map) or its mesh misses a quality gate, tries
-// what an expert would -- remeshing a coarse CAD triangulation, the map on the surface itself
-// when it was built on the optimiser's proxy, other seeds of the optimiser, a finer grid for a
-// mesh that is too far from the surface -- within a time budget, and keeps the
+// what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, a
+// finer grid for a mesh that is too far from the surface, the map on the surface itself when it
+// was built on the optimiser's proxy (first when that map failed, last when its mesh only missed
+// a gate: on a large surface it costs many proxy attempts) -- within a time budget, and keeps the
 // best result. The attempts and their order depend only on the outcomes before them, so for a
 // given input and options the same attempts run in the same order; the budget decides only how
 // many of them there is time for.
@@ -19,7 +20,7 @@ namespace polycube
 
 struct SearchOptions
 {
-  /// Seconds the search may take; 0: automatic, 120 s per 20,000 triangles (at least 60 s). An
+  /// Seconds the search may take; 0: automatic, 120 s per 20,000 triangles (at least 120 s). An
   /// attempt starts only when the longest attempt so far would still fit.
   double timeBudgetSeconds = 0.0;
   /// Attempts at most; 1 runs the user's options only.

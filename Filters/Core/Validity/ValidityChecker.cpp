@@ -190,36 +190,8 @@ void ValidityChecker::BuildSectors(const TriangleMesh& mesh)
       continue;
     }
 
-    // The fan counter-clockwise seen from outside: triangle (v, a, b) is followed by the one
-    // across its edge (b, v), which is local edge (k + 2) % 3.
     const int valence = static_cast<int>(end - begin);
-    this->fanTri.clear();
-    this->fanLocal.clear();
-    int t = *begin;
-    int k = mesh.LocalIndex(t, v);
-    bool closed = false;
-    for (int step = 0; step < valence; ++step)
-    {
-      this->fanTri.push_back(t);
-      this->fanLocal.push_back(k);
-      const int n = mesh.TriangleNeighbor(t, (k + 2) % 3);
-      if (n < 0)
-      {
-        break;
-      }
-      if (n == *begin)
-      {
-        closed = true;
-        break;
-      }
-      t = n;
-      k = mesh.LocalIndex(n, v);
-      if (k < 0)
-      {
-        break;
-      }
-    }
-    if (!closed || static_cast<int>(this->fanTri.size()) != valence)
+    if (!mesh.OrderedFan(v, this->fanTri, this->fanLocal))
     {
       // Not a disk around v (the caller promised a manifold): report, never walk it.
       r.cornerType[v] = -1;
