@@ -968,4 +968,20 @@ TEST(HexMeshBuilder, AutomaticPaddingKeepsTheBetterMesh)
   b.inverted = 0;
   b.minimum = 0.5;
   EXPECT_FALSE(HexMeshBuilder::IsBetter(a, b));
+  // With a distance gate, a mesh within it beats a better-shaped one outside it; without a
+  // gate (0) the shape decides; an uncertified distance counts with its uncertainty.
+  HexSurfaceDistanceResult near, far;
+  near.relativeHausdorff = 0.008;
+  near.certified = true;
+  far.relativeHausdorff = 0.012;
+  far.certified = true;
+  EXPECT_TRUE(HexMeshBuilder::IsBetter(a, near, b, far, 0.01));
+  EXPECT_FALSE(HexMeshBuilder::IsBetter(b, far, a, near, 0.01));
+  EXPECT_FALSE(HexMeshBuilder::IsBetter(a, near, b, far, 0.0));
+  near.certified = false;
+  near.relativeCertifiedTolerance = 0.003;
+  EXPECT_DOUBLE_EQ(HexMeshBuilder::HausdorffBound(near), 0.011);
+  EXPECT_FALSE(HexMeshBuilder::IsBetter(a, near, b, far, 0.01));
+  b.inverted = 1;
+  EXPECT_TRUE(HexMeshBuilder::IsBetter(a, far, b, near, 0.01));
 }

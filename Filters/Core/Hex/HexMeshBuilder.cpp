@@ -16,6 +16,31 @@ bool HexMeshBuilder::IsBetter(const HexQualityStatistics& a, const HexQualitySta
   return a.minimum > b.minimum;
 }
 
+double HexMeshBuilder::HausdorffBound(const HexSurfaceDistanceResult& distance)
+{
+  return distance.certified ? distance.relativeHausdorff
+                            : distance.relativeHausdorff + distance.relativeCertifiedTolerance;
+}
+
+bool HexMeshBuilder::IsBetter(const HexQualityStatistics& a, const HexSurfaceDistanceResult& aDistance,
+  const HexQualityStatistics& b, const HexSurfaceDistanceResult& bDistance, double maximumRelativeHausdorff)
+{
+  if (a.inverted != b.inverted)
+  {
+    return a.inverted < b.inverted;
+  }
+  if (maximumRelativeHausdorff > 0.0)
+  {
+    const bool aWithin = HausdorffBound(aDistance) <= maximumRelativeHausdorff;
+    const bool bWithin = HausdorffBound(bDistance) <= maximumRelativeHausdorff;
+    if (aWithin != bWithin)
+    {
+      return aWithin;
+    }
+  }
+  return a.minimum > b.minimum;
+}
+
 bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3d>& polycubePoints,
   const QuantizedPolycube& quantized, const TriangleMesh& surface, const std::vector<int>& labels,
   HexMeshBuilderResult& out) const
@@ -106,9 +131,24 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     out.message = paddedMessage;
     return false;
   }
+  // The distance of the better candidate by quality; the other's only when that one misses the
+  // distance gate (a second certified distance costs about a quarter of the stage).
   out.padded = out.paddedBuilt && (!out.unpaddedBuilt || IsBetter(out.paddedQuality, out.unpaddedQuality));
+  HexSurfaceDistanceResult& chosenDistance = out.padded ? out.paddedDistance : out.unpaddedDistance;
+  chosenDistance = ComputeHexSurfaceDistance((out.padded ? padded : unpadded).mesh, surface);
+  const HexQualityStatistics& chosenQuality = out.padded ? out.paddedQuality : out.unpaddedQuality;
+  const HexQualityStatistics& otherQuality = out.padded ? out.unpaddedQuality : out.paddedQuality;
+  if (out.paddedBuilt && out.unpaddedBuilt && this->maximumRelativeHausdorff > 0.0 &&
+    HausdorffBound(chosenDistance) > this->maximumRelativeHausdorff && otherQuality.inverted == chosenQuality.inverted)
+  {
+    HexSurfaceDistanceResult& otherDistance = out.padded ? out.unpaddedDistance : out.paddedDistance;
+    otherDistance = ComputeHexSurfaceDistance((out.padded ? unpadded : padded).mesh, surface);
+    out.padded = IsBetter(out.paddedQuality, out.paddedDistance, out.unpaddedQuality, out.unpaddedDistance,
+      this->maximumRelativeHausdorff);
+  }
   out.extraction = std::move(out.padded ? padded : unpadded);
   out.smoothing = out.padded ? paddedSmoothing : unpaddedSmoothing;
+  out.distance = out.padded ? out.paddedDistance : out.unpaddedDistance;
   out.message = out.extraction.message;
   if (this->paddingMode == PaddingMode::Automatic)
   {

@@ -4,14 +4,16 @@
 // edge that lies on a smooth part of the surface (flat there, scaled Jacobian ~0) into two hexes
 // with one face each; on models whose polycube edges follow sharp features it only costs
 // quality. Automatic mode therefore builds both meshes and
-// keeps the better: fewer inverted hexes first, then the higher minimum scaled Jacobian; it
-// builds no padded mesh when every hex of the unpadded grid is already perfect (scaled Jacobian
-// 1 to 1e-9, an exact polycube), which no padded mesh can beat.
+// keeps the better: fewer inverted hexes first, then (with a distance gate set) the one within
+// the gate, then the higher minimum scaled Jacobian; it builds no padded mesh when every hex of
+// the unpadded grid is already perfect (scaled Jacobian 1 to 1e-9, an exact polycube), which no
+// padded mesh can beat.
 #pragma once
 
 #include "HexExtraction.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
+#include "HexSurfaceDistance.h"
 #include "TriangleMesh.h"
 
 #include <functional>
@@ -40,6 +42,9 @@ struct HexMeshBuilderResult
   /// which exist). A padded candidate that failed (non-manifold grid boundary) is not built.
   HexQualityStatistics unpaddedQuality, paddedQuality;
   bool unpaddedBuilt = false, paddedBuilt = false;
+  /// The chosen mesh's certified distance to the surface, and the candidates' (the other
+  /// candidate's only when the better one by quality missed the distance gate; zero otherwise).
+  HexSurfaceDistanceResult distance, unpaddedDistance, paddedDistance;
   /// What the smoothing did to the chosen mesh (all zero when smoothing is off).
   HexSmoothingResult smoothing;
   /// The progress callback asked to stop (ok is then false).
@@ -57,6 +62,11 @@ public:
   /// polycube corner flattens).
   void SetPaddingThickness(double thickness) { this->paddingThickness = thickness; }
   double GetPaddingThickness() const { return this->paddingThickness; }
+  /// The distance gate of automatic padding: a candidate whose certain Hausdorff bound (of the
+  /// diagonal) is within it beats one that is not, when they have as many inverted hexes
+  /// (default 0: off, the choice by quality alone).
+  void SetMaximumRelativeHausdorff(double fraction) { this->maximumRelativeHausdorff = fraction; }
+  double GetMaximumRelativeHausdorff() const { return this->maximumRelativeHausdorff; }
   /// Smoothing after extraction (default on) and its settings.
   void SetSmoothing(bool on) { this->smoothing = on; }
   bool GetSmoothing() const { return this->smoothing; }
@@ -77,10 +87,18 @@ public:
 
   /// Whether quality a is better than b: fewer inverted hexes, then a higher minimum.
   static bool IsBetter(const HexQualityStatistics& a, const HexQualityStatistics& b);
+  /// The same with distances: fewer inverted hexes, then within the distance gate (when
+  /// maximumRelativeHausdorff > 0) against not, then a higher minimum.
+  static bool IsBetter(const HexQualityStatistics& a, const HexSurfaceDistanceResult& aDistance,
+    const HexQualityStatistics& b, const HexSurfaceDistanceResult& bDistance, double maximumRelativeHausdorff);
+  /// The certain upper bound of a distance result's relative Hausdorff distance: the distance
+  /// when certified, else plus its uncertainty.
+  static double HausdorffBound(const HexSurfaceDistanceResult& distance);
 
 private:
   PaddingMode paddingMode = PaddingMode::Automatic;
   double paddingThickness = 0.3;
+  double maximumRelativeHausdorff = 0.0;
   bool smoothing = true;
   HexSmoothing smoother;
   std::function<bool(double)> progress;

@@ -99,6 +99,7 @@ HexStageResult RunHexStage(
   HexMeshBuilder builder;
   builder.SetPaddingMode(options.paddingMode);
   builder.SetPaddingThickness(options.paddingThickness);
+  builder.SetMaximumRelativeHausdorff(options.maximumRelativeHausdorff);
   builder.SetSmoothing(options.smoothing && options.smoothingIterations > 0);
   builder.Smoother().SetIterations(options.smoothingIterations);
   builder.Smoother().SetOptimizationIterations(options.optimizationIterations);
@@ -127,14 +128,9 @@ HexStageResult RunHexStage(
     result.message = "hex extraction failed: " + result.built.message;
     return result;
   }
-  const HexMesh& hexes = result.built.extraction.mesh;
-  result.distance = ComputeHexSurfaceDistance(hexes, fitting);
+  result.distance = result.built.distance;
   result.hausdorffBoundIsMeasured = result.distance.certified;
-  result.hausdorffBound = result.distance.relativeHausdorff + result.distance.relativeCertifiedTolerance;
-  if (result.distance.certified)
-  {
-    result.hausdorffBound = result.distance.relativeHausdorff;
-  }
+  result.hausdorffBound = HexMeshBuilder::HausdorffBound(result.distance);
   result.ok = true;
   return result;
 }
