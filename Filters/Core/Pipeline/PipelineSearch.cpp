@@ -84,6 +84,14 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
 {
   attempt.meshed = run.ok;
   attempt.mapOnProxy = run.mapOnProxy;
+  for (const PipelineStageRecord& stage : run.stages)
+  {
+    if (stage.name == "deform")
+    {
+      attempt.mapSeconds = stage.seconds;
+      attempt.mapTriangles = run.mapOnProxy ? run.optimization.proxyTriangles : run.surface.NumberOfTriangles();
+    }
+  }
   attempt.passed = run.ok && run.verdict.passed;
   attempt.failedStage = run.failedStage;
   attempt.seconds = run.seconds;
@@ -105,8 +113,20 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
 
 // What to try next, given the best attempt so far: the first move of the list that applies and
 // has not been tried. Each move changes the best attempt's options in one respect.
-bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadExport, std::vector<std::string>& tried,
-  SearchAttempt& next)
+// The expected seconds of the map on a surface of `triangles` from a map of `best` on its
+// proxy: the deformation's time grows about as the 2.3th power of the triangle count
+// (rocker-arm split 4x: 248 s against 10.9 s; its refinement's iterations grow with the tets).
+double ExpectedSurfaceMapSeconds(const SearchAttempt& best, int triangles)
+{
+  if (best.mapTriangles <= 0 || best.mapSeconds <= 0.0)
+  {
+    return 0.0;
+  }
+  return best.mapSeconds * std::pow(static_cast<double>(triangles) / best.mapTriangles, 2.3);
+}
+
+bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadExport, int triangles,
+  double secondsLeft, std::vector<std::string>& tried, SearchAttempt& next)
 {
   const std::uint64_t seed = given.optimization.seed;
   const bool hausdorffMissed = best.meshed && best.message.find("Hausdorff") != std::string::npos;
@@ -116,13 +136,14 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
     std::string name;
     bool applies;
   };
-  // The map on the surface itself costs many times the proxy's on a large surface (the
-  // refinement's iterations grow with the tet count): first when the map on the proxy failed,
-  // last when it made a mesh that only missed a gate, which other labelings often pass.
+  // The map on the surface itself costs many times the proxy's on a large surface: early when
+  // the map on the proxy failed or when it is expected to take at most half the time left,
+  // otherwise last (other labelings on the proxy often pass where it only missed a gate).
   const std::string onSurface = "the map on the surface itself";
+  const bool surfaceMapAffordable = ExpectedSurfaceMapSeconds(best, triangles) <= 0.5 * secondsLeft;
   const Move moves[] = {
     { "remeshed", cadExport && !best.options.remesh },
-    { onSurface, best.mapOnProxy && !best.meshed },
+    { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapAffordable) },
     { "seed " + std::to_string(seed + 1), true },
     { "twice the hexes", hausdorffMissed && countDriven },
     { "seed " + std::to_string(seed + 2), true },
@@ -231,7 +252,8 @@ SearchResult PipelineSearch::Run(const TriangleMesh& surface) const
     }
     SearchAttempt next;
     if (static_cast<int>(result.attempts.size()) >= this->search.maximumAttempts ||
-      !NextMove(this->pipeline, bestAttempt, cadExport, tried, next))
+      !NextMove(this->pipeline, bestAttempt, cadExport, surface.NumberOfTriangles(), result.budgetSeconds - elapsed(),
+        tried, next))
     {
       result.stopReason = "no more attempts";
       break;

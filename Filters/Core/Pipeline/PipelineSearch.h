@@ -2,8 +2,8 @@
 // the run fails (no valid labeling, no injective map) or its mesh misses a quality gate, tries
 // what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, a
 // finer grid for a mesh that is too far from the surface, the map on the surface itself when it
-// was built on the optimiser's proxy (first when that map failed, last when its mesh only missed
-// a gate: on a large surface it costs many proxy attempts) -- within a time budget, and keeps the
+// was built on the optimiser's proxy (second when that map failed or when the map on the
+// surface is expected to take at most half the budget left, else last) -- within a time budget, and keeps the
 // best result. The attempts and their order depend only on the outcomes before them, so for a
 // given input and options the same attempts run in the same order; the budget decides only how
 // many of them there is time for.
@@ -36,6 +36,8 @@ struct SearchAttempt
   bool meshed = false;         ///< a hex mesh was made
   bool passed = false;         ///< ... and it meets the quality gates
   bool mapOnProxy = false;     ///< the map was built on the optimiser's proxy
+  int mapTriangles = 0;        ///< triangles of the surface the map was built on (0: none built)
+  double mapSeconds = 0.0;     ///< the deformation stage's seconds
   std::string failedStage;     ///< when no mesh was made
   std::string message;         ///< why it failed, or which gates the mesh misses
   double seconds = 0.0;
