@@ -78,6 +78,11 @@ def subdivide(model, path, levels):
     return surface.GetNumberOfCells()
 
 
+def misses_gate(run):
+    """Whether `polycube run` wrote a mesh that misses a quality gate (exit 3 with hexes)."""
+    return run["exit_code"] == 3 and bool(run["report"].get("hexes"))
+
+
 def slope(points):
     """Least-squares slope of log y against log x; None with fewer than two points."""
     pts = [(math.log(x), math.log(y)) for x, y in points if x > 0 and y > 0]
@@ -183,7 +188,8 @@ def main():
             print("%d triangles (edge length %.4g): run %d/%d" % (n, length, run + 1, args.runs), flush=True)
             runs.append(bench.run_pipeline(polycube, surface, out, None, args.timeout))
             r = runs[-1]
-            print("  %s, %.1f s, %.0f MiB: %s" % ("ok" if r["ok"] else "FAILED in " + r["report"].get("failed_stage", "?"),
+            print("  %s, %.1f s, %.0f MiB: %s" % ("ok" if r["ok"] else "mesh misses a gate" if misses_gate(r)
+                                                else "FAILED in " + r["report"].get("failed_stage", "?"),
                                                 r["seconds"], r["peak_rss_mib"],
                                                 ", ".join("%s %.2f s" % (s["stage"], s["seconds"])
                                                           for s in r["report"].get("stages", []))), flush=True)
@@ -193,8 +199,9 @@ def main():
             if values:
                 seconds[stage] = statistics.median(values)
         ok = [r for r in runs if r["ok"]]
-        if ok:
-            seconds["total"] = statistics.median(r["report"]["total_seconds"] for r in ok)
+        meshed = [r for r in runs if r["ok"] or misses_gate(r)]
+        if meshed:
+            seconds["total"] = statistics.median(r["report"]["total_seconds"] for r in meshed)
         first = runs[0]
         row = {"target": target, "triangles": n, "edge_length": length, "seconds": seconds, "ok_runs": len(ok),
                "runs": len(runs), "wall_seconds": statistics.median(r["seconds"] for r in runs),
@@ -206,7 +213,10 @@ def main():
                "proxy_triangles": first["report"].get("labeling", {}).get("proxy_triangles"),
                "max_inverted_hex": first["report"].get("hexes", {}).get("inverted"),
                "hausdorff": first["report"].get("hexes", {}).get("relative_hausdorff")}
-        if not first["ok"]:
+        if misses_gate(first):
+            row["gate_failure"] = "; ".join(first["report"].get("quality_gates", {}).get("failures", [])) or "a gate"
+            row["exit_code"] = first["exit_code"]
+        elif not first["ok"]:
             row["failed_stage"] = first["report"].get("failed_stage", "?")
             row["message"] = first.get("message", "")
             row["exit_code"] = first["exit_code"]
@@ -250,7 +260,8 @@ def finish(rows, info, model, runs, fit, output, plots, how="remeshed"):
             text(r["tets"]), text(r["hexes"]), text(r["min_sj"], "%.3f"), text(r.get("max_inverted_hex")),
             text(r.get("hausdorff") and 100 * r["hausdorff"], "%.2f %%"), " | ".join(cell(s) for s in STAGES),
             cell("total"), r["peak_rss_mib"],
-            "ok" if "failed_stage" not in r else "failed in %s: %s" % (r["failed_stage"], r["message"][:200])))
+            "exit 3: %s" % r["gate_failure"][:200] if "gate_failure" in r
+            else "ok" if "failed_stage" not in r else "failed in %s: %s" % (r["failed_stage"], r["message"][:200])))
     lines.append("")
     lines.append("Exponents (log-log slope over the sizes from %d to %d triangles where the stage ran): %s."
                  " Dominant stage at the largest size that reached it: %s." % (
