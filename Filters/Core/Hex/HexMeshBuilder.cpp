@@ -136,10 +136,9 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   out.padded = out.paddedBuilt && (!out.unpaddedBuilt || IsBetter(out.paddedQuality, out.unpaddedQuality));
   HexSurfaceDistanceResult& chosenDistance = out.padded ? out.paddedDistance : out.unpaddedDistance;
   chosenDistance = ComputeHexSurfaceDistance((out.padded ? padded : unpadded).mesh, surface);
-  const HexQualityStatistics& chosenQuality = out.padded ? out.paddedQuality : out.unpaddedQuality;
-  const HexQualityStatistics& otherQuality = out.padded ? out.unpaddedQuality : out.paddedQuality;
   if (out.paddedBuilt && out.unpaddedBuilt && this->maximumRelativeHausdorff > 0.0 &&
-    HausdorffBound(chosenDistance) > this->maximumRelativeHausdorff && otherQuality.inverted == chosenQuality.inverted)
+    HausdorffBound(chosenDistance) > this->maximumRelativeHausdorff &&
+    out.paddedQuality.inverted == out.unpaddedQuality.inverted)
   {
     HexSurfaceDistanceResult& otherDistance = out.padded ? out.unpaddedDistance : out.paddedDistance;
     otherDistance = ComputeHexSurfaceDistance((out.padded ? unpadded : padded).mesh, surface);

@@ -167,6 +167,15 @@ private:
   double reported = 0.0;
 };
 
+// The options of a short search from a carried labeling, whose defects are local: it stops soon
+// after validity (or after 20 generations without progress toward it).
+LabelOptimizer::Options ShortSearchOptions(LabelOptimizer::Options options)
+{
+  options.invalidStallGenerations = std::min(options.invalidStallGenerations, 20);
+  options.stallGenerations = std::min(options.stallGenerations, 3);
+  return options;
+}
+
 // The archived labeling with the best full fitness, or the best of the population when no
 // valid labeling was archived.
 const Individual& ChooseBest(const Individual& bestOfPopulation, const std::vector<Individual>& archive)
@@ -338,10 +347,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
     // What is left are local defects of the carried boundaries (a few triangles the map would
     // flatten, next to corners): a short search from them that stops soon after validity,
     // since the proxy's search has already weighed fidelity and compactness.
-    Options local = direct;
-    local.invalidStallGenerations = std::min(local.invalidStallGenerations, 20);
-    local.stallGenerations = std::min(local.stallGenerations, 3);
-    LabelOptimizer nearby(local);
+    LabelOptimizer nearby(ShortSearchOptions(direct));
     nearby.SetProgressCallback([this](double done) { return !this->progress || this->progress(0.9 + 0.1 * done); });
     Result fine = nearby.Search(mesh, result.labels);
     for (GenerationRecord& record : fine.history)
@@ -379,10 +385,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
     }
     else if (!aborted)
     {
-      Options local = direct;
-      local.invalidStallGenerations = std::min(local.invalidStallGenerations, 20);
-      local.stallGenerations = std::min(local.stallGenerations, 3);
-      const Result repaired = LabelOptimizer(local).Search(proxy, carried);
+      const Result repaired = LabelOptimizer(ShortSearchOptions(direct)).Search(proxy, carried);
       if (repaired.valid)
       {
         result.proxyLabels = repaired.labels;

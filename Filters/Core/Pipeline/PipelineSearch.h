@@ -3,10 +3,10 @@
 // what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, a
 // finer grid for a mesh that is too far from the surface, the map on the surface itself when it
 // was built on the optimiser's proxy (second when that map failed or when the map on the
-// surface is expected to take at most half the budget left, else last) -- within a time budget, and keeps the
-// best result. The attempts and their order depend only on the outcomes before them, so for a
-// given input and options the same attempts run in the same order; the budget decides only how
-// many of them there is time for.
+// surface is expected to take at most half the budget left, else last) -- within a time budget,
+// and keeps the best result. The attempts and their order depend only on the outcomes before
+// them, except where the map on the surface goes, which depends on measured seconds; the budget
+// decides how many of them there is time for.
 #pragma once
 
 #include "Pipeline.h"
