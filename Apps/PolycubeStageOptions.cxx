@@ -195,7 +195,7 @@ std::string UsageText()
        "      --scale S                   hexes per model unit (overrides --hexes)\n"
        "      --padding auto|on|off       padding layer; auto keeps it when it is better (default "
     << padding[static_cast<int>(hexes.paddingMode)] << ")\n"
-       "      --padding-thickness T       padding layer thickness in grid cells (default "
+       "      --padding-thickness T       padding layer thickness in hex edge lengths (default "
     << hexes.paddingThickness << ")\n"
        "      --no-smoothing              smoothing off\n"
        "      --smoothing-iterations K    smoothing sweeps (default "

@@ -7,11 +7,12 @@
  * integer grid (distinct planes stay distinct and in order, every chart keeps a positive
  * extent), every grid cell inside the integer polycube becomes a hexahedron, and its corners are
  * mapped back to the model by point location in the polycube-domain tets and barycentric
- * interpolation. Shared corners are merged, so the mesh is conforming. A padding (pillow) layer
- * at the boundary (off, on, or kept when it is better: the default), then smoothing that keeps
- * the boundary on the input surface: Laplacian sweeps and a worst-hex optimisation whose moves
- * never lower the local minimum scaled Jacobian, and a surface fitting whose moves may lower it
- * to 0.2 (or to where it was, if lower). Maps with up to 1 % inverted tets are accepted (their
+ * interpolation. Shared corners are merged, so the mesh is conforming. Then smoothing that keeps
+ * the boundary on the input surface, and a padding (pillow) layer inserted into the smoothed
+ * mesh, which is smoothed again (off, on, or kept when it is better: the default). The
+ * smoothing: Laplacian sweeps and a worst-hex optimisation whose moves never lower the local
+ * minimum scaled Jacobian, and a surface fitting whose moves may lower it to 0.2 (or to where it
+ * was, if lower). Maps with up to 1 % inverted tets are accepted (their
  * hexes rely on the smoothing). The rules live in the core's RunHexStage (HexStage.h).
  *
  * Output (vtkUnstructuredGrid of VTK_HEXAHEDRON): cell array `ScaledJacobian` (VTK's
@@ -78,7 +79,7 @@ public:
   ///@}
 
   ///@{
-  /// Padding (pillow) layer at the boundary, built in the polycube domain: 0 Off, 1 On,
+  /// Padding (pillow) layer at the boundary, inserted into the smoothed mesh: 0 Off, 1 On,
   /// 2 Automatic (default): build the mesh with and without the layer and keep the better one
   /// (fewer inverted hexes, then the higher minimum scaled Jacobian). The layer helps where a
   /// polycube edge lies on a smooth part of the surface (hexes with two faces there are flat) and
@@ -92,8 +93,8 @@ public:
   ///@}
 
   ///@{
-  /// Padding layer thickness in grid cells (the boundary of the integer polycube is offset inward
-  /// by it). Default 0.3; above 1/3 the cell at a concave polycube corner flattens.
+  /// Padding layer thickness in mean hex edge lengths at each boundary vertex (its inner copy
+  /// goes inward by it along the normal of each polycube label of its quads). Default 0.3.
   void SetPaddingThickness(double value);
   double GetPaddingThickness();
   ///@}
@@ -124,7 +125,7 @@ public:
   ///@{
   /// Extra worst-hex sweeps run only while hexes are still inverted after the regular ones, on
   /// the hexes within two vertex rings of them (meshes without inverted hexes are unchanged).
-  /// Default 30; 0 turns the repair off.
+  /// Default 100; 0 turns the repair off.
   void SetInversionRepairIterations(int value);
   int GetInversionRepairIterations();
   ///@}

@@ -48,11 +48,11 @@
           <Entry value="1" text="On"/>
           <Entry value="2" text="Automatic"/>
         </EnumerationDomain>
-        <Documentation>Padding (pillow) layer at the boundary, built in the polycube domain. Automatic (default): build the mesh with and without it and keep the better (fewer inverted hexes, then the higher minimum scaled Jacobian); field data Padded says which. The layer helps where a polycube edge lies on a smooth part of the surface.</Documentation>
+        <Documentation>Padding (pillow) layer at the boundary, inserted into the smoothed mesh, which is then smoothed again. Automatic (default): build the mesh with and without it and keep the better (fewer inverted hexes, then the higher minimum scaled Jacobian); field data Padded says which. The layer helps where a polycube edge lies on a smooth part of the surface.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="PaddingThickness" command="SetPaddingThickness" number_of_elements="1" default_values="0.3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.05" max="0.45"/>
-        <Documentation>Padding layer thickness in grid cells. Default 0.3; above 1/3 the cell at a concave polycube corner flattens.</Documentation>
+        <Documentation>Padding layer thickness in mean hex edge lengths at each boundary vertex. Default 0.3.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PaddingMode" value="0" inverse="1"/></Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="Smoothing" command="SetSmoothing" number_of_elements="1" default_values="1">
@@ -69,9 +69,9 @@
         <Documentation>Sweeps of the worst-hex optimisation after smoothing (moves that raise the minimum scaled Jacobian of the incident hexes; repairs inverted hexes). Default 30.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
       </IntVectorProperty>
-      <IntVectorProperty name="InversionRepairIterations" command="SetInversionRepairIterations" number_of_elements="1" default_values="30" panel_visibility="advanced">
+      <IntVectorProperty name="InversionRepairIterations" command="SetInversionRepairIterations" number_of_elements="1" default_values="100" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="10000"/>
-        <Documentation>Extra worst-hex sweeps run only while hexes are still inverted after the regular ones, on the hexes within two vertex rings of them (meshes without inverted hexes are unchanged). Default 30; 0 turns the repair off.</Documentation>
+        <Documentation>Extra worst-hex sweeps run only while hexes are still inverted after the regular ones, on the hexes within two vertex rings of them (meshes without inverted hexes are unchanged). Default 100; 0 turns the repair off.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="OptimizationThreshold" command="SetOptimizationThreshold" number_of_elements="1" default_values="1" panel_visibility="advanced">

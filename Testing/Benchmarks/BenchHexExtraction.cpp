@@ -6,6 +6,7 @@
 
 #include "Charts.h"
 #include "HexExtraction.h"
+#include "HexPadding.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
@@ -51,9 +52,7 @@ int main()
     PolycubeQuantization quantization;
     quantization.SetTargetHexCount(target);
     QuantizedPolycube q;
-    HexExtractionResult hexes, paddedHexes;
-    HexExtraction paddedExtraction;
-    paddedExtraction.SetPaddingThickness(0.3);
+    HexExtractionResult hexes;
     HexMesh padded, smoothed;
     double tq = 0, te = 0, tp = 0, ts = 0;
     const double total = testing::MedianSeconds(3, [&]() {
@@ -62,8 +61,9 @@ int main()
       auto t1 = std::chrono::steady_clock::now();
       HexExtraction().Extract(map, q, hexes);
       auto t2 = std::chrono::steady_clock::now();
-      paddedExtraction.Extract(map, q, paddedHexes);
-      padded = paddedHexes.mesh;
+      padded = hexes.mesh;
+      HexPaddingResult layer;
+      HexPadding().Pad(padded, layer);
       auto t3 = std::chrono::steady_clock::now();
       smoothed = padded;
       HexSmoothing().Smooth(smoothed, shape.mesh, shape.labels);

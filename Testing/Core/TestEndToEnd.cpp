@@ -295,7 +295,7 @@ TEST(EndToEnd, PipelineMeshesMamboWithinTargets)
   EXPECT_TRUE(run.verdict.passed);
   EXPECT_TRUE(run.verdict.failures.empty());
   // The polycube edges follow mambo's sharp edges: the padding layer would only cost quality
-  // (measured: minimum 0.04 with it), so the automatic mode leaves it out.
+  // (measured: minimum 0.50 with it, 0.89 without), so the automatic mode leaves it out.
   EXPECT_FALSE(built.padded);
   EXPECT_TRUE(built.paddedBuilt);
   EXPECT_LT(built.paddedQuality.minimum, built.unpaddedQuality.minimum);

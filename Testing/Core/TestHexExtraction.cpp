@@ -6,6 +6,7 @@
 #include "HexExtraction.h"
 #include "HexMeshBuilder.h"
 #include "HexMesh.h"
+#include "HexPadding.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
@@ -596,7 +597,8 @@ TEST(HexPipeline, DisplacedLShape)
   // The boundary quads are chords of the input surface: close, not exact.
   EXPECT_LT(distance.relativeHausdorff, 0.02);
 
-  // Post-processing: smoothing alone, padding alone, padding then smoothing.
+  // Post-processing: smoothing alone, then the padding layer on the smoothed mesh, then
+  // smoothing again.
   HexSmoothing smoothing;
   auto report = [&](const char* what, const HexMesh& mesh) {
     const HexQualityStatistics s = ComputeHexQuality(mesh);
@@ -615,13 +617,14 @@ TEST(HexPipeline, DisplacedLShape)
   EXPECT_GE(a.minimum, stats.minimum);
   EXPECT_EQ(smoothed.minimumBefore, stats.minimum);
   EXPECT_GT(smoothed.acceptedMoves, 0);
-  HexExtraction paddedExtraction;
-  paddedExtraction.SetPaddingThickness(0.3);
-  HexExtractionResult paddedHexes;
-  ASSERT_TRUE(paddedExtraction.Extract(map, q, paddedHexes)) << paddedHexes.message;
-  HexMesh& padded = paddedHexes.mesh;
+  HexMesh padded = smoothedOnly;
+  HexPaddingResult layer;
+  ASSERT_TRUE(HexPadding().Pad(padded, layer)) << layer.message;
+  EXPECT_EQ(layer.invertedAfter, 0);
   const HexQualityStatistics b = report("padded", padded);
-  EXPECT_EQ(padded.NumberOfHexes(), hexes.mesh.NumberOfHexes() + paddedHexes.paddingHexes);
+  EXPECT_EQ(padded.NumberOfHexes(), hexes.mesh.NumberOfHexes() + layer.paddingHexes);
+  // The boundary does not move.
+  for (int v = 0; v < smoothedOnly.NumberOfPoints(); ++v) EXPECT_EQ(padded.points[v], smoothedOnly.points[v]);
   smoothing.Smooth(padded, shape.mesh, shape.labels, &smoothed);
   const HexQualityStatistics c = report("padded + smoothed", padded);
   EXPECT_GE(c.minimum, b.minimum);
@@ -885,20 +888,23 @@ TEST(HexPostProcessing, ExactShapesStayPerfect)
   EXPECT_EQ(smoothed.creaseVertices, truth.numberOfCreaseEdges * (2 - 1) + passing);
 }
 
-// Padding in the polycube domain of an exact L (identity map, scale 2): one hex per boundary
-// quad, the surface unchanged, every inner vertex at its grid point offset inward by the
-// thickness along each outward normal of its quads, and no hex with more than one boundary face.
+// The padding layer of an exact L (identity map, scale 2, perfect cubes of edge 1/2): one hex per
+// boundary quad, the surface unchanged, every inner vertex offset inward by the thickness times
+// the edge length along each outward normal of its quads (so 0.3 grid cells inside every face it
+// belongs to, as its polycube point says), and no hex with more than one boundary face.
 TEST(HexPostProcessing, PaddingLayerOfAnExactShape)
 {
   IdentityRun run;
   RunIdentity(polycube::testing::shapes::LShape(), 2.0, run);
   const int boundaryQuads = CheckConforming(run.hexes.mesh);
-  HexExtraction extraction;
-  extraction.SetPaddingThickness(0.3);
-  HexExtractionResult padded;
-  ASSERT_TRUE(extraction.Extract(run.tets, run.tets.points, run.quantized, padded)) << padded.message;
-  const HexMesh& mesh = padded.mesh;
+  HexMesh mesh = run.hexes.mesh;
+  HexPadding padding;
+  EXPECT_DOUBLE_EQ(padding.GetThickness(), 0.3);
+  HexPaddingResult padded;
+  ASSERT_TRUE(padding.Pad(mesh, padded)) << padded.message;
   EXPECT_EQ(padded.paddingHexes, boundaryQuads);
+  EXPECT_EQ(padded.shortenedCopies, 0);
+  EXPECT_EQ(padded.invertedAfter, 0);
   EXPECT_EQ(mesh.NumberOfHexes(), run.hexes.mesh.NumberOfHexes() + boundaryQuads);
   EXPECT_EQ(CheckConforming(mesh), boundaryQuads);
   EXPECT_LT(ComputeHexSurfaceDistance(mesh, run.shape.mesh, 2).hausdorff, 1e-9);
@@ -929,6 +935,93 @@ TEST(HexPostProcessing, PaddingLayerOfAnExactShape)
   EXPECT_GT(stats.minimum, 0.3);
   std::cout << "  padded L at scale 2: " << mesh.NumberOfHexes() << " hexes, SJ min " << stats.minimum << " mean "
             << stats.mean << std::endl;
+  // A copy that would invert a hex moves back towards its vertex: a thickness of 3 edges pushes
+  // the copies through the L's one-cell-thick parts, and halving brings them back.
+  HexMesh thick = run.hexes.mesh;
+  padding.SetThickness(3.0);
+  ASSERT_TRUE(padding.Pad(thick, padded)) << padded.message;
+  EXPECT_GT(padded.shortenedCopies, 0);
+  EXPECT_EQ(padded.invertedAfter, ComputeHexQuality(thick).inverted);
+  // No boundary, no layer; the mesh is left as it was.
+  HexMesh empty;
+  EXPECT_FALSE(HexPadding().Pad(empty, padded));
+  EXPECT_NE(padded.message.find("no boundary"), std::string::npos) << padded.message;
+}
+
+// A polycube edge on a smooth part of the surface: a 2 x 2 x 2 box whose +X/+Z edge is rounded
+// into a fillet of radius 0.8, labelled as the exact box (so the polycube edge runs along the
+// middle of the fillet, where the surface is smooth). Without padding, the hexes along that edge
+// have two faces on nearly the same plane and no smoothing move opens them; the padding layer
+// gives each of them one face on the boundary and an interior vertex to move.
+TEST(HexMeshBuilder, PaddingOpensTheHexesOfAPolycubeEdgeOnAFillet)
+{
+  ExactPolycube shape;
+  std::string reason;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(2), 12, shape, &reason)) << reason;
+  const double radius = 0.8, inner = 2.0 - radius;
+  // The square [inner, 2]^2 of the xz-plane onto the quarter disc (each point scaled by its
+  // max-norm over its 2-norm), so the +X and +Z faces there go onto the arc and the -Y and +Y
+  // faces stay planar.
+  for (Vec3& p : shape.mesh.MutablePoints())
+  {
+    if (p.x() <= inner || p.z() <= inner) continue;
+    const Eigen::Vector2d d(p.x() - inner, p.z() - inner);
+    const Eigen::Vector2d rounded = Eigen::Vector2d(inner, inner) + d * (d.cwiseAbs().maxCoeff() / d.norm());
+    p.x() = rounded.x();
+    p.z() = rounded.y();
+  }
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  PolycubeMapResult map;
+  ASSERT_TRUE(PolycubeDeformation().Map(shape.mesh, shape.labels, tets, map)) << map.message;
+  PolycubeQuantization quantization;
+  quantization.SetTargetHexCount(1500);
+  QuantizedPolycube q;
+  ASSERT_TRUE(quantization.Quantize(shape.mesh, map, q)) << q.message;
+  // The hexes within one cell of the polycube edge (grid x and z both within 1 of their maximum),
+  // away from its two ends (y within one cell of the -Y or +Y face): at the ends three boundary
+  // vertices of a hex lie on the flat face's rounded profile, which bounds its quality the same
+  // with and without padding.
+  auto edgeMinimum = [](const HexMesh& mesh) {
+    double top[3] = { -1e300, -1e300, -1e300 };
+    for (const Eigen::Vector3d& g : mesh.polycubePoints)
+      for (int d = 0; d < 3; ++d) top[d] = std::max(top[d], g[d]);
+    double worst = 1e300;
+    int count = 0;
+    for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+    {
+      const bool nearEdge = std::any_of(mesh.hexes[h].begin(), mesh.hexes[h].end(), [&](int v) {
+        const Eigen::Vector3d& g = mesh.polycubePoints[v];
+        return g.x() >= top[0] - 1.0 && g.z() >= top[2] - 1.0;
+      });
+      const bool nearEnd = std::any_of(mesh.hexes[h].begin(), mesh.hexes[h].end(), [&](int v) {
+        const double y = mesh.polycubePoints[v].y();
+        return y < 1.0 || y > top[1] - 1.0;
+      });
+      if (!nearEdge || nearEnd) continue;
+      worst = std::min(worst, HexScaledJacobian(mesh, h));
+      ++count;
+    }
+    EXPECT_GT(count, 0);
+    return worst;
+  };
+  HexMeshBuilder builder;
+  HexMeshBuilderResult off, on, automatic;
+  builder.SetPaddingMode(PaddingMode::Off);
+  ASSERT_TRUE(builder.Build(map.mesh, map.points, q, shape.mesh, shape.labels, off)) << off.message;
+  builder.SetPaddingMode(PaddingMode::On);
+  ASSERT_TRUE(builder.Build(map.mesh, map.points, q, shape.mesh, shape.labels, on)) << on.message;
+  builder.SetPaddingMode(PaddingMode::Automatic);
+  ASSERT_TRUE(builder.Build(map.mesh, map.points, q, shape.mesh, shape.labels, automatic)) << automatic.message;
+  const double withoutPadding = edgeMinimum(off.extraction.mesh), withPadding = edgeMinimum(on.extraction.mesh);
+  std::cout << "  filleted box: " << off.extraction.mesh.NumberOfHexes() << " hexes, edge minimum " << withoutPadding
+            << " (mesh " << off.unpaddedQuality.minimum << "); padded " << on.extraction.mesh.NumberOfHexes()
+            << " hexes, edge minimum " << withPadding << " (mesh " << on.paddedQuality.minimum << ")" << std::endl;
+  EXPECT_LT(withoutPadding, 0.3);
+  EXPECT_GT(withPadding, 0.3);
+  EXPECT_EQ(on.paddedQuality.inverted, 0);
+  EXPECT_GT(on.paddedQuality.minimum, off.unpaddedQuality.minimum);
+  EXPECT_TRUE(automatic.padded) << automatic.message;
+  EXPECT_LT(automatic.distance.relativeHausdorff, 0.01);
 }
 
 // Automatic padding keeps the better mesh: on an exact L (perfect cubes) that is the unpadded
@@ -951,7 +1044,7 @@ TEST(HexMeshBuilder, AutomaticPaddingKeepsTheBetterMesh)
   builder.SetPaddingMode(PaddingMode::On);
   ASSERT_TRUE(builder.Build(run.tets, run.tets.points, run.quantized, run.shape.mesh, run.shape.labels, on));
   EXPECT_TRUE(on.padded);
-  EXPECT_FALSE(on.unpaddedBuilt);
+  EXPECT_TRUE(on.unpaddedBuilt); // the padded mesh is made from it
   EXPECT_LT(on.paddedQuality.minimum, 0.9);
   EXPECT_EQ(on.extraction.mesh.NumberOfHexes(), run.hexes.mesh.NumberOfHexes() + on.extraction.paddingHexes);
   builder.SetPaddingMode(PaddingMode::Off);

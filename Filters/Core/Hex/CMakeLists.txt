@@ -7,6 +7,7 @@ polycube_core_stage(PolycubeHex
     HexExtraction.cpp HexExtraction.h
     HexMesh.cpp HexMesh.h
     HexMeshBuilder.cpp HexMeshBuilder.h
+    HexPadding.cpp HexPadding.h
     HexQuality.cpp HexQuality.h
     HexSmoother.cpp
     HexSmoothing.cpp HexSmoothing.h

@@ -1,12 +1,10 @@
 #include "HexExtraction.h"
 
-#include "Labels.h"
 #include "PolycubeDeformation.h"
 #include "TetLocator.h"
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <sstream>
 
 namespace polycube
@@ -130,23 +128,6 @@ bool HexExtraction::Extract(const TetMesh& mesh, const std::vector<Eigen::Vector
       }
     }
   }
-  if (this->paddingThickness > 0.0 && !out.mesh.hexes.empty())
-  {
-    std::string problem;
-    auto toPolycubeDomain = [&](const Eigen::Vector3d& g) {
-      Eigen::Vector3d q;
-      for (int d = 0; d < 3; ++d)
-      {
-        q[d] = quantized.FromInteger(d, g[d]);
-      }
-      return q;
-    };
-    if (!this->Pad(out, [&](const Eigen::Vector3d& g, Eigen::Vector3d& p) { return mapBack(toPolycubeDomain(g), p); },
-          problem))
-    {
-      return finish(false, "padding: " + problem);
-    }
-  }
   std::ostringstream summary;
   summary << out.mesh.NumberOfHexes() << " hexes, " << out.mesh.NumberOfPoints() << " vertices from " << out.gridCells
           << " grid cells";
@@ -164,78 +145,6 @@ bool HexExtraction::Extract(const TetMesh& mesh, const std::vector<Eigen::Vector
     return finish(false, "no grid cell lies inside the polycube");
   }
   return finish(true, summary.str());
-}
-
-bool HexExtraction::Pad(HexExtractionResult& out,
-  const std::function<bool(const Eigen::Vector3d&, Eigen::Vector3d&)>& mapBack, std::string& problem) const
-{
-  HexMesh& mesh = out.mesh;
-  const std::vector<Quad> quads = mesh.BoundaryQuads();
-  const int n = mesh.NumberOfPoints();
-  // Per boundary vertex: the labels (outward axis directions) of its quads, one bit each.
-  std::vector<int> directions(n, 0);
-  for (const Quad& q : quads)
-  {
-    const int label = ClosestLabel(
-      (mesh.polycubePoints[q[2]] - mesh.polycubePoints[q[0]]).cross(mesh.polycubePoints[q[3]] - mesh.polycubePoints[q[1]]));
-    for (int v : q)
-    {
-      directions[v] |= 1 << label;
-    }
-  }
-  std::vector<int> copy(n, -1);
-  int nonManifold = 0;
-  for (int v = 0; v < n; ++v)
-  {
-    if (directions[v] == 0)
-    {
-      continue;
-    }
-    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-    for (int label = 0; label < 6; ++label)
-    {
-      if (directions[v] & (1 << label))
-      {
-        offset += LabelDirection(label);
-      }
-    }
-    // Opposite faces at one vertex (+d and -d, labels 2d and 2d+1).
-    nonManifold += (directions[v] & (directions[v] >> 1) & 0b010101) != 0;
-    const Eigen::Vector3d inner = mesh.polycubePoints[v] - this->paddingThickness * offset;
-    Eigen::Vector3d p;
-    mapBack(inner, p);
-    copy[v] = static_cast<int>(mesh.points.size());
-    mesh.points.push_back(p);
-    mesh.polycubePoints.push_back(inner);
-  }
-  if (nonManifold > 0)
-  {
-    problem = std::to_string(nonManifold) + " boundary grid vertices where the quantised polycube is thinner than " +
-      "one cell (opposite faces meet); no padding layer is possible there: use a finer scale or no padding";
-    return false;
-  }
-  if (out.unlocatedCorners > 0)
-  {
-    problem = std::to_string(out.unlocatedCorners) + " padding vertices lie outside the polycube domain";
-    return false;
-  }
-  // The grid cells keep the inner copies; each boundary quad (outward) spans a hex to them.
-  for (Hex& h : mesh.hexes)
-  {
-    for (int& v : h)
-    {
-      if (copy[v] >= 0)
-      {
-        v = copy[v];
-      }
-    }
-  }
-  for (const Quad& q : quads)
-  {
-    mesh.hexes.push_back({ copy[q[0]], copy[q[1]], copy[q[2]], copy[q[3]], q[0], q[1], q[2], q[3] });
-  }
-  out.paddingHexes = static_cast<int>(quads.size());
-  return true;
 }
 
 } // namespace polycube

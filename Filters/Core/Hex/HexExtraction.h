@@ -19,7 +19,6 @@
 #include "TetMesh.h"
 
 #include <array>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,7 +39,8 @@ struct HexExtractionResult
   long long gridCells = 0;
   /// Corners located only with the relaxed tolerance (1e-3) or not at all.
   int relaxedCorners = 0, unlocatedCorners = 0;
-  /// Padding layer: hexes added (one per boundary quad of the grid cells), 0 when off.
+  /// Padding layer: hexes added (one per boundary quad), 0 when none; set by HexMeshBuilder, which
+  /// adds the layer (HexPadding) after the smoothing.
   int paddingHexes = 0;
   double seconds = 0.0;
 };
@@ -52,18 +52,6 @@ public:
   void SetLocateTolerance(double tolerance) { this->locateTolerance = tolerance; }
   double GetLocateTolerance() const { return this->locateTolerance; }
 
-  /// Padding (pillow) layer built in the polycube domain, as a fraction of a grid cell; 0 (the
-  /// default) for none. Every boundary grid vertex q gets an inner copy at q - t * (sum of the
-  /// outward axis normals of its boundary quads), i.e. the grid's boundary offset inward by t
-  /// (edges and corners move along the diagonal); the cells keep their inner copies and every
-  /// boundary quad spans a new hex to its copy. All of these are positive boxes or prisms in the
-  /// polycube and the copies are mapped back like any grid point, so a polycube edge that lies on
-  /// a smooth part of the surface gets two hexes with one face on it instead of one hex with two.
-  /// Fails (out.ok false) where the grid's boundary is not a manifold (a vertex with opposite
-  /// normals).
-  void SetPaddingThickness(double thickness) { this->paddingThickness = thickness; }
-  double GetPaddingThickness() const { return this->paddingThickness; }
-
   /// Extracts the hexes. `mesh` holds the original positions and the tets; `polycubePoints`
   /// (one per mesh point) is the polycube map; `quantized` must be ok. Returns out.ok.
   bool Extract(const TetMesh& mesh, const std::vector<Eigen::Vector3d>& polycubePoints,
@@ -73,12 +61,7 @@ public:
   bool Extract(const PolycubeMapResult& map, const QuantizedPolycube& quantized, HexExtractionResult& out) const;
 
 private:
-  // Adds the padding layer to out.mesh; mapBack takes integer-grid coordinates.
-  bool Pad(HexExtractionResult& out, const std::function<bool(const Eigen::Vector3d&, Eigen::Vector3d&)>& mapBack,
-    std::string& problem) const;
-
   double locateTolerance = 1e-7;
-  double paddingThickness = 0.0;
 };
 
 } // namespace polycube

@@ -1,8 +1,8 @@
 #include "HexMeshBuilder.h"
 
-#include <atomic>
+#include "HexPadding.h"
+
 #include <chrono>
-#include <future>
 
 namespace polycube
 {
@@ -47,83 +47,57 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
 {
   const auto start = std::chrono::steady_clock::now();
   out = HexMeshBuilderResult();
-  auto extract = [&](double thickness, HexExtractionResult& extracted) {
-    HexExtraction extraction;
-    extraction.SetPaddingThickness(thickness);
-    return extraction.Extract(tets, polycubePoints, quantized, extracted);
-  };
-  // Stop requests reach the other thread's candidate through `stop`; only the calling thread
-  // calls the user's callback.
-  std::atomic<bool> stop{ false };
-  double reported = 0.0;
-  auto ask = [&](double fraction) {
-    reported = fraction;
-    if (this->progress && !stop && !this->progress(fraction)) stop = true;
-    return !stop;
-  };
-  HexSmoothing here = this->smoother, other = this->smoother;
-  here.SetProgressCallback(ask);
-  other.SetProgressCallback([&](double) { return !stop; });
-  auto finish = [&](HexExtractionResult& extracted, HexQualityStatistics& quality, HexSmoothingResult& smoothed,
-                  const HexSmoothing& smoother) {
-    if (this->smoothing)
-    {
-      smoother.Smooth(extracted.mesh, surface, labels, &smoothed);
-    }
-    quality = ComputeHexQuality(extracted.mesh);
-  };
-  HexExtractionResult unpadded, padded;
-  HexSmoothingResult unpaddedSmoothing, paddedSmoothing;
-  std::string paddedMessage;
-  // The unpadded grid first (a fraction of the stage): when its hexes are all perfect (an exact
-  // polycube), no padded mesh can be better, and automatic mode does not build one.
-  bool unpaddedExtracted = false, perfect = false;
-  if (this->paddingMode != PaddingMode::On)
+  HexExtractionResult unpadded;
+  if (!HexExtraction().Extract(tets, polycubePoints, quantized, unpadded))
   {
-    unpaddedExtracted = extract(0.0, unpadded);
-    if (unpaddedExtracted)
-    {
-      const HexQualityStatistics raw = ComputeHexQuality(unpadded.mesh);
-      perfect = raw.inverted == 0 && raw.minimum >= 1.0 - 1e-9;
-    }
+    out.message = unpadded.message;
+    return false;
   }
+  // When every hex of the grid is perfect (an exact polycube), no padded mesh can be better and
+  // automatic mode builds none.
+  const HexQualityStatistics raw = ComputeHexQuality(unpadded.mesh);
+  const bool perfect = raw.inverted == 0 && raw.minimum >= 1.0 - 1e-9;
   const bool skipPadding = this->paddingMode == PaddingMode::Automatic && perfect;
-  // Automatic mode: the two candidates share only read-only inputs, so the padded one is built
-  // on a second thread.
-  std::future<bool> paddedBuild;
-  const bool paddedElsewhere = this->paddingMode == PaddingMode::Automatic;
-  if (this->paddingMode != PaddingMode::Off && !skipPadding)
-  {
-    paddedBuild = std::async(paddedElsewhere ? std::launch::async : std::launch::deferred, [&]() {
-      if (!extract(this->paddingThickness, padded)) return false;
-      finish(padded, out.paddedQuality, paddedSmoothing, paddedElsewhere ? other : here);
-      return true;
+  const bool pad = this->paddingMode == PaddingMode::On || (this->paddingMode == PaddingMode::Automatic && !perfect);
+  // The padded mesh is the smoothed one plus a layer, smoothed again: about 1.6 times the hexes,
+  // so its smoothing reports the last 60 % of the progress.
+  const double unpaddedShare = pad && this->smoothing ? 0.4 : 1.0;
+  bool stopped = false;
+  auto smooth = [&](HexMesh& mesh, HexSmoothingResult& result, double from, double to) {
+    if (!this->smoothing) return;
+    HexSmoothing smoother = this->smoother;
+    smoother.SetProgressCallback([&, from, to](double fraction) {
+      if (this->progress && !stopped && !this->progress(from + (to - from) * fraction)) stopped = true;
+      return !stopped;
     });
-  }
-  if (unpaddedExtracted)
+    smoother.Smooth(mesh, surface, labels, &result);
+  };
+  HexSmoothingResult unpaddedSmoothing, paddedSmoothing;
+  smooth(unpadded.mesh, unpaddedSmoothing, 0.0, unpaddedShare);
+  out.unpaddedQuality = ComputeHexQuality(unpadded.mesh);
+  out.unpaddedBuilt = !stopped;
+  HexExtractionResult padded;
+  std::string paddedMessage;
+  if (pad && !stopped)
   {
-    finish(unpadded, out.unpaddedQuality, unpaddedSmoothing, here);
-    out.unpaddedBuilt = true;
-  }
-  if (paddedBuild.valid())
-  {
-    // Keep asking while the other thread finishes, so that a stop request is not held up.
-    while (paddedElsewhere && paddedBuild.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
+    padded = unpadded;
+    HexPadding padding;
+    padding.SetThickness(this->paddingThickness);
+    HexPaddingResult layer;
+    if (padding.Pad(padded.mesh, layer))
     {
-      ask(reported);
+      padded.paddingHexes = layer.paddingHexes;
+      padded.message += "; padding layer: " + std::to_string(layer.paddingHexes) + " hexes";
+      smooth(padded.mesh, paddedSmoothing, unpaddedShare, 1.0);
+      out.paddedQuality = ComputeHexQuality(padded.mesh);
+      out.paddedBuilt = !stopped;
     }
-    out.paddedBuilt = paddedBuild.get();
-    paddedMessage = padded.message;
+    paddedMessage = layer.message;
   }
-  if (stop)
+  if (stopped)
   {
     out.aborted = true;
     out.message = "HexMeshBuilder: aborted";
-    return false;
-  }
-  if (this->paddingMode != PaddingMode::On && !out.unpaddedBuilt)
-  {
-    out.message = unpadded.message;
     return false;
   }
   if (this->paddingMode == PaddingMode::On && !out.paddedBuilt)
@@ -133,10 +107,11 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   }
   // The distance of the better candidate by quality; the other's only when that one misses the
   // distance gate (a second certified distance costs about a quarter of the stage).
-  out.padded = out.paddedBuilt && (!out.unpaddedBuilt || IsBetter(out.paddedQuality, out.unpaddedQuality));
+  out.padded = out.paddedBuilt &&
+    (this->paddingMode == PaddingMode::On || IsBetter(out.paddedQuality, out.unpaddedQuality));
   HexSurfaceDistanceResult& chosenDistance = out.padded ? out.paddedDistance : out.unpaddedDistance;
   chosenDistance = ComputeHexSurfaceDistance((out.padded ? padded : unpadded).mesh, surface);
-  if (out.paddedBuilt && out.unpaddedBuilt && this->maximumRelativeHausdorff > 0.0 &&
+  if (this->paddingMode == PaddingMode::Automatic && out.paddedBuilt && this->maximumRelativeHausdorff > 0.0 &&
     HausdorffBound(chosenDistance) > this->maximumRelativeHausdorff &&
     out.paddedQuality.inverted == out.unpaddedQuality.inverted)
   {
@@ -154,6 +129,10 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     out.message += out.padded ? "; padded (better than without)"
       : (out.paddedBuilt ? "; not padded (padding was not better)"
                          : (skipPadding ? "; not padded (every hex already perfect)" : "; not padded (" + paddedMessage + ")"));
+  }
+  else if (out.padded)
+  {
+    out.message += "; padded";
   }
   out.ok = true;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

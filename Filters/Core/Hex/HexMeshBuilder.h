@@ -1,13 +1,13 @@
-// HexMeshBuilder: the hex stage after quantisation: extraction, optional padding, smoothing.
+// HexMeshBuilder: the hex stage after quantisation: extraction, smoothing, optional padding.
 //
-// Padding (HexExtraction::SetPaddingThickness) is what turns a hex with two faces on a polycube
-// edge that lies on a smooth part of the surface (flat there, scaled Jacobian ~0) into two hexes
-// with one face each; on models whose polycube edges follow sharp features it only costs
-// quality. Automatic mode therefore builds both meshes and
-// keeps the better: fewer inverted hexes first, then (with a distance gate set) the one within
-// the gate, then the higher minimum scaled Jacobian; it builds no padded mesh when every hex of
-// the unpadded grid is already perfect (scaled Jacobian 1 to 1e-9, an exact polycube), which no
-// padded mesh can beat.
+// The padding layer (HexPadding) goes into the smoothed mesh, which is then smoothed again: it
+// turns a hex with two faces on a polycube edge that lies on a smooth part of the surface (flat
+// there, scaled Jacobian ~0) into hexes with one face each, and gives the boundary's worst hexes
+// interior vertices to move. On models whose polycube edges follow sharp features it costs
+// quality. Automatic mode therefore builds both meshes and keeps the better: fewer inverted
+// hexes first, then (with a distance gate set) the one within the gate, then the higher minimum
+// scaled Jacobian; it builds no padded mesh when every hex of the unpadded grid is already
+// perfect (scaled Jacobian 1 to 1e-9, an exact polycube), which no padded mesh can beat.
 #pragma once
 
 #include "HexExtraction.h"
@@ -38,8 +38,9 @@ struct HexMeshBuilderResult
   HexExtractionResult extraction;
   /// Whether the chosen mesh has the padding layer.
   bool padded = false;
-  /// Quality of the candidates built (both in automatic mode; `unpaddedBuilt`/`paddedBuilt` say
-  /// which exist). A padded candidate that failed (non-manifold grid boundary) is not built.
+  /// Quality of the candidates built (`unpaddedBuilt`/`paddedBuilt` say which exist: the unpadded
+  /// one always, since the padded one is made from it). A padded candidate that failed (opposite
+  /// labels at a boundary vertex) is not built.
   HexQualityStatistics unpaddedQuality, paddedQuality;
   bool unpaddedBuilt = false, paddedBuilt = false;
   /// The chosen mesh's certified distance to the surface, and the candidates' (the other
@@ -58,8 +59,7 @@ public:
   /// Off, On or Automatic (default Automatic).
   void SetPaddingMode(PaddingMode mode) { this->paddingMode = mode; }
   PaddingMode GetPaddingMode() const { return this->paddingMode; }
-  /// Padding thickness in grid cells (default 0.3; keep it below 1/3, where the cell at a concave
-  /// polycube corner flattens).
+  /// Padding thickness in mean hex edge lengths (default 0.3; HexPadding).
   void SetPaddingThickness(double thickness) { this->paddingThickness = thickness; }
   double GetPaddingThickness() const { return this->paddingThickness; }
   /// The distance gate of automatic padding: a candidate whose certain Hausdorff bound (of the
@@ -72,10 +72,10 @@ public:
   bool GetSmoothing() const { return this->smoothing; }
   HexSmoothing& Smoother() { return this->smoother; }
   const HexSmoothing& Smoother() const { return this->smoother; }
-  /// Called from the calling thread with the progress in [0,1] (that of the candidate built on
-  /// it, then every 0.1 s while it waits for the other); returning false stops both candidates
-  /// after their current sweep and Build returns false with result.aborted. Replaces the
-  /// smoother's own callback during Build.
+  /// Called with the progress in [0,1] after every smoothing sweep (the unpadded mesh's smoothing
+  /// up to 0.4 when a padded mesh follows); returning false stops the smoothing after its current
+  /// sweep and Build returns false with result.aborted. Replaces the smoother's own callback
+  /// during Build.
   void SetProgressCallback(std::function<bool(double)> callback) { this->progress = std::move(callback); }
 
   /// Builds the hex mesh from the tets (original positions), their polycube positions and the

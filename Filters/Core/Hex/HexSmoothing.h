@@ -88,7 +88,7 @@ public:
   int GetOptimizationIterations() const { return this->optimizationIterations; }
   /// Extra sweeps of the worst-hex optimisation, run only while some hex is still inverted
   /// after the regular ones and only on the hexes within two vertex rings of the inverted ones
-  /// (default 30, 0: off). Meshes the regular sweeps leave without inverted hexes are unchanged.
+  /// (default 100, 0: off). Meshes the regular sweeps leave without inverted hexes are unchanged.
   void SetInversionRepairIterations(int n) { this->inversionRepairIterations = n; }
   int GetInversionRepairIterations() const { return this->inversionRepairIterations; }
   /// Hexes with a scaled Jacobian below this have their vertices optimised (default 1: every
@@ -134,7 +134,7 @@ private:
   bool smoothInterior = true;
   bool smoothBoundary = true;
   int optimizationIterations = 30;
-  int inversionRepairIterations = 30;
+  int inversionRepairIterations = 100;
   static constexpr int inversionRepairRings = 2;
   double optimizationThreshold = 1.0;
   double fittingTolerance = 0.004;

@@ -52,7 +52,7 @@ struct HexStageOptions
   /// Sweeps of the worst-hex optimisation after the smoothing (what repairs inverted hexes).
   int optimizationIterations = 30;
   /// Extra worst-hex sweeps, only while hexes are still inverted, near them (0: off).
-  int inversionRepairIterations = 30;
+  int inversionRepairIterations = 100;
   /// Hexes whose scaled Jacobian is below this are optimised (1: every hex).
   double optimizationThreshold = 1.0;
   /// Surface fidelity tolerance relative to the bounding-box diagonal: smoothing may not let the
