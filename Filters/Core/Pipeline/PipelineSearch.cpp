@@ -114,15 +114,17 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
 // What to try next, given the best attempt so far: the first move of the list that applies and
 // has not been tried. Each move changes the best attempt's options in one respect.
 // The expected seconds of the map on a surface of `triangles` from a map of `best` on its
-// proxy: the deformation's time grows about as the 2.3th power of the triangle count
-// (rocker-arm split 4x: 248 s against 10.9 s; its refinement's iterations grow with the tets).
+// proxy: about the 3.3th power of the triangle ratio. Measured on rocker-arm split 4x (80,352
+// triangles): its proxy's map 4.6 s, the map on the surface 248 s once and more than 450 s in two
+// other runs (stopped by the budget), i.e. exponents 2.9 to above 3.3; the refinement's
+// iterations grow with the tets, and a remeshed proxy maps faster than a raw triangulation.
 double ExpectedSurfaceMapSeconds(const SearchAttempt& best, int triangles)
 {
   if (best.mapTriangles <= 0 || best.mapSeconds <= 0.0)
   {
     return 0.0;
   }
-  return best.mapSeconds * std::pow(static_cast<double>(triangles) / best.mapTriangles, 2.3);
+  return best.mapSeconds * std::pow(static_cast<double>(triangles) / best.mapTriangles, 3.3);
 }
 
 bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadExport, int triangles,
