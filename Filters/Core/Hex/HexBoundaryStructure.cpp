@@ -63,19 +63,27 @@ HexBoundaryStructure::HexBoundaryStructure(const HexMesh& mesh)
   this->BuildIncidence(mesh);
 }
 
+std::vector<int> BoundaryQuadLabels(const HexMesh& mesh, const std::vector<Quad>& quads)
+{
+  const bool hasPolycube = mesh.polycubePoints.size() == mesh.points.size();
+  const std::vector<Eigen::Vector3d>& p = hasPolycube ? mesh.polycubePoints : mesh.points;
+  std::vector<int> labels(quads.size(), 0);
+  for (size_t i = 0; i < quads.size(); ++i)
+  {
+    const Quad& q = quads[i];
+    const Eigen::Vector3d normal = (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]);
+    labels[i] = normal.squaredNorm() > 0.0 ? ClosestLabel(normal) : 0;
+  }
+  return labels;
+}
+
 void HexBoundaryStructure::LabelQuads(const HexMesh& mesh)
 {
-  const int n = mesh.NumberOfPoints();
-  const bool hasPolycube = static_cast<int>(mesh.polycubePoints.size()) == n;
-  const std::vector<Eigen::Vector3d>& p = hasPolycube ? mesh.polycubePoints : mesh.points;
   this->quads = mesh.BoundaryQuads();
-  this->quadLabel.assign(this->quads.size(), -1);
-  this->kind.assign(n, HexVertexKind::Interior);
-  for (size_t i = 0; i < this->quads.size(); ++i)
+  this->quadLabel = BoundaryQuadLabels(mesh, this->quads);
+  this->kind.assign(mesh.NumberOfPoints(), HexVertexKind::Interior);
+  for (const Quad& q : this->quads)
   {
-    const Quad& q = this->quads[i];
-    const Eigen::Vector3d normal = (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]);
-    this->quadLabel[i] = normal.squaredNorm() > 0.0 ? ClosestLabel(normal) : 0;
     for (int v : q) this->kind[v] = HexVertexKind::Face;
   }
 }

@@ -33,6 +33,11 @@ struct VertexAdjacency
   int Count(int v) const { return this->offsets[v + 1] - this->offsets[v]; }
 };
 
+/// The polycube label (0..5) of each of `quads` (outward boundary quads of `mesh`): that of its
+/// normal in the polycube (HexMesh::polycubePoints, or the points themselves when there are
+/// none); 0 for a quad without area there.
+std::vector<int> BoundaryQuadLabels(const HexMesh& mesh, const std::vector<Quad>& quads);
+
 struct HexBoundaryStructure
 {
   explicit HexBoundaryStructure(const HexMesh& mesh);

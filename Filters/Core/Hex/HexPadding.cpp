@@ -1,5 +1,6 @@
 #include "HexPadding.h"
 
+#include "HexBoundaryStructure.h"
 #include "HexQuality.h"
 #include "Labels.h"
 
@@ -23,14 +24,14 @@ bool HexPadding::Pad(HexMesh& mesh, HexPaddingResult& out) const
     return false;
   }
   const bool hasPolycube = static_cast<int>(mesh.polycubePoints.size()) == n;
-  const std::vector<Eigen::Vector3d>& labelSource = hasPolycube ? mesh.polycubePoints : mesh.points;
+  const std::vector<int> quadLabels = BoundaryQuadLabels(mesh, quads);
   // Per boundary vertex and label: the sum of its quads' (area-weighted) normals.
   std::vector<int> directions(n, 0);
   std::vector<std::array<Eigen::Vector3d, 6>> normals(n);
-  for (const Quad& q : quads)
+  for (size_t i = 0; i < quads.size(); ++i)
   {
-    const int label = ClosestLabel(
-      (labelSource[q[2]] - labelSource[q[0]]).cross(labelSource[q[3]] - labelSource[q[1]]));
+    const Quad& q = quads[i];
+    const int label = quadLabels[i];
     const Eigen::Vector3d normal = (mesh.points[q[2]] - mesh.points[q[0]]).cross(mesh.points[q[3]] - mesh.points[q[1]]);
     for (int v : q)
     {
