@@ -224,14 +224,20 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
     out << ",\n  \"labeling\": {\"charts\": " << field(c, names::NumberOfCharts)
         << ", \"corners\": " << field(c, names::NumberOfCorners) << ", \"nV3\": " << field(c, names::nV3)
         << ", \"nV5\": " << field(c, names::nV5) << ", \"nV6\": " << field(c, names::nV6)
+        << ", \"nV6_3_connected\": " << field(c, names::nV6Connectivity3)
+        << ", \"nV6_4_connected\": " << field(c, names::nV6Connectivity4)
+        << ", \"nV6_6_connected\": " << field(c, names::nV6Connectivity6)
         << ", \"validity_energy\": " << field(c, names::ValidityEnergy)
         << ", \"enhanced_valid\": " << flag(c, names::EnhancedValid)
         << ", \"traditional_valid\": " << flag(c, names::TraditionalValid)
         << ", \"optimizer_generations\": " << field(o, names::OptimizerGenerations)
+        << ", \"optimizer_restarts\": " << field(o, names::OptimizerRestarts)
         << ", \"changed_triangles\": " << field(o, names::OptimizerChangedTriangles)
         << ", \"proxy_triangles\": " << field(o, names::OptimizerProxyTriangles)
         << ", \"proxy_generations\": " << field(o, names::OptimizerProxyGenerations)
-        << ", \"fidelity\": " << field(o, names::OptimizerFidelity) << "}";
+        << ", \"fidelity\": " << field(o, names::OptimizerFidelity)
+        << ", \"distortion\": " << field(o, names::OptimizerDistortion)
+        << ", \"optimizer_seconds\": " << field(o, names::OptimizerSeconds) << "}";
   }
   if (this->tets->GetNumberOfCells() > 0)
   {

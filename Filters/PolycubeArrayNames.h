@@ -64,6 +64,7 @@ constexpr const char* OptimizerDistortion = "OptimizerDistortion";
 constexpr const char* OptimizerFidelity = "OptimizerFidelity";
 constexpr const char* OptimizerCompactness = "OptimizerCompactness";
 constexpr const char* OptimizerGenerations = "OptimizerGenerations";
+constexpr const char* OptimizerRestarts = "OptimizerRestarts";
 constexpr const char* OptimizerEvaluations = "OptimizerEvaluations";
 constexpr const char* OptimizerChangedTriangles = "OptimizerChangedTriangles";
 constexpr const char* OptimizerTurningBoundaries = "OptimizerTurningBoundaries";

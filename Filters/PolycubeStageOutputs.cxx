@@ -256,6 +256,7 @@ void WriteOptimization(vtkPolyData* input, const char* inputLabelArray, const po
   A::SetField(fields, names::OptimizerFidelity, result.fitness.fidelity);
   A::SetField(fields, names::OptimizerCompactness, result.fitness.compactness);
   A::SetField(fields, names::OptimizerGenerations, result.generations);
+  A::SetField(fields, names::OptimizerRestarts, result.restarts);
   A::SetField(fields, names::OptimizerEvaluations, static_cast<double>(result.evaluations));
   A::SetField(fields, names::OptimizerChangedTriangles, result.changedTriangles);
   A::SetField(fields, names::OptimizerTurningBoundaries, result.turningBoundariesAfter);

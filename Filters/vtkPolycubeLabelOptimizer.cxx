@@ -138,6 +138,16 @@ void vtkPolycubeLabelOptimizer::SetInvalidStallGenerations(int value)
   A::SetOption(this, this->Options.invalidStallGenerations, A::Clamp<int>(value, 1, 1000000));
 }
 
+void vtkPolycubeLabelOptimizer::SetRestarts(int value)
+{
+  A::SetOption(this, this->Options.restarts, A::Clamp<int>(value, 0, 1000));
+}
+
+void vtkPolycubeLabelOptimizer::SetRestartStallGenerations(int value)
+{
+  A::SetOption(this, this->Options.restartStallGenerations, A::Clamp<int>(value, 1, 1000000));
+}
+
 void vtkPolycubeLabelOptimizer::SetValidityWeight(double value)
 {
   A::SetOption(this, this->Options.validityWeight, A::Clamp<double>(value, 0.0, VTK_DOUBLE_MAX));
@@ -228,6 +238,16 @@ int vtkPolycubeLabelOptimizer::GetInvalidStallGenerations()
   return this->Options.invalidStallGenerations;
 }
 
+int vtkPolycubeLabelOptimizer::GetRestarts()
+{
+  return this->Options.restarts;
+}
+
+int vtkPolycubeLabelOptimizer::GetRestartStallGenerations()
+{
+  return this->Options.restartStallGenerations;
+}
+
 double vtkPolycubeLabelOptimizer::GetValidityWeight()
 {
   return this->Options.validityWeight;
@@ -316,6 +336,8 @@ void vtkPolycubeLabelOptimizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumGenerations: " << this->GetMaximumGenerations() << "\n";
   os << indent << "StallGenerations: " << this->GetStallGenerations() << "\n";
   os << indent << "InvalidStallGenerations: " << this->GetInvalidStallGenerations() << "\n";
+  os << indent << "Restarts: " << this->GetRestarts() << "\n";
+  os << indent << "RestartStallGenerations: " << this->GetRestartStallGenerations() << "\n";
   os << indent << "ValidityWeight: " << this->GetValidityWeight() << "\n";
   os << indent << "DistortionWeight: " << this->GetDistortionWeight() << "\n";
   os << indent << "FidelityWeight: " << this->GetFidelityWeight() << "\n";

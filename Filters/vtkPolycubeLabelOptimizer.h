@@ -20,7 +20,7 @@
  * Output 0: the optimised surface with `PolycubeLabel` and the classifier's arrays and field
  * data (`ChartId`, `CornerType`, ..., `EnhancedValid`, `ValidityEnergy`, ...), plus field data
  * `OptimizerFitness`, `OptimizerDistortion`, `OptimizerFidelity`, `OptimizerCompactness`,
- * `OptimizerGenerations`, `OptimizerEvaluations`, `OptimizerChangedTriangles`,
+ * `OptimizerGenerations`, `OptimizerRestarts`, `OptimizerEvaluations`, `OptimizerChangedTriangles`,
  * `OptimizerSeconds`, `OptimizerValid`, `OptimizerTurningBoundaries`, `OptimizerRepairedTriangles`,
  * `OptimizerFacingAwayRepairs`, `OptimizerProxyTriangles`, `OptimizerProxyGenerations`. Output 1 (vtkTable): one row per generation with columns
  * Generation, BestFitness, ValidityEnergy, Distortion, Fidelity, Compactness, Charts, Seconds.
@@ -70,13 +70,19 @@ public:
   ///@{
   /// Generations t at most (default 300); stop after StallGenerations without improvement once
   /// a valid labeling exists (default 15), or InvalidStallGenerations without a lower Ev before
-  /// (default 80).
+  /// (default 80). A search for validity that stalls starts again from its best labeling with a
+  /// new population, at most Restarts times (default 3), each restart stopping after
+  /// RestartStallGenerations without a lower Ev (default 40).
   void SetMaximumGenerations(int value);
   int GetMaximumGenerations();
   void SetStallGenerations(int value);
   int GetStallGenerations();
   void SetInvalidStallGenerations(int value);
   int GetInvalidStallGenerations();
+  void SetRestarts(int value);
+  int GetRestarts();
+  void SetRestartStallGenerations(int value);
+  int GetRestartStallGenerations();
   ///@}
 
   ///@{

@@ -54,6 +54,14 @@
         <IntRangeDomain name="range" min="1" max="100000"/>
         <Documentation>Stop after this many generations without a lower validity energy while no valid labeling exists. Default 80.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Restarts" command="SetRestarts" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>When the search for validity stalls, start again from its best labeling with a new population, at most this many times. Default 3.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RestartStallGenerations" command="SetRestartStallGenerations" number_of_elements="1" default_values="40" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>A restart stops after this many generations without a lower validity energy. Default 40.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="ValidityWeight" command="SetValidityWeight" number_of_elements="1" default_values="1000" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>w1, weight of the validity energy. Default 1000.</Documentation>

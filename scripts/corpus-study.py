@@ -67,6 +67,15 @@ def run_model(polycube, path, out, timeout, extra):
                    "gates_passed": gates.get("passed"), "gate_failures": gates.get("failures", []),
                    "validity_energy": report.get("labeling", {}).get("validity_energy"),
                    "charts": report.get("labeling", {}).get("charts")})
+    labeling = report.get("labeling", {})
+    record["labeling"] = {key: labeling.get(key) for key in (
+        "charts", "corners", "nV3", "nV5", "nV6", "nV6_3_connected", "nV6_4_connected", "nV6_6_connected",
+        "validity_energy", "optimizer_generations", "optimizer_restarts", "optimizer_seconds", "distortion",
+        "proxy_triangles")}
+    attempts = report.get("search", {}).get("attempts", [])
+    record["attempts"] = len(attempts)
+    record["attempts_without_valid_labeling"] = sum(
+        1 for a in attempts if "not valid by the validity theorem" in a.get("message", ""))
     record["message"] = "; ".join(record["gate_failures"]) if record["gate_failures"] else first_error(text)
     return record
 
@@ -92,6 +101,25 @@ def markdown(records, args):
               % (passed, len(records), datetime.date.today().isoformat(),
                  "time budget %s" % ("%g s" % args.time_budget if args.time_budget else "automatic"),
                  os.cpu_count() or 0, platform.machine())]
+    lines += ["", "The labeling of the attempt kept (`report.json`, `labeling`): charts, corners by kind (V6 by "
+              "the connectivity of its charts), validity energy, the I-GA's generations and restarts, its seconds "
+              "and the distortion Ew of its result; then the attempts and how many of them ended without a "
+              "labeling valid by the theorem.", "",
+              "| model | charts | corners | V3 / V5 / V6 (3-, 4-, 6-connected) | Ev | generations | restarts | "
+              "optimize (s) | Ew | attempts | without a valid labeling |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in records:
+        g = r.get("labeling", {})
+        if g.get("charts") is None:
+            lines.append("| %s | | | | | | | | | %s | %s |" % (r["model"], r.get("attempts", ""),
+                                                             r.get("attempts_without_valid_labeling", "")))
+            continue
+        corners = "%s / %s / %s (%s, %s, %s)" % (g["nV3"], g["nV5"], g["nV6"], g["nV6_3_connected"],
+                                                g["nV6_4_connected"], g["nV6_6_connected"])
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["model"], g["charts"], g["corners"], corners, g["validity_energy"], g["optimizer_generations"],
+            g["optimizer_restarts"], fmt(g["optimizer_seconds"], "%.1f"), fmt(g["distortion"], "%.3f"),
+            r["attempts"], r["attempts_without_valid_labeling"]))
     return "\n".join(lines)
 
 

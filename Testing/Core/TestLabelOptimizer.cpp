@@ -132,6 +132,41 @@ INSTANTIATE_TEST_SUITE_P(Models, RealModel, ::testing::Values("fandisk.obj", "sp
     return name;
   });
 
+// A search for validity that stalls starts again from its best labeling with a new population:
+// with a stall limit of a few generations the search on rocker-arm stops invalid, and its
+// restarts, each under the same limit, carry it on to a valid labeling.
+TEST(LabelOptimizer, StalledSearchRestartsFromItsBestLabeling)
+{
+  const Model& model = LoadModel("rocker-arm.obj");
+  LabelOptimizer::Options options;
+  options.invalidStallGenerations = 4;
+  options.restartStallGenerations = 4;
+  options.restarts = 0;
+  const LabelOptimizer::Result stopped = Optimize(model, options);
+  PrintRun("rocker-arm, no restarts", stopped);
+  EXPECT_FALSE(stopped.valid);
+  EXPECT_EQ(stopped.restarts, 0);
+
+  options.restarts = 40;
+  const LabelOptimizer::Result restarted = Optimize(model, options);
+  PrintRun("rocker-arm, restarts", restarted);
+  EXPECT_TRUE(restarted.valid);
+  EXPECT_GE(restarted.restarts, 1);
+  ExpectValidByTheorem(model.mesh, restarted.labels);
+  // One history, generation after generation, through the restarts; the first generations are
+  // those of the run without restarts.
+  ASSERT_EQ(static_cast<int>(restarted.history.size()), restarted.generations);
+  for (int g = 0; g < restarted.generations; ++g)
+  {
+    EXPECT_EQ(restarted.history[g].generation, g + 1);
+  }
+  ASSERT_GE(restarted.generations, stopped.generations);
+  for (int g = 0; g < stopped.generations; ++g)
+  {
+    EXPECT_EQ(restarted.history[g].best.total, stopped.history[g].best.total);
+  }
+}
+
 TEST(LabelOptimizer, ExactPolycubeLabelingIsReturnedUnchanged)
 {
   using namespace polycube::testing::shapes;

@@ -106,7 +106,8 @@ class StallControl
 {
 public:
   StallControl(const LabelOptimizer::Options& options, const LabelOptimizer::Fitness& start)
-    : options(options), bestTotal(start.total), bestTerm(start.validityTerm), foundValid(start.valid)
+    : options(options), bestTotal(start.total), bestTerm(start.validityTerm), foundValid(start.valid),
+      stallLimit(options.invalidStallGenerations)
   {
   }
 
@@ -120,7 +121,7 @@ public:
         this->bestTerm = best.validityTerm;
         this->stall = 0;
       }
-      else if (++this->stall >= this->options.invalidStallGenerations)
+      else if (++this->stall >= this->stallLimit)
       {
         return false;
       }
@@ -146,11 +147,23 @@ public:
   /// The escalation level while the validity term stalls (0 otherwise).
   int Level() const { return this->level; }
 
+  /// Whether a stall of the search for validity ended the last Continue().
+  bool StalledInvalid() const { return !this->foundValid && this->stall >= this->stallLimit; }
+
+  /// A restart from the best labeling: the stall count and the escalation start again, and the
+  /// restart may stall for `generations` generations.
+  void Restart(int generations)
+  {
+    this->stall = 0;
+    this->level = 0;
+    this->stallLimit = generations;
+  }
+
   /// The fraction of the run done after `generation`, never going backwards: the run ends at
   /// the generation limit or when a stall counter reaches its limit, whichever comes first.
   double Progress(int generation)
   {
-    const int stallLimit = this->foundValid ? this->options.stallGenerations : this->options.invalidStallGenerations;
+    const int stallLimit = this->foundValid ? this->options.stallGenerations : this->stallLimit;
     this->reported = std::max(this->reported,
       std::max(static_cast<double>(generation) / std::max(1, this->options.maximumGenerations),
         static_cast<double>(this->stall) / std::max(1, stallLimit)));
@@ -162,6 +175,7 @@ private:
   double bestTotal;
   int bestTerm;
   bool foundValid;
+  int stallLimit;
   int stall = 0;
   int level = 0;
   double reported = 0.0;
@@ -173,6 +187,8 @@ LabelOptimizer::Options ShortSearchOptions(LabelOptimizer::Options options)
 {
   options.invalidStallGenerations = std::min(options.invalidStallGenerations, 20);
   options.stallGenerations = std::min(options.stallGenerations, 3);
+  options.restarts = std::min(options.restarts, 1);
+  options.restartStallGenerations = std::min(options.restartStallGenerations, 10);
   return options;
 }
 
@@ -300,6 +316,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
   Result proxyResult;
   std::vector<GenerationRecord> proxyHistory;
   long long proxyEvaluations = 0;
+  int proxyRestarts = 0;
   for (int attempt = 0; attempt < std::max(1, this->options.proxySeeds) && !aborted; ++attempt)
   {
     Options seeded = direct;
@@ -320,6 +337,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
       proxyHistory.push_back(record);
     }
     proxyEvaluations += proxyResult.evaluations;
+    proxyRestarts += proxyResult.restarts;
     if (proxyResult.valid)
     {
       break;
@@ -361,6 +379,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
   result.history.insert(result.history.begin(), proxyResult.history.begin(), proxyResult.history.end());
   result.generations = static_cast<int>(result.history.size());
   result.evaluations += proxyResult.evaluations;
+  result.restarts += proxyRestarts;
   result.aborted = aborted || result.aborted;
   result.startFitness = onSurface.Evaluate(mesh, start);
   result.changedTriangles = 0;
@@ -426,6 +445,7 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
   archive.Offer(population[0]);
 
   StallControl control(this->options, population[0].fitness);
+  int restarts = 0;
   std::vector<Individual> children(childCount);
   for (int generation = 1; generation <= this->options.maximumGenerations; ++generation)
   {
@@ -451,7 +471,17 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
     result.generations = generation;
     if (!control.Continue(population[0].fitness))
     {
-      break;
+      // A population that has converged on an invalid labeling rarely leaves it, while a new
+      // one grown from that labeling with small moves often does (cheburashka seed 2 from its
+      // stalled result: valid after 58 generations).
+      if (!control.StalledInvalid() || restarts >= this->options.restarts)
+      {
+        break;
+      }
+      ++restarts;
+      result.restarts = restarts;
+      population.resize(1);
+      control.Restart(std::max(1, this->options.restartStallGenerations));
     }
     const double done = control.Progress(generation);
     if (this->progress && !this->progress(done))

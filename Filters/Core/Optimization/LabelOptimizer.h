@@ -58,6 +58,11 @@ public:
     double improvementTolerance = 1e-3;
     /// Before: stop when the smallest validity term has not decreased for this many generations.
     int invalidStallGenerations = 80;
+    /// When the search for validity stalls, it starts again this many times from the best
+    /// labeling found, with a new population, each restart stopping after
+    /// `restartStallGenerations` generations without a smaller validity term.
+    int restarts = 3;
+    int restartStallGenerations = 40;
     /// While searching for validity, every `escalationGenerations` generations without a smaller
     /// validity term raise the escalation level by one (at most `maximumEscalation`): mutation
     /// radii grow by the factor 1 + level and children get up to `level` more mutations, so the
@@ -183,6 +188,8 @@ public:
     std::vector<GenerationRecord> history;
     long long evaluations = 0;
     int generations = 0;
+    /// Restarts from the best labeling after the search for validity stalled.
+    int restarts = 0;
     double seconds = 0.0;
     /// The progress callback asked to stop.
     bool aborted = false;
