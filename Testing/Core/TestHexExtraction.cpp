@@ -860,6 +860,53 @@ TEST(HexSmoothing, InversionRepairWorksOnlyAroundHexesLeftInverted)
   EXPECT_EQ(gridA.points, gridB.points);
 }
 
+// The sheet of interior vertices one layer above the bottom face, pushed 1.5 cells through it:
+// the repair, whose moves may not lower the minimum of a vertex's hexes, leaves 13 of the 64
+// inverted hexes (moving one vertex of the sheet up opens its hexes below and closes those
+// beside it). The untangling's sweeps, which take the least corner energy whatever the minimum
+// does, lift the sheet back.
+TEST(HexSmoothing, UntanglingLiftsASheetPushedThroughTheBoundary)
+{
+  IdentityRun run;
+  RunIdentity(polycube::testing::shapes::Cube(2), 4.0, run); // 8 x 8 x 8 unit hexes
+  HexMesh tangled = run.hexes.mesh;
+  std::map<std::array<long, 3>, int> index;
+  for (int v = 0; v < tangled.NumberOfPoints(); ++v)
+  {
+    const Eigen::Vector3d& g = tangled.polycubePoints[v];
+    index[{ std::lround(g.x()), std::lround(g.y()), std::lround(g.z()) }] = v;
+  }
+  const Eigen::Vector3d bottom = tangled.points[index.at({ 0, 0, 0 })];
+  const double cell = (tangled.points[index.at({ 1, 0, 0 })] - bottom).norm();
+  for (long x = 1; x <= 7; ++x)
+    for (long y = 1; y <= 7; ++y) tangled.points[index.at({ x, y, 1 })].z() = bottom.z() - 1.5 * cell;
+  const HexQualityStatistics start = ComputeHexQuality(tangled);
+  ASSERT_GE(start.inverted, 36);
+
+  HexSmoothing smoothing;
+  smoothing.SetIterations(0);
+  smoothing.SetOptimizationIterations(1);
+  HexSmoothingResult result;
+  HexMesh mesh = tangled;
+  smoothing.Smooth(mesh, run.shape.mesh, run.shape.labels, &result);
+  const HexQualityStatistics end = ComputeHexQuality(mesh);
+  std::cout << "  " << start.inverted << " inverted hexes; the repair's " << result.inversionRepairSweeps
+            << " sweeps leave " << result.untangledHexes << ", which " << result.untangleSweeps
+            << " untangling sweeps remove; minimum " << end.minimum << std::endl;
+  EXPECT_EQ(result.inversionRepairs, 1);
+  EXPECT_GT(result.untangledHexes, 0) << "the repair alone undid the tangle: the test needs a harder one";
+  EXPECT_GT(result.untangleSweeps, 0);
+  EXPECT_EQ(end.inverted, 0);
+  EXPECT_GT(end.minimum, 0.1);
+  // Without the repair (and so without the untangling) the sheet stays inverted.
+  smoothing.SetInversionRepairIterations(0);
+  HexSmoothingResult plain;
+  HexMesh unrepaired = tangled;
+  smoothing.Smooth(unrepaired, run.shape.mesh, run.shape.labels, &plain);
+  EXPECT_GT(ComputeHexQuality(unrepaired).inverted, 0);
+  EXPECT_EQ(plain.untangleSweeps, 0);
+}
+
 TEST(HexPostProcessing, ExactShapesStayPerfect)
 {
   IdentityRun run;

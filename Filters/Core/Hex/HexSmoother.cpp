@@ -1,5 +1,7 @@
 #include "HexSmoother.h"
 
+#include "HexCornerJacobian.h"
+
 #include "HexQuality.h"
 #include "Labels.h"
 
@@ -117,6 +119,7 @@ HexSmoothingResult HexSmoother::Run()
   this->LaplacianSweeps(before.minimum);
   this->Fit(false);
   this->OptimizeWorstHexes();
+  if (!this->info.aborted && this->options.GetInversionRepairIterations() > 0) this->Untangle();
   // The optimisation's repair of inverted hexes may push quads off the surface (it comes before
   // fidelity): a last fitting pass that keeps every incident minimum brings them back.
   if (this->options.GetFinalFitting() && !this->info.aborted)
@@ -359,6 +362,91 @@ void HexSmoother::OptimizeWorstHexes()
     if (!this->KeepGoing(0.3 + 0.7 * (sweep + 1) / regularSweeps)) break;
     if (improved == 0) break;
   }
+}
+
+void HexSmoother::Untangle()
+{
+  // The repair's moves may not lower any incident minimum, so a row of flattened hexes next to
+  // an inverted one stays: no single vertex can open one hex without closing its neighbour
+  // further. Here each vertex around the inverted hexes takes the candidate of least corner
+  // energy, whatever the minimum does, so the row can open over several sweeps. The result is
+  // kept only when fewer hexes are inverted (or as many, with a higher minimum).
+  ComputeHexQuality(this->mesh, &this->quality);
+  const int n = this->mesh.NumberOfPoints();
+  std::vector<char> region(n, 0);
+  if (!MarkAroundInverted(this->mesh, this->quality, this->inversionRepairRings + 1, region)) return;
+  const HexQualityStatistics before = ComputeHexQuality(this->mesh);
+  const std::vector<Eigen::Vector3d> saved = this->mesh.points;
+  std::vector<Eigen::Vector3d>& points = this->mesh.points;
+  for (int sweep = 0; sweep < untangleSweeps; ++sweep)
+  {
+    int moved = 0;
+    for (int v = 0; v < n; ++v)
+    {
+      if (!region[v] || !this->IsMovable(v)) continue;
+      const Eigen::Vector3d old = points[v];
+      double bestEnergy = this->CornerEnergy(v, old);
+      if (bestEnergy == 0.0) continue;
+      Eigen::Vector3d best = old;
+      const double edge = this->MeanEdge(v);
+      this->CollectCandidates(v, old, edge, false);
+      // Longer steps too: a collapsed edge opens by about an edge length.
+      for (double step : { 0.5, 1.0 })
+      {
+        for (const Eigen::Vector3d& d : this->directions) this->candidates.push_back(old + step * edge * d);
+      }
+      for (const Eigen::Vector3d& c : this->candidates)
+      {
+        const Eigen::Vector3d p = this->Project(v, c);
+        const double energy = this->CornerEnergy(v, p);
+        if (energy < bestEnergy * (1.0 - 1e-9))
+        {
+          bestEnergy = energy;
+          best = p;
+        }
+      }
+      if (best == old) continue;
+      points[v] = best;
+      ++moved;
+    }
+    ++this->info.untangleSweeps;
+    if (moved == 0) break;
+  }
+  const HexQualityStatistics after = ComputeHexQuality(this->mesh);
+  const bool better =
+    after.inverted < before.inverted || (after.inverted == before.inverted && after.minimum > before.minimum);
+  if (!better)
+  {
+    points = saved;
+  }
+  else
+  {
+    this->info.untangledHexes = before.inverted - after.inverted;
+  }
+  if (this->guard) this->fidelity.Refresh();
+}
+
+double HexSmoother::CornerEnergy(int v, const Eigen::Vector3d& p) const
+{
+  const VertexAdjacency& incident = this->structure.incidentHexes;
+  double energy = 0.0;
+  std::array<Eigen::Vector3d, 8> corners;
+  hexcorner::EdgeVectors edge;
+  hexcorner::EdgeLengths length;
+  for (int i = incident.offsets[v]; i < incident.offsets[v + 1]; ++i)
+  {
+    const Hex& hex = this->mesh.hexes[incident.ids[i]];
+    for (int k = 0; k < 8; ++k) corners[k] = hex[k] == v ? p : this->mesh.points[hex[k]];
+    for (int k = 0; k < 12; ++k) hexcorner::ComputeEdge(corners, k, edge, length);
+    for (int c = 0; c < 8; ++c)
+    {
+      double value = -1.0;
+      if (!hexcorner::CornerValue(edge, length, c, value)) value = -1.0;
+      const double shortfall = untangleTarget - value;
+      if (shortfall > 0.0) energy += shortfall * shortfall;
+    }
+  }
+  return energy;
 }
 
 bool HexSmoother::OptimizeVertex(int v)

@@ -41,6 +41,9 @@ public:
   HexSmoothingResult Run();
 
 private:
+  // The untangling's sweeps at most and the corner value it aims for.
+  static constexpr int untangleSweeps = 60;
+  static constexpr double untangleTarget = 0.3;
   // No early stop for a trial evaluation.
   static constexpr double noBound = -std::numeric_limits<double>::infinity();
 
@@ -49,11 +52,16 @@ private:
   void LaplacianSweeps(double startMinimum);
   void Fit(bool final);
   void OptimizeWorstHexes();
+  void Untangle();
 
   // One vertex of a pass; true when it moved.
   bool LaplacianMove(int v, double threshold);
   bool FitVertex(int v, bool final);
   bool OptimizeVertex(int v);
+  // The untangling energy of the hexes around v with v at p: over their corners, the squares of
+  // how far each corner's scaled Jacobian falls short of untangleTarget (a collapsed corner
+  // counts as -1).
+  double CornerEnergy(int v, const Eigen::Vector3d& p) const;
   // The candidate positions of the worst-hex optimisation for v at `old`.
   void CollectCandidates(int v, const Eigen::Vector3d& old, double edge, bool fair);
 

@@ -62,6 +62,8 @@ struct HexSmoothingResult
   int inversionRepairSweeps = 0; ///< sweeps of the inversion repair
   int fittedMoves = 0;        ///< accepted moves of the surface fitting
   int fittingSweeps = 0;      ///< its sweeps
+  int untangleSweeps = 0;     ///< sweeps of the untangling (hexes still inverted after the repair)
+  int untangledHexes = 0;     ///< inverted hexes the untangling removed (0 when it was not kept)
   int finalFittedMoves = 0;   ///< accepted moves of the final fitting (after the optimisation)
   int finalFittingSweeps = 0; ///< its sweeps
   int snappedCorners = 0;     ///< corner vertices moved onto the surface
