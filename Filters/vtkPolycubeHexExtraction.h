@@ -124,8 +124,9 @@ public:
 
   ///@{
   /// Extra worst-hex sweeps run only while hexes are still inverted after the regular ones, on
-  /// the hexes within two vertex rings of them (meshes without inverted hexes are unchanged).
-  /// Default 100; 0 turns the repair off.
+  /// the hexes within two vertex rings of them (meshes without inverted hexes are unchanged);
+  /// hexes still inverted after them get up to 60 untangling sweeps (HexSmoothing.h).
+  /// Default 100; 0 turns the repair and the untangling off.
   void SetInversionRepairIterations(int value);
   int GetInversionRepairIterations();
   ///@}

@@ -71,7 +71,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="InversionRepairIterations" command="SetInversionRepairIterations" number_of_elements="1" default_values="100" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="10000"/>
-        <Documentation>Extra worst-hex sweeps run only while hexes are still inverted after the regular ones, on the hexes within two vertex rings of them (meshes without inverted hexes are unchanged). Default 100; 0 turns the repair off.</Documentation>
+        <Documentation>Extra worst-hex sweeps run only while hexes are still inverted after the regular ones, on the hexes within two vertex rings of them (meshes without inverted hexes are unchanged); hexes still inverted after them get up to 60 untangling sweeps, each vertex around them taking the position of least corner energy, kept only when fewer hexes end inverted. Default 100; 0 turns the repair and the untangling off.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="OptimizationThreshold" command="SetOptimizationThreshold" number_of_elements="1" default_values="1" panel_visibility="advanced">

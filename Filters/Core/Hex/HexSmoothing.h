@@ -22,6 +22,14 @@
 // This also repairs inverted hexes, which the Laplacian pass cannot move; while some remain after
 // the regular sweeps, the inversion repair's sweeps work on the hexes around them only.
 //
+// Untangling. Hexes still inverted after the repair get up to 60 sweeps over the vertices within
+// three rings of them, each vertex taking the candidate (the optimisation's, plus lattice steps of
+// 0.5 and 1 edge length) of least corner energy: over the corners of its hexes, the squared
+// shortfall of the corner's scaled Jacobian from 0.3. No guard on the minimum: the repair's guard
+// is what keeps a row of flattened hexes closed (one vertex opens one hex only by closing the
+// next). The result is kept only when fewer hexes end inverted (or as many, with a higher
+// minimum); runs with the inversion repair only.
+//
 // Surface fidelity (fitting tolerance > 0, default 0.4 % of the surface's bounding-box diagonal;
 // HexSurfaceFidelity.h). The deviation of a boundary quad is the larger of the distances from its
 // 4 x 4 parameter grid, centre and edge midpoints to the surface and from the surface samples
