@@ -119,7 +119,10 @@ HexSmoothingResult HexSmoother::Run()
   this->LaplacianSweeps(before.minimum);
   this->Fit(false);
   this->OptimizeWorstHexes();
-  if (!this->info.aborted && this->options.GetInversionRepairIterations() > 0) this->Untangle();
+  // With the inversion repair only, which runs only after regular optimisation sweeps.
+  if (!this->info.aborted && this->options.GetOptimizationIterations() > 0 &&
+    this->options.GetInversionRepairIterations() > 0)
+    this->Untangle();
   // The optimisation's repair of inverted hexes may push quads off the surface (it comes before
   // fidelity): a last fitting pass that keeps every incident minimum brings them back.
   if (this->options.GetFinalFitting() && !this->info.aborted)
