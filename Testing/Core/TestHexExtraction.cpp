@@ -113,6 +113,18 @@ void RunIdentity(const std::vector<Voxel>& voxels, double scale, IdentityRun& ru
   ASSERT_TRUE(extraction.Extract(run.tets, run.tets.points, run.quantized, run.hexes)) << run.hexes.message;
 }
 
+// The vertex at each integer point of the polycube grid.
+std::map<std::array<long, 3>, int> GridIndex(const HexMesh& mesh)
+{
+  std::map<std::array<long, 3>, int> index;
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    const Eigen::Vector3d& g = mesh.polycubePoints[v];
+    index[{ std::lround(g.x()), std::lround(g.y()), std::lround(g.z()) }] = v;
+  }
+  return index;
+}
+
 void CheckExactShape(const char* name, const std::vector<Voxel>& voxels)
 {
   const std::set<Voxel> filled(voxels.begin(), voxels.end());
@@ -773,12 +785,7 @@ TEST(HexSmoothing, InversionRepairWorksOnlyAroundHexesLeftInverted)
   RunIdentity(polycube::testing::shapes::Cube(2), 4.0, run); // 8 x 8 x 8 unit hexes
   HexMesh tangled = run.hexes.mesh;
   // Interior grid points (1..7 on each axis): pull a 2 x 2 x 2 block through its +x neighbours.
-  std::map<std::array<long, 3>, int> index;
-  for (int v = 0; v < tangled.NumberOfPoints(); ++v)
-  {
-    const Eigen::Vector3d& g = tangled.polycubePoints[v];
-    index[{ std::lround(g.x()), std::lround(g.y()), std::lround(g.z()) }] = v;
-  }
+  const std::map<std::array<long, 3>, int> index = GridIndex(tangled);
   const double cell = (tangled.points[index.at({ 1, 0, 0 })] - tangled.points[index.at({ 0, 0, 0 })]).norm();
   for (long x : { 3L, 4L })
     for (long y : { 3L, 4L })
@@ -870,12 +877,7 @@ TEST(HexSmoothing, UntanglingLiftsASheetPushedThroughTheBoundary)
   IdentityRun run;
   RunIdentity(polycube::testing::shapes::Cube(2), 4.0, run); // 8 x 8 x 8 unit hexes
   HexMesh tangled = run.hexes.mesh;
-  std::map<std::array<long, 3>, int> index;
-  for (int v = 0; v < tangled.NumberOfPoints(); ++v)
-  {
-    const Eigen::Vector3d& g = tangled.polycubePoints[v];
-    index[{ std::lround(g.x()), std::lround(g.y()), std::lround(g.z()) }] = v;
-  }
+  const std::map<std::array<long, 3>, int> index = GridIndex(tangled);
   const Eigen::Vector3d bottom = tangled.points[index.at({ 0, 0, 0 })];
   const double cell = (tangled.points[index.at({ 1, 0, 0 })] - bottom).norm();
   for (long x = 1; x <= 7; ++x)

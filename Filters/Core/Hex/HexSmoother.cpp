@@ -1,7 +1,6 @@
 #include "HexSmoother.h"
 
 #include "HexCornerJacobian.h"
-
 #include "HexQuality.h"
 #include "Labels.h"
 
@@ -374,11 +373,10 @@ void HexSmoother::Untangle()
   // further. Here each vertex around the inverted hexes takes the candidate of least corner
   // energy, whatever the minimum does, so the row can open over several sweeps. The result is
   // kept only when fewer hexes are inverted (or as many, with a higher minimum).
-  ComputeHexQuality(this->mesh, &this->quality);
+  const HexQualityStatistics before = ComputeHexQuality(this->mesh, &this->quality);
   const int n = this->mesh.NumberOfPoints();
   std::vector<char> region(n, 0);
   if (!MarkAroundInverted(this->mesh, this->quality, this->inversionRepairRings + 1, region)) return;
-  const HexQualityStatistics before = ComputeHexQuality(this->mesh);
   const std::vector<Eigen::Vector3d> saved = this->mesh.points;
   std::vector<Eigen::Vector3d>& points = this->mesh.points;
   for (int sweep = 0; sweep < untangleSweeps; ++sweep)
@@ -443,8 +441,8 @@ double HexSmoother::CornerEnergy(int v, const Eigen::Vector3d& p) const
     for (int k = 0; k < 12; ++k) hexcorner::ComputeEdge(corners, k, edge, length);
     for (int c = 0; c < 8; ++c)
     {
-      double value = -1.0;
-      if (!hexcorner::CornerValue(edge, length, c, value)) value = -1.0;
+      double value = -1.0; // stays -1 for a collapsed corner
+      hexcorner::CornerValue(edge, length, c, value);
       const double shortfall = untangleTarget - value;
       if (shortfall > 0.0) energy += shortfall * shortfall;
     }

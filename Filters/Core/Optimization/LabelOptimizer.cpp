@@ -445,7 +445,6 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
   archive.Offer(population[0]);
 
   StallControl control(this->options, population[0].fitness);
-  int restarts = 0;
   std::vector<Individual> children(childCount);
   for (int generation = 1; generation <= this->options.maximumGenerations; ++generation)
   {
@@ -474,12 +473,11 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
       // A population that has converged on an invalid labeling rarely leaves it, while a new
       // one grown from that labeling with small moves often does (cheburashka seed 2 from its
       // stalled result: valid after 58 generations).
-      if (!control.StalledInvalid() || restarts >= this->options.restarts)
+      if (!control.StalledInvalid() || result.restarts >= this->options.restarts)
       {
         break;
       }
-      ++restarts;
-      result.restarts = restarts;
+      ++result.restarts;
       population.resize(1);
       control.Restart(std::max(1, this->options.restartStallGenerations));
     }
