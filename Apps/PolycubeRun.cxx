@@ -236,6 +236,7 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
         << ", \"proxy_triangles\": " << field(o, names::OptimizerProxyTriangles)
         << ", \"proxy_generations\": " << field(o, names::OptimizerProxyGenerations)
         << ", \"fidelity\": " << field(o, names::OptimizerFidelity)
+        << ", \"start_distortion\": " << field(o, names::OptimizerStartDistortion)
         << ", \"distortion\": " << field(o, names::OptimizerDistortion)
         << ", \"optimizer_seconds\": " << field(o, names::OptimizerSeconds) << "}";
   }

@@ -19,7 +19,7 @@ namespace polycube_cli
 
 const std::vector<std::string> LabelOptions = { "--method", "--fidelity", "--compactness" };
 const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table",
-  "--proxy-triangles" };
+  "--proxy-triangles", "--distortion-weight", "--search-distortion" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
   "--padding", "--padding-thickness", "--fitting-tolerance", "--fitting-iterations",
@@ -73,6 +73,23 @@ bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimi
   if (args.Has("--proxy-triangles"))
   {
     optimizer->SetProxyTriangles(static_cast<int>(args.GetNumber("--proxy-triangles", 0, ok)));
+  }
+  if (args.Has("--distortion-weight"))
+  {
+    optimizer->SetDistortionWeight(args.GetNumber("--distortion-weight", 0.0, ok));
+  }
+  if (args.Has("--search-distortion"))
+  {
+    const std::string search = args.Get("--search-distortion");
+    if (search == "on" || search == "off")
+    {
+      optimizer->SetDistortionInSearch(search == "on");
+    }
+    else
+    {
+      std::cerr << "polycube: error: --search-distortion must be on or off, not '" << search << "'\n";
+      ok = false;
+    }
   }
   const std::string mode = args.Get("--mode", "enhanced");
   if (mode == "enhanced")
@@ -181,6 +198,11 @@ std::string UsageText()
        "                                  about P triangles, then check the result on the surface; 0: never\n"
        "                                  (default "
     << optimizer.proxyTriangles << ")\n"
+       "      --distortion-weight W       w2, weight of the surface polycube distortion Ew (default "
+    << optimizer.distortionWeight << ")\n"
+       "      --search-distortion on|off  Ew in the fitness while the population evolves; off: only to choose\n"
+       "                                  among the archived valid labelings at the end (default "
+    << (optimizer.distortionInSearch ? "on" : "off") << ")\n"
        "      --table RUN.csv             also write the run table (one row per generation)\n"
        "  deform LABELED -o OUT.vtu     tetrahedral polycube map (PolycubeCoordinates); valid labelings only\n"
        "      --edge-length-factor F      interior tet size / mean surface edge (default "

@@ -61,6 +61,7 @@ constexpr const char* ValidityFailures = "ValidityFailures"; ///< string array, 
 // Label optimiser (field).
 constexpr const char* OptimizerFitness = "OptimizerFitness";
 constexpr const char* OptimizerDistortion = "OptimizerDistortion";
+constexpr const char* OptimizerStartDistortion = "OptimizerStartDistortion";
 constexpr const char* OptimizerFidelity = "OptimizerFidelity";
 constexpr const char* OptimizerCompactness = "OptimizerCompactness";
 constexpr const char* OptimizerGenerations = "OptimizerGenerations";

@@ -253,6 +253,7 @@ void WriteOptimization(vtkPolyData* input, const char* inputLabelArray, const po
   vtkFieldData* fields = output->GetFieldData();
   A::SetField(fields, names::OptimizerFitness, result.fitness.total);
   A::SetField(fields, names::OptimizerDistortion, result.fitness.distortion);
+  A::SetField(fields, names::OptimizerStartDistortion, result.startDistortion);
   A::SetField(fields, names::OptimizerFidelity, result.fitness.fidelity);
   A::SetField(fields, names::OptimizerCompactness, result.fitness.compactness);
   A::SetField(fields, names::OptimizerGenerations, result.generations);

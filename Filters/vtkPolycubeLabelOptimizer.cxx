@@ -188,6 +188,11 @@ void vtkPolycubeLabelOptimizer::SetNumberOfThreads(int value)
   A::SetOption(this, this->Options.numberOfThreads, A::Clamp<int>(value, 0, 256));
 }
 
+void vtkPolycubeLabelOptimizer::SetDistortionInSearch(bool value)
+{
+  A::SetOption(this, this->Options.distortionInSearch, value);
+}
+
 void vtkPolycubeLabelOptimizer::SetGeneralValence(bool value)
 {
   A::SetOption(this, this->Options.generalValence, value);
@@ -288,6 +293,11 @@ int vtkPolycubeLabelOptimizer::GetNumberOfThreads()
   return this->Options.numberOfThreads;
 }
 
+bool vtkPolycubeLabelOptimizer::GetDistortionInSearch()
+{
+  return this->Options.distortionInSearch;
+}
+
 bool vtkPolycubeLabelOptimizer::GetGeneralValence()
 {
   return this->Options.generalValence;
@@ -347,6 +357,7 @@ void vtkPolycubeLabelOptimizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CrossoverProbability: " << this->GetCrossoverProbability() << "\n";
   os << indent << "Seed: " << this->GetSeed() << "\n";
   os << indent << "NumberOfThreads: " << this->GetNumberOfThreads() << "\n";
+  os << indent << "DistortionInSearch: " << (this->GetDistortionInSearch() ? "On" : "Off") << "\n";
   os << indent << "GeneralValence: " << (this->GetGeneralValence() ? "On" : "Off") << "\n";
   os << indent << "RepairTurningBoundaries: " << (this->GetRepairTurningBoundaries() ? "On" : "Off") << "\n";
   os << indent << "RepairFacingAway: " << (this->GetRepairFacingAway() ? "On" : "Off") << "\n";

@@ -19,10 +19,12 @@
  *
  * Output 0: the optimised surface with `PolycubeLabel` and the classifier's arrays and field
  * data (`ChartId`, `CornerType`, ..., `EnhancedValid`, `ValidityEnergy`, ...), plus field data
- * `OptimizerFitness`, `OptimizerDistortion`, `OptimizerFidelity`, `OptimizerCompactness`,
- * `OptimizerGenerations`, `OptimizerRestarts`, `OptimizerEvaluations`, `OptimizerChangedTriangles`,
- * `OptimizerSeconds`, `OptimizerValid`, `OptimizerTurningBoundaries`, `OptimizerRepairedTriangles`,
- * `OptimizerFacingAwayRepairs`, `OptimizerProxyTriangles`, `OptimizerProxyGenerations`. Output 1 (vtkTable): one row per generation with columns
+ * `OptimizerFitness`, `OptimizerDistortion`, `OptimizerStartDistortion` (Ew of the input
+ * labeling), `OptimizerFidelity`, `OptimizerCompactness`, `OptimizerGenerations`,
+ * `OptimizerRestarts`, `OptimizerEvaluations`, `OptimizerChangedTriangles`, `OptimizerSeconds`,
+ * `OptimizerValid`, `OptimizerTurningBoundaries`, `OptimizerRepairedTriangles`,
+ * `OptimizerFacingAwayRepairs`, `OptimizerProxyTriangles`, `OptimizerProxyGenerations`.
+ * Output 1 (vtkTable): one row per generation with columns
  * Generation, BestFitness, ValidityEnergy, Distortion, Fidelity, Compactness, Charts, Seconds.
  */
 #ifndef vtkPolycubeLabelOptimizer_h
@@ -96,6 +98,17 @@ public:
   double GetFidelityWeight();
   void SetCompactnessWeight(double value);
   double GetCompactnessWeight();
+  ///@}
+
+  ///@{
+  /// Whether Ew counts while the population evolves, as in the paper's fitness (every valid
+  /// child that can enter the population gets its surface polycube map); off, Ew only chooses
+  /// among the archived valid labelings at the end. Default off: on the bundled models it lowers
+  /// Ew (10 of 12 runs) at 3 to 10 times the optimiser's time, without better hex meshes.
+  void SetDistortionInSearch(bool value);
+  bool GetDistortionInSearch();
+  void DistortionInSearchOn() { this->SetDistortionInSearch(true); }
+  void DistortionInSearchOff() { this->SetDistortionInSearch(false); }
   ///@}
 
   ///@{

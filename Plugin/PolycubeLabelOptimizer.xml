@@ -70,6 +70,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>w2, weight of the surface polycube distortion. Default 1.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="DistortionInSearch" command="SetDistortionInSearch" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Count the distortion Ew in the fitness while the population evolves (the paper's fitness); off, Ew only chooses among the archived valid labelings at the end (faster). Default off.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="FidelityWeight" command="SetFidelityWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>w3, weight of the fidelity term. Default 10.</Documentation>

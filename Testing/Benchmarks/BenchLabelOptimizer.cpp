@@ -1,7 +1,8 @@
-// Benchmark of LabelOptimizer::Run with the default options on 2 threads, from the graph-cut
-// labeling of each real model: median wall-clock seconds of 3 runs (the runs are identical, the
-// seed being fixed), and the charts, corners, Ev, fidelity and realisability defects (opposite
-// edges / charts missing an axis / flattened triangles, RealisabilityChecker) of the result.
+// Benchmark of LabelOptimizer::Run with the default options (or --search-distortion) on 2
+// threads, from the graph-cut labeling of each real model: median wall-clock seconds of 3 runs
+// (the runs are identical, the seed being fixed), and the charts, corners, Ev, fidelity,
+// distortion Ew (after / before) and realisability defects (opposite edges / charts missing an
+// axis / flattened triangles, RealisabilityChecker) of the result.
 #include "BenchTimer.h"
 #include "InitialLabeling.h"
 #include "LabelOptimizer.h"
@@ -14,11 +15,13 @@
 #include <string>
 #include <vector>
 
-int main()
+int main(int argc, char** argv)
 {
+  // --search-distortion: Ew in the fitness during the search (LabelOptimizer::Options::distortionInSearch).
+  const bool searchDistortion = argc > 1 && std::string(argv[1]) == "--search-distortion";
   const char* models[] = { "fandisk.obj", "rocker-arm.obj", "spot.obj", "mambo_B0.obj" };
-  std::printf("%-16s %9s %9s %6s %6s %6s %7s %5s %7s %7s %7s %8s %6s %10s\n", "model", "triangles", "median_s", "valid",
-    "gens", "charts", "corners", "Ev", "startEv", "fidel", "startEf", "changed", "evals", "opp/ax/fl");
+  std::printf("%-16s %9s %9s %6s %6s %6s %7s %5s %7s %7s %7s %7s %7s %8s %6s %10s\n", "model", "triangles", "median_s", "valid",
+    "gens", "charts", "corners", "Ev", "startEv", "fidel", "startEf", "Ew", "startEw", "changed", "evals", "opp/ax/fl");
   for (const char* model : models)
   {
     polycube::TriangleMesh mesh;
@@ -31,6 +34,7 @@ int main()
     const std::vector<int> start = polycube::InitialLabeling::Compute(mesh, polycube::LabelingOptions()).labels;
     polycube::LabelOptimizer::Options options;
     options.numberOfThreads = 2;
+    options.distortionInSearch = searchDistortion;
     const polycube::LabelOptimizer optimizer(options);
     polycube::LabelOptimizer::Result result;
     const double seconds = polycube::testing::MedianSeconds(3, [&]() { result = optimizer.Run(mesh, start); });
@@ -40,9 +44,10 @@ int main()
     const polycube::RealisabilityReport& q = realisability.Evaluate(mesh, result.labels);
     const std::string defects =
       std::to_string(q.oppositeEdges) + "/" + std::to_string(q.chartsMissingAxis) + "/" + std::to_string(q.flattenedTriangles);
-    std::printf("%-16s %9d %9.2f %6s %6d %6d %7d %5d %7d %7.4f %7.4f %8d %6lld %10s\n", model, mesh.NumberOfTriangles(),
+    std::printf("%-16s %9d %9.2f %6s %6d %6d %7d %5d %7d %7.4f %7.4f %7.4f %7.4f %8d %6lld %10s\n", model, mesh.NumberOfTriangles(),
       seconds, result.valid ? "yes" : "no", result.generations, r.numberOfCharts, r.numberOfCorners, r.validityEnergy,
-      result.startFitness.validityEnergy, result.fitness.fidelity, result.startFitness.fidelity, result.changedTriangles,
+      result.startFitness.validityEnergy, result.fitness.fidelity, result.startFitness.fidelity, result.fitness.distortion, result.startDistortion,
+      result.changedTriangles,
       result.evaluations, defects.c_str());
   }
   return 0;

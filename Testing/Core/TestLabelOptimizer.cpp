@@ -211,6 +211,45 @@ TEST(LabelOptimizer, SameSeedGivesSameLabelsForAnyThreadCount)
   EXPECT_NE(other.labels, two.labels);
 }
 
+// The paper's fitness counts Ew while the population evolves: every valid best individual of the
+// history carries its distortion, and the search ends on a lower Ew than one that ignores it
+// until the final choice (spot, seed 1: 0.80 against 1.07 when measured).
+TEST(LabelOptimizer, DistortionCountsDuringTheSearch)
+{
+  const Model& model = LoadModel("spot.obj");
+  LabelOptimizer::Options options;
+  options.numberOfThreads = 2;
+  options.distortionInSearch = true;
+  const LabelOptimizer::Result with = Optimize(model, options);
+  options.distortionInSearch = false;
+  const LabelOptimizer::Result without = Optimize(model, options);
+  ASSERT_TRUE(with.valid);
+  ASSERT_TRUE(without.valid);
+  int validGenerations = 0;
+  for (const LabelOptimizer::GenerationRecord& record : with.history)
+  {
+    if (record.best.valid)
+    {
+      ++validGenerations;
+      EXPECT_TRUE(record.best.hasDistortion) << "generation " << record.generation;
+      EXPECT_GT(record.best.distortion, 0.0);
+    }
+  }
+  EXPECT_GT(validGenerations, 0);
+  for (const LabelOptimizer::GenerationRecord& record : without.history)
+  {
+    EXPECT_FALSE(record.best.hasDistortion);
+  }
+  EXPECT_TRUE(with.fitness.hasDistortion);
+  EXPECT_LT(with.fitness.distortion, 0.9 * without.fitness.distortion);
+  // Ew of the start labeling (invalid here) is reported too.
+  EXPECT_FALSE(with.startFitness.valid);
+  EXPECT_GT(with.startDistortion, 0.0);
+  EXPECT_EQ(with.startDistortion, LabelOptimizer::Distortion(model.mesh, model.start));
+  std::printf("spot: Ew %.3f -> %.3f with Ew in the search, %.3f without (%d / %d generations)\n",
+    with.startDistortion, with.fitness.distortion, without.fitness.distortion, with.generations, without.generations);
+}
+
 TEST(LabelOptimizer, LabelingWeightsReachTheLocalGraphCut)
 {
   const Model& model = LoadModel("fandisk.obj");

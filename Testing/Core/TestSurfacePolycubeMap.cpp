@@ -47,6 +47,26 @@ TEST(SurfacePolycubeMap, ExactPolycubeMapsByATranslation)
   }
 }
 
+// One map object reused on several meshes (it keeps an elimination order per mesh) gives what a
+// fresh one gives.
+TEST(SurfacePolycubeMap, ReusedMapMatchesAFreshOne)
+{
+  using namespace polycube::testing::shapes;
+  polycube::testing::ExactPolycube a = MakeShape(Staircase(), 3);
+  polycube::testing::ExactPolycube b = MakeShape(LShape(), 3);
+  polycube::testing::DisplaceSmoothly(a.mesh, 0.08, 5);
+  polycube::testing::DisplaceSmoothly(b.mesh, 0.08, 5);
+  SurfacePolycubeMap reused;
+  for (const polycube::testing::ExactPolycube* shape : { &a, &b, &a })
+  {
+    SurfacePolycubeMap fresh;
+    ASSERT_TRUE(reused.Compute(shape->mesh, shape->labels));
+    ASSERT_TRUE(fresh.Compute(shape->mesh, shape->labels));
+    EXPECT_GT(fresh.GetDistortion(), 1e-4);
+    EXPECT_NEAR(reused.GetDistortion(), fresh.GetDistortion(), 1e-12);
+  }
+}
+
 TEST(SurfacePolycubeMap, DisplacedPolycubeHasSmallPositiveDistortion)
 {
   polycube::testing::ExactPolycube shape = MakeShape(polycube::testing::shapes::Staircase(), 3);

@@ -7,6 +7,7 @@
 #include "FacingAwayRepair.h"
 #include "LabelOptimizerEngine.h"
 #include "LabelTransfer.h"
+#include "SurfacePolycubeMap.h"
 #include "SurfaceRemesher.h"
 #include "TurningBoundaryRepair.h"
 
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <memory>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -181,6 +183,62 @@ private:
   double reported = 0.0;
 };
 
+// Ew of the valid children that can enter the population. Ew >= 0, so a child whose fitness
+// without it is no better than the worst of a full population cannot (nor be the final choice,
+// which is at least as good as the population's best): it is left without Ew and dropped. Once
+// the population has converged this skips most of the cost of Ew.
+void AddDistortionWhereItCounts(const Engine& engine, WorkerPool& workers, const std::vector<Individual>& population,
+  int keep, std::vector<Individual>& children)
+{
+  double threshold = std::numeric_limits<double>::infinity();
+  if (static_cast<int>(population.size()) >= keep)
+  {
+    std::vector<double> totals;
+    for (const Individual& p : population)
+    {
+      totals.push_back(p.fitness.total);
+    }
+    std::nth_element(totals.begin(), totals.begin() + (keep - 1), totals.end());
+    threshold = totals[keep - 1];
+  }
+  // About a third of these children are copies of a parent or of an earlier child (a crossover
+  // of near-identical parents, a mutation undone by the clean-up): they take the Ew computed once.
+  auto same = [](const Individual& a, const Individual& b) { return a.hash == b.hash && a.labels == b.labels; };
+  std::vector<int> pending;
+  std::vector<std::pair<int, const Individual*>> copies;
+  for (int i = 0; i < static_cast<int>(children.size()); ++i)
+  {
+    Individual& child = children[i];
+    if (!child.fitness.valid || !(child.fitness.total < threshold))
+    {
+      continue;
+    }
+    const Individual* original = nullptr;
+    for (const Individual& p : population)
+    {
+      original = !original && p.fitness.hasDistortion && same(p, child) ? &p : original;
+    }
+    for (int k : pending)
+    {
+      original = !original && same(children[k], child) ? &children[k] : original;
+    }
+    if (original)
+    {
+      copies.emplace_back(i, original);
+    }
+    else
+    {
+      pending.push_back(i);
+    }
+  }
+  workers.For(static_cast<int>(pending.size()),
+    [&](int k, Workspace& ws) { engine.AddDistortion(ws, children[pending[k]]); });
+  for (const auto& copy : copies)
+  {
+    children[copy.first].fitness = copy.second->fitness;
+  }
+}
+
 // The options of a short search from a carried labeling, whose defects are local: it stops soon
 // after validity (or after 20 generations without progress toward it).
 LabelOptimizer::Options ShortSearchOptions(LabelOptimizer::Options options)
@@ -264,14 +322,24 @@ LabelOptimizer::Fitness LabelOptimizer::Evaluate(const TriangleMesh& mesh, const
   return ind.fitness;
 }
 
+double LabelOptimizer::Distortion(const TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  SurfacePolycubeMap map;
+  return map.Compute(mesh, labels) ? map.GetDistortion() : map.distortionCap;
+}
+
 LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::vector<int>& start) const
 {
-  if (this->options.proxyTriangles > 0 && mesh.NumberOfTriangles() > 1.5 * this->options.proxyTriangles &&
-    static_cast<int>(start.size()) == mesh.NumberOfTriangles())
+  const bool onProxy = this->options.proxyTriangles > 0 &&
+    mesh.NumberOfTriangles() > 1.5 * this->options.proxyTriangles &&
+    static_cast<int>(start.size()) == mesh.NumberOfTriangles();
+  Result result = onProxy ? this->SearchOnProxy(mesh, start) : this->Search(mesh, start);
+  if (static_cast<int>(start.size()) == mesh.NumberOfTriangles() && mesh.NumberOfTriangles() > 0)
   {
-    return this->SearchOnProxy(mesh, start);
+    result.startDistortion =
+      result.startFitness.hasDistortion ? result.startFitness.distortion : Distortion(mesh, start);
   }
-  return this->Search(mesh, start);
+  return result;
 }
 
 LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, const std::vector<int>& start) const
@@ -440,7 +508,7 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
 
   std::vector<Individual> population(1);
   population[0].labels = start;
-  engine.Evaluate(workers.First(), population[0], false);
+  engine.Evaluate(workers.First(), population[0], this->options.distortionInSearch);
   long long evaluations = 1;
   archive.Offer(population[0]);
 
@@ -453,8 +521,17 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
       engine.MakeChild(ws, static_cast<std::uint64_t>(generation), i, population, children[i], level);
     });
     evaluations += childCount;
+    if (this->options.distortionInSearch)
+    {
+      AddDistortionWhereItCounts(engine, workers, population, keep, children);
+    }
     for (Individual& child : children)
     {
+      if (child.fitness.valid && !child.fitness.hasDistortion && this->options.distortionInSearch &&
+        this->options.distortionWeight > 0)
+      {
+        continue; // cannot enter the population (see AddDistortionWhereItCounts)
+      }
       archive.Offer(child);
       population.push_back(std::move(child));
     }

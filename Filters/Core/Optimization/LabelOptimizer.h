@@ -5,11 +5,12 @@
 //   Ev: ValidityReport::validityEnergy (0 exactly when valid), or Evocube's invalidity score in
 //       the traditional mode; plus, with requireRealisable, the RealisabilityChecker defects;
 //   Ew: distortion of the fast surface polycube (SurfacePolycubeMap). It costs a least-squares
-//       solve per labeling, far more than a validity evaluation, and cannot change the order
-//       between labelings of different Ev (w1 dominates). So the search ranks by the other
-//       three terms, an archive keeps the `archiveSize` best distinct valid labelings, and Ew
-//       is computed for those at the end: the one with the best full fitness is returned.
-//       Ew counts as 0 in every fitness the search compares (and in the history);
+//       solve per labeling (3-20 ms, against 0.2-1.5 ms for the rest) and cannot change the
+//       order between labelings of different Ev (w1 dominates). With `distortionInSearch`, the
+//       valid children that can enter the population get it (the paper's fitness); by default
+//       the search ranks by the other three terms (Ew counts as 0 there and in the history),
+//       an archive keeps the `archiveSize` best distinct valid labelings, and Ew is computed
+//       for those at the end. Either way the archived labeling of best full fitness is returned;
 //   Ef: fidelity, area-weighted mean of 1 - n_t . d_l;
 //   Ec: compactness, total chart boundary length / sqrt(surface area).
 //
@@ -74,6 +75,12 @@ public:
     double distortionWeight = 1.0;
     double fidelityWeight = 10.0;
     double compactnessWeight = 0.05;
+    /// Whether Ew counts while the population evolves (the paper's fitness): every valid
+    /// child that can enter the population gets its surface polycube map. Off: Ew only
+    /// chooses among the archived valid labelings at the end. Off by default: on the bundled
+    /// models it lowers Ew but costs 3-10x the search time and gives no better hex meshes
+    /// (Documentation/results.md).
+    bool distortionInSearch = false;
     /// Each mutant gets 1..maximumMutations mutations.
     int maximumMutations = 2;
     /// Largest region radius of a mutation, in triangle rings.
@@ -185,6 +192,8 @@ public:
     int changedTriangles = 0;
     /// The starting labeling's fitness.
     Fitness startFitness;
+    /// Ew of the starting labeling, valid or not (startFitness has it only when valid).
+    double startDistortion = 0.0;
     std::vector<GenerationRecord> history;
     long long evaluations = 0;
     int generations = 0;
@@ -233,6 +242,9 @@ public:
 
   /// The fitness of one labeling under the options (Ew computed when it is valid and w2 > 0).
   Fitness Evaluate(const TriangleMesh& mesh, const std::vector<int>& labels) const;
+
+  /// Ew of any labeling, valid or not (the cap when the surface polycube cannot be solved).
+  static double Distortion(const TriangleMesh& mesh, const std::vector<int>& labels);
 
 private:
   /// The search on the surface itself.

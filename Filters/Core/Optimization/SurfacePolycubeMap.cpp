@@ -23,6 +23,36 @@ int SurfacePolycubeMap::Find(int v)
   return v;
 }
 
+void SurfacePolycubeMap::OrderVertices(const TriangleMesh& mesh)
+{
+  const int nv = mesh.NumberOfPoints();
+  if (this->orderedMesh == &mesh && this->orderedPoints == nv && this->orderedTriangles == mesh.NumberOfTriangles())
+  {
+    return;
+  }
+  std::vector<Eigen::Triplet<double>> pattern;
+  pattern.reserve(2 * mesh.NumberOfEdges() + nv);
+  for (int v = 0; v < nv; ++v)
+  {
+    pattern.emplace_back(v, v, 1.0);
+  }
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const auto& ev = mesh.EdgeVertices(e);
+    pattern.emplace_back(ev[0], ev[1], 1.0);
+    pattern.emplace_back(ev[1], ev[0], 1.0);
+  }
+  Eigen::SparseMatrix<double> graph(nv, nv);
+  graph.setFromTriplets(pattern.begin(), pattern.end());
+  // AMDOrdering gives the permutation whose k-th index is the vertex eliminated k-th.
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;
+  Eigen::AMDOrdering<int>()(graph, order);
+  this->vertexOrder.assign(order.indices().data(), order.indices().data() + nv);
+  this->orderedMesh = &mesh;
+  this->orderedPoints = nv;
+  this->orderedTriangles = mesh.NumberOfTriangles();
+}
+
 bool SurfacePolycubeMap::SolveAxis(const TriangleMesh& mesh, const std::vector<int>& labels, int axis)
 {
   const int nv = mesh.NumberOfPoints();
@@ -49,16 +79,27 @@ bool SurfacePolycubeMap::SolveAxis(const TriangleMesh& mesh, const std::vector<i
       }
     }
   }
-  // Variables: one per set; the set of vertex 0 is the anchor (-1), eliminated from the system.
-  this->variable.assign(nv, -2);
-  const int anchorRoot = this->Find(0);
-  int count = 0;
+  // Variables: one per set, single vertices in the mesh's elimination order, then the merged
+  // sets (the chart planes, each coupled to its whole rim, best eliminated last); the set of
+  // vertex 0 is the anchor (-1), eliminated from the system.
+  this->setSize.assign(nv, 0);
   for (int v = 0; v < nv; ++v)
   {
-    const int root = this->Find(v);
-    if (this->variable[root] == -2)
+    ++this->setSize[this->Find(v)];
+  }
+  this->variable.assign(nv, -2);
+  const int anchorRoot = this->Find(0);
+  this->variable[anchorRoot] = -1;
+  int count = 0;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (int v : this->vertexOrder)
     {
-      this->variable[root] = root == anchorRoot ? -1 : count++;
+      const int root = this->Find(v);
+      if (this->variable[root] == -2 && (this->setSize[root] > 1) == (pass == 1))
+      {
+        this->variable[root] = count++;
+      }
     }
   }
   const double anchorValue = mesh.Point(0)[axis];
@@ -125,6 +166,7 @@ bool SurfacePolycubeMap::Compute(const TriangleMesh& mesh, const std::vector<int
     }
   }
   this->positions.assign(mesh.NumberOfPoints(), Vec3::Zero());
+  this->OrderVertices(mesh);
   for (int axis = 0; axis < 3; ++axis)
   {
     if (!this->SolveAxis(mesh, labels, axis))

@@ -16,6 +16,7 @@
 
 #include "TriangleMesh.h"
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -51,6 +52,7 @@ public:
 private:
   bool SolveAxis(const TriangleMesh& mesh, const std::vector<int>& labels, int axis);
   int Find(int v);
+  void OrderVertices(const TriangleMesh& mesh);
 
   double distortion = 0.0;
   int numberOfFlipped = 0;
@@ -60,11 +62,19 @@ private:
   // Buffers reused between calls.
   std::vector<int> parent;
   std::vector<int> variable;
+  // A fill-reducing elimination order of the mesh's vertices, computed once per mesh: the
+  // unknowns of every labeling are numbered by it (merged sets last), so no solve needs an
+  // ordering of its own (which cost as much as the factorisation).
+  std::vector<int> vertexOrder;
+  const TriangleMesh* orderedMesh = nullptr;
+  int orderedPoints = -1;
+  int orderedTriangles = -1;
+  std::vector<int> setSize;
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::SparseMatrix<double> matrix;
   Eigen::VectorXd rhs;
   Eigen::VectorXd solution;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> solver;
 };
 
 } // namespace polycube
