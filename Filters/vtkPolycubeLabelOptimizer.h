@@ -104,7 +104,8 @@ public:
   /// Whether Ew counts while the population evolves, as in the paper's fitness (every valid
   /// child that can enter the population gets its surface polycube map); off, Ew only chooses
   /// among the archived valid labelings at the end. Default off: on the bundled models it lowers
-  /// Ew (10 of 12 runs) at 3 to 10 times the optimiser's time, without better hex meshes.
+  /// Ew (8 of 9 runs that can change) at 2.4 to 7 times the optimiser's time, without a better
+  /// minimum scaled Jacobian.
   void SetDistortionInSearch(bool value);
   bool GetDistortionInSearch();
   void DistortionInSearchOn() { this->SetDistortionInSearch(true); }

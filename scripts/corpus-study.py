@@ -71,7 +71,7 @@ def run_model(polycube, path, out, timeout, extra):
     record["labeling"] = {key: labeling.get(key) for key in (
         "charts", "corners", "nV3", "nV5", "nV6", "nV6_3_connected", "nV6_4_connected", "nV6_6_connected",
         "validity_energy", "optimizer_generations", "optimizer_restarts", "optimizer_seconds", "distortion",
-        "proxy_triangles")}
+        "start_distortion", "proxy_triangles")}
     attempts = report.get("search", {}).get("attempts", [])
     record["attempts"] = len(attempts)
     record["attempts_without_valid_labeling"] = sum(
@@ -103,10 +103,10 @@ def markdown(records, args):
                  os.cpu_count() or 0, platform.machine())]
     lines += ["", "The labeling of the attempt kept (`report.json`, `labeling`): charts, corners by kind (V6 by "
               "the connectivity of its charts), validity energy, the I-GA's generations and restarts, its seconds "
-              "and the distortion Ew of its result; then the attempts and how many of them ended without a "
+              "and the distortion Ew of its start (the graph cut) and of its result; then the attempts and how many of them ended without a "
               "labeling valid by the theorem.", "",
               "| model | charts | corners | V3 / V5 / V6 (3-, 4-, 6-connected) | Ev | generations | restarts | "
-              "optimize (s) | Ew | attempts | without a valid labeling |",
+              "optimize (s) | Ew before → after | attempts | without a valid labeling |",
               "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in records:
         g = r.get("labeling", {})
@@ -118,7 +118,8 @@ def markdown(records, args):
                                                 g["nV6_4_connected"], g["nV6_6_connected"])
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             r["model"], g["charts"], g["corners"], corners, g["validity_energy"], g["optimizer_generations"],
-            g["optimizer_restarts"], fmt(g["optimizer_seconds"], "%.1f"), fmt(g["distortion"], "%.3f"),
+            g["optimizer_restarts"], fmt(g["optimizer_seconds"], "%.1f"),
+            "%s → %s" % (fmt(g.get("start_distortion"), "%.3f"), fmt(g["distortion"], "%.3f")),
             r["attempts"], r["attempts_without_valid_labeling"]))
     return "\n".join(lines)
 
