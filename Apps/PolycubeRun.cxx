@@ -11,6 +11,7 @@
 #include "vtkPolycubeLabelOptimizer.h"
 #include "vtkPolycubeSurfaceRemeshing.h"
 
+#include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -212,6 +213,28 @@ void RunCommand::WriteOutputs(vtkPolyData* input, const polycube::PipelineResult
   WriteData(this->hexes, this->Path("hexes.vtu"));
 }
 
+// The I-GA's operator records as a JSON list (empty when the optimiser did not run).
+std::string OperatorsJson(vtkDataObject* optimized)
+{
+  vtkFieldData* fields = optimized->GetFieldData();
+  vtkDataArray* records = fields->GetArray(names::OptimizerOperators);
+  vtkStringArray* operatorNames = vtkStringArray::SafeDownCast(fields->GetAbstractArray(names::OptimizerOperatorNames));
+  std::ostringstream out;
+  out << "[";
+  if (records && operatorNames && records->GetNumberOfComponents() == 4)
+  {
+    for (vtkIdType i = 0; i < records->GetNumberOfTuples() && i < operatorNames->GetNumberOfValues(); ++i)
+    {
+      out << (i ? ", " : "") << "{\"operator\": \"" << operatorNames->GetValue(i) << "\""
+          << ", \"children\": " << records->GetComponent(i, 0) << ", \"kept\": " << records->GetComponent(i, 1)
+          << ", \"validity_drops\": " << records->GetComponent(i, 2)
+          << ", \"best_validity_drops\": " << records->GetComponent(i, 3) << "}";
+    }
+  }
+  out << "]";
+  return out.str();
+}
+
 std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
 {
   std::ostringstream out;
@@ -238,7 +261,8 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
         << ", \"fidelity\": " << field(o, names::OptimizerFidelity)
         << ", \"start_distortion\": " << field(o, names::OptimizerStartDistortion)
         << ", \"distortion\": " << field(o, names::OptimizerDistortion)
-        << ", \"optimizer_seconds\": " << field(o, names::OptimizerSeconds) << "}";
+        << ", \"optimizer_seconds\": " << field(o, names::OptimizerSeconds)
+        << ", \"operators\": " << OperatorsJson(o) << "}";
   }
   if (this->tets->GetNumberOfCells() > 0)
   {

@@ -62,6 +62,10 @@ constexpr const char* ValidityFailures = "ValidityFailures"; ///< string array, 
 constexpr const char* OptimizerFitness = "OptimizerFitness";
 constexpr const char* OptimizerDistortion = "OptimizerDistortion";
 constexpr const char* OptimizerStartDistortion = "OptimizerStartDistortion";
+/// One tuple per I-GA operator (children, kept, validity drops, best validity drops) and the
+/// operators' names, in the same order.
+constexpr const char* OptimizerOperators = "OptimizerOperators";
+constexpr const char* OptimizerOperatorNames = "OptimizerOperatorNames";
 constexpr const char* OptimizerFidelity = "OptimizerFidelity";
 constexpr const char* OptimizerCompactness = "OptimizerCompactness";
 constexpr const char* OptimizerGenerations = "OptimizerGenerations";

@@ -267,6 +267,30 @@ void WriteOptimization(vtkPolyData* input, const char* inputLabelArray, const po
   A::SetField(fields, names::OptimizerValid, static_cast<int>(result.valid));
   A::SetField(fields, names::OptimizerProxyTriangles, result.proxyTriangles);
   A::SetField(fields, names::OptimizerProxyGenerations, result.proxyGenerations);
+  // What each kind of variation did (LabelOptimizer::OperatorRecord).
+  auto operators = vtkSmartPointer<vtkDoubleArray>::New();
+  operators->SetName(names::OptimizerOperators);
+  operators->SetNumberOfComponents(4);
+  const char* components[] = { "Children", "Kept", "ValidityDrops", "BestValidityDrops" };
+  for (int c = 0; c < 4; ++c)
+  {
+    operators->SetComponentName(c, components[c]);
+  }
+  auto operatorNames = vtkSmartPointer<vtkStringArray>::New();
+  operatorNames->SetName(names::OptimizerOperatorNames);
+  for (size_t op = 0; op < result.operators.size(); ++op)
+  {
+    const polycube::LabelOptimizer::OperatorRecord& r = result.operators[op];
+    const double tuple[] = { static_cast<double>(r.children), static_cast<double>(r.survived),
+      static_cast<double>(r.validityDrops), static_cast<double>(r.bestValidityDrops) };
+    operators->InsertNextTuple(tuple);
+    operatorNames->InsertNextValue(
+      polycube::LabelOptimizer::OperatorName(static_cast<polycube::LabelOptimizer::Operator>(op)));
+  }
+  fields->RemoveArray(names::OptimizerOperators);
+  fields->RemoveArray(names::OptimizerOperatorNames);
+  fields->AddArray(operators);
+  fields->AddArray(operatorNames);
 
   // The run table, one row per generation.
   table->Initialize();

@@ -23,7 +23,9 @@
  * labeling), `OptimizerFidelity`, `OptimizerCompactness`, `OptimizerGenerations`,
  * `OptimizerRestarts`, `OptimizerEvaluations`, `OptimizerChangedTriangles`, `OptimizerSeconds`,
  * `OptimizerValid`, `OptimizerTurningBoundaries`, `OptimizerRepairedTriangles`,
- * `OptimizerFacingAwayRepairs`, `OptimizerProxyTriangles`, `OptimizerProxyGenerations`.
+ * `OptimizerFacingAwayRepairs`, `OptimizerProxyTriangles`, `OptimizerProxyGenerations`, and
+ * `OptimizerOperators` (one 4-component tuple per I-GA operator, named in
+ * `OptimizerOperatorNames`: children, kept, validity drops, best validity drops).
  * Output 1 (vtkTable): one row per generation with columns
  * Generation, BestFitness, ValidityEnergy, Distortion, Fidelity, Compactness, Charts, Seconds.
  */

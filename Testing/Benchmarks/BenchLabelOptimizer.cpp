@@ -2,7 +2,8 @@
 // threads, from the graph-cut labeling of each real model: median wall-clock seconds of 3 runs
 // (the runs are identical, the seed being fixed), and the charts, corners, Ev, fidelity,
 // distortion Ew (after / before) and realisability defects (opposite edges / charts missing an
-// axis / flattened triangles, RealisabilityChecker) of the result.
+// axis / flattened triangles, RealisabilityChecker) of the result; then what each kind of
+// variation did (LabelOptimizer::OperatorRecord).
 #include "BenchTimer.h"
 #include "InitialLabeling.h"
 #include "LabelOptimizer.h"
@@ -20,6 +21,7 @@ int main(int argc, char** argv)
   // --search-distortion: Ew in the fitness during the search (LabelOptimizer::Options::distortionInSearch).
   const bool searchDistortion = argc > 1 && std::string(argv[1]) == "--search-distortion";
   const char* models[] = { "fandisk.obj", "rocker-arm.obj", "spot.obj", "mambo_B0.obj" };
+  std::vector<std::string> operatorRows;
   std::printf("%-16s %9s %9s %6s %6s %6s %7s %5s %7s %7s %7s %7s %7s %8s %6s %10s\n", "model", "triangles", "median_s", "valid",
     "gens", "charts", "corners", "Ev", "startEv", "fidel", "startEf", "Ew", "startEw", "changed", "evals", "opp/ax/fl");
   for (const char* model : models)
@@ -49,6 +51,23 @@ int main(int argc, char** argv)
       result.startFitness.validityEnergy, result.fitness.fidelity, result.startFitness.fidelity, result.fitness.distortion, result.startDistortion,
       result.changedTriangles,
       result.evaluations, defects.c_str());
+    for (int op = 0; op < static_cast<int>(polycube::LabelOptimizer::Operator::Count); ++op)
+    {
+      const polycube::LabelOptimizer::OperatorRecord& o = result.operators[op];
+      char row[200];
+      std::snprintf(row, sizeof(row), "%-16s %-22s %9lld %9lld %8.1f %9lld %9lld", model,
+        polycube::LabelOptimizer::OperatorName(static_cast<polycube::LabelOptimizer::Operator>(op)), o.children,
+        o.survived, o.children > 0 ? 100.0 * o.survived / o.children : 0.0, o.validityDrops, o.bestValidityDrops);
+      operatorRows.push_back(row);
+    }
+  }
+  // What each kind of variation did: children made with it, kept by the immune sort (and the
+  // acceptance rate), with a lower validity term than their parent, lowering the best one.
+  std::printf("\n%-16s %-22s %9s %9s %8s %9s %9s\n", "model", "operator", "children", "kept", "kept_%", "Ev_drops",
+    "best_drops");
+  for (const std::string& row : operatorRows)
+  {
+    std::printf("%s\n", row.c_str());
   }
   return 0;
 }

@@ -250,6 +250,37 @@ TEST(LabelOptimizer, DistortionCountsDuringTheSearch)
     with.startDistortion, with.fitness.distortion, without.fitness.distortion, with.generations, without.generations);
 }
 
+// Every child is counted for each kind of variation it came from; on spot (its graph cut has
+// Ev 24) the defect-aimed mutations lower the validity term of some children.
+TEST(LabelOptimizer, OperatorRecordsAccountForEveryChild)
+{
+  const Model& model = LoadModel("spot.obj");
+  LabelOptimizer::Options options;
+  options.numberOfThreads = 2;
+  const LabelOptimizer::Result result = Optimize(model, options);
+  ASSERT_EQ(result.operators.size(), static_cast<size_t>(LabelOptimizer::Operator::Count));
+  const long long children = result.evaluations - 1; // the start is evaluated too
+  long long counted = 0, kept = 0;
+  for (const LabelOptimizer::OperatorRecord& r : result.operators)
+  {
+    EXPECT_LE(r.survived, r.children);
+    EXPECT_LE(r.validityDrops, r.children);
+    EXPECT_LE(r.bestValidityDrops, r.children);
+    counted += r.children;
+    kept += r.survived;
+  }
+  EXPECT_GE(counted, children);
+  EXPECT_LE(counted, children * (options.maximumMutations + options.maximumEscalation));
+  EXPECT_GT(kept, 0);
+  EXPECT_LE(kept, static_cast<long long>(result.generations) * options.populationSize);
+  auto record = [&](LabelOptimizer::Operator op) { return result.operators[static_cast<int>(op)]; };
+  EXPECT_GT(record(LabelOptimizer::Operator::Crossover).children, 0);
+  EXPECT_GT(record(LabelOptimizer::Operator::DefectCut).validityDrops +
+      record(LabelOptimizer::Operator::DefectRelabel).validityDrops,
+    0);
+  EXPECT_EQ(record(LabelOptimizer::Operator::Revert).validityDrops, 0) << "reverting runs on valid parents only";
+}
+
 TEST(LabelOptimizer, LabelingWeightsReachTheLocalGraphCut)
 {
   const Model& model = LoadModel("fandisk.obj");

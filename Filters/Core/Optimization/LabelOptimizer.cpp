@@ -239,6 +239,41 @@ void AddDistortionWhereItCounts(const Engine& engine, WorkerPool& workers, const
   }
 }
 
+// Calls f(operator index) for each operator of a child's bit set.
+template <typename F>
+void ForEachOperator(unsigned operators, F f)
+{
+  for (int op = 0; op < static_cast<int>(LabelOptimizer::Operator::Count); ++op)
+  {
+    if (operators & (1u << op))
+    {
+      f(op);
+    }
+  }
+}
+
+void CountOperators(const Individual& child, int bestTerm, std::vector<LabelOptimizer::OperatorRecord>& records)
+{
+  ForEachOperator(child.operators, [&](int op) {
+    LabelOptimizer::OperatorRecord& r = records[op];
+    ++r.children;
+    r.validityDrops += child.fitness.validityTerm < child.parentValidityTerm;
+    r.bestValidityDrops += child.fitness.validityTerm < bestTerm;
+  });
+}
+
+// Adds the operator records of another search of the same run.
+void AddOperators(std::vector<LabelOptimizer::OperatorRecord>& to, const std::vector<LabelOptimizer::OperatorRecord>& from)
+{
+  for (size_t op = 0; op < to.size() && op < from.size(); ++op)
+  {
+    to[op].children += from[op].children;
+    to[op].survived += from[op].survived;
+    to[op].validityDrops += from[op].validityDrops;
+    to[op].bestValidityDrops += from[op].bestValidityDrops;
+  }
+}
+
 // The options of a short search from a carried labeling, whose defects are local: it stops soon
 // after validity (or after 20 generations without progress toward it).
 LabelOptimizer::Options ShortSearchOptions(LabelOptimizer::Options options)
@@ -322,6 +357,23 @@ LabelOptimizer::Fitness LabelOptimizer::Evaluate(const TriangleMesh& mesh, const
   return ind.fitness;
 }
 
+const char* LabelOptimizer::OperatorName(Operator op)
+{
+  switch (op)
+  {
+    case Operator::Crossover: return "crossover";
+    case Operator::Revert: return "revert";
+    case Operator::Straighten: return "straighten";
+    case Operator::DissolveFlood: return "dissolve (flood)";
+    case Operator::DissolveCut: return "dissolve (graph cut)";
+    case Operator::DefectCut: return "defect (graph cut)";
+    case Operator::DefectRelabel: return "defect (relabel)";
+    case Operator::BoundaryCut: return "boundary (graph cut)";
+    case Operator::BoundaryRelabel: return "boundary (relabel)";
+    default: return "?";
+  }
+}
+
 double LabelOptimizer::Distortion(const TriangleMesh& mesh, const std::vector<int>& labels)
 {
   SurfacePolycubeMap map;
@@ -385,6 +437,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
   std::vector<GenerationRecord> proxyHistory;
   long long proxyEvaluations = 0;
   int proxyRestarts = 0;
+  std::vector<OperatorRecord> proxyOperators(static_cast<int>(Operator::Count));
   for (int attempt = 0; attempt < std::max(1, this->options.proxySeeds) && !aborted; ++attempt)
   {
     Options seeded = direct;
@@ -406,6 +459,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
     }
     proxyEvaluations += proxyResult.evaluations;
     proxyRestarts += proxyResult.restarts;
+    AddOperators(proxyOperators, proxyResult.operators);
     if (proxyResult.valid)
     {
       break;
@@ -448,6 +502,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
   result.generations = static_cast<int>(result.history.size());
   result.evaluations += proxyResult.evaluations;
   result.restarts += proxyRestarts;
+  AddOperators(result.operators, proxyOperators);
   result.aborted = aborted || result.aborted;
   result.startFitness = onSurface.Evaluate(mesh, start);
   result.changedTriangles = 0;
@@ -525,8 +580,10 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
     {
       AddDistortionWhereItCounts(engine, workers, population, keep, children);
     }
+    const int bestTerm = population[0].fitness.validityTerm;
     for (Individual& child : children)
     {
+      CountOperators(child, bestTerm, result.operators);
       if (child.fitness.valid && !child.fitness.hasDistortion && this->options.distortionInSearch &&
         this->options.distortionWeight > 0)
       {
@@ -536,6 +593,11 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
       population.push_back(std::move(child));
     }
     engine.ImmuneSort(population, keep);
+    for (Individual& kept : population)
+    {
+      ForEachOperator(kept.operators, [&](int op) { ++result.operators[op].survived; });
+      kept.operators = 0;
+    }
     children.assign(childCount, Individual());
 
     GenerationRecord record;

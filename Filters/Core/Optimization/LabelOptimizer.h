@@ -170,6 +170,34 @@ public:
     bool valid = false;
   };
 
+  /// The kinds of variation a child can come from (a child of several mutations counts for each
+  /// kind it used once).
+  enum class Operator
+  {
+    Crossover = 0,   // a random half of the first parent's charts take the second's labels
+    Revert,          // a patch that differs from the start gets its start labels back
+    Straighten,      // a small fan at a turning point relabeled
+    DissolveFlood,   // a chart named by a defect dissolved by a flood from its boundary
+    DissolveCut,     // ... or by a local graph cut that forbids its label
+    DefectCut,       // a band around a defect's vertex re-solved by a local graph cut
+    DefectRelabel,   // a region around a defect's vertex relabeled by normal thresholds
+    BoundaryCut,     // the same two at a random chart-boundary vertex
+    BoundaryRelabel,
+    Count
+  };
+  static const char* OperatorName(Operator op);
+
+  /// What one kind of variation did over a run: children made with it, those kept in the
+  /// population by the immune sort, those with a smaller validity term than their parent and
+  /// those that lowered the population's best validity term.
+  struct OperatorRecord
+  {
+    long long children = 0;
+    long long survived = 0;
+    long long validityDrops = 0;
+    long long bestValidityDrops = 0;
+  };
+
   /// One row of the run history.
   struct GenerationRecord
   {
@@ -199,6 +227,9 @@ public:
     int generations = 0;
     /// Restarts from the best labeling after the search for validity stalled.
     int restarts = 0;
+    /// Per Operator (indexed by its value): what each kind of variation did. Summed over every
+    /// search of the run (the proxy's and the surface's).
+    std::vector<OperatorRecord> operators = std::vector<OperatorRecord>(static_cast<int>(Operator::Count));
     double seconds = 0.0;
     /// The progress callback asked to stop.
     bool aborted = false;

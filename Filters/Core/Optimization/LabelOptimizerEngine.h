@@ -88,6 +88,10 @@ struct Individual
   std::vector<int> groupStart;
   std::vector<int> turningPoints;
   std::uint64_t hash = 0;
+  /// For a child of this generation: the operators it came from (bit per LabelOptimizer::Operator)
+  /// and its first parent's validity term; 0 once counted.
+  unsigned operators = 0;
+  int parentValidityTerm = 0;
   int NumberOfGroups() const { return this->groupStart.empty() ? 0 : static_cast<int>(this->groupStart.size()) - 1; }
 };
 
@@ -203,7 +207,9 @@ private:
   // One mutation of `labels` (a copy of parent.labels, maybe already mutated), aimed at one of
   // the parent's defects, a turning point or a random boundary vertex. `level` > 0 when the
   // search has stalled: larger regions (radius times 1 + level).
-  void Mutate(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels, int level) const;
+  /// One mutation of `labels`; returns the kind it was.
+  LabelOptimizer::Operator Mutate(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels,
+    int level) const;
   // The triangles within `radius` rings of ws.band's current content (the seeds), into ws.band.
   void GrowBand(Workspace& ws, int radius) const;
   // Runs the local graph cut on ws.band with ws.forbidden over the labels present in the band

@@ -29,15 +29,18 @@ void Engine::MakeChild(Workspace& ws, std::uint64_t generation, int index, const
       otherIndex = (otherIndex + 1) % size;
     }
     this->Crossover(ws, random, child.labels, population[otherIndex].labels);
+    child.operators = 1u << static_cast<int>(LabelOptimizer::Operator::Crossover);
   }
   else
   {
     const int mutations = 1 + random.Int(std::max(1, this->options.maximumMutations) + level);
+    child.operators = 0;
     for (int m = 0; m < mutations; ++m)
     {
-      this->Mutate(ws, random, parent, child.labels, level);
+      child.operators |= 1u << static_cast<int>(this->Mutate(ws, random, parent, child.labels, level));
     }
   }
+  child.parentValidityTerm = parent.fitness.validityTerm;
   this->CleanUp(ws, child.labels);
   this->Evaluate(ws, child, false);
   // A few repair rounds, since a relabeled triangle can leave a neighbour flattened. Whether
@@ -64,15 +67,17 @@ int Engine::SelectRank(Random& random, int size)
   return std::min(size - 1, static_cast<int>(u * u * size));
 }
 
-void Engine::Mutate(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels, int level) const
+LabelOptimizer::Operator Engine::Mutate(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels,
+  int level) const
 {
+  using Op = LabelOptimizer::Operator;
   const int groups = parent.NumberOfGroups();
   const int maxRadius = std::max(1, this->options.maximumMutationRadius) * (1 + level);
   // Reverting only pays once valid: before, it pulls back into the start's local minimum.
   if (this->start && parent.fitness.valid && random.Uniform() < this->options.revertProbability &&
     this->RevertTowardStart(ws, random, labels))
   {
-    return;
+    return Op::Revert;
   }
   int vertex = -1;
   const Defect* defect = nullptr;
@@ -92,7 +97,7 @@ void Engine::Mutate(Workspace& ws, Random& random, const Individual& parent, std
     int candidates[8];
     const int count = this->CandidateLabels(vertex, labels, candidates);
     this->RelabelRegion(ws, labels, vertex, candidates[random.Int(count)], random.Int(3), -0.2);
-    return;
+    return Op::Straighten;
   }
   else
   {
@@ -108,12 +113,10 @@ void Engine::Mutate(Workspace& ws, Random& random, const Individual& parent, std
       if (random.Uniform() < this->options.graphCutProbability)
       {
         this->CutDissolveChart(ws, labels, std::exp2(2.0 * random.Uniform() - 1.0));
+        return Op::DissolveCut;
       }
-      else
-      {
-        this->DissolveChart(ws, labels);
-      }
-      return;
+      this->DissolveChart(ws, labels);
+      return Op::DissolveFlood;
     }
   }
   int candidates[8];
@@ -128,12 +131,13 @@ void Engine::Mutate(Workspace& ws, Random& random, const Individual& parent, std
     const int mode = random.Int(3);
     const int radius = 2 + random.Int(maxRadius + 2);
     this->CutAroundVertex(ws, labels, vertex, label, mode, radius, std::exp2(3.0 * random.Uniform() - 1.0));
-    return;
+    return defect ? Op::DefectCut : Op::BoundaryCut;
   }
   const double s = random.Uniform();
   const int radius = static_cast<int>(s * s * maxRadius) + (defect && defect->kind == DefectKind::ErrorVertex ? 0 : 1);
   static const double thresholds[] = { -0.5, 0.0, 0.3 };
   this->RelabelRegion(ws, labels, vertex, label, radius, thresholds[random.Int(3)]);
+  return defect ? Op::DefectRelabel : Op::BoundaryRelabel;
 }
 
 bool Engine::RevertTowardStart(Workspace& ws, Random& random, std::vector<int>& labels) const
