@@ -19,7 +19,7 @@ namespace polycube_cli
 
 const std::vector<std::string> LabelOptions = { "--method", "--fidelity", "--compactness" };
 const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table",
-  "--proxy-triangles", "--distortion-weight", "--search-distortion" };
+  "--proxy-triangles", "--distortion-weight", "--search-distortion", "--require-realisable" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
   "--padding", "--padding-thickness", "--fitting-tolerance", "--fitting-iterations",
@@ -88,6 +88,19 @@ bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimi
     else
     {
       std::cerr << "polycube: error: --search-distortion must be on or off, not '" << search << "'\n";
+      ok = false;
+    }
+  }
+  if (args.Has("--require-realisable"))
+  {
+    const std::string realisable = args.Get("--require-realisable");
+    if (realisable == "on" || realisable == "off")
+    {
+      optimizer->SetRequireRealisable(realisable == "on");
+    }
+    else
+    {
+      std::cerr << "polycube: error: --require-realisable must be on or off, not '" << realisable << "'\n";
       ok = false;
     }
   }
@@ -203,6 +216,9 @@ std::string UsageText()
        "      --search-distortion on|off  Ew in the fitness while the population evolves; off: only to choose\n"
        "                                  among the archived valid labelings at the end (default "
     << (optimizer.distortionInSearch ? "on" : "off") << ")\n"
+       "      --require-realisable on|off also require what the volumetric map needs beyond the theorem (no\n"
+       "                                  opposite labels side by side, ...; default "
+    << (optimizer.requireRealisable ? "on" : "off") << ")\n"
        "      --table RUN.csv             also write the run table (one row per generation)\n"
        "  deform LABELED -o OUT.vtu     tetrahedral polycube map (PolycubeCoordinates); valid labelings only\n"
        "      --edge-length-factor F      interior tet size / mean surface edge (default "

@@ -193,6 +193,11 @@ void vtkPolycubeLabelOptimizer::SetDistortionInSearch(bool value)
   A::SetOption(this, this->Options.distortionInSearch, value);
 }
 
+void vtkPolycubeLabelOptimizer::SetRequireRealisable(bool value)
+{
+  A::SetOption(this, this->Options.requireRealisable, value);
+}
+
 void vtkPolycubeLabelOptimizer::SetGeneralValence(bool value)
 {
   A::SetOption(this, this->Options.generalValence, value);
@@ -298,6 +303,11 @@ bool vtkPolycubeLabelOptimizer::GetDistortionInSearch()
   return this->Options.distortionInSearch;
 }
 
+bool vtkPolycubeLabelOptimizer::GetRequireRealisable()
+{
+  return this->Options.requireRealisable;
+}
+
 bool vtkPolycubeLabelOptimizer::GetGeneralValence()
 {
   return this->Options.generalValence;
@@ -358,6 +368,7 @@ void vtkPolycubeLabelOptimizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Seed: " << this->GetSeed() << "\n";
   os << indent << "NumberOfThreads: " << this->GetNumberOfThreads() << "\n";
   os << indent << "DistortionInSearch: " << (this->GetDistortionInSearch() ? "On" : "Off") << "\n";
+  os << indent << "RequireRealisable: " << (this->GetRequireRealisable() ? "On" : "Off") << "\n";
   os << indent << "GeneralValence: " << (this->GetGeneralValence() ? "On" : "Off") << "\n";
   os << indent << "RepairTurningBoundaries: " << (this->GetRepairTurningBoundaries() ? "On" : "Off") << "\n";
   os << indent << "RepairFacingAway: " << (this->GetRepairFacingAway() ? "On" : "Off") << "\n";

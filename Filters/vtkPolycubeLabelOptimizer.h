@@ -138,6 +138,17 @@ public:
   ///@}
 
   ///@{
+  /// Also require what the deformation needs beyond the theorem (all six labels, no opposite
+  /// labels across an edge, every chart bordering both other axes, no flattened triangle): each
+  /// defect counts as one unit of the validity term. Default on; off, the theorem alone decides,
+  /// and the deformation refuses what it cannot realise (Documentation/Method.md).
+  void SetRequireRealisable(bool value);
+  bool GetRequireRealisable();
+  void RequireRealisableOn() { this->SetRequireRealisable(true); }
+  void RequireRealisableOff() { this->SetRequireRealisable(false); }
+  ///@}
+
+  ///@{
   /// Use the general-valence form of the theorem (V_k, k >= 7). Default off.
   void SetGeneralValence(bool value);
   bool GetGeneralValence();

@@ -98,6 +98,10 @@
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Threads for fitness evaluation; 0 (default) uses all cores. Results do not depend on it.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RequireRealisable" command="SetRequireRealisable" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also require what the deformation needs beyond the validity theorem (all six labels, no opposite labels across an edge, every chart bordering both other axes, no flattened triangle). Default on; off, the theorem alone decides and the deformation refuses what it cannot realise.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GeneralValence" command="SetGeneralValence" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Use the general-valence form of the theorem. Default off.</Documentation>

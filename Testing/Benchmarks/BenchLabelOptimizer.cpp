@@ -1,4 +1,4 @@
-// Benchmark of LabelOptimizer::Run with the default options (or --search-distortion) on 2
+// Benchmark of LabelOptimizer::Run with the default options (or those below) on 2
 // threads, from the graph-cut labeling of each real model: median wall-clock seconds of 3 runs
 // (the runs are identical, the seed being fixed), and the charts, corners, Ev, fidelity,
 // distortion Ew (after / before) and realisability defects (opposite edges / charts missing an
@@ -18,8 +18,14 @@
 
 int main(int argc, char** argv)
 {
-  // --search-distortion: Ew in the fitness during the search (LabelOptimizer::Options::distortionInSearch).
-  const bool searchDistortion = argc > 1 && std::string(argv[1]) == "--search-distortion";
+  // --search-distortion: Ew in the fitness during the search (Options::distortionInSearch);
+  // --no-realisable: the theorem alone decides validity (Options::requireRealisable off).
+  bool searchDistortion = false, requireRealisable = true;
+  for (int i = 1; i < argc; ++i)
+  {
+    searchDistortion = searchDistortion || std::string(argv[i]) == "--search-distortion";
+    requireRealisable = requireRealisable && std::string(argv[i]) != "--no-realisable";
+  }
   const char* models[] = { "fandisk.obj", "rocker-arm.obj", "spot.obj", "mambo_B0.obj" };
   std::vector<std::string> operatorRows;
   std::printf("%-16s %9s %9s %6s %6s %6s %7s %5s %7s %7s %7s %7s %7s %8s %6s %10s\n", "model", "triangles", "median_s", "valid",
@@ -37,6 +43,7 @@ int main(int argc, char** argv)
     polycube::LabelOptimizer::Options options;
     options.numberOfThreads = 2;
     options.distortionInSearch = searchDistortion;
+    options.requireRealisable = requireRealisable;
     const polycube::LabelOptimizer optimizer(options);
     polycube::LabelOptimizer::Result result;
     const double seconds = polycube::testing::MedianSeconds(3, [&]() { result = optimizer.Run(mesh, start); });
