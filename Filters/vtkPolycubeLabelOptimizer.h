@@ -106,7 +106,7 @@ public:
   /// Whether Ew counts while the population evolves, as in the paper's fitness (every valid
   /// child that can enter the population gets its surface polycube map); off, Ew only chooses
   /// among the archived valid labelings at the end. Default off: on the bundled models it lowers
-  /// Ew (8 of 9 runs that can change) at 2.4 to 7 times the optimiser's time, without a better
+  /// Ew (8 of 9 runs that can change) at 2.5 to 8 times the optimiser's time, without a better
   /// minimum scaled Jacobian.
   void SetDistortionInSearch(bool value);
   bool GetDistortionInSearch();

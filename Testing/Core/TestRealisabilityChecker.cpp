@@ -188,6 +188,12 @@ TEST(RealisabilityChecker, AgreesWithBruteForceOnRandomPerturbations)
       const ChartSet charts = ComputeCharts(shape.mesh, labels);
       EXPECT_EQ(checker.Evaluate(shape.mesh, labels, charts).Total(), truth.missing + truth.opposite +
           truth.missingAxis + truth.flattened);
+      // So does the flattened-only count, with the same triangles and axes.
+      const std::vector<int> ids = checker.GetReport().flattenedTriangleIds;
+      const std::vector<int> axes = checker.GetReport().flattenedTriangleAxis;
+      EXPECT_EQ(checker.CountFlattenedTriangles(shape.mesh, labels), truth.flattened) << "seed " << seed;
+      EXPECT_EQ(checker.GetReport().flattenedTriangleIds, ids);
+      EXPECT_EQ(checker.GetReport().flattenedTriangleAxis, axes);
       withDefects += truth.missing + truth.opposite + truth.missingAxis + truth.flattened > 0;
       flattenedSeen += truth.flattened > 0;
     }

@@ -78,7 +78,7 @@ public:
     /// Whether Ew counts while the population evolves (the paper's fitness): every valid
     /// child that can enter the population gets its surface polycube map. Off: Ew only
     /// chooses among the archived valid labelings at the end. Off by default: on the bundled
-    /// models it lowers Ew but costs 2.4-7x the search time and no better minimum hex quality
+    /// models it lowers Ew but costs 2.5-8x the search time and no better minimum hex quality
     /// (Documentation/results.md).
     bool distortionInSearch = false;
     /// Each mutant gets 1..maximumMutations mutations.

@@ -49,6 +49,16 @@ const RealisabilityReport& RealisabilityChecker::Run(
   return this->report;
 }
 
+int RealisabilityChecker::CountFlattenedTriangles(const TriangleMesh& mesh, const std::vector<int>& input)
+{
+  this->ClearReport();
+  const std::vector<int>& labels = this->CleanLabels(mesh.NumberOfTriangles(), input);
+  ComputeCharts(mesh, labels, this->report.charts);
+  this->BuildPlaneSets(mesh, labels);
+  this->FindFlattenedTriangles(mesh, labels);
+  return this->report.flattenedTriangles;
+}
+
 void RealisabilityChecker::ClearReport()
 {
   RealisabilityReport& r = this->report;

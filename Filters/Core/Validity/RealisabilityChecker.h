@@ -92,6 +92,11 @@ public:
   /// saves the chart flood fill; `charts` must belong to `labels`.
   const RealisabilityReport& Evaluate(const TriangleMesh& mesh, const std::vector<int>& labels, const ChartSet& charts);
 
+  /// Only the flattened triangles (what the I-GA's repair rounds need, without the chart
+  /// neighbour and label checks): the report's charts and flattened-triangle fields are set,
+  /// its other counts are 0. Returns flattenedTriangles.
+  int CountFlattenedTriangles(const TriangleMesh& mesh, const std::vector<int>& labels);
+
   /// The report of the last Evaluate() call.
   const RealisabilityReport& GetReport() const { return this->report; }
 
