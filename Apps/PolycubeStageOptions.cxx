@@ -11,6 +11,7 @@
 #include <vtkFieldData.h>
 #include <vtkStringArray.h>
 
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -78,32 +79,23 @@ bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimi
   {
     optimizer->SetDistortionWeight(args.GetNumber("--distortion-weight", 0.0, ok));
   }
-  if (args.Has("--search-distortion"))
-  {
-    const std::string search = args.Get("--search-distortion");
-    if (search == "on" || search == "off")
+  // Switches given as "--name on|off".
+  auto onOff = [&](const char* name, const std::function<void(bool)>& set) {
+    if (!args.Has(name))
     {
-      optimizer->SetDistortionInSearch(search == "on");
+      return;
     }
-    else
+    const std::string value = args.Get(name);
+    if (value == "on" || value == "off")
     {
-      std::cerr << "polycube: error: --search-distortion must be on or off, not '" << search << "'\n";
-      ok = false;
+      set(value == "on");
+      return;
     }
-  }
-  if (args.Has("--require-realisable"))
-  {
-    const std::string realisable = args.Get("--require-realisable");
-    if (realisable == "on" || realisable == "off")
-    {
-      optimizer->SetRequireRealisable(realisable == "on");
-    }
-    else
-    {
-      std::cerr << "polycube: error: --require-realisable must be on or off, not '" << realisable << "'\n";
-      ok = false;
-    }
-  }
+    std::cerr << "polycube: error: " << name << " must be on or off, not '" << value << "'\n";
+    ok = false;
+  };
+  onOff("--search-distortion", [&](bool on) { optimizer->SetDistortionInSearch(on); });
+  onOff("--require-realisable", [&](bool on) { optimizer->SetRequireRealisable(on); });
   const std::string mode = args.Get("--mode", "enhanced");
   if (mode == "enhanced")
   {
