@@ -183,10 +183,10 @@ private:
   double reported = 0.0;
 };
 
-// Ew of the valid children that can enter the population. Ew >= 0, so a child whose fitness
-// without it is no better than the worst of a full population cannot (nor be the final choice,
-// which is at least as good as the population's best): it is left without Ew and dropped. Once
-// the population has converged this skips most of the cost of Ew.
+// Ew of the valid children that can enter the population. Ew >= 0, so a valid child whose
+// fitness without it is no better than the worst of a full population cannot (nor be the final
+// choice, which is at least as good as the population's best): it is removed from `children`
+// without Ew. Once the population has converged this skips most of the cost of Ew.
 void AddDistortionWhereItCounts(const Engine& engine, WorkerPool& workers, const std::vector<Individual>& population,
   int keep, std::vector<Individual>& children)
 {
@@ -237,6 +237,9 @@ void AddDistortionWhereItCounts(const Engine& engine, WorkerPool& workers, const
   {
     children[copy.first].fitness = copy.second->fitness;
   }
+  children.erase(std::remove_if(children.begin(), children.end(),
+                   [](const Individual& child) { return child.fitness.valid && !child.fitness.hasDistortion; }),
+    children.end());
 }
 
 // Calls f(operator index) for each operator of a child's bit set.
@@ -576,19 +579,17 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
       engine.MakeChild(ws, static_cast<std::uint64_t>(generation), i, population, children[i], level);
     });
     evaluations += childCount;
-    if (this->options.distortionInSearch)
+    const int bestTerm = population[0].fitness.validityTerm;
+    for (const Individual& child : children)
+    {
+      CountOperators(child, bestTerm, result.operators);
+    }
+    if (this->options.distortionInSearch && this->options.distortionWeight > 0)
     {
       AddDistortionWhereItCounts(engine, workers, population, keep, children);
     }
-    const int bestTerm = population[0].fitness.validityTerm;
     for (Individual& child : children)
     {
-      CountOperators(child, bestTerm, result.operators);
-      if (child.fitness.valid && !child.fitness.hasDistortion && this->options.distortionInSearch &&
-        this->options.distortionWeight > 0)
-      {
-        continue; // cannot enter the population (see AddDistortionWhereItCounts)
-      }
       archive.Offer(child);
       population.push_back(std::move(child));
     }

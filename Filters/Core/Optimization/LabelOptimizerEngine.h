@@ -206,8 +206,7 @@ private:
   bool RevertTowardStart(Workspace& ws, Random& random, std::vector<int>& labels) const;
   // One mutation of `labels` (a copy of parent.labels, maybe already mutated), aimed at one of
   // the parent's defects, a turning point or a random boundary vertex. `level` > 0 when the
-  // search has stalled: larger regions (radius times 1 + level).
-  /// One mutation of `labels`; returns the kind it was.
+  // search has stalled: larger regions (radius times 1 + level). Returns the kind it was.
   LabelOptimizer::Operator Mutate(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels,
     int level) const;
   // The triangles within `radius` rings of ws.band's current content (the seeds), into ws.band.
