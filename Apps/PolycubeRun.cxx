@@ -285,7 +285,8 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
         << ", \"relative_hausdorff_uncertainty\": " << field(h, names::RelativeHausdorffUncertainty)
         << ", \"hausdorff_certified\": " << flag(h, names::HausdorffCertified)
         << ", \"scale\": " << field(h, names::HexScale) << ", \"padded\": " << flag(h, names::Padded)
-        << ", \"padding_hexes\": " << field(h, names::PaddingHexes) << "}";
+        << ", \"padding_hexes\": " << field(h, names::PaddingHexes)
+        << ", \"collapsed_layers\": " << field(h, names::CollapsedLayers) << "}";
     out << ",\n  \"quality_gates\": {\"passed\": " << flag(h, names::QualityGatesPassed)
         << ", \"max_inverted_hexes\": " << this->options.hex.maximumInvertedHexes
         << ", \"max_relative_hausdorff\": " << JsonNumber(this->options.hex.maximumRelativeHausdorff)

@@ -24,7 +24,8 @@ const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "-
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
   "--padding", "--padding-thickness", "--fitting-tolerance", "--fitting-iterations",
-  "--optimization-threshold", "--inversion-repair-iterations", "--max-inverted", "--max-hausdorff" };
+  "--optimization-threshold", "--inversion-repair-iterations", "--max-inverted", "--max-hausdorff",
+  "--collapse-thin-layers" };
 const std::vector<std::string> ExtractFlags = { "--no-smoothing", "--no-final-fitting" };
 
 
@@ -56,6 +57,27 @@ bool ConfigureLabeling(const Arguments& args, vtkPolycubeInitialLabeling* labeli
   return ok;
 }
 
+namespace
+{
+// A switch given as "--name on|off": calls `set` when given; a value other than on or off is an
+// error (ok becomes false).
+void ParseOnOff(const Arguments& args, const char* name, const std::function<void(bool)>& set, bool& ok)
+{
+  if (!args.Has(name))
+  {
+    return;
+  }
+  const std::string value = args.Get(name);
+  if (value == "on" || value == "off")
+  {
+    set(value == "on");
+    return;
+  }
+  std::cerr << "polycube: error: " << name << " must be on or off, not '" << value << "'\n";
+  ok = false;
+}
+} // namespace
+
 bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimizer)
 {
   bool ok = true;
@@ -79,21 +101,7 @@ bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimi
   {
     optimizer->SetDistortionWeight(args.GetNumber("--distortion-weight", 0.0, ok));
   }
-  // Switches given as "--name on|off".
-  auto onOff = [&](const char* name, const std::function<void(bool)>& set) {
-    if (!args.Has(name))
-    {
-      return;
-    }
-    const std::string value = args.Get(name);
-    if (value == "on" || value == "off")
-    {
-      set(value == "on");
-      return;
-    }
-    std::cerr << "polycube: error: " << name << " must be on or off, not '" << value << "'\n";
-    ok = false;
-  };
+  auto onOff = [&](const char* name, const std::function<void(bool)>& set) { ParseOnOff(args, name, set, ok); };
   onOff("--search-distortion", [&](bool on) { optimizer->SetDistortionInSearch(on); });
   onOff("--require-realisable", [&](bool on) { optimizer->SetRequireRealisable(on); });
   const std::string mode = args.Get("--mode", "enhanced");
@@ -169,6 +177,7 @@ bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extrac
   {
     extraction->SetFinalFitting(false);
   }
+  ParseOnOff(args, "--collapse-thin-layers", [&](bool on) { extraction->SetCollapseThinLayers(on); }, ok);
   return ok;
 }
 
@@ -223,6 +232,10 @@ std::string UsageText()
        "      --hexes N                   approximate hex count (default "
     << hexes.targetHexCount << ")\n"
        "      --scale S                   hexes per model unit (overrides --hexes)\n"
+       "      --collapse-thin-layers on|off\n"
+       "                                  remove the sheets of hexes between chart planes closer than half a\n"
+       "                                  cell, and grow the scale to keep the hex count (default "
+    << (hexes.collapseThinLayers ? "on" : "off") << ")\n"
        "      --padding auto|on|off       padding layer; auto keeps it when it is better (default "
     << padding[static_cast<int>(hexes.paddingMode)] << ")\n"
        "      --padding-thickness T       padding layer thickness in hex edge lengths (default "

@@ -361,7 +361,12 @@ int Extract(int argc, char** argv)
             << FieldValue(hexes, polycube::names::MinScaledJacobian) << " mean " << FieldValue(hexes, polycube::names::MeanScaledJacobian) << ", "
             << FieldValue(hexes, polycube::names::InvertedHexes) << " inverted, Hausdorff "
             << 100 * FieldValue(hexes, polycube::names::RelativeHausdorffDistance) << "% of the diagonal" << HausdorffUncertainty(hexes)
-            << (FieldValue(hexes, polycube::names::Padded) > 0 ? ", padded" : "") << " -> " << output << "\n"
+            << (FieldValue(hexes, polycube::names::Padded) > 0 ? ", padded" : "");
+  if (const double collapsed = FieldValue(hexes, polycube::names::CollapsedLayers); collapsed > 0)
+  {
+    std::cout << ", " << collapsed << (collapsed == 1 ? " thin layer" : " thin layers") << " collapsed";
+  }
+  std::cout << " -> " << output << "\n"
             << "the hex mesh " << QualityVerdictText(hexes) << "\n";
   return PassesQualityGates(hexes) ? 0 : 3;
 }

@@ -483,14 +483,16 @@ void AddStageArrays(const polycube::HexStageResult& stage, vtkUnstructuredGrid* 
   where->InsertNextTuple(distance.hausdorffPoint.data());
   fields->AddArray(where);
   A::SetField(fields, names::HexScale, stage.quantized.scale);
+  const polycube::HexMeshBuilderResult& built = stage.built;
   vtkNew<vtkIntArray> extents;
   extents->SetName(names::GridExtents);
-  for (int e : stage.quantized.Extents())
+  const std::array<int, 3> quantizedExtents = stage.quantized.Extents();
+  for (int d = 0; d < 3; ++d)
   {
-    extents->InsertNextValue(e);
+    extents->InsertNextValue(quantizedExtents[d] - built.extraction.layers.collapsedPerAxis[d]);
   }
   fields->AddArray(extents);
-  const polycube::HexMeshBuilderResult& built = stage.built;
+  A::SetField(fields, names::CollapsedLayers, built.extraction.layers.collapsed);
   A::SetField(fields, names::Padded, built.padded ? 1 : 0);
   A::SetField(fields, names::PaddingHexes, built.extraction.paddingHexes);
   // What the smoothing did (0 when it is off), to see where the hex stage's time went.

@@ -142,6 +142,11 @@ void vtkPolycubeHexExtraction::SetKeepExtents(bool value)
   A::SetOption(this, this->Options.keepExtents, value);
 }
 
+void vtkPolycubeHexExtraction::SetCollapseThinLayers(bool value)
+{
+  A::SetOption(this, this->Options.collapseThinLayers, value);
+}
+
 void vtkPolycubeHexExtraction::SetSmoothing(bool value)
 {
   A::SetOption(this, this->Options.smoothing, value);
@@ -165,6 +170,11 @@ double vtkPolycubeHexExtraction::GetScale()
 double vtkPolycubeHexExtraction::GetTargetHexSize()
 {
   return this->Options.targetHexSize;
+}
+
+bool vtkPolycubeHexExtraction::GetCollapseThinLayers()
+{
+  return this->Options.collapseThinLayers;
 }
 
 bool vtkPolycubeHexExtraction::GetKeepExtents()
@@ -254,6 +264,7 @@ void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scale: " << this->GetScale() << "\n";
   os << indent << "TargetHexSize: " << this->GetTargetHexSize() << "\n";
   os << indent << "KeepExtents: " << (this->GetKeepExtents() ? "On" : "Off") << "\n";
+  os << indent << "CollapseThinLayers: " << (this->GetCollapseThinLayers() ? "On" : "Off") << "\n";
   static const char* const paddingModes[] = { "Off", "On", "Automatic" };
   os << indent << "PaddingMode: " << paddingModes[this->GetPaddingMode()] << "\n";
   os << indent << "PaddingThickness: " << this->GetPaddingThickness() << "\n";

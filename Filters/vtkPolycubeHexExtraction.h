@@ -27,7 +27,8 @@
  * (the true distance is at most this much larger: 1e-4 x the diagonal unless an exact flat case
  * exhausts the certification's budget), `HausdorffPoint` (where it is attained: on the hex boundary or on the input surface),
  * `HausdorffCertified` (1 when the certification reached its tolerance), `HexScale` (hexes per
- * model unit), `GridExtents`, `Padded` (1 when the mesh has the padding layer), `PaddingHexes`,
+ * model unit), `GridExtents` (cells per axis, collapsed layers removed), `CollapsedLayers`
+ * (see CollapseThinLayers), `Padded` (1 when the mesh has the padding layer), `PaddingHexes`,
  * and what the smoothing did: `SmoothingSweeps`, `FittingSweeps`, `FittedMoves`,
  * `FinalFittedMoves`, `OptimizationSweeps`, `OptimizedMoves`, `InversionRepairSweeps`,
  * `ExtractionSeconds`; and the verdict of the quality gates: `QualityGatesPassed`,
@@ -76,6 +77,18 @@ public:
   bool GetKeepExtents();
   void KeepExtentsOn() { this->SetKeepExtents(true); }
   void KeepExtentsOff() { this->SetKeepExtents(false); }
+  ///@}
+
+  ///@{
+  /// Remove the sheets of hexes that the quantisation puts between two chart planes closer than
+  /// half a cell (their hexes are as thin as the planes are close), where no chart needs the
+  /// sheet and the boundary keeps its topology; with TargetHexCount the scale then grows so that
+  /// the mesh keeps about the hexes asked for. Field data `CollapsedLayers` counts them.
+  /// Default off.
+  void SetCollapseThinLayers(bool value);
+  bool GetCollapseThinLayers();
+  void CollapseThinLayersOn() { this->SetCollapseThinLayers(true); }
+  void CollapseThinLayersOff() { this->SetCollapseThinLayers(false); }
   ///@}
 
   ///@{

@@ -42,6 +42,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Keep each axis' extent at round(scale x length); fails, naming the charts and a finer scale, when a chart cannot be realised. Default off.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CollapseThinLayers" command="SetCollapseThinLayers" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Remove the sheets of hexes that the quantisation puts between two chart planes closer than half a cell (hexes as thin as the planes are close), where no chart needs them and the boundary keeps its topology; with Target Hex Count the scale grows to keep the hex count. Field data CollapsedLayers counts them. Default off.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="PaddingMode" command="SetPaddingMode" number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Off"/>

@@ -556,6 +556,89 @@ TEST(PolycubeQuantization, ClosePlanesStayDistinct)
   EXPECT_FALSE(extraction.Extract(tets, tets.points, bad, failed));
 }
 
+namespace
+{
+// Extraction of an exact voxel shape whose z planes are warped to `zPlanes`, at `scale`, with or
+// without the thin-layer collapse.
+HexExtractionResult ExtractWarped(
+  const std::vector<Voxel>& voxels, const std::vector<double>& zPlanes, double scale, bool collapse, ExactPolycube& shape)
+{
+  shape = MakeShape(voxels);
+  WarpAxis(shape, 2, zPlanes);
+  const ChartSet charts = ComputeCharts(shape.mesh, shape.labels);
+  PolycubeQuantization quantization;
+  quantization.SetScale(scale);
+  QuantizedPolycube q;
+  EXPECT_TRUE(quantization.Quantize(shape.mesh, charts, shape.mesh.Points(), q)) << q.message;
+  const TetMesh tets = Tetrahedralize(shape.mesh);
+  HexExtraction extraction;
+  extraction.SetCollapseThinLayers(collapse);
+  HexExtractionResult hexes;
+  EXPECT_TRUE(extraction.Extract(tets, tets.points, q, hexes)) << hexes.message;
+  return hexes;
+}
+
+// Smallest ratio of a hex's shortest to its longest edge.
+double SmallestEdgeRatio(const HexMesh& mesh)
+{
+  double smallest = 1.0;
+  for (const Hex& h : mesh.hexes)
+  {
+    double shortest = 1e300, longest = 0.0;
+    for (const auto& e : HexMesh::EdgeCorners)
+    {
+      const double length = (mesh.points[h[e[0]]] - mesh.points[h[e[1]]]).norm();
+      shortest = std::min(shortest, length);
+      longest = std::max(longest, length);
+    }
+    smallest = std::min(smallest, shortest / longest);
+  }
+  return smallest;
+}
+} // namespace
+
+TEST(HexLayerCollapse, RemovesTheSheetBetweenTwoUnrelatedPlanes)
+{
+  // A U whose prongs end at z = 2 (left) and z = 2.05 (right): at 4 cells per unit the chain of
+  // the quantisation puts one layer between the two tops, a sheet 0.05 thick across the right
+  // prong. No chart needs it (the right prong's walls run from z = 1 to 2.05).
+  const std::vector<Voxel> u = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 0, 0, 1 }, { 2, 0, 1 }, { 2, 0, 2 } };
+  const std::vector<double> z = { 0.0, 1.0, 2.0, 2.05 };
+  ExactPolycube shape;
+  const HexExtractionResult kept = ExtractWarped(u, z, 4.0, false, shape);
+  const HexExtractionResult collapsed = ExtractWarped(u, z, 4.0, true, shape);
+  EXPECT_EQ(kept.layers.collapsed, 0);
+  EXPECT_LT(SmallestEdgeRatio(kept.mesh), 0.25); // the sheet: 0.05 against 0.25
+  EXPECT_EQ(collapsed.layers.candidates, 1);
+  EXPECT_EQ(collapsed.layers.collapsed, 1);
+  EXPECT_EQ(collapsed.layers.collapsedPerAxis[2], 1);
+  EXPECT_EQ(collapsed.layers.removedHexes, 16); // the right prong's 4 x 4 cells of that layer
+  EXPECT_EQ(collapsed.mesh.NumberOfHexes(), kept.mesh.NumberOfHexes() - 16);
+  CheckConforming(collapsed.mesh);
+  const HexQualityStatistics quality = ComputeHexQuality(collapsed.mesh);
+  EXPECT_EQ(quality.inverted, 0);
+  EXPECT_NEAR(quality.minimum, 1.0, 1e-9); // still boxes
+  EXPECT_GT(SmallestEdgeRatio(collapsed.mesh), 0.8); // the top layer of the right prong: 0.3 x 0.25
+  // The boundary points keep their places: the right prong's top stays at 2.05.
+  EXPECT_LT(ComputeHexSurfaceDistance(collapsed.mesh, shape.mesh, 2).hausdorff, 1e-9);
+  // Grid coordinates stay integer and contiguous: both tops on one level.
+  double top = 0.0;
+  for (const Eigen::Vector3d& g : collapsed.mesh.polycubePoints) top = std::max(top, g.z());
+  EXPECT_EQ(top, 8.0);
+}
+
+TEST(HexLayerCollapse, KeepsTheLayerAChartNeeds)
+{
+  // Staircase with its lowest riser (x = 2, z from 1 to 1.05) thinner than a cell: the riser
+  // chart lies in the layer, so the layer stays.
+  ExactPolycube shape;
+  const HexExtractionResult hexes =
+    ExtractWarped(polycube::testing::shapes::Staircase(), { 0.0, 1.0, 1.05, 2.0 }, 4.0, true, shape);
+  EXPECT_EQ(hexes.layers.candidates, 1);
+  EXPECT_EQ(hexes.layers.collapsed, 0);
+  EXPECT_LT(ComputeHexSurfaceDistance(hexes.mesh, shape.mesh, 2).hausdorff, 1e-9);
+}
+
 TEST(PolycubeQuantization, TargetCountAndSize)
 {
   ExactPolycube shape = MakeShape(polycube::testing::shapes::Cube(2)); // volume 8

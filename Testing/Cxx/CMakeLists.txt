@@ -115,6 +115,20 @@ add_test(NAME CLI.ExtractFromLegacyVTK
     "'${cli}' label '${POLYCUBE_DATA_DIR}/mambo_B0.obj' -o mambo_for_vtk.vtp && '${cli}' deform mambo_for_vtk.vtp -o mambo_tets.vtk && '${cli}' extract mambo_tets.vtk -o mambo_from_vtk.vtu --hexes 1000")
 set_tests_properties(CLI.ExtractFromLegacyVTK PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "extracted [0-9]+ hexes: .* 0 inverted")
 
+# The thin-layer collapse, asked for: mambo_B0's map has one layer between planes closer than
+# half a cell at 1000 hexes; a value other than on or off is refused.
+add_test(NAME CLI.ExtractCollapsesThinLayers
+  COMMAND ${CMAKE_COMMAND} -E chdir "${out}" sh -c
+    "'${cli}' extract mambo_tets.vtk -o mambo_collapsed.vtu --hexes 1000 --collapse-thin-layers on")
+set_tests_properties(CLI.ExtractCollapsesThinLayers PROPERTIES LABELS cli DEPENDS CLI.ExtractFromLegacyVTK
+  PASS_REGULAR_EXPRESSION "extracted [0-9]+ hexes: .* 0 inverted.* [1-9][0-9]* thin layers? collapsed")
+add_test(NAME CLI.CollapseThinLayersNeedsOnOrOff
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli}
+    "-DARGS=extract;${POLYCUBE_DATA_DIR}/mambo_B0.obj;-o;${out}/never.vtu;--collapse-thin-layers;maybe" -DEXPECT_STATUS=2
+    "-DEXPECT=--collapse-thin-layers must be on or off, not 'maybe'"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+set_tests_properties(CLI.CollapseThinLayersNeedsOnOrOff PROPERTIES LABELS cli)
+
 # The quality gates: a mesh that is written but misses one makes `polycube run` exit 3, saying
 # which gate and by how much (mambo_B0's 0.29 % against a gate of 0.1 %).
 add_test(NAME CLI.RunFailsQualityGate

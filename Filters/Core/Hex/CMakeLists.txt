@@ -5,6 +5,7 @@ polycube_core_stage(PolycubeHex
     HexBoundaryStructure.cpp
     HexCornerJacobian.h
     HexExtraction.cpp HexExtraction.h
+    HexLayerCollapse.cpp HexLayerCollapse.h
     HexMesh.cpp HexMesh.h
     HexMeshBuilder.cpp HexMeshBuilder.h
     HexPadding.cpp HexPadding.h

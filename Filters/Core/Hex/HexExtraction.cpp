@@ -1,5 +1,6 @@
 #include "HexExtraction.h"
 
+#include "HexLayerCollapse.h"
 #include "PolycubeDeformation.h"
 #include "TetLocator.h"
 
@@ -143,6 +144,16 @@ bool HexExtraction::Extract(const TetMesh& mesh, const std::vector<Eigen::Vector
   if (out.mesh.hexes.empty())
   {
     return finish(false, "no grid cell lies inside the polycube");
+  }
+  if (this->collapseThinLayers)
+  {
+    HexLayerCollapse collapse;
+    collapse.Collapse(out.mesh, quantized, out.layers);
+    if (out.layers.collapsed > 0)
+    {
+      summary << "; " << out.layers.collapsed << " of " << out.layers.candidates << " thin layers collapsed ("
+              << out.layers.removedHexes << " hexes)";
+    }
   }
   return finish(true, summary.str());
 }

@@ -14,6 +14,7 @@
 // straddle a plane break is a different, possibly inverted, piecewise-linear map.
 #pragma once
 
+#include "HexLayerCollapse.h"
 #include "HexMesh.h"
 #include "PolycubeQuantization.h"
 #include "TetMesh.h"
@@ -42,6 +43,8 @@ struct HexExtractionResult
   /// Padding layer: hexes added (one per boundary quad), 0 when none; set by HexMeshBuilder, which
   /// adds the layer (HexPadding) after the smoothing.
   int paddingHexes = 0;
+  /// Thin layers removed after the extraction (HexLayerCollapse).
+  HexLayerCollapseResult layers;
   double seconds = 0.0;
 };
 
@@ -60,8 +63,14 @@ public:
   /// Same on a PolycubeDeformation result (its refined mesh and points).
   bool Extract(const PolycubeMapResult& map, const QuantizedPolycube& quantized, HexExtractionResult& out) const;
 
+  /// Remove the sheets of hexes between chart planes closer than half a cell (HexLayerCollapse;
+  /// default off).
+  void SetCollapseThinLayers(bool collapse) { this->collapseThinLayers = collapse; }
+  bool GetCollapseThinLayers() const { return this->collapseThinLayers; }
+
 private:
   double locateTolerance = 1e-7;
+  bool collapseThinLayers = false;
 };
 
 } // namespace polycube

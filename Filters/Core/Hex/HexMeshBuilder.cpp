@@ -48,7 +48,9 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   const auto start = std::chrono::steady_clock::now();
   out = HexMeshBuilderResult();
   HexExtractionResult unpadded;
-  if (!HexExtraction().Extract(tets, polycubePoints, quantized, unpadded))
+  HexExtraction extraction;
+  extraction.SetCollapseThinLayers(this->collapseThinLayers);
+  if (!extraction.Extract(tets, polycubePoints, quantized, unpadded))
   {
     out.message = unpadded.message;
     return false;

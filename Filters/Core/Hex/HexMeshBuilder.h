@@ -67,6 +67,9 @@ public:
   /// (default 0: off, the choice by quality alone).
   void SetMaximumRelativeHausdorff(double fraction) { this->maximumRelativeHausdorff = fraction; }
   double GetMaximumRelativeHausdorff() const { return this->maximumRelativeHausdorff; }
+  /// Collapse the thin layers of the extracted grid (default off; HexLayerCollapse).
+  void SetCollapseThinLayers(bool collapse) { this->collapseThinLayers = collapse; }
+  bool GetCollapseThinLayers() const { return this->collapseThinLayers; }
   /// Smoothing after extraction (default on) and its settings.
   void SetSmoothing(bool on) { this->smoothing = on; }
   bool GetSmoothing() const { return this->smoothing; }
@@ -99,6 +102,7 @@ private:
   PaddingMode paddingMode = PaddingMode::Automatic;
   double paddingThickness = 0.3;
   double maximumRelativeHausdorff = 0.0;
+  bool collapseThinLayers = false;
   bool smoothing = true;
   HexSmoothing smoother;
   std::function<bool(double)> progress;

@@ -89,6 +89,22 @@ HexStageResult RunHexStage(
     result.message = "quantisation failed: " + result.quantized.message;
     return result;
   }
+  // The collapsed sheets held hexes the count rule paid for: one finer quantisation brings the
+  // count back to what the rule aims at.
+  if (options.collapseThinLayers && options.scale <= 0.0 && options.targetHexSize <= 0.0)
+  {
+    HexExtraction probe;
+    probe.SetCollapseThinLayers(true);
+    HexExtractionResult probed;
+    if (probe.Extract(input.tets, input.polycubePoints, result.quantized, probed) && probed.layers.removedHexes > 0)
+    {
+      const double kept = probed.mesh.NumberOfHexes();
+      const double factor = std::cbrt((kept + probed.layers.removedHexes) / kept);
+      QuantizedPolycube finer;
+      quantization.SetScale(result.quantized.scale * factor);
+      if (quantization.Quantize(input.surface, charts, surfacePolycube, finer)) result.quantized = finer;
+    }
+  }
   if (progress && !progress(0.1))
   {
     result.aborted = true;
@@ -97,6 +113,7 @@ HexStageResult RunHexStage(
   }
 
   HexMeshBuilder builder;
+  builder.SetCollapseThinLayers(options.collapseThinLayers);
   builder.SetPaddingMode(options.paddingMode);
   builder.SetPaddingThickness(options.paddingThickness);
   builder.SetMaximumRelativeHausdorff(options.maximumRelativeHausdorff);

@@ -36,6 +36,11 @@ struct HexStageOptions
   /// fails, naming the charts, when a chart cannot be realised at the scale.
   bool keepExtents = false;
 
+  /// Remove the sheets of hexes that the quantisation puts between chart planes closer than half
+  /// a cell (HexLayerCollapse). With targetHexCount, the scale then grows so that the mesh keeps
+  /// about the hexes the target asks for.
+  bool collapseThinLayers = false;
+
   // Padding layer.
   /// Off, On, or Automatic: build the mesh with and without the layer and keep the better one
   /// (fewer inverted hexes, then the higher minimum scaled Jacobian).

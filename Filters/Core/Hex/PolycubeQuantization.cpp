@@ -144,12 +144,20 @@ std::string FindPlanes(
       return std::string("all charts of axis ") + "XYZ"[d] + " lie on one plane";
     }
   }
+  auto planeIndex = [&](int d, double value) {
+    const std::vector<double>& p = out.planes[d];
+    const size_t i = std::lower_bound(p.begin(), p.end(), value - tolerance) - p.begin();
+    return static_cast<int>(std::min(i, p.size() - 1));
+  };
   out.chartPlaneIndex.resize(nc);
   for (int c = 0; c < nc; ++c)
   {
-    const std::vector<double>& p = out.planes[LabelAxis(charts.chartLabel[c])];
-    size_t i = std::lower_bound(p.begin(), p.end(), chartPlane[c] - tolerance) - p.begin();
-    out.chartPlaneIndex[c] = static_cast<int>(std::min(i, p.size() - 1));
+    const int axis = LabelAxis(charts.chartLabel[c]);
+    out.chartPlaneIndex[c] = planeIndex(axis, chartPlane[c]);
+    for (int d = 0; d < 3; ++d)
+    {
+      if (d != axis) out.chartSpans[d].push_back({ planeIndex(d, box[c][d]), planeIndex(d, box[c][d + 3]) });
+    }
   }
   return std::string();
 }

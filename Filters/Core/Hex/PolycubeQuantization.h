@@ -60,6 +60,9 @@ struct QuantizedPolycube
   std::array<std::vector<int>, 3> integers;
   /// Plane index (into planes[axis of the chart's label]) of every chart.
   std::vector<int> chartPlaneIndex;
+  /// Per axis d: for every chart not perpendicular to d, the indices (into planes[d]) of the
+  /// lowest and highest plane it touches; its integers must stay at least one apart.
+  std::array<std::vector<std::array<int, 2>>, 3> chartSpans;
   /// Charts that cannot be realised (keep-extents mode failures).
   std::vector<int> unrealisableCharts;
   /// Smallest scale (hexes per original unit) that realises every chart, when ok is false.
