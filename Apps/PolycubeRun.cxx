@@ -281,6 +281,8 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
         << ", \"min_scaled_jacobian\": " << field(h, names::MinScaledJacobian)
         << ", \"mean_scaled_jacobian\": " << field(h, names::MeanScaledJacobian)
         << ", \"inverted\": " << field(h, names::InvertedHexes)
+        << ", \"max_edge_ratio\": " << field(h, names::MaxEdgeRatio)
+        << ", \"needle_hexes\": " << field(h, names::NeedleHexes)
         << ", \"relative_hausdorff\": " << field(h, names::RelativeHausdorffDistance)
         << ", \"relative_hausdorff_uncertainty\": " << field(h, names::RelativeHausdorffUncertainty)
         << ", \"hausdorff_certified\": " << flag(h, names::HausdorffCertified)

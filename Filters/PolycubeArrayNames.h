@@ -129,6 +129,10 @@ constexpr const char* ChartPlane = "ChartPlane";                   ///< field, o
 
 // Hex extraction.
 constexpr const char* ScaledJacobian = "ScaledJacobian";                   ///< cell (Verdict)
+constexpr const char* EdgeRatio = "EdgeRatio"; ///< cell (Verdict: longest over shortest edge)
+constexpr const char* MaxEdgeRatio = "MaxEdgeRatio";
+constexpr const char* NeedleHexes = "NeedleHexes"; ///< hexes whose edge ratio is above NeedleEdgeRatio
+constexpr double NeedleEdgeRatio = 100.0;
 constexpr const char* SurfaceDeviation = "SurfaceDeviation";               ///< cell
 constexpr const char* PolycubeGridCoordinates = "PolycubeGridCoordinates"; ///< point, 3 components
 constexpr const char* NumberOfHexes = "NumberOfHexes";

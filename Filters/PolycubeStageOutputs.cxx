@@ -524,6 +524,20 @@ bool WriteHexes(const polycube::HexStageResult& stage, const polycube::HexStageO
     return false;
   }
   sj->SetName(names::ScaledJacobian);
+  // Verdict's edge ratio (longest over shortest edge): what the scaled Jacobian, which
+  // normalises every edge, does not see.
+  vtkNew<vtkMeshQuality> edgeRatio;
+  edgeRatio->SetInputData(output);
+  edgeRatio->SetHexQualityMeasureToEdgeRatio();
+  edgeRatio->SaveCellQualityOn();
+  edgeRatio->Update();
+  vtkDataArray* ratios = edgeRatio->GetOutput()->GetCellData()->GetArray("Quality");
+  if (!ratios)
+  {
+    return false;
+  }
+  ratios->SetName(names::EdgeRatio);
+  output->GetCellData()->AddArray(ratios);
   output->GetCellData()->SetActiveScalars(names::ScaledJacobian);
   output->GetFieldData()->Initialize();
 
@@ -545,6 +559,17 @@ bool WriteHexes(const polycube::HexStageResult& stage, const polycube::HexStageO
   A::SetField(fields, names::MeanScaledJacobian, hexes.NumberOfHexes() ? sum / hexes.NumberOfHexes() : 0.0);
   A::SetField(fields, names::MaxScaledJacobian, maximum);
   A::SetField(fields, names::InvertedHexes, inverted);
+  double maximumRatio = 0.0;
+  int needles = 0;
+  for (vtkIdType c = 0; c < ratios->GetNumberOfTuples(); ++c)
+  {
+    const double r = ratios->GetTuple1(c);
+    const double value = std::isfinite(r) ? r : VTK_DOUBLE_MAX; // a collapsed edge
+    maximumRatio = std::max(maximumRatio, value);
+    needles += value > polycube::names::NeedleEdgeRatio;
+  }
+  A::SetField(fields, names::MaxEdgeRatio, maximumRatio);
+  A::SetField(fields, names::NeedleHexes, needles);
   AddStageArrays(stage, output);
   // The verdict on the reported (Verdict) figures.
   verdict = polycube::EvaluateQualityGates(options, inverted, stage.hausdorffBound, stage.hausdorffBoundIsMeasured);

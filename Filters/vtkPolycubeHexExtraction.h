@@ -18,11 +18,12 @@
  * Output (vtkUnstructuredGrid of VTK_HEXAHEDRON): cell array `ScaledJacobian` (VTK's
  * Verdict-based vtkMeshQuality; a value above 1, Verdict's 1e30 for a collapsed edge, counts as
  * invalid), cell array `SurfaceDeviation` (the largest distance between the hex's boundary faces
- * and the input surface, both ways; 0 inside; its maximum is `HausdorffDistance`), point array
+ * and the input surface, both ways; 0 inside; its maximum is `HausdorffDistance`), cell array
+ * `EdgeRatio` (Verdict's longest over shortest edge), point array
  * `PolycubeGridCoordinates` (integer grid point; fractional for the inner
  * vertices of the padding layer); field data `NumberOfHexes`,
  * `MinScaledJacobian`, `MeanScaledJacobian`, `MaxScaledJacobian`, `InvertedHexes` (scaled
- * Jacobian <= 0 or invalid), `HausdorffDistance`, `RelativeHausdorffDistance` (over the
+ * Jacobian <= 0 or invalid), `MaxEdgeRatio`, `NeedleHexes` (edge ratio above 100), `HausdorffDistance`, `RelativeHausdorffDistance` (over the
  * bounding-box diagonal; two-sided), `HausdorffUncertainty`, `RelativeHausdorffUncertainty`
  * (the true distance is at most this much larger: 1e-4 x the diagonal unless an exact flat case
  * exhausts the certification's budget), `HausdorffPoint` (where it is attained: on the hex boundary or on the input surface),

@@ -100,6 +100,11 @@ if(SYSTEM_PYTHON3)
   set(check_targets "import json,sys; h=json.load(open(sys.argv[1]))['hexes']; print(h); assert h['inverted'] == 0 and h['min_scaled_jacobian'] > 0 and h['mean_scaled_jacobian'] >= 0.85 and h['relative_hausdorff'] < 0.01, h")
   add_test(NAME CLI.HexTargetsSpot COMMAND ${SYSTEM_PYTHON3} -c "${check_targets}" "${out}/run_spot/spot_report.json")
   set_tests_properties(CLI.HexTargetsSpot PROPERTIES LABELS cli FIXTURES_REQUIRED spot_run)
+  # The edge ratio sees what the scaled Jacobian does not: spot's mesh has sheets of needle hexes
+  # (the quantisation's thin layers), each counted once, with Verdict's ratio above 100.
+  set(check_needles "import json,sys; h=json.load(open(sys.argv[1]))['hexes']; print(h); assert 0 < h['needle_hexes'] < h['count'] and h['max_edge_ratio'] > 100, h")
+  add_test(NAME CLI.NeedleHexesSpot COMMAND ${SYSTEM_PYTHON3} -c "${check_needles}" "${out}/run_spot/spot_report.json")
+  set_tests_properties(CLI.NeedleHexesSpot PROPERTIES LABELS cli FIXTURES_REQUIRED spot_run)
   foreach(model fandisk mambo_B0 rocker-arm)
     add_test(NAME CLI.RunDefault_${model} COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/${model}.obj" -o "${out}/default_${model}")
     set_tests_properties(CLI.RunDefault_${model} PROPERTIES LABELS cli TIMEOUT 600 FIXTURES_SETUP default_${model})
