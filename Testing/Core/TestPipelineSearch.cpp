@@ -22,6 +22,22 @@ TriangleMesh LShape()
   return polycube.mesh;
 }
 
+// A U whose prongs end 0.05 apart (z = 2 and 2.05): at a few thousand hexes the quantisation
+// puts one layer of cells between the two tops, a candidate for HexLayerCollapse.
+TriangleMesh UnevenU()
+{
+  testing::ExactPolycube polycube;
+  std::string why;
+  EXPECT_TRUE(testing::MakeVoxelPolycube(
+    { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 0, 0, 1 }, { 2, 0, 1 }, { 2, 0, 2 } }, 4, polycube, &why)) << why;
+  for (Vec3& p : polycube.mesh.MutablePoints())
+  {
+    if (p.z() > 2.0) p.z() = 2.0 + 0.05 * (p.z() - 2.0);
+  }
+  polycube.mesh.BuildAdjacency();
+  return polycube.mesh;
+}
+
 PipelineOptions Quick()
 {
   PipelineOptions options;
@@ -70,7 +86,7 @@ TEST(PipelineSearch, TriesTheMovesInOrderAndKeepsTheBest)
   search.timeBudgetSeconds = 600;
   const SearchResult result = PipelineSearch(options, search).Run(LShape());
   const std::vector<std::string> expected = { "the given options", "remeshed", "seed 2", "twice the hexes", "seed 3",
-    "seed 4" };
+    "seed 4" }; // no thin layer in the L: no "thin layers collapsed"
   EXPECT_EQ(Changes(result), expected);
   EXPECT_EQ(result.stopReason, "no more attempts");
   for (const SearchAttempt& attempt : result.attempts)
@@ -93,6 +109,26 @@ TEST(PipelineSearch, TriesTheMovesInOrderAndKeepsTheBest)
   // Twice the hexes doubled the target of the attempt it started from.
   EXPECT_EQ(result.attempts[3].options.hex.targetHexCount, 2 * result.attempts[2].options.hex.targetHexCount);
   EXPECT_EQ(result.attempts[1].options.remesh, true);
+}
+
+// A mesh too far from its surface whose quantisation has a thin layer: after the remeshed
+// surface and the next seed, the next attempt collapses it, on the seed of the best attempt.
+TEST(PipelineSearch, CollapsesThinLayersWhenTheDistanceGateIsMissed)
+{
+  PipelineOptions options = Quick();
+  options.hex.targetHexCount = 2000;
+  options.hex.maximumRelativeHausdorff = -1.0; // nothing is that close
+  SearchOptions search;
+  search.maximumAttempts = 4;
+  search.timeBudgetSeconds = 600;
+  const SearchResult result = PipelineSearch(options, search).Run(UnevenU());
+  const std::vector<std::string> expected = { "the given options", "remeshed", "seed 2", "thin layers collapsed" };
+  ASSERT_EQ(Changes(result), expected);
+  EXPECT_GT(result.attempts[0].thinLayers, 0);
+  for (int i = 0; i < 3; ++i) EXPECT_FALSE(result.attempts[i].options.hex.collapseThinLayers);
+  EXPECT_TRUE(result.attempts[3].options.hex.collapseThinLayers);
+  EXPECT_TRUE(result.attempts[3].meshed) << result.attempts[3].message;
+  // The L has no thin layer: no such attempt there (TriesTheMovesInOrderAndKeepsTheBest).
 }
 
 // MaximumAttempts 1: the given options only.

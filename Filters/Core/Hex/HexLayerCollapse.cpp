@@ -183,19 +183,18 @@ bool RemoveLayer(const HexMesh& mesh, int d, int k, HexMesh& out)
 
 } // namespace
 
-void HexLayerCollapse::Collapse(HexMesh& mesh, const QuantizedPolycube& quantized, HexLayerCollapseResult& out) const
+namespace
 {
-  out = HexLayerCollapseResult();
-  if (mesh.hexes.empty() || mesh.polycubePoints.size() != mesh.points.size() || quantized.polycubeScale <= 0.0)
-  {
-    return;
-  }
-  struct Candidate
-  {
-    double thickness;
-    int axis;
-    int gap; // between planes[axis][gap] and planes[axis][gap + 1]
-  };
+struct Candidate
+{
+  double thickness;
+  int axis;
+  int gap; // between planes[axis][gap] and planes[axis][gap + 1]
+};
+
+/// The layers one integer apart whose planes lie closer than `maximumThickness` cells.
+std::vector<Candidate> Candidates(const QuantizedPolycube& quantized, double maximumThickness)
+{
   std::vector<Candidate> candidates;
   for (int d = 0; d < 3; ++d)
   {
@@ -204,12 +203,29 @@ void HexLayerCollapse::Collapse(HexMesh& mesh, const QuantizedPolycube& quantize
     for (size_t i = 0; i + 1 < planes.size() && i + 1 < integers.size(); ++i)
     {
       const double thickness = quantized.polycubeScale * (planes[i + 1] - planes[i]);
-      if (integers[i + 1] - integers[i] == 1 && thickness < this->maximumThickness)
+      if (integers[i + 1] - integers[i] == 1 && thickness < maximumThickness)
       {
         candidates.push_back({ thickness, d, static_cast<int>(i) });
       }
     }
   }
+  return candidates;
+}
+} // namespace
+
+int HexLayerCollapse::CountCandidates(const QuantizedPolycube& quantized) const
+{
+  return quantized.polycubeScale > 0.0 ? static_cast<int>(Candidates(quantized, this->maximumThickness).size()) : 0;
+}
+
+void HexLayerCollapse::Collapse(HexMesh& mesh, const QuantizedPolycube& quantized, HexLayerCollapseResult& out) const
+{
+  out = HexLayerCollapseResult();
+  if (mesh.hexes.empty() || mesh.polycubePoints.size() != mesh.points.size() || quantized.polycubeScale <= 0.0)
+  {
+    return;
+  }
+  std::vector<Candidate> candidates = Candidates(quantized, this->maximumThickness);
   out.candidates = static_cast<int>(candidates.size());
   if (candidates.empty()) return;
   std::stable_sort(candidates.begin(), candidates.end(),

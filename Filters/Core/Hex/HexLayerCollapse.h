@@ -51,6 +51,9 @@ public:
   void SetMaximumThickness(double cells) { this->maximumThickness = cells; }
   double GetMaximumThickness() const { return this->maximumThickness; }
 
+  /// The layers of `quantized` thin enough to be tried (before the checks on the grid).
+  int CountCandidates(const QuantizedPolycube& quantized) const;
+
   /// Collapses the thin layers of `mesh`, an extracted grid (integer polycubePoints) of
   /// `quantized`, in place.
   void Collapse(HexMesh& mesh, const QuantizedPolycube& quantized, HexLayerCollapseResult& out) const;

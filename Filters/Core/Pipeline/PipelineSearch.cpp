@@ -1,5 +1,7 @@
 #include "PipelineSearch.h"
 
+#include "HexLayerCollapse.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -105,6 +107,7 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
   attempt.minimumScaledJacobian = run.quality.minimum;
   attempt.meanScaledJacobian = run.quality.mean;
   attempt.relativeHausdorff = run.hexes.distance.relativeHausdorff;
+  attempt.thinLayers = HexLayerCollapse().CountCandidates(run.hexes.quantized);
   for (const std::string& failure : run.verdict.failures)
   {
     attempt.message += (attempt.message.empty() ? "" : "; ") + failure;
@@ -142,11 +145,17 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
   // the map on the proxy failed or when it is expected to take at most half the time left,
   // otherwise last (other labelings on the proxy often pass where it only missed a gate).
   const std::string onSurface = "the map on the surface itself";
+  // A mesh too far from its surface that has thin layers: the same labeling on the grid without
+  // them, before twice the hexes. After the next seed: as the first retry it passed all three
+  // first attempts of the bundled models' seeds 1-5 that miss the distance gate, but rocker-arm
+  // seed 4 with a minimum scaled Jacobian of 0.036 where the next seed gives 0.166.
+  const std::string collapsed = "thin layers collapsed";
   const bool surfaceMapAffordable = ExpectedSurfaceMapSeconds(best, triangles) <= 0.5 * secondsLeft;
   const Move moves[] = {
     { "remeshed", cadExport && !best.options.remesh },
     { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapAffordable) },
     { "seed " + std::to_string(seed + 1), true },
+    { collapsed, hausdorffMissed && best.thinLayers > 0 && !best.options.hex.collapseThinLayers },
     { "twice the hexes", hausdorffMissed && countDriven },
     { "seed " + std::to_string(seed + 2), true },
     { "seed " + std::to_string(seed + 3), true },
@@ -170,13 +179,17 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
     {
       next.options.mapOnProxy = false;
     }
-    else if (m == 3)
+    else if (move.name == collapsed)
+    {
+      next.options.hex.collapseThinLayers = true;
+    }
+    else if (m == 4)
     {
       next.options.hex.targetHexCount = 2 * best.options.hex.targetHexCount;
     }
     else
     {
-      next.options.optimization.seed = seed + (m == 2 ? 1 : (m == 4 ? 2 : 3));
+      next.options.optimization.seed = seed + (m == 2 ? 1 : (m == 5 ? 2 : 3));
     }
     return true;
   }

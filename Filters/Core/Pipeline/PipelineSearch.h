@@ -1,7 +1,8 @@
 // The pipeline that searches before it gives up: runs Pipeline with the user's options, and when
 // the run fails (no valid labeling, no injective map) or its mesh misses a quality gate, tries
-// what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, a
-// finer grid for a mesh that is too far from the surface, the map on the surface itself when it
+// what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, the
+// grid without the quantisation's thin layers (HexLayerCollapse) and then a finer grid for a
+// mesh that is too far from the surface, the map on the surface itself when it
 // was built on the optimiser's proxy (second when that map failed or when the map on the
 // surface is expected to take at most half the budget left, else last) -- within a time budget,
 // and keeps the best result. The attempts and their order depend only on the outcomes before
@@ -45,6 +46,7 @@ struct SearchAttempt
   int invertedHexes = 0;
   double minimumScaledJacobian = 0.0, meanScaledJacobian = 0.0;
   double relativeHausdorff = 0.0;
+  int thinLayers = 0;          ///< layers of its quantisation thin enough to collapse (HexLayerCollapse)
 };
 
 struct SearchResult
