@@ -115,8 +115,9 @@ std::vector<unsigned> BoundaryLabelBits(const HexMesh& mesh)
 }
 
 /// `mesh` with the layer of cells between levels k and k+1 of axis d removed, or false when that
-/// would change a column's runs of cells (a one-cell plate or gap).
-bool RemoveLayer(const HexMesh& mesh, int d, int k, HexMesh& out)
+/// would change a column's runs of cells (a one-cell plate or gap). `labelBits`: BoundaryLabelBits
+/// of `mesh`.
+bool RemoveLayer(const HexMesh& mesh, const std::vector<unsigned>& labelBits, int d, int k, HexMesh& out)
 {
   const int a = (d + 1) % 3, b = (d + 2) % 3;
   std::unordered_set<long long> cells;
@@ -144,7 +145,6 @@ bool RemoveLayer(const HexMesh& mesh, int d, int k, HexMesh& out)
     const std::array<int, 3> g = GridPoint(mesh, v);
     if (g[d] == k) lowerLevel.emplace(Pack(g[a], g[b], 0), v);
   }
-  const std::vector<unsigned> labelBits = BoundaryLabelBits(mesh);
   std::vector<int> target(n);
   std::iota(target.begin(), target.end(), 0);
   std::vector<Eigen::Vector3d> points = mesh.points;
@@ -234,6 +234,7 @@ void HexLayerCollapse::Collapse(HexMesh& mesh, const QuantizedPolycube& quantize
   const BoundaryTopology topology = Topology(mesh);
   if (!topology.manifold) return;
   int inverted = ComputeHexQuality(mesh).inverted;
+  std::vector<unsigned> labelBits = BoundaryLabelBits(mesh);
   std::array<std::vector<int>, 3> collapsedGaps;
   auto collapsedIn = [&](int d, int first, int last) { // collapsed gaps with first <= gap < last
     return static_cast<int>(std::count_if(
@@ -253,7 +254,7 @@ void HexLayerCollapse::Collapse(HexMesh& mesh, const QuantizedPolycube& quantize
     // Levels above earlier collapses of the same axis moved down by one each.
     const int level = integers[gap] - collapsedIn(d, 0, gap);
     HexMesh collapsed;
-    if (!RemoveLayer(mesh, d, level, collapsed)) continue;
+    if (!RemoveLayer(mesh, labelBits, d, level, collapsed)) continue;
     const BoundaryTopology after = Topology(collapsed);
     if (!after.manifold || after.eulerCharacteristic != topology.eulerCharacteristic ||
       after.components != topology.components)
@@ -264,6 +265,7 @@ void HexLayerCollapse::Collapse(HexMesh& mesh, const QuantizedPolycube& quantize
     if (invertedAfter > inverted) continue;
     out.removedHexes += mesh.NumberOfHexes() - collapsed.NumberOfHexes();
     mesh = std::move(collapsed);
+    labelBits = BoundaryLabelBits(mesh);
     inverted = invertedAfter;
     collapsedGaps[d].push_back(gap);
     ++out.collapsed;

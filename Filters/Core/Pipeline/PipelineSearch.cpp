@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 namespace polycube
 {
@@ -136,11 +137,14 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
   const std::uint64_t seed = given.optimization.seed;
   const bool hausdorffMissed = best.meshed && best.message.find("Hausdorff") != std::string::npos;
   const bool countDriven = best.options.hex.scale == 0.0 && best.options.hex.targetHexSize == 0.0;
+  // Each move: its name, whether it applies, and the one option it changes.
   struct Move
   {
     std::string name;
     bool applies;
+    std::function<void(PipelineOptions&)> change;
   };
+  auto useSeed = [](std::uint64_t s) { return [s](PipelineOptions& o) { o.optimization.seed = s; }; };
   // The map on the surface itself costs many times the proxy's on a large surface: early when
   // the map on the proxy failed or when it is expected to take at most half the time left,
   // otherwise last (other labelings on the proxy often pass where it only missed a gate).
@@ -151,19 +155,22 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
   // seed 4 with a minimum scaled Jacobian of 0.036 where the next seed gives 0.166.
   const std::string collapsed = "thin layers collapsed";
   const bool surfaceMapAffordable = ExpectedSurfaceMapSeconds(best, triangles) <= 0.5 * secondsLeft;
+  auto onTheSurface = [](PipelineOptions& o) { o.mapOnProxy = false; };
+  const int hexCount = best.options.hex.targetHexCount;
   const Move moves[] = {
-    { "remeshed", cadExport && !best.options.remesh },
-    { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapAffordable) },
-    { "seed " + std::to_string(seed + 1), true },
-    { collapsed, hausdorffMissed && best.thinLayers > 0 && !best.options.hex.collapseThinLayers },
-    { "twice the hexes", hausdorffMissed && countDriven },
-    { "seed " + std::to_string(seed + 2), true },
-    { "seed " + std::to_string(seed + 3), true },
-    { onSurface, best.mapOnProxy },
+    { "remeshed", cadExport && !best.options.remesh, [](PipelineOptions& o) { o.remesh = true; } },
+    { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapAffordable), onTheSurface },
+    { "seed " + std::to_string(seed + 1), true, useSeed(seed + 1) },
+    { collapsed, hausdorffMissed && best.thinLayers > 0 && !best.options.hex.collapseThinLayers,
+      [](PipelineOptions& o) { o.hex.collapseThinLayers = true; } },
+    { "twice the hexes", hausdorffMissed && countDriven,
+      [hexCount](PipelineOptions& o) { o.hex.targetHexCount = 2 * hexCount; } },
+    { "seed " + std::to_string(seed + 2), true, useSeed(seed + 2) },
+    { "seed " + std::to_string(seed + 3), true, useSeed(seed + 3) },
+    { onSurface, best.mapOnProxy, onTheSurface },
   };
-  for (int m = 0; m < static_cast<int>(sizeof(moves) / sizeof(moves[0])); ++m)
+  for (const Move& move : moves)
   {
-    const Move& move = moves[m];
     if (!move.applies || std::find(tried.begin(), tried.end(), move.name) != tried.end())
     {
       continue;
@@ -171,26 +178,7 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
     tried.push_back(move.name);
     next.options = best.options;
     next.change = move.name;
-    if (m == 0)
-    {
-      next.options.remesh = true;
-    }
-    else if (move.name == onSurface)
-    {
-      next.options.mapOnProxy = false;
-    }
-    else if (move.name == collapsed)
-    {
-      next.options.hex.collapseThinLayers = true;
-    }
-    else if (m == 4)
-    {
-      next.options.hex.targetHexCount = 2 * best.options.hex.targetHexCount;
-    }
-    else
-    {
-      next.options.optimization.seed = seed + (m == 2 ? 1 : (m == 5 ? 2 : 3));
-    }
+    move.change(next.options);
     return true;
   }
   return false;
