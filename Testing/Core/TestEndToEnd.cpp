@@ -424,7 +424,10 @@ TEST(EndToEnd, SpotHexMeshHasNoInvertedHex)
 // spot's first map folds triangles that alone span a chart corner (beside the ears);
 // SplitCornerSpanningTriangles, as the deformation filter applies it after a failed map, gives
 // those charts interior vertices there. With this set-up 4 + 4 defects become 1 + 0; through the
-// filter (CLI.RunSpotMapIsInjective) 2 + 2 become 0 + 0.
+// filter (CLI.RunSpotMapIsInjective) 2 + 2 become 0 + 0. The first map's refinement stops after
+// a few outer iterations instead of all 40, since only triangles at those corners stay flipped;
+// as the second map is not valid here, the first is then refined in full and compared, so the
+// outcome is the one without the early stop.
 TEST(EndToEnd, SpotCornerSplitsReduceTheMapDefects)
 {
   TriangleMesh mesh;
@@ -432,22 +435,32 @@ TEST(EndToEnd, SpotCornerSplitsReduceTheMapDefects)
   ASSERT_NO_FATAL_FAILURE(PrepareLabels("spot.obj", mesh, labels));
   const int triangles = mesh.NumberOfTriangles();
   Tetrahedralizer tetrahedralizer = FilterTetrahedralizer();
+  TetMesh tets;
+  ASSERT_TRUE(tetrahedralizer.Tetrahedralize(mesh, tets));
+  PolycubeMapResult unsplit;
+  PolycubeDeformation().Map(mesh, labels, tets, unsplit);
+  const int unsplitDefects = unsplit.invertedTets + unsplit.flippedBoundaryTriangles;
+  EXPECT_GT(unsplitDefects, 0);
+  EXPECT_EQ(unsplit.untangleIterations, PolycubeDeformation().GetMaxUntangleIterations());
+
   PolycubeMapResult map;
   TetrahedralizeAndMapRecord record;
   ASSERT_TRUE(PolycubeDeformation().TetrahedralizeAndMap(tetrahedralizer, mesh, labels, map, &record));
-  EXPECT_GT(record.firstInvertedTets + record.firstFlippedBoundaryTriangles, 0);
+  EXPECT_TRUE(record.firstMapStoppedEarly);
+  EXPECT_LT(record.firstUntangleIterations, unsplit.untangleIterations / 2);
+  EXPECT_EQ(record.firstInvertedTets, unsplit.invertedTets);
+  EXPECT_EQ(record.firstFlippedBoundaryTriangles, unsplit.flippedBoundaryTriangles);
   EXPECT_GT(record.cornerSplits, 0);
-  EXPECT_GT(mesh.NumberOfTriangles(), triangles);
+  EXPECT_EQ(mesh.NumberOfTriangles(), triangles + 2 * record.cornerSplits);
   EXPECT_TRUE(MeshValidator().CheckAndOrient(mesh).IsValid());
   EXPECT_TRUE(ValidityChecker().Evaluate(mesh, labels).enhancedValid);
-  EXPECT_LT(map.invertedTets + map.flippedBoundaryTriangles,
-    record.firstInvertedTets + record.firstFlippedBoundaryTriangles);
+  EXPECT_LT(map.invertedTets + map.flippedBoundaryTriangles, unsplitDefects);
   EXPECT_EQ(map.flippedBoundaryTriangles, 0);
   EXPECT_LT(map.planarityError, 1e-9);
   std::cout << "  spot: first map " << record.firstInvertedTets << " inverted tets + "
-            << record.firstFlippedBoundaryTriangles << " flipped; " << record.cornerSplits
-            << " corner splits; second map " << map.invertedTets << " + " << map.flippedBoundaryTriangles
-            << ", mean / max stretch " << map.meanStretch << " / " << map.maxStretch << std::endl;
+            << record.firstFlippedBoundaryTriangles << " flipped, stopped after " << record.firstUntangleIterations
+            << " of " << unsplit.untangleIterations << " outer iterations; " << record.cornerSplits
+            << " corner splits; second map " << map.invertedTets << " + " << map.flippedBoundaryTriangles << std::endl;
 }
 
 // rocker-arm (20,088 triangles) with its optimised labeling: ARAP leaves chart boundaries that

@@ -232,6 +232,26 @@ int PolycubeDeformation::SplitCornerSpanningTriangles(TriangleMesh& surface, std
   return SplitInPasses(surface, labels, 4, FindCornerSpanningTriangles);
 }
 
+// The triangles of `surface` that SplitCornerSpanningTriangles would change (the corner-spanning
+// ones, the neighbours across their split edges, and those of its later passes).
+static std::vector<int> TrianglesTheCornerSplitsChange(const TriangleMesh& surface, const std::vector<int>& labels)
+{
+  TriangleMesh split = surface;
+  std::vector<int> splitLabels = labels;
+  std::vector<int> changed;
+  if (PolycubeDeformation::SplitCornerSpanningTriangles(split, splitLabels) > 0)
+  {
+    for (int t = 0; t < surface.NumberOfTriangles(); ++t)
+    {
+      if (split.Tri(t) != surface.Tri(t))
+      {
+        changed.push_back(t);
+      }
+    }
+  }
+  return changed;
+}
+
 bool PolycubeDeformation::TetrahedralizeAndMap(Tetrahedralizer& tetrahedralizer, TriangleMesh& surface,
   std::vector<int>& labels, PolycubeMapResult& result, TetrahedralizeAndMapRecord* record, std::string* problem) const
 {
@@ -248,7 +268,9 @@ bool PolycubeDeformation::TetrahedralizeAndMap(Tetrahedralizer& tetrahedralizer,
     }
     return ok;
   };
-  if (!tetrahedralizeAndMap(surface, labels, *this, result))
+  PolycubeDeformation first = *this;
+  first.SetSplittableTriangles(TrianglesTheCornerSplitsChange(surface, labels));
+  if (!tetrahedralizeAndMap(surface, labels, first, result))
   {
     if (problem)
     {
@@ -258,7 +280,9 @@ bool PolycubeDeformation::TetrahedralizeAndMap(Tetrahedralizer& tetrahedralizer,
   }
   info.firstInvertedTets = result.invertedTets;
   info.firstFlippedBoundaryTriangles = result.flippedBoundaryTriangles;
-  const int defects = result.invertedTets + result.flippedBoundaryTriangles;
+  info.firstMapStoppedEarly = result.stoppedAtSplittableFlips;
+  info.firstUntangleIterations = result.untangleIterations;
+  int defects = result.invertedTets + result.flippedBoundaryTriangles;
   // Inverted tets or flipped boundary triangles often sit under a triangle that alone spans a
   // chart corner: split those and map once more.
   if (!result.ok && !result.aborted && !result.points.empty() && defects > 0)
@@ -267,19 +291,37 @@ bool PolycubeDeformation::TetrahedralizeAndMap(Tetrahedralizer& tetrahedralizer,
     std::vector<int> refinedLabels = labels;
     const int inserted = SplitCornerSpanningTriangles(refined, refinedLabels);
     PolycubeDeformation second = *this;
+    second.SetSplittableTriangles({});
     second.SetProgressCallback([this](double fraction) { return !this->progress || this->progress(0.5 + 0.5 * fraction); });
     PolycubeMapResult map;
-    if (inserted > 0 && tetrahedralizeAndMap(refined, refinedLabels, second, map) && !map.aborted &&
-      !map.points.empty() && (map.ok || map.invertedTets + map.flippedBoundaryTriangles < defects))
-    {
-      surface = std::move(refined);
-      labels = std::move(refinedLabels);
-      result = std::move(map);
-      info.cornerSplits = inserted;
-    }
-    else if (map.aborted)
+    const bool mapped = inserted > 0 && tetrahedralizeAndMap(refined, refinedLabels, second, map);
+    if (mapped && map.aborted)
     {
       result.aborted = true;
+    }
+    else
+    {
+      if (info.firstMapStoppedEarly && !(mapped && map.ok))
+      {
+        // The splits did not give a valid map: compare with the first map refined in full, as
+        // without the early stop.
+        PolycubeMapResult full;
+        if (tetrahedralizeAndMap(surface, labels, second, full))
+        {
+          result = std::move(full);
+          info.firstInvertedTets = result.invertedTets;
+          info.firstFlippedBoundaryTriangles = result.flippedBoundaryTriangles;
+          defects = result.invertedTets + result.flippedBoundaryTriangles;
+        }
+      }
+      if (mapped && !result.aborted && !map.points.empty() &&
+        (map.ok || map.invertedTets + map.flippedBoundaryTriangles < defects))
+      {
+        surface = std::move(refined);
+        labels = std::move(refinedLabels);
+        result = std::move(map);
+        info.cornerSplits = inserted;
+      }
     }
   }
   if (record)

@@ -92,6 +92,9 @@ struct PolycubeMapResult
   /// Tets of the local refinement around the bad elements (0 when it did not run).
   int localRefinementTets = 0;
   int lbfgsIterations = 0;     ///< total L-BFGS iterations of the refinement
+  /// The refinement stopped early because only splittable triangles stayed flipped
+  /// (PolycubeDeformation::SetSplittableTriangles).
+  bool stoppedAtSplittableFlips = false;
   double seconds = 0.0;          ///< total wall-clock time of Map
   double setupSeconds = 0.0;     ///< checks, splits, variables, Laplacian factorisation
   double arapSeconds = 0.0;      ///< ARAP iterations
@@ -107,6 +110,10 @@ struct TetrahedralizeAndMapRecord
   int firstInvertedTets = 0, firstFlippedBoundaryTriangles = 0;
   /// Points inserted by SplitCornerSpanningTriangles when the second map was kept, else 0.
   int cornerSplits = 0;
+  /// The first map's refinement stopped early at flipped triangles that the corner splits
+  /// repair (PolycubeDeformation::SetSplittableTriangles), after this many outer iterations.
+  bool firstMapStoppedEarly = false;
+  int firstUntangleIterations = 0;
   double tetrahedralizationSeconds = 0.0; ///< both TetGen runs
 };
 
@@ -162,6 +169,17 @@ public:
   void SetDirectSolverLimit(int n) { this->directSolverLimit = n; }
   int GetDirectSolverLimit() const { return this->directSolverLimit; }
 
+  /// Triangles of the surface that a split could repair (those SplitCornerSpanningTriangles
+  /// would change, by index). When, for StuckOuterIterations outer refinement iterations in a
+  /// row, boundary triangles are flipped and each has a vertex on one of these, the refinement
+  /// stops (PolycubeMapResult::stoppedAtSplittableFlips): it does not unflip the triangles at a
+  /// chart corner that one triangle alone spans, and would spend its whole budget trying (spot:
+  /// 40 outer iterations with the same two triangles flipped, 18 s of a 23 s map at 4x). Empty
+  /// (the default): never stops so.
+  void SetSplittableTriangles(std::vector<int> triangles) { this->splittableTriangles = std::move(triangles); }
+  const std::vector<int>& GetSplittableTriangles() const { return this->splittableTriangles; }
+  static constexpr int StuckOuterIterations = 5;
+
   /// Called with the progress in [0,1]; returning false aborts (result.aborted, ok = false).
   void SetProgressCallback(std::function<bool(double)> callback) { this->progress = std::move(callback); }
 
@@ -193,15 +211,18 @@ public:
   /// spans, and it flips (with the tets under it) where the map makes the chart's angle there
   /// reflex; the split gives the chart an interior vertex at the corner. TetrahedralizeAndMap
   /// (used by the deformation filter) calls it and maps again only when a map has inverted tets
-  /// or flipped boundary triangles: on maps that succeed it would only add vertices. Returns the
-  /// inserted points (-1 on bad input).
+  /// or flipped boundary triangles: on maps that succeed the splits change the map, and over
+  /// seeds 1-5 of the bundled models splitting first lowered the hexes' minimum scaled
+  /// Jacobian in 9 of 20 runs (raised it in 2). Returns the inserted points (-1 on bad input).
   static int SplitCornerSpanningTriangles(TriangleMesh& surface, std::vector<int>& labels);
 
   /// Tetrahedralises `surface` and maps it (Map). When that map has inverted tets or flipped
   /// boundary triangles, splits the triangles spanning chart corners
   /// (SplitCornerSpanningTriangles), tetrahedralises and maps once more, and keeps the second map
   /// when it is valid or has fewer defects; `surface` and `labels` are then the refined ones.
-  /// The progress callback sees [0,1] for the first map and [0.5,1] for a second one. Returns
+  /// The first map's refinement stops early when only triangles that the splits repair stay
+  /// flipped (SetSplittableTriangles); if the second map is then not kept, the first is computed
+  /// again in full. The progress callback sees [0,1] for the first map and [0.5,1] for later ones. Returns
   /// false, with `problem` set, only when the first tetrahedralisation fails; the map's own
   /// outcome is in `result` (ok, aborted, defects).
   bool TetrahedralizeAndMap(Tetrahedralizer& tetrahedralizer, TriangleMesh& surface, std::vector<int>& labels,
@@ -218,6 +239,7 @@ private:
   int maxArapIterations = 50;
   double arapTolerance = 1e-5;
   int maxUntangleIterations = 40;
+  std::vector<int> splittableTriangles;
   int maxLbfgsIterations = 300;
   double volumeWeight = 0.5;
   double minDeterminantTarget = 0.0;

@@ -587,6 +587,11 @@ void PolycubeMapSolver::RefineProblem(const MapProblem& active, const std::funct
     this->minDet = active.MinDeterminant(this->x, &this->inverted);
     ++this->result.untangleIterations;
     this->Report(progressBegin + (progressEnd - progressBegin) * (outer + 1) / maxOuter);
+    if (this->StuckAtSplittableFlips())
+    {
+      this->result.stoppedAtSplittableFlips = true;
+      break;
+    }
     const double sigma = std::max(1.0 - after / before, 0.1);
     const double mu = (1.0 - sigma) * Chi(this->minDet, eps);
     const bool stalled = std::abs(before - after) <= 1e-4 * std::abs(after);
@@ -625,7 +630,7 @@ void PolycubeMapSolver::Refine()
     this->minDet = this->problem.MinDeterminant(this->x, &this->inverted);
     this->result.localRefinementTets = local.numberOfTets;
   }
-  if (!this->aborted && (this->inverted > 0 || this->minDet < target))
+  if (!this->aborted && !this->result.stoppedAtSplittableFlips && (this->inverted > 0 || this->minDet < target))
   {
     // (The local problem's frozen variables have no matching factorisation: plain start there.)
     this->RefineProblem(this->problem, this->settings.GetPreconditionedRefinement() ? laplacianInverse : noPreconditioner,
@@ -731,6 +736,50 @@ std::vector<int> PolycubeMapSolver::MeasureCharts()
   }
   r.collapsedCharts = collapsed;
   return collapsed;
+}
+
+bool PolycubeMapSolver::StuckAtSplittableFlips()
+{
+  const std::vector<int>& candidates = this->settings.GetSplittableTriangles();
+  if (candidates.empty())
+  {
+    return false;
+  }
+  const int nt = this->surface.NumberOfTriangles();
+  if (this->nearSplittable.empty())
+  {
+    this->nearSplittable.assign(this->surface.NumberOfPoints(), 0);
+    for (int t : candidates)
+    {
+      if (t >= 0 && t < nt)
+      {
+        for (int v : this->surface.Tri(t))
+        {
+          this->nearSplittable[v] = 1;
+        }
+      }
+    }
+  }
+  int flipped = 0;
+  bool allNear = true;
+  for (int t = 0; t < nt && allNear; ++t)
+  {
+    const Triangle& tri = this->surface.Tri(t);
+    std::array<Eigen::Vector3d, 3> q;
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto& id = this->problem.index[tri[k]];
+      q[k] = Eigen::Vector3d(this->x[id[0]], this->x[id[1]], this->x[id[2]]);
+    }
+    const int label = this->labels[t];
+    if ((q[1] - q[0]).cross(q[2] - q[0])[LabelAxis(label)] * LabelSign(label) <= 0.0)
+    {
+      ++flipped;
+      allNear = this->nearSplittable[tri[0]] || this->nearSplittable[tri[1]] || this->nearSplittable[tri[2]];
+    }
+  }
+  this->stuckIterations = flipped > 0 && allNear ? this->stuckIterations + 1 : 0;
+  return this->stuckIterations >= PolycubeDeformation::StuckOuterIterations;
 }
 
 std::vector<int> PolycubeMapSolver::ChartsNearInvertedTets(const std::vector<int>& collapsed) const

@@ -90,6 +90,10 @@ private:
   /// stalls, at most maxOuter.
   void RefineProblem(const MapProblem& active, const std::function<void(VecX&)>& precondition, int maxOuter,
     double progressBegin, double progressEnd);
+  /// After an outer refinement iteration: counts the iterations in a row in which boundary
+  /// triangles are flipped and each has a vertex on a splittable triangle (PolycubeDeformation::
+  /// SetSplittableTriangles); true once that reaches StuckOuterIterations.
+  bool StuckAtSplittableFlips();
   /// Charts touching an inverted or flat tet and not in `collapsed`, most touched first.
   std::vector<int> ChartsNearInvertedTets(const std::vector<int>& collapsed) const;
   /// The message naming the turning polycube edges RealisabilityChecker finds, if any.
@@ -129,6 +133,9 @@ private:
   /// The refinement's state: smallest det J and number of inverted elements.
   double minDet = 0.0;
   int inverted = 0;
+  /// Per surface point: 1 on a splittable triangle; and the outer iterations in a row stuck there.
+  std::vector<char> nearSplittable;
+  int stuckIterations = 0;
 };
 
 } // namespace polycube
