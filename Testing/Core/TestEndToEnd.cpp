@@ -463,6 +463,33 @@ TEST(EndToEnd, SpotCornerSplitsReduceTheMapDefects)
             << " corner splits; second map " << map.invertedTets << " + " << map.flippedBoundaryTriangles << std::endl;
 }
 
+// The refinement gives up on a map that still has too many inverted tets after
+// HopelessCheckIterations outer iterations (the default fraction, 0.5 % of the tets, is for maps
+// like a remeshed screw thread's, 2.3 %; spot's map here keeps about 0.02 %, so a fraction below
+// that makes it hopeless): it stops there, says so in its message, and fails.
+TEST(EndToEnd, HopelessMapStopsAfterFiveIterations)
+{
+  TriangleMesh mesh;
+  std::vector<int> labels;
+  TetMesh tets;
+  ASSERT_NO_FATAL_FAILURE(PrepareMap("spot.obj", mesh, labels, tets));
+  PolycubeMapResult full;
+  PolycubeDeformation().Map(mesh, labels, tets, full);
+  ASSERT_FALSE(full.ok);
+  EXPECT_FALSE(full.stoppedAsHopeless);
+  EXPECT_EQ(full.untangleIterations, PolycubeDeformation().GetMaxUntangleIterations());
+
+  PolycubeDeformation strict;
+  strict.SetHopelessInvertedFraction(1e-5);
+  PolycubeMapResult stopped;
+  strict.Map(mesh, labels, tets, stopped);
+  EXPECT_FALSE(stopped.ok);
+  EXPECT_TRUE(stopped.stoppedAsHopeless);
+  EXPECT_EQ(stopped.untangleIterations, PolycubeDeformation::HopelessCheckIterations);
+  EXPECT_GT(stopped.invertedTets, 0);
+  EXPECT_NE(stopped.message.find("the refinement stopped after 5 iterations"), std::string::npos) << stopped.message;
+}
+
 // rocker-arm (20,088 triangles) with its optimised labeling: ARAP leaves chart boundaries that
 // turn back beside corners; straightening them (PolycubeMapResult::straightenedEdges) is what
 // makes this map injective (without it 10 tets stay inverted).

@@ -95,6 +95,9 @@ struct PolycubeMapResult
   /// The refinement stopped early because only splittable triangles stayed flipped
   /// (PolycubeDeformation::SetSplittableTriangles).
   bool stoppedAtSplittableFlips = false;
+  /// The refinement stopped early because too many tets were still inverted to come within
+  /// reach of a valid map (PolycubeDeformation::SetHopelessInvertedFraction).
+  bool stoppedAsHopeless = false;
   double seconds = 0.0;          ///< total wall-clock time of Map
   double setupSeconds = 0.0;     ///< checks, splits, variables, Laplacian factorisation
   double arapSeconds = 0.0;      ///< ARAP iterations
@@ -180,6 +183,17 @@ public:
   const std::vector<int>& GetSplittableTriangles() const { return this->splittableTriangles; }
   static constexpr int StuckOuterIterations = 5;
 
+  /// The refinement over the whole mesh stops after HopelessCheckIterations outer iterations
+  /// when more than this fraction of the tets is still inverted (PolycubeMapResult::
+  /// stoppedAsHopeless; 0: never). Measured at that point: maps that end valid had at most
+  /// 0.03 % inverted (fandisk, rocker-arm), maps that fail 0.09 % (fandisk seed 2) to 2.3 % (a
+  /// remeshed screw thread, which then took 60 s per map to end at 1.8 %; a pipe helix: 1.2 %,
+  /// 100 s, 0.75 %). Default 0.005, five times the fraction the deformation stage passes on as
+  /// nearly injective.
+  void SetHopelessInvertedFraction(double fraction) { this->hopelessInvertedFraction = fraction; }
+  double GetHopelessInvertedFraction() const { return this->hopelessInvertedFraction; }
+  static constexpr int HopelessCheckIterations = 5;
+
   /// Called with the progress in [0,1]; returning false aborts (result.aborted, ok = false).
   void SetProgressCallback(std::function<bool(double)> callback) { this->progress = std::move(callback); }
 
@@ -240,6 +254,7 @@ private:
   double arapTolerance = 1e-5;
   int maxUntangleIterations = 40;
   std::vector<int> splittableTriangles;
+  double hopelessInvertedFraction = 0.005;
   int maxLbfgsIterations = 300;
   double volumeWeight = 0.5;
   double minDeterminantTarget = 0.0;

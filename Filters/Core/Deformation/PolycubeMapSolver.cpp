@@ -592,6 +592,13 @@ void PolycubeMapSolver::RefineProblem(const MapProblem& active, const std::funct
       this->result.stoppedAtSplittableFlips = true;
       break;
     }
+    if (&active == &this->problem && outer + 1 == PolycubeDeformation::HopelessCheckIterations &&
+      this->inverted > this->settings.GetHopelessInvertedFraction() * active.numberOfTets &&
+      this->settings.GetHopelessInvertedFraction() > 0.0)
+    {
+      this->result.stoppedAsHopeless = true;
+      break;
+    }
     const double sigma = std::max(1.0 - after / before, 0.1);
     const double mu = (1.0 - sigma) * Chi(this->minDet, eps);
     const bool stalled = std::abs(before - after) <= 1e-4 * std::abs(after);
@@ -857,6 +864,12 @@ bool PolycubeMapSolver::Summarise(const std::vector<int>& collapsed)
     if (!collapsed.empty())
     {
       summary << "; collapsed or affected charts: " << JoinIds(collapsed);
+    }
+    if (r.stoppedAsHopeless)
+    {
+      summary << " (the refinement stopped after " << PolycubeDeformation::HopelessCheckIterations
+              << " iterations with more than " << 100.0 * this->settings.GetHopelessInvertedFraction()
+              << " % of the tets inverted)";
     }
     // Name the likely cause when the labeling has it: a polycube edge that turns back.
     summary << this->TurningBoundaryHint() << ".";
