@@ -232,21 +232,17 @@ int PolycubeDeformation::SplitCornerSpanningTriangles(TriangleMesh& surface, std
   return SplitInPasses(surface, labels, 4, FindCornerSpanningTriangles);
 }
 
-// The triangles of `surface` that SplitCornerSpanningTriangles would change (the corner-spanning
-// ones, the neighbours across their split edges, and those of its later passes).
-static std::vector<int> TrianglesTheCornerSplitsChange(const TriangleMesh& surface, const std::vector<int>& labels)
+// The triangles of `surface` that differ in `split`, its copy refined by
+// SplitCornerSpanningTriangles (which keeps a triangle's index for its first part): the
+// corner-spanning ones, the neighbours across their split edges, and those of later passes.
+static std::vector<int> ChangedTriangles(const TriangleMesh& surface, const TriangleMesh& split)
 {
-  TriangleMesh split = surface;
-  std::vector<int> splitLabels = labels;
   std::vector<int> changed;
-  if (PolycubeDeformation::SplitCornerSpanningTriangles(split, splitLabels) > 0)
+  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
   {
-    for (int t = 0; t < surface.NumberOfTriangles(); ++t)
+    if (split.Tri(t) != surface.Tri(t))
     {
-      if (split.Tri(t) != surface.Tri(t))
-      {
-        changed.push_back(t);
-      }
+      changed.push_back(t);
     }
   }
   return changed;
@@ -268,8 +264,13 @@ bool PolycubeDeformation::TetrahedralizeAndMap(Tetrahedralizer& tetrahedralizer,
     }
     return ok;
   };
+  // The splits are made once: their triangles tell the first map when to stop, and the second
+  // map, if any, runs on them.
+  TriangleMesh refined = surface;
+  std::vector<int> refinedLabels = labels;
+  const int inserted = SplitCornerSpanningTriangles(refined, refinedLabels);
   PolycubeDeformation first = *this;
-  first.SetSplittableTriangles(TrianglesTheCornerSplitsChange(surface, labels));
+  first.SetSplittableTriangles(inserted > 0 ? ChangedTriangles(surface, refined) : std::vector<int>());
   if (!tetrahedralizeAndMap(surface, labels, first, result))
   {
     if (problem)
@@ -287,9 +288,6 @@ bool PolycubeDeformation::TetrahedralizeAndMap(Tetrahedralizer& tetrahedralizer,
   // chart corner: split those and map once more.
   if (!result.ok && !result.aborted && !result.points.empty() && defects > 0)
   {
-    TriangleMesh refined = surface;
-    std::vector<int> refinedLabels = labels;
-    const int inserted = SplitCornerSpanningTriangles(refined, refinedLabels);
     PolycubeDeformation second = *this;
     second.SetSplittableTriangles({});
     second.SetProgressCallback([this](double fraction) { return !this->progress || this->progress(0.5 + 0.5 * fraction); });
