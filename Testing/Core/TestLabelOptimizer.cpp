@@ -186,6 +186,54 @@ TEST(LabelOptimizer, ExactPolycubeLabelingIsReturnedUnchanged)
   }
 }
 
+// A shape region: a 3x3x1 slab with a one-voxel bump on top, its bump flattened into the top
+// chart (every bump triangle labeled +Z: a box, valid, so the search keeps it). With the region
+// at the bump and n . d >= 0.5 required there, the bump's sides must get their own charts: the
+// search gives the bump back (its 4 side charts), valid, with no shape defect left. At the
+// pipeline's n . d >= 0 the flattened sides (n . d = 0) are no defect.
+TEST(LabelOptimizer, ShapeRegionGivesAFlattenedBumpItsCharts)
+{
+  std::vector<polycube::testing::Voxel> voxels;
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y) voxels.push_back({ x, y, 0 });
+  voxels.push_back({ 1, 1, 1 });
+  polycube::testing::ExactPolycube shape;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(voxels, 3, shape));
+  std::vector<int> flattened = shape.labels;
+  int bumpSides = 0;
+  for (int t = 0; t < shape.mesh.NumberOfTriangles(); ++t)
+  {
+    const Triangle& tri = shape.mesh.Tri(t);
+    const Vec3 c = (shape.mesh.Point(tri[0]) + shape.mesh.Point(tri[1]) + shape.mesh.Point(tri[2])) / 3.0;
+    if (c.z() > 1.0 + 1e-9 && shape.labels[t] != 4)
+    {
+      flattened[t] = 4; // +Z
+      ++bumpSides;
+    }
+  }
+  ASSERT_EQ(bumpSides, 4 * 3 * 3 * 2);
+  LabelOptimizer::Options options;
+  options.numberOfThreads = 2;
+  const LabelOptimizer::Result kept = LabelOptimizer(options).Run(shape.mesh, flattened);
+  ASSERT_TRUE(kept.valid);
+  EXPECT_EQ(kept.fitness.charts, 6) << "without a region, the box is kept";
+
+  options.shapeRegionPoints = { Vec3(1.5, 1.5, 1.5) };
+  options.shapeRegionRadius = 1.0; // the bump's sides and top, not the slab's sides
+  options.shapeRegionMinimumAlignment = 0.0;
+  EXPECT_EQ(LabelOptimizer(options).Evaluate(shape.mesh, flattened).shapeDefects, 0);
+  options.shapeRegionMinimumAlignment = 0.5;
+  const LabelOptimizer::Fitness before = LabelOptimizer(options).Evaluate(shape.mesh, flattened);
+  EXPECT_EQ(before.shapeDefects, bumpSides);
+  EXPECT_FALSE(before.valid);
+  const LabelOptimizer::Result result = LabelOptimizer(options).Run(shape.mesh, flattened);
+  ASSERT_TRUE(result.valid);
+  EXPECT_EQ(result.fitness.shapeDefects, 0);
+  EXPECT_EQ(result.fitness.charts, 11) << "the slab's 6, the bump's 4 sides and its top";
+  ExpectValidByTheorem(shape.mesh, result.labels);
+  EXPECT_GT(result.operators[static_cast<int>(LabelOptimizer::Operator::ShapeCut)].children, 0);
+}
+
 TEST(LabelOptimizer, SameSeedGivesSameLabelsForAnyThreadCount)
 {
   const Model& model = LoadModel("spot.obj");

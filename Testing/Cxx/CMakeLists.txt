@@ -114,6 +114,21 @@ if(SYSTEM_PYTHON3)
   endforeach()
 endif()
 
+# rocker-arm with seed 4: the first mesh is 1.43 % from the surface, and triangles near its far
+# hexes face away from their labels; the second attempt searches the labeling again with the
+# shape kept there and passes.
+add_test(NAME CLI.RunRockerArmSeed4KeepsTheShape
+  COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/rocker-arm.obj" -o "${out}/run_rocker_seed4" --seed 4)
+set_tests_properties(CLI.RunRockerArmSeed4KeepsTheShape PROPERTIES LABELS cli TIMEOUT 900
+  PASS_REGULAR_EXPRESSION "attempt 2 \\(the shape kept where the mesh is far\\).*passes the quality gates"
+  FIXTURES_SETUP rocker_seed4_run)
+if(SYSTEM_PYTHON3)
+  add_test(NAME CLI.HexTargetsRockerArmSeed4 COMMAND ${SYSTEM_PYTHON3} -c
+    "import json,sys; r=json.load(open(sys.argv[1])); a=r['search']['attempts']; print(a); assert len(a) == 2 and a[1]['change'] == 'the shape kept where the mesh is far' and a[1]['passed'], a; h=r['hexes']; assert h['inverted'] == 0 and h['relative_hausdorff'] < 0.01, h"
+    "${out}/run_rocker_seed4/rocker-arm_report.json")
+  set_tests_properties(CLI.HexTargetsRockerArmSeed4 PROPERTIES LABELS cli FIXTURES_REQUIRED rocker_seed4_run)
+endif()
+
 # The stage commands chained through a legacy .vtk file: extract reads what deform wrote.
 add_test(NAME CLI.ExtractFromLegacyVTK
   COMMAND ${CMAKE_COMMAND} -E chdir "${out}" sh -c

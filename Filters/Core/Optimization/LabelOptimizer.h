@@ -143,6 +143,15 @@ public:
     /// search on the surface from it. Off: return it as it is (for a caller that builds the
     /// map on the proxy, where the labeling is valid).
     bool searchSurfaceAfterProxy = true;
+    /// Where the labeling must keep the shape (the pipeline's retries set this where a mesh was
+    /// too far from its surface): a triangle whose centroid lies within `shapeRegionRadius` of
+    /// one of `shapeRegionPoints` needs a label direction d with n . d >=
+    /// `shapeRegionMinimumAlignment` (default 0: it does not face away from its label). Each
+    /// triangle there that has not counts like one unit of the validity term (Fitness::
+    /// shapeDefects), so "valid" includes it and the mutations aim at it. Empty: no region.
+    std::vector<Vec3> shapeRegionPoints;
+    double shapeRegionRadius = 0.0;
+    double shapeRegionMinimumAlignment = 0.0;
   };
 
   /// The terms of one labeling's fitness.
@@ -166,6 +175,9 @@ public:
     int chartsMissingAxis = 0;
     int flattenedTriangles = 0;
     int realisabilityDefects = 0;
+    /// Triangles of the shape region (Options::shapeRegionPoints) whose label departs too far
+    /// from their normal; part of validityTerm.
+    int shapeDefects = 0;
     /// Valid under the selected mode (and realisable when requireRealisable is on).
     bool valid = false;
   };
@@ -183,6 +195,8 @@ public:
     DefectRelabel,   // a region around a defect's vertex relabeled by normal thresholds
     BoundaryCut,     // the same two at a random chart-boundary vertex
     BoundaryRelabel,
+    ShapeCut,        // a band around a shape defect re-solved by a local graph cut offered every
+                     // label but the opposite of the departing one (new charts where none is)
     Count
   };
   static const char* OperatorName(Operator op);

@@ -69,6 +69,7 @@ enum class DefectKind
   OppositeEdge,     // realisability: a mesh edge between opposite labels
   MissingAxis,      // realisability: a chart not bordering both other axes
   Flattened,        // realisability: a triangle left flattened by the repair
+  ShapeDeparture,   // shape region: a triangle whose label departs too far from its normal
 };
 
 struct Defect
@@ -102,6 +103,8 @@ struct Geometry
   std::vector<double> areas;
   std::vector<std::array<double, 3>> edgeLengths; // per triangle edge k
   double totalArea = 0.0;
+  /// Per triangle: inside the shape region (Options::shapeRegionPoints); empty without one.
+  std::vector<char> inShapeRegion;
 };
 
 // Per-thread scratch: the checker, the map and buffers reused for every child.
@@ -181,6 +184,10 @@ private:
   // One group per opposite polycube boundary (at most 4 of its edges, evenly spread), per chart
   // missing an axis and per flattened triangle (at most 16).
   void CollectRealisabilityDefects(const RealisabilityReport& rr, Individual& ind) const;
+  // One group per chart with shape defects (at most 8 of its triangles, evenly spread).
+  void CollectShapeDefects(const ValidityReport& r, Individual& ind) const;
+  // Marks the triangles of the shape region in geometry.inShapeRegion.
+  void MarkShapeRegion();
 
   // Relabels every flattened triangle of the report to the label of the plane set it lies on
   // (the label of that axis most of its neighbours have): the repair realisability needs most

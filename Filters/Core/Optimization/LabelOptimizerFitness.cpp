@@ -1,6 +1,7 @@
 #include "LabelOptimizerEngine.h"
 
 #include "Labels.h"
+#include "PointNeighborhood.h"
 
 #include <algorithm>
 #include <cmath>
@@ -50,6 +51,23 @@ Engine::Engine(const TriangleMesh& mesh, const LabelOptimizer::Options& options,
       this->geometry.edgeLengths[t][k] = (mesh.Point(tri[(k + 1) % 3]) - mesh.Point(tri[k])).norm();
     }
   }
+  this->MarkShapeRegion();
+}
+
+void Engine::MarkShapeRegion()
+{
+  if (this->options.shapeRegionPoints.empty() || !(this->options.shapeRegionRadius > 0))
+  {
+    return;
+  }
+  const PointNeighborhood region(this->options.shapeRegionPoints, this->options.shapeRegionRadius);
+  this->geometry.inShapeRegion.assign(this->nt, 0);
+  for (int t = 0; t < this->nt; ++t)
+  {
+    const Triangle& tri = this->mesh.Tri(t);
+    this->geometry.inShapeRegion[t] =
+      region.Contains((this->mesh.Point(tri[0]) + this->mesh.Point(tri[1]) + this->mesh.Point(tri[2])) / 3.0);
+  }
 }
 
 LocalGraphCut::Options Engine::CutOptions(const LabelOptimizer::Options& options)
@@ -96,11 +114,16 @@ void Engine::Evaluate(Workspace& ws, Individual& ind, bool withDistortion) const
   }
   double fidelity = 0.0;
   double boundary = 0.0;
+  const bool shapeRegion = !this->geometry.inShapeRegion.empty();
   for (int t = 0; t < this->nt; ++t)
   {
     const int l = labels[t];
     const double nd = IsValidLabel(l) ? LabelSign(l) * this->geometry.normals[t][LabelAxis(l)] : -1.0;
     fidelity += this->geometry.areas[t] * (1.0 - nd);
+    if (shapeRegion && this->geometry.inShapeRegion[t] && nd < this->options.shapeRegionMinimumAlignment)
+    {
+      ++f.shapeDefects;
+    }
     for (int k = 0; k < 3; ++k)
     {
       const int n = this->mesh.TriangleNeighbor(t, k);
@@ -110,6 +133,8 @@ void Engine::Evaluate(Workspace& ws, Individual& ind, bool withDistortion) const
       }
     }
   }
+  f.validityTerm += f.shapeDefects;
+  f.valid = f.valid && f.shapeDefects == 0;
   const double area = this->geometry.totalArea > 0 ? this->geometry.totalArea : 1.0;
   f.fidelity = fidelity / area;
   f.compactness = 0.5 * boundary / std::sqrt(area);
@@ -124,6 +149,10 @@ void Engine::Evaluate(Workspace& ws, Individual& ind, bool withDistortion) const
   if (this->options.requireRealisable)
   {
     this->CollectRealisabilityDefects(rr, ind);
+  }
+  if (f.shapeDefects > 0)
+  {
+    this->CollectShapeDefects(r, ind);
   }
   ind.hash = HashLabels(labels);
 }
@@ -333,6 +362,32 @@ void Engine::CollectRealisabilityDefects(const RealisabilityReport& rr, Individu
   {
     const int t = rr.flattenedTriangleIds[i];
     ind.defects.push_back({ DefectKind::Flattened, this->mesh.Tri(t)[0], t });
+    CloseGroup(ind);
+  }
+}
+
+void Engine::CollectShapeDefects(const ValidityReport& r, Individual& ind) const
+{
+  // By chart: a mutation then picks a chart first, so a large chart's many departures do not
+  // crowd out a small one's.
+  std::vector<std::vector<int>> byChart(r.numberOfCharts);
+  for (int t = 0; t < this->nt; ++t)
+  {
+    const int l = ind.labels[t];
+    const double nd = IsValidLabel(l) ? LabelSign(l) * this->geometry.normals[t][LabelAxis(l)] : -1.0;
+    if (this->geometry.inShapeRegion[t] && nd < this->options.shapeRegionMinimumAlignment)
+    {
+      byChart[r.charts.triangleChart[t]].push_back(t);
+    }
+  }
+  for (const std::vector<int>& triangles : byChart)
+  {
+    const int n = static_cast<int>(triangles.size());
+    const int step = std::max(1, n / 8);
+    for (int i = 0; i < n; i += step)
+    {
+      ind.defects.push_back({ DefectKind::ShapeDeparture, this->mesh.Tri(triangles[i])[0], triangles[i] });
+    }
     CloseGroup(ind);
   }
 }

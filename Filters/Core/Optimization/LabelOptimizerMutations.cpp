@@ -122,7 +122,25 @@ LabelOptimizer::Operator Engine::Mutate(Workspace& ws, Random& random, const Ind
   int candidates[8];
   const int count = this->CandidateLabels(vertex, labels, candidates);
   int label = candidates[random.Int(count)];
-  if (defect && defect->triangle >= 0 && random.Uniform() < 0.3)
+  if (defect && defect->kind == DefectKind::ShapeDeparture)
+  {
+    // A part of the shape flattened into a plane that faces away from it: give it the
+    // structure a polycube needs there (side charts of the four other labels, a cap), which no
+    // single relabeling reaches; otherwise the label closest to the departing triangle's normal.
+    if (random.Uniform() < 0.5)
+    {
+      const int departing = parent.labels[defect->triangle];
+      ws.band.assign(this->mesh.VertexTrianglesBegin(vertex), this->mesh.VertexTrianglesEnd(vertex));
+      this->GrowBand(ws, (2 + random.Int(maxRadius + 2)) * (1 + random.Int(2)));
+      ws.forbidden.assign(ws.band.size(), 0);
+      const unsigned all = (1u << NumberOfLabels) - 1u;
+      const unsigned opposite = IsValidLabel(departing) ? 1u << OppositeLabel(departing) : 0u;
+      this->CutBand(ws, labels, all & ~opposite, opposite, std::exp2(2.0 * random.Uniform() - 1.0));
+      return Op::ShapeCut;
+    }
+    label = ClosestLabel(this->geometry.normals[defect->triangle]);
+  }
+  else if (defect && defect->triangle >= 0 && random.Uniform() < 0.3)
   {
     label = parent.labels[defect->triangle]; // grow the chart of the defect
   }

@@ -161,7 +161,9 @@ void Pipeline::RunStages(const TriangleMesh& input, PipelineResult& result, Stag
   optimization.labelingCompactness = this->options.labeling.compactness;
   LabelOptimizer optimizer(optimization);
   optimizer.SetProgressCallback(report);
-  result.optimization = optimizer.Run(result.surface, result.labeling.labels);
+  const bool givenStart = this->options.optimizationStart.size() == result.labeling.labels.size();
+  result.optimization =
+    optimizer.Run(result.surface, givenStart ? this->options.optimizationStart : result.labeling.labels);
   if (!clock.Finish(!result.optimization.aborted, "aborted"))
   {
     return;

@@ -30,6 +30,11 @@ struct PipelineOptions
   RemeshOptions remeshing;
   LabelingOptions labeling;
   LabelOptimizer::Options optimization;
+  /// With one label per triangle of the surface the labeling runs on: the optimiser starts from
+  /// these labels instead of the initial labeling's (the retries' shape-keeping attempt starts
+  /// from the labeling it improves, so that only the region it names changes). Empty: the
+  /// initial labeling.
+  std::vector<int> optimizationStart;
   /// When the optimiser searched a large surface on a proxy and its labeling is valid there,
   /// build the map on the proxy and fit the hexes to the surface: the map's cost then follows
   /// the shape, not the tessellation. Off: the map is built on the surface itself.

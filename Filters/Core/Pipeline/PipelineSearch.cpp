@@ -1,6 +1,8 @@
 #include "PipelineSearch.h"
 
 #include "HexLayerCollapse.h"
+#include "Labels.h"
+#include "PointNeighborhood.h"
 
 #include <algorithm>
 #include <chrono>
@@ -83,6 +85,78 @@ bool Better(const SearchAttempt& a, const PipelineResult& runA, const SearchAtte
   return a.relativeHausdorff < b.relativeHausdorff;
 }
 
+// The corners of the hexes farther from the surface than the distance gate allows, and the
+// surface's farthest point when it is that far from the hexes; the radius is 1.5 mean hex
+// edges, so the region spans the far hexes and the surface under and beside them.
+void FindFarRegion(const PipelineResult& run, SearchAttempt& attempt)
+{
+  attempt.farPoints.clear();
+  attempt.farRadius = 0.0;
+  const HexSurfaceDistanceResult& distance = run.hexes.distance;
+  const HexMesh& mesh = run.hexes.built.extraction.mesh;
+  if (!(distance.relativeHausdorff > 0) || mesh.NumberOfHexes() == 0 ||
+    static_cast<int>(distance.hexDeviation.size()) != mesh.NumberOfHexes())
+  {
+    return;
+  }
+  const double diagonal = distance.hausdorff / distance.relativeHausdorff;
+  const double gate = run.options.hex.maximumRelativeHausdorff * diagonal;
+  double edges = 0.0;
+  for (const Hex& hex : mesh.hexes)
+  {
+    edges += (mesh.points[hex[1]] - mesh.points[hex[0]]).norm() + (mesh.points[hex[3]] - mesh.points[hex[0]]).norm() +
+      (mesh.points[hex[4]] - mesh.points[hex[0]]).norm();
+  }
+  attempt.farRadius = 1.5 * edges / (3.0 * mesh.NumberOfHexes());
+  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+  {
+    if (distance.hexDeviation[h] > gate)
+    {
+      for (int v : mesh.hexes[h])
+      {
+        attempt.farPoints.push_back(mesh.points[v]);
+      }
+    }
+  }
+  if (distance.surfaceToHexMax > gate)
+  {
+    attempt.farPoints.push_back(distance.surfaceToHexWorst);
+  }
+}
+
+// The start of a shape-keeping retry: the attempt's optimised labels with the initial
+// labeling's restored near the far points (from the labels the optimiser flattened the far part
+// with, the search seldom finds its way back: cheburashka's hand stalls at validity energy 8).
+void ShapeStart(const PipelineResult& run, SearchAttempt& attempt)
+{
+  attempt.shapeStart.clear();
+  const std::vector<int>& optimised = run.optimization.labels;
+  const std::vector<int>& initial = run.labeling.labels;
+  const TriangleMesh& surface = run.surface;
+  if (attempt.farPoints.empty() || static_cast<int>(optimised.size()) != surface.NumberOfTriangles() ||
+    initial.size() != optimised.size())
+  {
+    return;
+  }
+  attempt.shapeStart = optimised;
+  const PointNeighborhood region(attempt.farPoints, attempt.farRadius);
+  int facingAway = 0;
+  for (int t = 0; t < surface.NumberOfTriangles(); ++t)
+  {
+    const Triangle& tri = surface.Tri(t);
+    if (region.Contains((surface.Point(tri[0]) + surface.Point(tri[1]) + surface.Point(tri[2])) / 3.0))
+    {
+      const int l = optimised[t];
+      facingAway += !IsValidLabel(l) || surface.TriangleNormal(t).dot(LabelDirection(l)) < 0.0;
+      attempt.shapeStart[t] = initial[t];
+    }
+  }
+  if (facingAway == 0)
+  {
+    attempt.shapeStart.clear(); // the bound holds there already: nothing for the retry to fix
+  }
+}
+
 void Summarise(const PipelineResult& run, SearchAttempt& attempt)
 {
   attempt.meshed = run.ok;
@@ -109,6 +183,8 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
   attempt.meanScaledJacobian = run.quality.mean;
   attempt.relativeHausdorff = run.hexes.distance.relativeHausdorff;
   attempt.thinLayers = HexLayerCollapse().CountCandidates(run.hexes.quantized);
+  FindFarRegion(run, attempt);
+  ShapeStart(run, attempt);
   for (const std::string& failure : run.verdict.failures)
   {
     attempt.message += (attempt.message.empty() ? "" : "; ") + failure;
@@ -156,10 +232,27 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
   const std::string collapsed = "thin layers collapsed";
   const bool surfaceMapAffordable = ExpectedSurfaceMapSeconds(best, triangles) <= 0.5 * secondsLeft;
   auto onTheSurface = [](PipelineOptions& o) { o.mapOnProxy = false; };
+  // A mesh too far from its surface, mostly where the labeling flattened a part of the shape
+  // into a plane facing away from it: the labeling searched again from the initial labels near
+  // the far hexes, none of those triangles allowed to face away from its label
+  // (LabelOptimizer::Options::shapeRegionPoints), the rest as it was. Before the next seed:
+  // rocker-arm seed 4 (1.43 %) passes with it at a minimum scaled Jacobian of 0.225 (0.166 with
+  // seed 5), rocker-arm split 4x (1.22 %) at the second attempt instead of the fifth; where its
+  // search finds no valid labeling it costs only the optimiser's seconds. Once: a second round
+  // from its result, with the region grown (at n . d >= 0 or >= 0.5), found no valid labeling on
+  // encrusted_cube.
+  const std::string shapeKept = "the shape kept where the mesh is far";
+  const bool shapeApplies = hausdorffMissed && !best.shapeStart.empty();
+  auto keepShape = [&best](PipelineOptions& o) {
+    o.optimization.shapeRegionPoints = best.farPoints;
+    o.optimization.shapeRegionRadius = best.farRadius;
+    o.optimizationStart = best.shapeStart;
+  };
   const int hexCount = best.options.hex.targetHexCount;
   const Move moves[] = {
     { "remeshed", cadExport && !best.options.remesh, [](PipelineOptions& o) { o.remesh = true; } },
     { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapAffordable), onTheSurface },
+    { shapeKept, shapeApplies, keepShape },
     { "seed " + std::to_string(seed + 1), true, useSeed(seed + 1) },
     { collapsed, hausdorffMissed && best.thinLayers > 0 && !best.options.hex.collapseThinLayers,
       [](PipelineOptions& o) { o.hex.collapseThinLayers = true; } },

@@ -2,7 +2,9 @@
 // the run fails (no valid labeling, no injective map) or its mesh misses a quality gate, tries
 // what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, the
 // grid without the quantisation's thin layers (HexLayerCollapse) and then a finer grid for a
-// mesh that is too far from the surface, the map on the surface itself when it
+// mesh that is too far from the surface (and, before them and the next seed, the labeling
+// searched again with the shape kept where the mesh is far: no triangle there may face away from
+// its label), the map on the surface itself when it
 // was built on the optimiser's proxy (second when that map failed or when the map on the
 // surface is expected to take at most half the budget left, else last) -- within a time budget,
 // and keeps the best result. The attempts and their order depend only on the outcomes before
@@ -47,6 +49,17 @@ struct SearchAttempt
   double minimumScaledJacobian = 0.0, meanScaledJacobian = 0.0;
   double relativeHausdorff = 0.0;
   int thinLayers = 0;          ///< layers of its quantisation thin enough to collapse (HexLayerCollapse)
+  /// Where its mesh is farther from the surface than the distance gate allows: the corners of
+  /// those hexes (and the surface point farthest from the mesh, when it is that far), with the
+  /// radius around them within which the retry "the shape kept where the mesh is far" bounds
+  /// the labeling (LabelOptimizer::Options::shapeRegionPoints).
+  std::vector<Vec3> farPoints;
+  double farRadius = 0.0;
+  /// Where a shape-keeping retry from it starts: its optimised labeling (on the surface the
+  /// labeling ran on) with the initial labeling's labels restored within farRadius of the far
+  /// points; empty when no triangle there faces away from its optimised label (the retry's
+  /// bound holds already).
+  std::vector<int> shapeStart;
 };
 
 struct SearchResult
