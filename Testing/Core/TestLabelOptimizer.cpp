@@ -231,7 +231,7 @@ TEST(LabelOptimizer, ShapeRegionGivesAFlattenedBumpItsCharts)
   EXPECT_EQ(result.fitness.shapeDefects, 0);
   EXPECT_EQ(result.fitness.charts, 11) << "the slab's 6, the bump's 4 sides and its top";
   ExpectValidByTheorem(shape.mesh, result.labels);
-  EXPECT_GT(result.operators[static_cast<int>(LabelOptimizer::Operator::ShapeCut)].children, 0);
+  EXPECT_GT(result.operators[static_cast<int>(LabelOptimizer::Operator::EveryLabelCut)].children, 0);
 }
 
 TEST(LabelOptimizer, SameSeedGivesSameLabelsForAnyThreadCount)

@@ -373,7 +373,7 @@ const char* LabelOptimizer::OperatorName(Operator op)
     case Operator::DefectRelabel: return "defect (relabel)";
     case Operator::BoundaryCut: return "boundary (graph cut)";
     case Operator::BoundaryRelabel: return "boundary (relabel)";
-    case Operator::ShapeCut: return "shape (graph cut)";
+    case Operator::EveryLabelCut: return "every label (graph cut)";
     default: return "?";
   }
 }

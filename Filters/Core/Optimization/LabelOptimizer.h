@@ -130,6 +130,13 @@ public:
     /// With requireRealisable: then relabel clusters of triangles whose label faces away from
     /// their normal (FacingAwayRepair), keeping the labeling valid and realisable.
     bool repairFacingAway = true;
+    /// Probability that a move aimed at a corner or vertex of a loop with a nonzero residual
+    /// re-solves a band around it by a local graph cut offered every label but the opposite of
+    /// the loop's chart's (Operator::EveryLabelCut), the only move that can add charts of labels
+    /// absent around the defect. 0: such moves only at shape defects. Measured at 0.15 on
+    /// cheburashka seeds 1-5 and rocker-arm, spot, fandisk seeds 1-3 (Documentation/results.md,
+    /// "What each operator of the I-GA does"): 12 of 14 valid against 13 of 14, so it stays off.
+    double everyLabelCutProbability = 0.0;
     /// A surface of more than 1.5 times this many triangles is optimised on a proxy: the
     /// surface remeshed (feature-preserving) to about this many triangles. The start labeling
     /// is carried to the proxy, the search runs there, and its result is carried back
@@ -195,8 +202,9 @@ public:
     DefectRelabel,   // a region around a defect's vertex relabeled by normal thresholds
     BoundaryCut,     // the same two at a random chart-boundary vertex
     BoundaryRelabel,
-    ShapeCut,        // a band around a shape defect re-solved by a local graph cut offered every
-                     // label but the opposite of the departing one (new charts where none is)
+    EveryLabelCut,   // a band around a shape defect (or, with everyLabelCutProbability, a loop
+                     // defect) re-solved by a local graph cut offered every label but the opposite
+                     // of the defect chart's: new charts where no neighbour has their label
     Count
   };
   static const char* OperatorName(Operator op);

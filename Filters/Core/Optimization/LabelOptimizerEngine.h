@@ -227,6 +227,11 @@ private:
   // compactness scaled by `scale`.
   void CutAroundVertex(
     Workspace& ws, std::vector<int>& labels, int v, int label, int mode, int radius, double scale) const;
+  // Local graph cut on the fan of v and 2 to 2 (maxRadius + 3) rings around, offered every label
+  // but the opposite of `chartLabel` (the label of the defect's chart), with a random
+  // compactness scale: side charts and caps appear where no neighbour has their label.
+  void CutOfferingEveryLabel(
+    Workspace& ws, Random& random, std::vector<int>& labels, int v, int chartLabel, int maxRadius) const;
   // Dissolves the chart in ws.chartTriangles by a graph cut on it and two rings around, its
   // label forbidden everywhere there.
   void CutDissolveChart(Workspace& ws, std::vector<int>& labels, double scale) const;

@@ -129,16 +129,17 @@ LabelOptimizer::Operator Engine::Mutate(Workspace& ws, Random& random, const Ind
     // single relabeling reaches; otherwise the label closest to the departing triangle's normal.
     if (random.Uniform() < 0.5)
     {
-      const int departing = parent.labels[defect->triangle];
-      ws.band.assign(this->mesh.VertexTrianglesBegin(vertex), this->mesh.VertexTrianglesEnd(vertex));
-      this->GrowBand(ws, (2 + random.Int(maxRadius + 2)) * (1 + random.Int(2)));
-      ws.forbidden.assign(ws.band.size(), 0);
-      const unsigned all = (1u << NumberOfLabels) - 1u;
-      const unsigned opposite = IsValidLabel(departing) ? 1u << OppositeLabel(departing) : 0u;
-      this->CutBand(ws, labels, all & ~opposite, opposite, std::exp2(2.0 * random.Uniform() - 1.0));
-      return Op::ShapeCut;
+      this->CutOfferingEveryLabel(ws, random, labels, vertex, parent.labels[defect->triangle], maxRadius);
+      return Op::EveryLabelCut;
     }
     label = ClosestLabel(this->geometry.normals[defect->triangle]);
+  }
+  else if (this->options.everyLabelCutProbability > 0 && defect &&
+    (defect->kind == DefectKind::LoopCorner || defect->kind == DefectKind::LoopVertex) &&
+    random.Uniform() < this->options.everyLabelCutProbability)
+  {
+    this->CutOfferingEveryLabel(ws, random, labels, vertex, parent.labels[defect->triangle], maxRadius);
+    return Op::EveryLabelCut;
   }
   else if (defect && defect->triangle >= 0 && random.Uniform() < 0.3)
   {
@@ -418,6 +419,19 @@ void Engine::CutAroundVertex(Workspace& ws, std::vector<int>& labels, int v, int
     }
   }
   this->CutBand(ws, labels, mode == 0 ? 1u << label : 0u, 0u, scale);
+}
+
+void Engine::CutOfferingEveryLabel(
+  Workspace& ws, Random& random, std::vector<int>& labels, int v, int chartLabel, int maxRadius) const
+{
+  ws.band.assign(this->mesh.VertexTrianglesBegin(v), this->mesh.VertexTrianglesEnd(v));
+  const int rings = 2 + random.Int(maxRadius + 2);
+  const int widening = 1 + random.Int(2); // drawn in this order on every compiler
+  this->GrowBand(ws, rings * widening);
+  ws.forbidden.assign(ws.band.size(), 0);
+  const unsigned all = (1u << NumberOfLabels) - 1u;
+  const unsigned opposite = IsValidLabel(chartLabel) ? 1u << OppositeLabel(chartLabel) : 0u;
+  this->CutBand(ws, labels, all & ~opposite, opposite, std::exp2(2.0 * random.Uniform() - 1.0));
 }
 
 void Engine::CutDissolveChart(Workspace& ws, std::vector<int>& labels, double scale) const

@@ -140,20 +140,23 @@ void ShapeStart(const PipelineResult& run, SearchAttempt& attempt)
   }
   attempt.shapeStart = optimised;
   const PointNeighborhood region(attempt.farPoints, attempt.farRadius);
-  int facingAway = 0;
+  int restored = 0;
   for (int t = 0; t < surface.NumberOfTriangles(); ++t)
   {
     const Triangle& tri = surface.Tri(t);
     if (region.Contains((surface.Point(tri[0]) + surface.Point(tri[1]) + surface.Point(tri[2])) / 3.0))
     {
       const int l = optimised[t];
-      facingAway += !IsValidLabel(l) || surface.TriangleNormal(t).dot(LabelDirection(l)) < 0.0;
+      const bool facingAway = !IsValidLabel(l) || surface.TriangleNormal(t).dot(LabelDirection(l)) < 0.0;
+      restored += facingAway || initial[t] != l;
       attempt.shapeStart[t] = initial[t];
     }
   }
-  if (facingAway == 0)
+  if (restored == 0)
   {
-    attempt.shapeStart.clear(); // the bound holds there already: nothing for the retry to fix
+    // The optimiser changed nothing there and nothing faces away: the retry would search from
+    // the same labeling under a bound it meets (mambo_B0 at a tight gate).
+    attempt.shapeStart.clear();
   }
 }
 
@@ -233,8 +236,8 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
   const bool surfaceMapAffordable = ExpectedSurfaceMapSeconds(best, triangles) <= 0.5 * secondsLeft;
   auto onTheSurface = [](PipelineOptions& o) { o.mapOnProxy = false; };
   // A mesh too far from its surface, mostly where the labeling flattened a part of the shape
-  // into a plane facing away from it: the labeling searched again from the initial labels near
-  // the far hexes, none of those triangles allowed to face away from its label
+  // into a plane beside it (often facing away from it): the labeling searched again from the
+  // initial labels near the far hexes, none of those triangles allowed to face away from its label
   // (LabelOptimizer::Options::shapeRegionPoints), the rest as it was. Before the next seed:
   // rocker-arm seed 4 (1.43 %) passes with it at a minimum scaled Jacobian of 0.225 (0.166 with
   // seed 5), rocker-arm split 4x (1.22 %) at the second attempt instead of the fifth; where its

@@ -57,8 +57,8 @@ struct SearchAttempt
   double farRadius = 0.0;
   /// Where a shape-keeping retry from it starts: its optimised labeling (on the surface the
   /// labeling ran on) with the initial labeling's labels restored within farRadius of the far
-  /// points; empty when no triangle there faces away from its optimised label (the retry's
-  /// bound holds already).
+  /// points; empty when the optimiser changed no label there and none faces away from its
+  /// triangle (the retry would search from the same labeling under a bound it meets).
   std::vector<int> shapeStart;
 };
 
