@@ -258,6 +258,8 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
         << ", \"changed_triangles\": " << field(o, names::OptimizerChangedTriangles)
         << ", \"proxy_triangles\": " << field(o, names::OptimizerProxyTriangles)
         << ", \"proxy_generations\": " << field(o, names::OptimizerProxyGenerations)
+        << ", \"proxy_valid\": "
+        << (run.optimization.proxyTriangles > 0 ? (run.optimization.proxyValid ? "true" : "false") : "null")
         << ", \"fidelity\": " << field(o, names::OptimizerFidelity)
         << ", \"start_distortion\": " << field(o, names::OptimizerStartDistortion)
         << ", \"distortion\": " << field(o, names::OptimizerDistortion)
