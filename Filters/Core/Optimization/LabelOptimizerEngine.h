@@ -188,6 +188,8 @@ private:
   void CollectShapeDefects(const ValidityReport& r, Individual& ind) const;
   // Marks the triangles of the shape region in geometry.inShapeRegion.
   void MarkShapeRegion();
+  // n_t . d_label (-1 for an invalid label): 1 when the label faces the triangle's normal.
+  double NormalAlignment(int t, int label) const;
 
   // Relabels every flattened triangle of the report to the label of the plane set it lies on
   // (the label of that axis most of its neighbours have): the repair realisability needs most

@@ -54,6 +54,11 @@ Engine::Engine(const TriangleMesh& mesh, const LabelOptimizer::Options& options,
   this->MarkShapeRegion();
 }
 
+double Engine::NormalAlignment(int t, int label) const
+{
+  return IsValidLabel(label) ? LabelSign(label) * this->geometry.normals[t][LabelAxis(label)] : -1.0;
+}
+
 void Engine::MarkShapeRegion()
 {
   if (this->options.shapeRegionPoints.empty() || !(this->options.shapeRegionRadius > 0))
@@ -118,7 +123,7 @@ void Engine::Evaluate(Workspace& ws, Individual& ind, bool withDistortion) const
   for (int t = 0; t < this->nt; ++t)
   {
     const int l = labels[t];
-    const double nd = IsValidLabel(l) ? LabelSign(l) * this->geometry.normals[t][LabelAxis(l)] : -1.0;
+    const double nd = this->NormalAlignment(t, l);
     fidelity += this->geometry.areas[t] * (1.0 - nd);
     if (shapeRegion && this->geometry.inShapeRegion[t] && nd < this->options.shapeRegionMinimumAlignment)
     {
@@ -373,9 +378,7 @@ void Engine::CollectShapeDefects(const ValidityReport& r, Individual& ind) const
   std::vector<std::vector<int>> byChart(r.numberOfCharts);
   for (int t = 0; t < this->nt; ++t)
   {
-    const int l = ind.labels[t];
-    const double nd = IsValidLabel(l) ? LabelSign(l) * this->geometry.normals[t][LabelAxis(l)] : -1.0;
-    if (this->geometry.inShapeRegion[t] && nd < this->options.shapeRegionMinimumAlignment)
+    if (this->geometry.inShapeRegion[t] && this->NormalAlignment(t, ind.labels[t]) < this->options.shapeRegionMinimumAlignment)
     {
       byChart[r.charts.triangleChart[t]].push_back(t);
     }
