@@ -5,8 +5,9 @@
  *
  * Runs the core's searching pipeline (PipelineSearch.h), the same one `polycube run` uses:
  * labeling, I-GA optimisation, deformation and hex extraction with the stages' defaults; when a
- * stage fails or the mesh misses a quality gate, it retries (remeshed for CAD exports, thin
- * layers collapsed and twice the hexes when the mesh is too far from the surface, other seeds) within TimeBudget seconds
+ * stage fails or the mesh misses a quality gate, it retries (remeshed for CAD exports; when the
+ * mesh is too far from the surface, the labeling searched again with the shape kept there, thin
+ * layers collapsed and twice the hexes; other seeds) within TimeBudget seconds
  * and keeps the best attempt. The stage filters expose every option of each stage; this filter
  * exposes the ones that matter for a whole run.
  *

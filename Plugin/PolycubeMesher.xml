@@ -8,8 +8,9 @@
         short_help="Hex mesh of a closed surface, whole pipeline with retries.">
         Labeling, I-GA optimisation, deformation and hex extraction with the stages' defaults, as
         polycube run does. When a stage fails or the mesh misses a quality gate (inverted hexes,
-        distance to the surface), the filter retries -- remeshed for CAD exports, other seeds,
-        twice the hexes when the mesh is too far from the surface -- within TimeBudget seconds,
+        distance to the surface), the filter retries -- remeshed for CAD exports, the labeling
+        searched again with the shape kept where the mesh is too far from the surface, other
+        seeds, twice the hexes when it is too far -- within TimeBudget seconds,
         and keeps the best attempt. Output 0: the hex mesh (ScaledJacobian, QualityGatesPassed,
         QualityGateFailures, BestAttempt, Attempts); output 1: the best attempt's optimised
         labeling; output 2: one row per attempt. The stage filters expose every option of each
