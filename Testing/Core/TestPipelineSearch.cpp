@@ -86,8 +86,8 @@ TEST(PipelineSearch, TriesTheMovesInOrderAndKeepsTheBest)
   search.timeBudgetSeconds = 600;
   const SearchResult result = PipelineSearch(options, search).Run(LShape());
   const std::vector<std::string> expected = { "the given options", "remeshed", "seed 2", "twice the hexes", "seed 3",
-    "seed 4" }; // no thin layer in the L: no "thin layers collapsed"; no triangle facing away
-                // from its label: no "the shape kept where the mesh is far"
+    "seed 4" }; // no thin layer in the L: no "thin layers collapsed"; its exact labels are
+                // the initial ones and face their normals: no "the shape kept where the mesh is far"
   EXPECT_EQ(Changes(result), expected);
   EXPECT_EQ(result.stopReason, "no more attempts");
   for (const SearchAttempt& attempt : result.attempts)

@@ -27,6 +27,13 @@ inline Eigen::Vector3d LabelDirection(int label)
   return d;
 }
 
+/// n . d of a unit normal and a label's direction (-1 for an invalid label): 1 when the label
+/// faces the normal, below 0 when it faces away.
+inline double LabelAlignment(const Eigen::Vector3d& n, int label)
+{
+  return IsValidLabel(label) ? LabelSign(label) * n[LabelAxis(label)] : -1.0;
+}
+
 /// "+X", "-X", ... for messages.
 inline const char* LabelName(int label)
 {

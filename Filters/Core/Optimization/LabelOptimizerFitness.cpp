@@ -56,7 +56,7 @@ Engine::Engine(const TriangleMesh& mesh, const LabelOptimizer::Options& options,
 
 double Engine::NormalAlignment(int t, int label) const
 {
-  return IsValidLabel(label) ? LabelSign(label) * this->geometry.normals[t][LabelAxis(label)] : -1.0;
+  return LabelAlignment(this->geometry.normals[t], label);
 }
 
 void Engine::MarkShapeRegion()
@@ -69,9 +69,7 @@ void Engine::MarkShapeRegion()
   this->geometry.inShapeRegion.assign(this->nt, 0);
   for (int t = 0; t < this->nt; ++t)
   {
-    const Triangle& tri = this->mesh.Tri(t);
-    this->geometry.inShapeRegion[t] =
-      region.Contains((this->mesh.Point(tri[0]) + this->mesh.Point(tri[1]) + this->mesh.Point(tri[2])) / 3.0);
+    this->geometry.inShapeRegion[t] = region.Contains(this->mesh.TriangleCentroid(t));
   }
 }
 

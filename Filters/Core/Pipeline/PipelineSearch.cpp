@@ -143,12 +143,10 @@ void ShapeStart(const PipelineResult& run, SearchAttempt& attempt)
   int restored = 0;
   for (int t = 0; t < surface.NumberOfTriangles(); ++t)
   {
-    const Triangle& tri = surface.Tri(t);
-    if (region.Contains((surface.Point(tri[0]) + surface.Point(tri[1]) + surface.Point(tri[2])) / 3.0))
+    if (region.Contains(surface.TriangleCentroid(t)))
     {
       const int l = optimised[t];
-      const bool facingAway = !IsValidLabel(l) || surface.TriangleNormal(t).dot(LabelDirection(l)) < 0.0;
-      restored += facingAway || initial[t] != l;
+      restored += LabelAlignment(surface.TriangleNormal(t), l) < 0.0 || initial[t] != l;
       attempt.shapeStart[t] = initial[t];
     }
   }
@@ -186,8 +184,12 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
   attempt.meanScaledJacobian = run.quality.mean;
   attempt.relativeHausdorff = run.hexes.distance.relativeHausdorff;
   attempt.thinLayers = HexLayerCollapse().CountCandidates(run.hexes.quantized);
-  FindFarRegion(run, attempt);
-  ShapeStart(run, attempt);
+  if (!attempt.passed)
+  {
+    // Only a mesh that misses a gate can be the start of a shape-keeping retry.
+    FindFarRegion(run, attempt);
+    ShapeStart(run, attempt);
+  }
   for (const std::string& failure : run.verdict.failures)
   {
     attempt.message += (attempt.message.empty() ? "" : "; ") + failure;
