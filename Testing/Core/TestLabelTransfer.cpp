@@ -162,6 +162,42 @@ TEST(LabelTransfer, StrayPiecesJoinTheChartAroundThem)
   EXPECT_EQ(topMinusX, 2); // one unit square of two triangles kept, the other given to +Z
 }
 
+TEST(LabelTransfer, TwoChartsOfOneLabelStayApartWhereTheChartBetweenThemThins)
+{
+  // The top face (z = 2) of a 2x2x2 block split into two +Z charts by a -Y strip along y = 1:
+  // 0.4 wide for x > 0.5, 1/8 wide for x < 0.5. The coarse mesh (cells of 1/4) has no triangle
+  // centroid in the thin part, so a plain transfer joins the two +Z charts there into one.
+  polycube::testing::ExactPolycube fine, coarse;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(2), 16, fine));
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(2), 4, coarse));
+  std::vector<int> labels = fine.labels;
+  for (int t = 0; t < fine.mesh.NumberOfTriangles(); ++t)
+  {
+    const Vec3 c = fine.mesh.TriangleCentroid(t);
+    const double halfWidth = c.x() > 0.5 ? 0.2 : 0.0625;
+    if (std::abs(c.z() - 2.0) < 1e-9 && std::abs(c.y() - 1.0) < halfWidth)
+    {
+      labels[t] = 3;
+    }
+  }
+  const ChartSet source = ComputeCharts(fine.mesh, labels);
+  const std::vector<int> direct = TransferByClosestTriangle(fine.mesh, labels, coarse.mesh);
+  ASSERT_LT(ComputeCharts(coarse.mesh, direct).NumberOfCharts(), source.NumberOfCharts()); // the case arises
+
+  // No boundary re-solve: the -Y strip lies flat on a +Z face, which the labeling energy would
+  // dissolve altogether.
+  LabelTransferOptions options;
+  options.keepChartsApart = true;
+  options.bandRings = 0;
+  options.flattenedRounds = 0;
+  const LabelTransferResult down = TransferLabeling(fine.mesh, labels, coarse.mesh, options);
+  EXPECT_GT(down.separatedTriangles, 0);
+  EXPECT_EQ(ComputeCharts(coarse.mesh, down.labels).NumberOfCharts(), source.NumberOfCharts());
+  options.keepChartsApart = false;
+  EXPECT_LT(ComputeCharts(coarse.mesh, TransferLabeling(fine.mesh, labels, coarse.mesh, options).labels).NumberOfCharts(),
+    source.NumberOfCharts());
+}
+
 TEST(LabelOptimizer, LargeSurfaceIsSearchedOnAProxyAndCheckedOnTheSurface)
 {
   polycube::testing::ExactPolycube shape;
@@ -209,4 +245,15 @@ TEST(LabelOptimizer, RockerArmSubdividedIsValidThroughItsProxy)
   EXPECT_GT(result.proxyTriangles, 0);
   EXPECT_TRUE(result.valid);
   EXPECT_EQ(result.fitness.validityEnergy, 0);
+
+  // For a map built on the proxy (the pipeline's default): the labeling carried back is
+  // repaired only near its defects, so it is valid on the surface and keeps the proxy's charts.
+  options.searchSurfaceAfterProxy = false;
+  const LabelOptimizer::Result onProxy = LabelOptimizer(options).Run(fine, start);
+  const int proxyCharts = ComputeCharts(onProxy.proxy, onProxy.proxyLabels).NumberOfCharts();
+  std::printf("map on the proxy: %s, Ev %d, %d charts (proxy %d), %.2f s\n", onProxy.valid ? "valid" : "NOT valid",
+    onProxy.fitness.validityEnergy, onProxy.fitness.charts, proxyCharts, onProxy.seconds);
+  EXPECT_TRUE(onProxy.proxyValid);
+  EXPECT_TRUE(onProxy.valid);
+  EXPECT_EQ(onProxy.fitness.charts, proxyCharts);
 }

@@ -288,6 +288,51 @@ LabelOptimizer::Options ShortSearchOptions(LabelOptimizer::Options options)
   return options;
 }
 
+// The triangles within `rings` vertex rings of the defects of `labels` (its failing loops'
+// corners or target vertices, error vertices, realisability defects): where a labeling carried
+// from a proxy differs from one valid on the surface, which elsewhere keeps the proxy's charts.
+std::vector<char> TrianglesAroundDefects(
+  const TriangleMesh& mesh, const LabelOptimizer::Options& options, const std::vector<int>& labels, int rings)
+{
+  Engine engine(mesh, options);
+  Workspace ws;
+  engine.ConfigureChecker(ws);
+  Individual ind;
+  ind.labels = labels;
+  engine.Evaluate(ws, ind, false);
+  std::vector<char> vertexIn(mesh.NumberOfPoints(), 0), triangleIn(mesh.NumberOfTriangles(), 0);
+  std::vector<int> front;
+  for (const optimizer::Defect& d : ind.defects)
+  {
+    if (d.vertex >= 0 && !vertexIn[d.vertex])
+    {
+      vertexIn[d.vertex] = 1;
+      front.push_back(d.vertex);
+    }
+  }
+  for (int ring = 0; ring <= rings && !front.empty(); ++ring)
+  {
+    std::vector<int> next;
+    for (int v : front)
+    {
+      for (const int* t = mesh.VertexTrianglesBegin(v); t != mesh.VertexTrianglesEnd(v); ++t)
+      {
+        triangleIn[*t] = 1;
+        for (int w : mesh.Tri(*t))
+        {
+          if (!vertexIn[w])
+          {
+            vertexIn[w] = 1;
+            next.push_back(w);
+          }
+        }
+      }
+    }
+    front.swap(next);
+  }
+  return triangleIn;
+}
+
 // The archived labeling with the best full fitness, or the best of the population when no
 // valid labeling was archived.
 const Individual& ChooseBest(const Individual& bestOfPopulation, const std::vector<Individual>& archive)
@@ -434,6 +479,13 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
   transfer.fidelity = this->options.labelingFidelity;
   transfer.compactness = this->options.labelingCompactness;
   const std::vector<int> proxyStart = TransferLabeling(mesh, start, proxy, transfer).labels;
+  // A result carried between the two keeps its charts: the map is built on the proxy's.
+  LabelTransferOptions carry = transfer;
+  // Matching the V5 corners' sectors (LabelTransfer.h) is left to the short search on the
+  // surface: it adds charts and V6 corners when the surface's triangles are much smaller than
+  // the proxy's (rocker-arm 4x: 26 proxy charts carried to 31, spot 16x: 34 to 41).
+  carry.keepChartsApart = true;
+  carry.matchCorners = false;
   // The proxy search with the seed given, and the next ones while it finds no valid labeling
   // (a search on the proxy costs what one at the size the defaults were tuned on does).
   bool aborted = false;
@@ -474,7 +526,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
   proxyResult.evaluations = proxyEvaluations;
 
   // Back on the surface; when the carried labeling is not valid there, a short search from it.
-  const LabelTransferResult back = TransferLabeling(proxy, proxyResult.labels, mesh, transfer);
+  const LabelTransferResult back = TransferLabeling(proxy, proxyResult.labels, mesh, carry);
   Result result;
   result.labels = back.labels;
   result.fitness = onSurface.Evaluate(mesh, result.labels);
@@ -502,6 +554,42 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
     }
     result = std::move(fine);
   }
+  else if (!aborted && this->options.proxyRepairRings > 0)
+  {
+    // The map is built on the proxy, so the surface's labeling must keep the proxy's charts:
+    // the same short search, changing only the triangles near the carried labeling's defects
+    // (corners whose sector angles round otherwise on the surface's triangles). Without the
+    // restriction it dissolves whole charts of the proxy. Whether the short search gets through
+    // varies from one labeling, region and seed to the next (measured on rocker-arm 4x and spot
+    // 16x, seeds 1 and 2: 3 rings in all four, 2, 4 or 6 rings fail one or two): up to three
+    // tries, the region doubled and the seed changed each time.
+    Options local = ShortSearchOptions(direct);
+    local.repairTurningBoundaries = false;
+    local.repairFacingAway = false;
+    // The proxy's search has kept the shape where it was asked to; on the surface a triangle of
+    // that region may face away from its label by the transfer alone, and the map is the proxy's.
+    local.shapeRegionPoints.clear();
+    for (int attempt = 0, rings = this->options.proxyRepairRings; attempt < 3 && !aborted; ++attempt, rings *= 2)
+    {
+      local.seed = direct.seed + static_cast<std::uint64_t>(attempt);
+      local.changeableTriangles = TrianglesAroundDefects(mesh, direct, result.labels, rings);
+      LabelOptimizer nearby(local);
+      nearby.SetProgressCallback([this, &aborted](double done) {
+        aborted = this->progress && !this->progress(0.9 + 0.1 * done);
+        return !aborted;
+      });
+      Result fine = nearby.Search(mesh, result.labels);
+      if (!fine.valid) continue;
+      for (GenerationRecord& record : fine.history)
+      {
+        record.generation += proxyResult.generations;
+        record.evaluations += proxyResult.evaluations;
+        record.seconds += elapsed() - fine.seconds;
+      }
+      result = std::move(fine);
+      break;
+    }
+  }
   result.history.insert(result.history.begin(), proxyResult.history.begin(), proxyResult.history.end());
   result.generations = static_cast<int>(result.history.size());
   result.evaluations += proxyResult.evaluations;
@@ -523,7 +611,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
     // be valid there too, and a map can then be built on the proxy.
     // When it is not, its defects are local again, and a short search on the proxy (a fraction
     // of one on the surface) usually removes them.
-    std::vector<int> carried = TransferLabeling(mesh, result.labels, proxy, transfer).labels;
+    std::vector<int> carried = TransferLabeling(mesh, result.labels, proxy, carry).labels;
     if (onSurface.Evaluate(proxy, carried).valid)
     {
       result.proxyLabels = std::move(carried);

@@ -147,9 +147,15 @@ public:
     /// Seeds tried on the proxy (seed, seed + 1, ...) until one gives a valid labeling there.
     int proxySeeds = 3;
     /// When the labeling carried back from a valid proxy labeling is not valid on the surface,
-    /// search on the surface from it. Off: return it as it is (for a caller that builds the
-    /// map on the proxy, where the labeling is valid).
+    /// search on the surface from it. Off (for a caller that builds the map on the proxy, whose
+    /// charts the surface's labeling must keep): repair it only within `proxyRepairRings`
+    /// vertex rings of its defects (changeableTriangles; then twice and four times as many),
+    /// and return it as it is when that finds no valid labeling.
     bool searchSurfaceAfterProxy = true;
+    int proxyRepairRings = 3;
+    /// Per triangle: 1 where the search may change the label; empty: everywhere. Elsewhere
+    /// every child keeps the start labeling's label.
+    std::vector<char> changeableTriangles;
     /// Where the labeling must keep the shape (the pipeline's retries set this where a mesh was
     /// too far from its surface): a triangle whose centroid lies within `shapeRegionRadius` of
     /// one of `shapeRegionPoints` needs a label direction d with n . d >=

@@ -58,6 +58,14 @@ void Engine::MakeChild(Workspace& ws, std::uint64_t generation, int index, const
       }
     }
   }
+  const std::vector<char>& changeable = this->options.changeableTriangles;
+  if (static_cast<int>(changeable.size()) == this->nt && this->start)
+  {
+    for (int t = 0; t < this->nt; ++t)
+    {
+      if (!changeable[t]) child.labels[t] = (*this->start)[t];
+    }
+  }
   this->Evaluate(ws, child, false);
 }
 

@@ -133,6 +133,101 @@ int AbsorbChartPieces(const TriangleMesh& mesh, std::vector<int>& chart)
   return absorbed;
 }
 
+// Where two source charts of one label touch on the target (a chart between them narrower than
+// the target's triangles there, or thinned by the re-solve), they would merge into one chart
+// with the corners of neither: the two triangles of each such edge take the label (and chart)
+// that the triangles around the edge's ends have most among the other labels, so the chart
+// between them reaches across again. A few rounds, each relabeling only triangles at such edges.
+// Returns the triangles relabeled.
+int SeparateMergedCharts(
+  const TriangleMesh& mesh, std::vector<int>& chart, const std::vector<int>& chartLabel, std::vector<int>& labels)
+{
+  int relabeled = 0;
+  for (int round = 0; round < 8; ++round)
+  {
+    std::vector<std::array<int, 3>> merges; // (edge, t1, t2)
+    for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+    {
+      if (mesh.EdgeValence(e) != 2) continue;
+      const int a = mesh.EdgeTriangle(e, 0), b = mesh.EdgeTriangle(e, 1);
+      if (labels[a] == labels[b] && chart[a] != chart[b]) merges.push_back({ e, a, b });
+    }
+    if (merges.empty()) break;
+    for (const auto& [e, a, b] : merges)
+    {
+      if (labels[a] != labels[b] || chart[a] == chart[b]) continue; // an earlier merge fixed it
+      // The separator: a chart across another edge of a or b (so the relabeled triangles join
+      // it), the one the triangles around the edge's ends have most.
+      std::map<int, int> votes; // candidate chart -> triangles around the edge's ends
+      for (int t : { a, b })
+      {
+        for (int u : mesh.TriangleNeighbors(t))
+        {
+          if (u >= 0 && labels[u] != labels[a]) votes[chart[u]] = 0;
+        }
+      }
+      if (votes.empty()) continue;
+      for (int v : mesh.EdgeVertices(e))
+      {
+        for (const int* t = mesh.VertexTrianglesBegin(v); t != mesh.VertexTrianglesEnd(v); ++t)
+        {
+          auto it = votes.find(chart[*t]);
+          if (it != votes.end()) ++it->second;
+        }
+      }
+      const int separator = std::max_element(votes.begin(), votes.end(),
+        [](const auto& x, const auto& y) { return x.second < y.second; })->first;
+      for (int t : { a, b })
+      {
+        const auto& n = mesh.TriangleNeighbors(t);
+        if (std::none_of(n.begin(), n.end(), [&](int u) { return u >= 0 && chart[u] == separator; })) continue;
+        chart[t] = separator;
+        labels[t] = chartLabel[separator];
+        ++relabeled;
+      }
+    }
+  }
+  return relabeled;
+}
+
+// After the boundary re-solve: each relabeled triangle joins the chart of a neighbour it now
+// shares its label with, reached across triangles that kept theirs, so two charts of one label
+// that the re-solve made touch keep their own triangles (and SeparateMergedCharts can part
+// them); one that reaches none (an island of a label its source chart has not) gets its label
+// back.
+void FollowResolvedLabels(
+  const TriangleMesh& mesh, const std::vector<int>& chartLabel, std::vector<int>& labels, std::vector<int>& chart)
+{
+  const int nt = mesh.NumberOfTriangles();
+  std::vector<char> settled(nt, 0);
+  std::vector<int> queue;
+  for (int t = 0; t < nt; ++t)
+  {
+    if (chartLabel[chart[t]] == labels[t])
+    {
+      settled[t] = 1;
+      queue.push_back(t);
+    }
+  }
+  for (size_t i = 0; i < queue.size(); ++i)
+  {
+    const int t = queue[i];
+    for (int u : mesh.TriangleNeighbors(t))
+    {
+      if (u >= 0 && !settled[u] && labels[u] == labels[t])
+      {
+        settled[u] = 1;
+        chart[u] = chart[t];
+        queue.push_back(u);
+      }
+    }
+  }
+  for (int t = 0; t < nt; ++t)
+  {
+    if (!settled[t]) labels[t] = chartLabel[chart[t]];
+  }
+}
+
 // Re-solves the labels within `rings` triangle rings of a chart boundary by the labeling
 // energy, each triangle restricted to the labels within its rings. Returns the triangles changed.
 int ResolveBoundaryBand(const TriangleMesh& mesh, std::vector<int>& labels, const LabelTransferOptions& options)
@@ -350,33 +445,47 @@ LabelTransferResult TransferLabeling(const TriangleMesh& source, const std::vect
   const ChartSet sourceCharts = ComputeCharts(source, sourceLabels);
   std::vector<int> chart = TransferByClosestTriangle(source, sourceCharts.triangleChart, target);
   result.absorbedPieces = AbsorbChartPieces(target, chart);
-  result.unsmoothedLabels.resize(chart.size());
+  result.labels.resize(chart.size());
   for (size_t t = 0; t < chart.size(); ++t)
   {
-    result.unsmoothedLabels[t] = sourceCharts.chartLabel[chart[t]];
+    result.labels[t] = sourceCharts.chartLabel[chart[t]];
   }
-  result.labels = result.unsmoothedLabels;
+  if (options.keepChartsApart)
+  {
+    result.separatedTriangles = SeparateMergedCharts(target, chart, sourceCharts.chartLabel, result.labels);
+  }
+  result.unsmoothedLabels = result.labels;
   if (options.bandRings > 0)
   {
     result.smoothedTriangles = ResolveBoundaryBand(target, result.labels, options);
-    // The re-solve may have moved triangles between charts: each target chart keeps the source
-    // chart most of its triangles came from.
-    const ChartSet after = ComputeCharts(target, result.labels);
-    std::vector<std::map<int, int>> votes(after.NumberOfCharts());
-    for (size_t t = 0; t < chart.size(); ++t)
+    if (options.keepChartsApart)
     {
-      ++votes[after.triangleChart[t]][chart[t]];
+      FollowResolvedLabels(target, sourceCharts.chartLabel, result.labels, chart);
     }
-    for (size_t t = 0; t < chart.size(); ++t)
+    else
     {
-      const auto& v = votes[after.triangleChart[t]];
-      chart[t] = std::max_element(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+      // Each target chart keeps the source chart most of its triangles came from.
+      const ChartSet after = ComputeCharts(target, result.labels);
+      std::vector<std::map<int, int>> votes(after.NumberOfCharts());
+      for (size_t t = 0; t < chart.size(); ++t)
+      {
+        ++votes[after.triangleChart[t]][chart[t]];
+      }
+      for (size_t t = 0; t < chart.size(); ++t)
+      {
+        const auto& v = votes[after.triangleChart[t]];
+        chart[t] = std::max_element(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+      }
     }
     // A chart the re-solve cut in two is one again (its smaller pieces join their neighbours).
     result.absorbedPieces += AbsorbChartPieces(target, chart);
     for (size_t t = 0; t < chart.size(); ++t)
     {
       result.labels[t] = sourceCharts.chartLabel[chart[t]];
+    }
+    if (options.keepChartsApart)
+    {
+      result.separatedTriangles += SeparateMergedCharts(target, chart, sourceCharts.chartLabel, result.labels);
     }
   }
   // Flattened triangles relabeled, then the corners matched again (the relabeling can move a

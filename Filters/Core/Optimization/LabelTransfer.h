@@ -7,9 +7,11 @@
 // chart it shares the longest boundary with, so each source chart becomes one target chart.
 // Then the boundaries are re-solved by the labeling energy's local graph cut in a narrow band,
 // each band triangle choosing only among the labels already within its rings, so the boundaries
-// follow the target's own triangles and normals without a chart appearing there. Last, at each
-// V5 corner the largest (concave) sector goes to the chart that has it on the source, and
-// triangles the map would flatten are relabeled to the plane they lie on.
+// follow the target's own triangles and normals without a chart appearing there. With
+// keepChartsApart (a result carried back), two charts of one label that touch on the target are
+// parted again by the chart between them on the source. Last, at each V5 corner the largest
+// (concave) sector goes to the chart that has it on the source, and triangles the map would
+// flatten are relabeled to the plane they lie on.
 #pragma once
 
 #include "TriangleMesh.h"
@@ -42,6 +44,12 @@ struct LabelTransferOptions
   /// at the nearest source V5 corner of the same charts (the validity theorem's T3 sector of a
   /// V5 corner is its largest one, an angle the target's fan would otherwise decide).
   bool matchCorners = true;
+  /// Keep every source chart apart from the other charts of its label: where two of them touch
+  /// on the target (the chart between them thinner there than the target's triangles, or thinned
+  /// by the re-solve), the triangles of the touching edges join the chart that separates them on
+  /// the source, so the target has the source's charts and corners. Off by default: a start
+  /// labeling carried to the proxy need not keep its slivers; a result carried back must.
+  bool keepChartsApart = false;
   /// Rounds of relabeling triangles the map would flatten (RelabelFlattenedTriangles); 0: none.
   int flattenedRounds = 3;
 };
@@ -55,6 +63,8 @@ struct LabelTransferResult
   int absorbedPieces = 0;
   /// Triangles the boundary re-solve relabeled.
   int smoothedTriangles = 0;
+  /// Triangles relabeled where two source charts of one label touched (SeparateMergedCharts).
+  int separatedTriangles = 0;
   /// Triangles relabeled to match the source's largest corner sectors.
   int cornerTriangles = 0;
   /// Flattened triangles relabeled (counted once per round).
