@@ -167,6 +167,30 @@ TEST(LabelOptimizer, StalledSearchRestartsFromItsBestLabeling)
   }
 }
 
+TEST(LabelOptimizer, ChangeableTrianglesBoundTheSearch)
+{
+  // spot's graph cut is not valid; with only the triangles of x > 0 changeable, every other
+  // triangle ends with its start label, and the search still changes some of the others.
+  const Model& model = LoadModel("spot.obj");
+  LabelOptimizer::Options options;
+  options.maximumGenerations = 20;
+  const int nt = model.mesh.NumberOfTriangles();
+  options.changeableTriangles.assign(nt, 0);
+  for (int t = 0; t < nt; ++t)
+  {
+    options.changeableTriangles[t] = model.mesh.TriangleCentroid(t).x() > 0.0;
+  }
+  const LabelOptimizer::Result result = Optimize(model, options);
+  PrintRun("spot, x > 0 changeable", result);
+  int changedInside = 0, changedOutside = 0;
+  for (int t = 0; t < nt; ++t)
+  {
+    (options.changeableTriangles[t] ? changedInside : changedOutside) += result.labels[t] != model.start[t];
+  }
+  EXPECT_EQ(changedOutside, 0);
+  EXPECT_GT(changedInside, 0);
+}
+
 TEST(LabelOptimizer, ExactPolycubeLabelingIsReturnedUnchanged)
 {
   using namespace polycube::testing::shapes;

@@ -564,8 +564,6 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
     // 16x, seeds 1 and 2: 3 rings in all four, 2, 4 or 6 rings fail one or two): up to three
     // tries, the region doubled and the seed changed each time.
     Options local = ShortSearchOptions(direct);
-    local.repairTurningBoundaries = false;
-    local.repairFacingAway = false;
     // The proxy's search has kept the shape where it was asked to; on the surface a triangle of
     // that region may face away from its label by the transfer alone, and the map is the proxy's.
     local.shapeRegionPoints.clear();
@@ -730,7 +728,8 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
   result.fitness = chosen.fitness;
   result.valid = chosen.fitness.valid;
   result.evaluations = evaluations;
-  if (this->options.requireRealisable && result.valid &&
+  // The repairs may relabel any triangle: not when the search is bound to some.
+  if (this->options.requireRealisable && result.valid && this->options.changeableTriangles.empty() &&
     (this->options.repairTurningBoundaries || this->options.repairFacingAway))
   {
     RepairChosenLabeling(*this, mesh, result);

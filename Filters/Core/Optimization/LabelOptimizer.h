@@ -154,7 +154,8 @@ public:
     bool searchSurfaceAfterProxy = true;
     int proxyRepairRings = 3;
     /// Per triangle: 1 where the search may change the label; empty: everywhere. Elsewhere
-    /// every child keeps the start labeling's label.
+    /// every child keeps the start labeling's label, and the turning-boundary and facing-away
+    /// repairs of the result are skipped.
     std::vector<char> changeableTriangles;
     /// Where the labeling must keep the shape (the pipeline's retries set this where a mesh was
     /// too far from its surface): a triangle whose centroid lies within `shapeRegionRadius` of
