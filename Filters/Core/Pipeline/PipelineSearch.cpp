@@ -242,8 +242,10 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
   // initial labels near the far hexes, none of those triangles allowed to face away from its label
   // (LabelOptimizer::Options::shapeRegionPoints), the rest as it was. Before the next seed:
   // rocker-arm seed 4 (1.43 %) passes with it at a minimum scaled Jacobian of 0.225 (0.166 with
-  // seed 5), rocker-arm split 4x (1.22 %) at the second attempt instead of the fifth; where its
-  // search finds no valid labeling it costs only the optimiser's seconds. Once: a second round
+  // seed 5), and rocker-arm split 4x (1.22 %) passed with it at the second attempt instead of
+  // the fifth when it was measured (with the labeling carried back from the proxy repaired, seeds
+  // 1-5 of 4x pass at attempts 4, 3, 1, 1, 1); where its search finds no valid labeling it costs
+  // only the optimiser's seconds. Once: a second round
   // from its result, with the region grown (at n . d >= 0 or >= 0.5), found no valid labeling on
   // encrusted_cube.
   const std::string shapeKept = "the shape kept where the mesh is far";
