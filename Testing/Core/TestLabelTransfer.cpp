@@ -62,6 +62,23 @@ TriangleMesh Subdivide(const TriangleMesh& mesh, std::vector<int>* labels = null
   return fine;
 }
 
+// The labels of `block` with `label` on the triangles of its top face (z = 2, a 2x2x2 block)
+// whose centroid `where` accepts.
+template <typename Where>
+std::vector<int> TopFaceRelabeled(const polycube::testing::ExactPolycube& block, int label, Where where)
+{
+  std::vector<int> labels = block.labels;
+  for (int t = 0; t < block.mesh.NumberOfTriangles(); ++t)
+  {
+    const Vec3 c = block.mesh.TriangleCentroid(t);
+    if (std::abs(c.z() - 2.0) < 1e-9 && where(c))
+    {
+      labels[t] = label;
+    }
+  }
+  return labels;
+}
+
 ValidityReport Check(const TriangleMesh& mesh, const std::vector<int>& labels)
 {
   return ValidityChecker().Evaluate(mesh, labels);
@@ -132,18 +149,11 @@ TEST(LabelTransfer, StrayPiecesJoinTheChartAroundThem)
   polycube::testing::ExactPolycube fine, coarse;
   ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(2), 8, fine));
   ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(2), 1, coarse));
-  std::vector<int> labels = fine.labels;
-  for (int t = 0; t < fine.mesh.NumberOfTriangles(); ++t)
-  {
-    const Vec3 c = fine.mesh.TriangleCentroid(t);
-    const bool top = std::abs(c.z() - 2.0) < 1e-9;
+  const std::vector<int> labels = TopFaceRelabeled(fine, 1, [](const Vec3& c) {
     const bool squares = (c.x() < 1 && c.y() < 1) || (c.x() > 1 && c.y() > 1);
     const bool strip = c.x() > 1 && c.x() < 1.125 && c.y() < 1;
-    if (top && (squares || strip))
-    {
-      labels[t] = 1;
-    }
-  }
+    return squares || strip;
+  });
   const ChartSet source = ComputeCharts(fine.mesh, labels);
   const std::vector<int> direct = TransferByClosestTriangle(fine.mesh, source.triangleChart, coarse.mesh);
   ASSERT_GT(ComputeCharts(coarse.mesh, direct).NumberOfCharts(), source.NumberOfCharts()); // the case arises
@@ -170,16 +180,8 @@ TEST(LabelTransfer, TwoChartsOfOneLabelStayApartWhereTheChartBetweenThemThins)
   polycube::testing::ExactPolycube fine, coarse;
   ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(2), 16, fine));
   ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::Cube(2), 4, coarse));
-  std::vector<int> labels = fine.labels;
-  for (int t = 0; t < fine.mesh.NumberOfTriangles(); ++t)
-  {
-    const Vec3 c = fine.mesh.TriangleCentroid(t);
-    const double halfWidth = c.x() > 0.5 ? 0.2 : 0.0625;
-    if (std::abs(c.z() - 2.0) < 1e-9 && std::abs(c.y() - 1.0) < halfWidth)
-    {
-      labels[t] = 3;
-    }
-  }
+  const std::vector<int> labels = TopFaceRelabeled(
+    fine, 3, [](const Vec3& c) { return std::abs(c.y() - 1.0) < (c.x() > 0.5 ? 0.2 : 0.0625); });
   const ChartSet source = ComputeCharts(fine.mesh, labels);
   const std::vector<int> direct = TransferByClosestTriangle(fine.mesh, labels, coarse.mesh);
   ASSERT_LT(ComputeCharts(coarse.mesh, direct).NumberOfCharts(), source.NumberOfCharts()); // the case arises

@@ -288,6 +288,18 @@ LabelOptimizer::Options ShortSearchOptions(LabelOptimizer::Options options)
   return options;
 }
 
+// A search on the surface after the proxy's: its history continues the proxy's generations and
+// evaluations, its seconds from `startSeconds` (since the search on the proxy began).
+void ShiftHistory(LabelOptimizer::Result& fine, const LabelOptimizer::Result& proxyResult, double startSeconds)
+{
+  for (LabelOptimizer::GenerationRecord& record : fine.history)
+  {
+    record.generation += proxyResult.generations;
+    record.evaluations += proxyResult.evaluations;
+    record.seconds += startSeconds;
+  }
+}
+
 // The triangles within `rings` vertex rings of the defects of `labels` (its failing loops'
 // corners or target vertices, error vertices, realisability defects): where a labeling carried
 // from a proxy differs from one valid on the surface, which elsewhere keeps the proxy's charts.
@@ -443,6 +455,88 @@ LabelOptimizer::Result LabelOptimizer::Run(const TriangleMesh& mesh, const std::
   return result;
 }
 
+LabelOptimizer::Result LabelOptimizer::SearchSeedsOnProxy(
+  const TriangleMesh& proxy, const std::vector<int>& proxyStart, bool& aborted) const
+{
+  // The seed given, and the next ones while it finds no valid labeling (a search on the proxy
+  // costs what one at the size the defaults were tuned on does). One history over the seeds;
+  // restarts and operator records summed.
+  Options direct = this->options;
+  direct.proxyTriangles = 0;
+  Result proxyResult;
+  std::vector<GenerationRecord> proxyHistory;
+  long long proxyEvaluations = 0;
+  int proxyRestarts = 0;
+  std::vector<OperatorRecord> proxyOperators(static_cast<int>(Operator::Count));
+  for (int attempt = 0; attempt < std::max(1, this->options.proxySeeds) && !aborted; ++attempt)
+  {
+    Options seeded = direct;
+    seeded.seed = this->options.seed + static_cast<std::uint64_t>(attempt);
+    LabelOptimizer onProxy(seeded);
+    const double offset = proxyHistory.empty() ? 0.0 : proxyHistory.back().seconds;
+    const double share = 0.9 / std::max(1, this->options.proxySeeds);
+    onProxy.SetProgressCallback([this, &aborted, attempt, share](double done) {
+      aborted = this->progress && !this->progress(share * (attempt + done));
+      return !aborted;
+    });
+    proxyResult = onProxy.Search(proxy, proxyStart);
+    for (GenerationRecord record : proxyResult.history)
+    {
+      record.generation = static_cast<int>(proxyHistory.size()) + 1;
+      record.evaluations += proxyEvaluations;
+      record.seconds += offset;
+      proxyHistory.push_back(record);
+    }
+    proxyEvaluations += proxyResult.evaluations;
+    proxyRestarts += proxyResult.restarts;
+    AddOperators(proxyOperators, proxyResult.operators);
+    if (proxyResult.valid)
+    {
+      break;
+    }
+  }
+  proxyResult.history = std::move(proxyHistory);
+  proxyResult.generations = static_cast<int>(proxyResult.history.size());
+  proxyResult.evaluations = proxyEvaluations;
+  proxyResult.restarts = proxyRestarts;
+  proxyResult.operators = std::move(proxyOperators);
+  return proxyResult;
+}
+
+bool LabelOptimizer::RepairNearDefects(
+  const TriangleMesh& mesh, const std::vector<int>& carried, Result& repaired, bool& aborted) const
+{
+  // The map is built on the proxy, so the surface's labeling must keep the proxy's charts:
+  // the short search from the carried labeling, changing only the triangles near its defects
+  // (corners whose sector angles round otherwise on the surface's triangles). Without the
+  // restriction it dissolves whole charts of the proxy. Whether the short search gets through
+  // varies from one labeling, region and seed to the next (measured on rocker-arm 4x and spot
+  // 16x, seeds 1 and 2: 3 rings in all four, 2, 4 or 6 rings fail one or two): up to three
+  // tries, the region doubled and the seed changed each time.
+  Options direct = this->options;
+  direct.proxyTriangles = 0;
+  Options local = ShortSearchOptions(direct);
+  // The proxy's search has kept the shape where it was asked to; on the surface a triangle of
+  // that region may face away from its label by the transfer alone, and the map is the proxy's.
+  local.shapeRegionPoints.clear();
+  for (int attempt = 0, rings = this->options.proxyRepairRings; attempt < 3 && !aborted; ++attempt, rings *= 2)
+  {
+    local.seed = direct.seed + static_cast<std::uint64_t>(attempt);
+    local.changeableTriangles = TrianglesAroundDefects(mesh, direct, carried, rings);
+    LabelOptimizer nearby(local);
+    nearby.SetProgressCallback([this, &aborted](double done) {
+      aborted = this->progress && !this->progress(0.9 + 0.1 * done);
+      return !aborted;
+    });
+    repaired = nearby.Search(mesh, carried);
+    if (repaired.valid)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, const std::vector<int>& start) const
 {
   const auto begin = std::chrono::steady_clock::now();
@@ -486,44 +580,8 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
   // the proxy's (rocker-arm 4x: 26 proxy charts carried to 31, spot 16x: 34 to 41).
   carry.keepChartsApart = true;
   carry.matchCorners = false;
-  // The proxy search with the seed given, and the next ones while it finds no valid labeling
-  // (a search on the proxy costs what one at the size the defaults were tuned on does).
   bool aborted = false;
-  Result proxyResult;
-  std::vector<GenerationRecord> proxyHistory;
-  long long proxyEvaluations = 0;
-  int proxyRestarts = 0;
-  std::vector<OperatorRecord> proxyOperators(static_cast<int>(Operator::Count));
-  for (int attempt = 0; attempt < std::max(1, this->options.proxySeeds) && !aborted; ++attempt)
-  {
-    Options seeded = direct;
-    seeded.seed = this->options.seed + static_cast<std::uint64_t>(attempt);
-    LabelOptimizer onProxy(seeded);
-    const double offset = proxyHistory.empty() ? 0.0 : proxyHistory.back().seconds;
-    const double share = 0.9 / std::max(1, this->options.proxySeeds);
-    onProxy.SetProgressCallback([this, &aborted, attempt, share](double done) {
-      aborted = this->progress && !this->progress(share * (attempt + done));
-      return !aborted;
-    });
-    proxyResult = onProxy.Search(proxy, proxyStart);
-    for (GenerationRecord record : proxyResult.history)
-    {
-      record.generation = static_cast<int>(proxyHistory.size()) + 1;
-      record.evaluations += proxyEvaluations;
-      record.seconds += offset;
-      proxyHistory.push_back(record);
-    }
-    proxyEvaluations += proxyResult.evaluations;
-    proxyRestarts += proxyResult.restarts;
-    AddOperators(proxyOperators, proxyResult.operators);
-    if (proxyResult.valid)
-    {
-      break;
-    }
-  }
-  proxyResult.history = std::move(proxyHistory);
-  proxyResult.generations = static_cast<int>(proxyResult.history.size());
-  proxyResult.evaluations = proxyEvaluations;
+  const Result proxyResult = this->SearchSeedsOnProxy(proxy, proxyStart, aborted);
 
   // Back on the surface; when the carried labeling is not valid there, a short search from it.
   const LabelTransferResult back = TransferLabeling(proxy, proxyResult.labels, mesh, carry);
@@ -546,53 +604,23 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
     LabelOptimizer nearby(ShortSearchOptions(direct));
     nearby.SetProgressCallback([this](double done) { return !this->progress || this->progress(0.9 + 0.1 * done); });
     Result fine = nearby.Search(mesh, result.labels);
-    for (GenerationRecord& record : fine.history)
-    {
-      record.generation += proxyResult.generations;
-      record.evaluations += proxyResult.evaluations;
-      record.seconds += elapsed() - fine.seconds;
-    }
+    ShiftHistory(fine, proxyResult, elapsed() - fine.seconds);
     result = std::move(fine);
   }
   else if (!aborted && this->options.proxyRepairRings > 0)
   {
-    // The map is built on the proxy, so the surface's labeling must keep the proxy's charts:
-    // the same short search, changing only the triangles near the carried labeling's defects
-    // (corners whose sector angles round otherwise on the surface's triangles). Without the
-    // restriction it dissolves whole charts of the proxy. Whether the short search gets through
-    // varies from one labeling, region and seed to the next (measured on rocker-arm 4x and spot
-    // 16x, seeds 1 and 2: 3 rings in all four, 2, 4 or 6 rings fail one or two): up to three
-    // tries, the region doubled and the seed changed each time.
-    Options local = ShortSearchOptions(direct);
-    // The proxy's search has kept the shape where it was asked to; on the surface a triangle of
-    // that region may face away from its label by the transfer alone, and the map is the proxy's.
-    local.shapeRegionPoints.clear();
-    for (int attempt = 0, rings = this->options.proxyRepairRings; attempt < 3 && !aborted; ++attempt, rings *= 2)
+    Result fine;
+    if (this->RepairNearDefects(mesh, result.labels, fine, aborted))
     {
-      local.seed = direct.seed + static_cast<std::uint64_t>(attempt);
-      local.changeableTriangles = TrianglesAroundDefects(mesh, direct, result.labels, rings);
-      LabelOptimizer nearby(local);
-      nearby.SetProgressCallback([this, &aborted](double done) {
-        aborted = this->progress && !this->progress(0.9 + 0.1 * done);
-        return !aborted;
-      });
-      Result fine = nearby.Search(mesh, result.labels);
-      if (!fine.valid) continue;
-      for (GenerationRecord& record : fine.history)
-      {
-        record.generation += proxyResult.generations;
-        record.evaluations += proxyResult.evaluations;
-        record.seconds += elapsed() - fine.seconds;
-      }
+      ShiftHistory(fine, proxyResult, elapsed() - fine.seconds);
       result = std::move(fine);
-      break;
     }
   }
   result.history.insert(result.history.begin(), proxyResult.history.begin(), proxyResult.history.end());
   result.generations = static_cast<int>(result.history.size());
   result.evaluations += proxyResult.evaluations;
-  result.restarts += proxyRestarts;
-  AddOperators(result.operators, proxyOperators);
+  result.restarts += proxyResult.restarts;
+  AddOperators(result.operators, proxyResult.operators);
   result.aborted = aborted || result.aborted;
   result.startFitness = onSurface.Evaluate(mesh, start);
   result.changedTriangles = 0;

@@ -311,6 +311,13 @@ private:
   Result Search(const TriangleMesh& mesh, const std::vector<int>& start) const;
   /// The search on a proxy of the surface, its result carried back (see proxyTriangles).
   Result SearchOnProxy(const TriangleMesh& mesh, const std::vector<int>& start) const;
+  /// SearchOnProxy's search on the proxy: the seeds one after the other until one is valid.
+  Result SearchSeedsOnProxy(const TriangleMesh& proxy, const std::vector<int>& proxyStart, bool& aborted) const;
+  /// SearchOnProxy's repair of a labeling carried back to the surface when the map is built on
+  /// the proxy: the short search bound to the triangles near its defects; true when `repaired`
+  /// is valid.
+  bool RepairNearDefects(
+    const TriangleMesh& mesh, const std::vector<int>& carried, Result& repaired, bool& aborted) const;
 
   Options options;
   ProgressCallback progress;
