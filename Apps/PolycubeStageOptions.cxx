@@ -20,7 +20,7 @@ namespace polycube_cli
 
 const std::vector<std::string> LabelOptions = { "--method", "--fidelity", "--compactness" };
 const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table",
-  "--proxy-triangles", "--distortion-weight", "--search-distortion", "--require-realisable" };
+  "--proxy-triangles", "--distortion-weight", "--search-distortion", "--require-realisable", "--corner-merge" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
   "--padding", "--padding-thickness", "--fitting-tolerance", "--fitting-iterations",
@@ -100,6 +100,10 @@ bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimi
   if (args.Has("--distortion-weight"))
   {
     optimizer->SetDistortionWeight(args.GetNumber("--distortion-weight", 0.0, ok));
+  }
+  if (args.Has("--corner-merge"))
+  {
+    optimizer->SetCornerMergeProbability(args.GetNumber("--corner-merge", 0.0, ok));
   }
   auto onOff = [&](const char* name, const std::function<void(bool)>& set) { ParseOnOff(args, name, set, ok); };
   onOff("--search-distortion", [&](bool on) { optimizer->SetDistortionInSearch(on); });
@@ -217,6 +221,9 @@ std::string UsageText()
        "      --search-distortion on|off  Ew in the fitness while the population evolves; off: only to choose\n"
        "                                  among the archived valid labelings at the end (default "
     << (optimizer.distortionInSearch ? "on" : "off") << ")\n"
+       "      --corner-merge P            probability that a mutation merges the two V5 corners of a short\n"
+       "                                  polycube edge into one 4-connected V6 (default "
+    << optimizer.cornerMergeProbability << ")\n"
        "      --require-realisable on|off also require what the volumetric map needs beyond the theorem (no\n"
        "                                  opposite labels side by side, ...; default "
     << (optimizer.requireRealisable ? "on" : "off") << ")\n"

@@ -183,6 +183,11 @@ void vtkPolycubeLabelOptimizer::SetCrossoverProbability(double value)
   A::SetOption(this, this->Options.crossoverProbability, A::Clamp<double>(value, 0.0, 1.0));
 }
 
+void vtkPolycubeLabelOptimizer::SetCornerMergeProbability(double value)
+{
+  A::SetOption(this, this->Options.cornerMergeProbability, A::Clamp<double>(value, 0.0, 1.0));
+}
+
 void vtkPolycubeLabelOptimizer::SetNumberOfThreads(int value)
 {
   A::SetOption(this, this->Options.numberOfThreads, A::Clamp<int>(value, 0, 256));
@@ -288,6 +293,11 @@ int vtkPolycubeLabelOptimizer::GetMaximumMutationRadius()
   return this->Options.maximumMutationRadius;
 }
 
+double vtkPolycubeLabelOptimizer::GetCornerMergeProbability()
+{
+  return this->Options.cornerMergeProbability;
+}
+
 double vtkPolycubeLabelOptimizer::GetCrossoverProbability()
 {
   return this->Options.crossoverProbability;
@@ -365,6 +375,7 @@ void vtkPolycubeLabelOptimizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumMutations: " << this->GetMaximumMutations() << "\n";
   os << indent << "MaximumMutationRadius: " << this->GetMaximumMutationRadius() << "\n";
   os << indent << "CrossoverProbability: " << this->GetCrossoverProbability() << "\n";
+  os << indent << "CornerMergeProbability: " << this->GetCornerMergeProbability() << "\n";
   os << indent << "Seed: " << this->GetSeed() << "\n";
   os << indent << "NumberOfThreads: " << this->GetNumberOfThreads() << "\n";
   os << indent << "DistortionInSearch: " << (this->GetDistortionInSearch() ? "On" : "Off") << "\n";

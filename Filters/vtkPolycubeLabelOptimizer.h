@@ -125,6 +125,13 @@ public:
   double GetCrossoverProbability();
   ///@}
 
+  /**
+   * Probability that a mutation merges the two V5 corners of a short polycube edge into one
+   * 4-connected V6 (the only move that builds a V6). Default 0 (off).
+   */
+  void SetCornerMergeProbability(double value);
+  double GetCornerMergeProbability();
+
   ///@{
   /// Random seed (default 1): same seed, same labels, whatever the thread count.
   void SetSeed(int seed);

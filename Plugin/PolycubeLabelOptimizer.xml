@@ -94,6 +94,10 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Probability that a child comes from crossover. Default 0.2.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="CornerMergeProbability" command="SetCornerMergeProbability" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Probability that a mutation merges the two V5 corners of a short polycube edge into one 4-connected V6, the only move that builds a V6. Default 0 (off).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Threads for fitness evaluation; 0 (default) uses all cores. Results do not depend on it.</Documentation>

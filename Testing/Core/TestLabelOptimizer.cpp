@@ -1,6 +1,7 @@
 #include "FacingAwayRepair.h"
 #include "InitialLabeling.h"
 #include "LabelOptimizer.h"
+#include "LabelOptimizerEngine.h"
 #include "MeshValidator.h"
 #include "PolycubeGenerator.h"
 #include "RealisabilityChecker.h"
@@ -256,6 +257,86 @@ TEST(LabelOptimizer, ShapeRegionGivesAFlattenedBumpItsCharts)
   EXPECT_EQ(result.fitness.charts, 11) << "the slab's 6, the bump's 4 sides and its top";
   ExpectValidByTheorem(shape.mesh, result.labels);
   EXPECT_GT(result.operators[static_cast<int>(LabelOptimizer::Operator::EveryLabelCut)].children, 0);
+}
+
+// The 4-connected V6 of two crossing bars (voxels (0,0,0), (1,0,0) along x below, (0,0,1),
+// (0,1,1) along y above) split into two V5: the -Z chart under the upper bar gives a half-voxel
+// square at the V6 to the +X chart, so +X and +Y share an edge of 2 mesh edges from (0.5,1,1)
+// to (1,1,1), with -Z at one end and +Z at the other. Still valid (the theorem counts two V5
+// as one V6). Merging the corners of that edge gives the V6 back, valid, every time.
+TEST(LabelOptimizer, MergeCornersTurnsTwoV5IntoTheV6OfCrossingBars)
+{
+  polycube::testing::ExactPolycube shape;
+  ASSERT_TRUE(polycube::testing::MakeVoxelPolycube(polycube::testing::shapes::FourConnectedV6(), 4, shape));
+  std::vector<int> split = shape.labels;
+  int moved = 0;
+  for (int t = 0; t < shape.mesh.NumberOfTriangles(); ++t)
+  {
+    const Vec3 c = shape.mesh.TriangleCentroid(t);
+    if (shape.labels[t] == 5 && std::abs(c.z() - 1.0) < 1e-9 && c.x() > 0.5 && c.y() < 1.5)
+    {
+      split[t] = 0; // -Z -> +X
+      ++moved;
+    }
+  }
+  ASSERT_EQ(moved, 8);
+  ValidityChecker checker;
+  const ValidityReport before = checker.Evaluate(shape.mesh, split);
+  ASSERT_TRUE(before.enhancedValid);
+  ASSERT_EQ(before.nV6, 0);
+  ASSERT_EQ(before.nV5, shape.truth.nV5 + 2);
+
+  LabelOptimizer::Options options;
+  options.cornerMergeProbability = 1.0;
+  const optimizer::Engine engine(shape.mesh, options, &split);
+  optimizer::Workspace ws;
+  engine.ConfigureChecker(ws);
+  optimizer::Individual parent;
+  parent.labels = split;
+  engine.Evaluate(ws, parent, false);
+  // Keep the one edge between the two new V5 (the edge through (0.75, 1, 1)).
+  int edge = -1;
+  for (int k = 0; k < parent.NumberOfMergeableEdges(); ++k)
+  {
+    for (int i = parent.mergeStart[k]; i < parent.mergeStart[k + 1]; ++i)
+    {
+      edge = (shape.mesh.Point(parent.mergePaths[i]) - Vec3(0.75, 1, 1)).norm() < 1e-9 ? k : edge;
+    }
+  }
+  ASSERT_GE(edge, 0);
+  parent.mergePaths.assign(parent.mergePaths.begin() + parent.mergeStart[edge], parent.mergePaths.begin() + parent.mergeStart[edge + 1]);
+  parent.mergeStart = { 0, static_cast<int>(parent.mergePaths.size()) };
+  EXPECT_EQ(parent.mergePaths.size(), 3u);
+  for (std::uint64_t draw = 0; draw < 8; ++draw)
+  {
+    optimizer::Random random(1, 0, draw);
+    std::vector<int> merged = split;
+    ASSERT_TRUE(engine.MergeCorners(ws, random, parent, merged));
+    const ValidityReport after = checker.Evaluate(shape.mesh, merged);
+    EXPECT_TRUE(after.enhancedValid) << "draw " << draw << ": " << (after.failures.empty() ? "" : after.failures[0]);
+    EXPECT_EQ(after.nV6ByConnectivity[4], 1) << "draw " << draw;
+    EXPECT_EQ(after.nV5, shape.truth.nV5) << "draw " << draw;
+    EXPECT_EQ(after.nV3, shape.truth.nV3) << "draw " << draw;
+    const Vec3 meeting(0.75, 1, 1);
+    for (int v = 0; v < shape.mesh.NumberOfPoints(); ++v)
+    {
+      if (after.cornerType[v] == 6)
+      {
+        EXPECT_NEAR((shape.mesh.Point(v) - meeting).norm(), 0.0, 1e-9) << "the V6 is the edge's middle vertex";
+      }
+    }
+  }
+  // Corners that are no V5 pair, or a V6 already there, offer no edge.
+  optimizer::Individual exact;
+  exact.labels = shape.labels;
+  engine.Evaluate(ws, exact, false);
+  for (int k = 0; k < exact.NumberOfMergeableEdges(); ++k)
+  {
+    for (int i = exact.mergeStart[k]; i < exact.mergeStart[k + 1]; ++i)
+    {
+      EXPECT_GT((shape.mesh.Point(exact.mergePaths[i]) - Vec3(1, 1, 1)).norm(), 1e-9);
+    }
+  }
 }
 
 TEST(LabelOptimizer, SameSeedGivesSameLabelsForAnyThreadCount)

@@ -431,6 +431,7 @@ const char* LabelOptimizer::OperatorName(Operator op)
     case Operator::BoundaryCut: return "boundary (graph cut)";
     case Operator::BoundaryRelabel: return "boundary (relabel)";
     case Operator::EveryLabelCut: return "every label (graph cut)";
+    case Operator::MergeCorners: return "merge corners into a V6";
     default: return "?";
   }
 }

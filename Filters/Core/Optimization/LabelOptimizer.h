@@ -137,6 +137,17 @@ public:
     /// cheburashka seeds 1-5 and rocker-arm, spot, fandisk seeds 1-3 (Documentation/results.md,
     /// "What each operator of the I-GA does"): 12 of 14 valid against 13 of 14, so it stays off.
     double everyLabelCutProbability = 0.0;
+    /// Probability that a mutation of a valid parent merges the two V5 corners of a short
+    /// polycube edge into one 4-connected V6 (Operator::MergeCorners): the edge between charts
+    /// A and B shrinks to a vertex where the third charts of its two ends (opposite labels C and
+    /// -C) meet, which keeps the Gauss-Bonnet count (two V5 count as one V6) and, where A and B
+    /// each had one convex and one concave corner there, every loop's. The only move that
+    /// builds a V6. Only edges of at most `maximumMergeEdgeLength` mesh edges: a longer one is
+    /// mostly a wall between a floor and a ceiling (fandisk), not a split saddle. Off (0) by
+    /// default: on the bundled models and the field corpus 3 of 1,139 merged children survived
+    /// and no result gained a V6 (Documentation/results.md, "What each operator of the I-GA does").
+    double cornerMergeProbability = 0.0;
+    int maximumMergeEdgeLength = 4;
     /// A surface of more than 1.5 times this many triangles is optimised on a proxy: the
     /// surface remeshed (feature-preserving) to about this many triangles. The start labeling
     /// is carried to the proxy, the search runs there, and its result is carried back
@@ -212,6 +223,7 @@ public:
     EveryLabelCut,   // a band around a shape defect (or, with everyLabelCutProbability, a loop
                      // defect) re-solved by a local graph cut offered every label but the opposite
                      // of the defect chart's: new charts where no neighbour has their label
+    MergeCorners,    // the two V5 ends of a short polycube edge merged into one 4-connected V6
     Count
   };
   static const char* OperatorName(Operator op);

@@ -88,12 +88,18 @@ struct Individual
   std::vector<Defect> defects;
   std::vector<int> groupStart;
   std::vector<int> turningPoints;
+  /// Polycube edges whose two ends are V5 corners (targets of MergeCorners, with
+  /// cornerMergeProbability > 0): edge k runs along the vertices
+  /// mergePaths[mergeStart[k] .. mergeStart[k + 1]), from one corner to the other.
+  std::vector<int> mergePaths;
+  std::vector<int> mergeStart;
   std::uint64_t hash = 0;
   /// For a child of this generation: the operators it came from (bit per LabelOptimizer::Operator)
   /// and its first parent's validity term; 0 once counted.
   unsigned operators = 0;
   int parentValidityTerm = 0;
   int NumberOfGroups() const { return this->groupStart.empty() ? 0 : static_cast<int>(this->groupStart.size()) - 1; }
+  int NumberOfMergeableEdges() const { return this->mergeStart.empty() ? 0 : static_cast<int>(this->mergeStart.size()) - 1; }
 };
 
 // Read-only per-mesh data shared by all workers.
@@ -163,6 +169,14 @@ public:
   void MakeChild(Workspace& ws, std::uint64_t generation, int index, const std::vector<Individual>& population,
     Individual& child, int level) const;
 
+  // Merges the two V5 ends of one of the parent's mergeable edges (p ... q, between charts of
+  // labels A and B) into a V6 at a vertex m of the edge: the triangles of A and B around the
+  // vertices from p to m take the label C of the third chart at p, those from q to m the label D
+  // at q (C = -D), and at m each of C and D takes one triangle of the fan, on opposite sides of
+  // the edge, so that C, A, D, B meet there. False when the edge does not allow it (then the
+  // labels are unchanged).
+  bool MergeCorners(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels) const;
+
   // Selection (LabelOptimizerSelection.cpp).
 
   // The immune sort: by fitness, with individuals near a better kept one moved behind the
@@ -184,6 +198,9 @@ private:
   // One group per opposite polycube boundary (at most 4 of its edges, evenly spread), per chart
   // missing an axis and per flattened triangle (at most 16).
   void CollectRealisabilityDefects(const RealisabilityReport& rr, Individual& ind) const;
+  // The polycube edges of at most maximumMergeEdgeLength mesh edges between two V5 corners, each
+  // once (at most 32, evenly spread), into ind.mergePaths.
+  void CollectMergeableEdges(const ValidityReport& r, Individual& ind) const;
   // One group per chart with shape defects (at most 8 of its triangles, evenly spread).
   void CollectShapeDefects(const ValidityReport& r, Individual& ind) const;
   // Marks the triangles of the shape region in geometry.inShapeRegion.

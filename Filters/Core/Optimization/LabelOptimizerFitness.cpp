@@ -204,6 +204,10 @@ void Engine::CollectDefects(Workspace& ws, const ValidityReport& r, Individual& 
   {
     this->CollectTheoremDefects(ws, r, ind);
   }
+  if (this->options.validityMode == LabelOptimizer::ValidityMode::Enhanced && this->options.cornerMergeProbability > 0)
+  {
+    this->CollectMergeableEdges(r, ind);
+  }
   const int nv = this->mesh.NumberOfPoints();
   // Turning points (at most 64, evenly spread): targets of straightening moves.
   int total = 0;
@@ -264,6 +268,78 @@ void Engine::CollectTheoremDefects(Workspace& ws, const ValidityReport& r, Indiv
       }
     }
     CloseGroup(ind);
+  }
+}
+
+void Engine::CollectMergeableEdges(const ValidityReport& r, Individual& ind) const
+{
+  ind.mergePaths.clear();
+  ind.mergeStart.assign(1, 0);
+  if (r.nV5 < 2)
+  {
+    return;
+  }
+  const int maxLength = std::max(2, this->options.maximumMergeEdgeLength);
+  // The chart across the mesh edge (a, b) from `chart`.
+  auto chartAcross = [&](int a, int b, int chart) {
+    for (const int* it = this->mesh.VertexTrianglesBegin(a); it != this->mesh.VertexTrianglesEnd(a); ++it)
+    {
+      const Triangle& tri = this->mesh.Tri(*it);
+      const int c = r.charts.triangleChart[*it];
+      if ((tri[0] == b || tri[1] == b || tri[2] == b) && c != chart)
+      {
+        return c;
+      }
+    }
+    return -1;
+  };
+  auto isV5 = [&](int v) { return r.cornerType[v] == 5 && r.cornerConnectivity[v] == 3; };
+  std::vector<int> paths;
+  std::vector<int> starts(1, 0);
+  std::vector<int> corners;
+  for (const BoundaryLoop& loop : r.loops)
+  {
+    const int n = static_cast<int>(loop.vertices.size());
+    if (loop.chart < 0 || n < 3)
+    {
+      continue;
+    }
+    corners.clear();
+    for (int i = 0; i < n; ++i)
+    {
+      if (loop.cornerT[i] > 0)
+      {
+        corners.push_back(i);
+      }
+    }
+    const int nc = static_cast<int>(corners.size());
+    for (int k = 0; nc >= 2 && k < nc; ++k)
+    {
+      const int i = corners[k];
+      const int length = (corners[(k + 1) % nc] - i + n) % n;
+      if (length < 2 || length > maxLength || !isV5(loop.vertices[i]) || !isV5(loop.vertices[(i + length) % n]))
+      {
+        continue;
+      }
+      // Each edge once: from the loop of the chart with the smaller id.
+      const int across = chartAcross(loop.vertices[i], loop.vertices[(i + 1) % n], loop.chart);
+      if (across < loop.chart)
+      {
+        continue;
+      }
+      for (int s = 0; s <= length; ++s)
+      {
+        paths.push_back(loop.vertices[(i + s) % n]);
+      }
+      starts.push_back(static_cast<int>(paths.size()));
+    }
+  }
+  const int total = static_cast<int>(starts.size()) - 1;
+  const int step = std::max(1, total / 32);
+  for (int k = 0; k < total; k += step)
+  {
+    ind.mergePaths.insert(ind.mergePaths.end(), paths.begin() + starts[k], paths.begin() + starts[k + 1]);
+    ind.mergeStart.push_back(static_cast<int>(ind.mergePaths.size()));
   }
 }
 

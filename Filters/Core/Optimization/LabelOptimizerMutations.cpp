@@ -87,6 +87,12 @@ LabelOptimizer::Operator Engine::Mutate(Workspace& ws, Random& random, const Ind
   {
     return Op::Revert;
   }
+  // Drawn only when the move is on, so that the other moves' random streams stay as they were.
+  if (this->options.cornerMergeProbability > 0 && parent.fitness.valid && parent.NumberOfMergeableEdges() > 0 &&
+    random.Uniform() < this->options.cornerMergeProbability && this->MergeCorners(ws, random, parent, labels))
+  {
+    return Op::MergeCorners;
+  }
   int vertex = -1;
   const Defect* defect = nullptr;
   const double u = random.Uniform();
@@ -449,6 +455,169 @@ void Engine::CutDissolveChart(Workspace& ws, std::vector<int>& labels, double sc
   this->GrowBand(ws, 2);
   ws.forbidden.assign(ws.band.size(), static_cast<unsigned char>(1u << own));
   this->CutBand(ws, labels, 0u, 1u << own, scale);
+}
+
+bool Engine::MergeCorners(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels) const
+{
+  const int k = random.Int(parent.NumberOfMergeableEdges());
+  const int* path = parent.mergePaths.data() + parent.mergeStart[k];
+  const int last = parent.mergeStart[k + 1] - parent.mergeStart[k] - 1;
+  auto touches = [&](int t, int v) {
+    const Triangle& tri = this->mesh.Tri(t);
+    return tri[0] == v || tri[1] == v || tri[2] == v;
+  };
+  // The two triangles of the mesh edge (a, b).
+  auto edgeTriangles = [&](int a, int b, int out[2]) {
+    int count = 0;
+    for (const int* it = this->mesh.VertexTrianglesBegin(a); it != this->mesh.VertexTrianglesEnd(a) && count < 2; ++it)
+    {
+      if (touches(*it, b))
+      {
+        out[count++] = *it;
+      }
+    }
+    return count == 2;
+  };
+  int first[2];
+  if (last < 2 || !edgeTriangles(path[0], path[1], first))
+  {
+    return false;
+  }
+  const int labelA = labels[first[0]];
+  const int labelB = labels[first[1]];
+  if (labelA == labelB || !IsValidLabel(labelA) || !IsValidLabel(labelB) || labelA == OppositeLabel(labelB))
+  {
+    return false;
+  }
+  // Every mesh edge of the path between A and B (an earlier mutation of the child may have
+  // moved the boundary).
+  for (int i = 1; i < last; ++i)
+  {
+    int pair[2];
+    if (!edgeTriangles(path[i], path[i + 1], pair) || std::min(labels[pair[0]], labels[pair[1]]) != std::min(labelA, labelB) ||
+      std::max(labels[pair[0]], labels[pair[1]]) != std::max(labelA, labelB))
+    {
+      return false;
+    }
+  }
+  // The label of the third chart at a corner (-1 when there are several).
+  auto thirdLabel = [&](int v) {
+    int found = -1;
+    for (const int* it = this->mesh.VertexTrianglesBegin(v); it != this->mesh.VertexTrianglesEnd(v); ++it)
+    {
+      const int l = labels[*it];
+      if (l != labelA && l != labelB)
+      {
+        if (found >= 0 && found != l)
+        {
+          return -1;
+        }
+        found = l;
+      }
+    }
+    return found;
+  };
+  const int labelC = thirdLabel(path[0]);
+  const int labelD = thirdLabel(path[last]);
+  if (!IsValidLabel(labelC) || !IsValidLabel(labelD) || labelC != OppositeLabel(labelD))
+  {
+    return false;
+  }
+  // The meeting vertex: the one nearest the middle whose fan has only A and B, at least two
+  // triangles of each, so that A and B keep one each after C and D took theirs.
+  int m = -1;
+  for (int offset = 0; offset < last && m < 0; ++offset)
+  {
+    const int c = last / 2 + ((offset % 2) ? -(offset + 1) / 2 : offset / 2);
+    if (c < 1 || c > last - 1)
+    {
+      continue;
+    }
+    int sideA = 0, sideB = 0, others = 0;
+    for (const int* it = this->mesh.VertexTrianglesBegin(path[c]); it != this->mesh.VertexTrianglesEnd(path[c]); ++it)
+    {
+      sideA += labels[*it] == labelA;
+      sideB += labels[*it] == labelB;
+      others += labels[*it] != labelA && labels[*it] != labelB;
+    }
+    m = sideA >= 2 && sideB >= 2 && others == 0 ? c : -1;
+  }
+  if (m < 0)
+  {
+    return false;
+  }
+  auto relabel = [&](int t, int label) {
+    if (labels[t] != label)
+    {
+      labels[t] = label;
+      ws.changed.push_back(t);
+    }
+  };
+  int before[2], after[2];
+  if (!edgeTriangles(path[m - 1], path[m], before) || !edgeTriangles(path[m], path[m + 1], after))
+  {
+    return false;
+  }
+  // C and D each take one triangle at m, on opposite sides of the edge: the way round that
+  // leaves A and B the larger sectors, since the classification makes the two sectors nearest
+  // a half turn the T2 of the V6 (A's and B's, for their loops to keep their count).
+  auto angleAt = [&](int t, int v) {
+    const Triangle& tri = this->mesh.Tri(t);
+    const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+    const Vec3 a = this->mesh.Point(tri[(k + 1) % 3]) - this->mesh.Point(v);
+    const Vec3 b = this->mesh.Point(tri[(k + 2) % 3]) - this->mesh.Point(v);
+    return std::atan2(a.cross(b).norm(), a.dot(b));
+  };
+  double sectorA = 0.0, sectorB = 0.0;
+  for (const int* it = this->mesh.VertexTrianglesBegin(path[m]); it != this->mesh.VertexTrianglesEnd(path[m]); ++it)
+  {
+    (labels[*it] == labelA ? sectorA : sectorB) += angleAt(*it, path[m]);
+  }
+  auto sideAngle = [&](const int pair[2], int label) {
+    return labels[pair[0]] == label ? angleAt(pair[0], path[m]) : angleAt(pair[1], path[m]);
+  };
+  // Margin of the smaller of A and B over the larger of C and D, either way round.
+  auto margin = [&](int labelUnderC) {
+    const double c = sideAngle(before, labelUnderC);
+    const double d = sideAngle(after, labelUnderC == labelA ? labelB : labelA);
+    const double a = sectorA - (labelUnderC == labelA ? c : d);
+    const double b = sectorB - (labelUnderC == labelA ? d : c);
+    return std::min(a, b) - std::max(c, d);
+  };
+  const double marginA = margin(labelA), marginB = margin(labelB);
+  if (std::max(marginA, marginB) <= 0.0)
+  {
+    return false;
+  }
+  const int sideOfC = marginA >= marginB ? labelA : labelB;
+  const int sideOfD = sideOfC == labelA ? labelB : labelA;
+  for (int i = 0; i <= last; ++i)
+  {
+    if (i == m)
+    {
+      continue;
+    }
+    const int label = i < m ? labelC : labelD;
+    for (const int* it = this->mesh.VertexTrianglesBegin(path[i]); it != this->mesh.VertexTrianglesEnd(path[i]); ++it)
+    {
+      if ((labels[*it] == labelA || labels[*it] == labelB) && !touches(*it, path[m]))
+      {
+        relabel(*it, label);
+      }
+    }
+  }
+  for (int j = 0; j < 2; ++j)
+  {
+    if (labels[before[j]] == sideOfC)
+    {
+      relabel(before[j], labelC);
+    }
+    if (labels[after[j]] == sideOfD)
+    {
+      relabel(after[j], labelD);
+    }
+  }
+  return true;
 }
 
 void Engine::Crossover(Workspace& ws, Random& random, std::vector<int>& labels, const std::vector<int>& other) const
