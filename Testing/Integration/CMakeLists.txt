@@ -176,6 +176,17 @@ if(EXISTS "${polycube_corpus}/M1.obj")
       --json "${CMAKE_CURRENT_BINARY_DIR}/corpus.json")
   set_tests_properties(Corpus.SmallModels PROPERTIES LABELS corpus TIMEOUT 900 PROCESSORS 2
     FAIL_REGULAR_EXPRESSION "FAILED")
+  # encrusted_cube: its mesh passes the distance gate only once the shape-keeping retry forbids
+  # labels more than 75.5 degrees from the normals near the far hexes (a +Z chart wrapped over
+  # the inset block's vertical edge leaves it 1.06 % from the surface). A budget large enough
+  # that no attempt is cut short, so the attempts are those of any quiet machine.
+  add_test(NAME Corpus.EncrustedCubeKeepsItsInsetBlock
+    COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/scripts/corpus-study.py"
+      --polycube "$<TARGET_FILE:polycube>" --corpus "${polycube_corpus}"
+      --models encrusted_cube.stl --time-budget 600 --timeout 900 --out "${CMAKE_CURRENT_BINARY_DIR}/corpus_encrusted"
+      --expect-pass encrusted_cube.stl --json "${CMAKE_CURRENT_BINARY_DIR}/corpus_encrusted.json")
+  set_tests_properties(Corpus.EncrustedCubeKeepsItsInsetBlock PROPERTIES LABELS corpus TIMEOUT 1000 PROCESSORS 2
+    FAIL_REGULAR_EXPRESSION "FAILED")
 else()
   message(STATUS "Corpus.SmallModels skipped: no field corpus at ${polycube_corpus}")
 endif()

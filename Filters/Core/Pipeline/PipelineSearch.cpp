@@ -196,6 +196,9 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
   }
 }
 
+// The shape-keeping retry's strict bound: n . d >= 0.25 near the far hexes (see NextMove).
+constexpr double StrictShapeAlignment = 0.25;
+
 // What to try next, given the best attempt so far: the first move of the list that applies and
 // has not been tried. Each move changes the best attempt's options in one respect.
 // The expected seconds of the map on a surface of `triangles` from a map of `best` on its
@@ -245,21 +248,29 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
   // seed 5), and rocker-arm split 4x (1.22 %) passed with it at the second attempt instead of
   // the fifth when it was measured (with the labeling carried back from the proxy repaired, seeds
   // 1-5 of 4x pass at attempts 4, 3, 1, 1, 1); where its search finds no valid labeling it costs
-  // only the optimiser's seconds. Once: a second round
-  // from its result, with the region grown (at n . d >= 0 or >= 0.5), found no valid labeling on
-  // encrusted_cube.
+  // only the optimiser's seconds. First strictly: no triangle there more than 75.5 degrees from
+  // its label (StrictShapeAlignment), which also catches a chart wrapped over an edge onto faces
+  // perpendicular to it (n . d = 0): encrusted_cube's inset block, 1.06 % from the surface with
+  // the plain bound, passes with the strict one (0.98 %); rocker-arm seed 4 finds no valid
+  // labeling with it (10 s) and passes with the plain bound next. The other order leaves
+  // encrusted_cube at 1.06 % (the strict round from that result is not valid).
   const std::string shapeKept = "the shape kept where the mesh is far";
   const bool shapeApplies = hausdorffMissed && !best.shapeStart.empty();
-  auto keepShape = [&best](PipelineOptions& o) {
-    o.optimization.shapeRegionPoints = best.farPoints;
-    o.optimization.shapeRegionRadius = best.farRadius;
-    o.optimizationStart = best.shapeStart;
+  auto keepShape = [&best](double alignment) {
+    return [&best, alignment](PipelineOptions& o) {
+      o.optimization.shapeRegionPoints = best.farPoints;
+      o.optimization.shapeRegionRadius = best.farRadius;
+      o.optimization.shapeRegionMinimumAlignment = alignment;
+      o.optimizationStart = best.shapeStart;
+    };
   };
+  const std::string shapeKeptStrictly = "the shape kept strictly where the mesh is far";
   const int hexCount = best.options.hex.targetHexCount;
   const Move moves[] = {
     { "remeshed", cadExport && !best.options.remesh, [](PipelineOptions& o) { o.remesh = true; } },
     { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapAffordable), onTheSurface },
-    { shapeKept, shapeApplies, keepShape },
+    { shapeKeptStrictly, shapeApplies, keepShape(StrictShapeAlignment) },
+    { shapeKept, shapeApplies, keepShape(0.0) },
     { "seed " + std::to_string(seed + 1), true, useSeed(seed + 1) },
     { collapsed, hausdorffMissed && best.thinLayers > 0 && !best.options.hex.collapseThinLayers,
       [](PipelineOptions& o) { o.hex.collapseThinLayers = true; } },

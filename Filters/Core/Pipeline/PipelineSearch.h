@@ -3,8 +3,8 @@
 // what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, the
 // grid without the quantisation's thin layers (HexLayerCollapse) and then a finer grid for a
 // mesh that is too far from the surface (and, before them and the next seed, the labeling
-// searched again with the shape kept where the mesh is far: no triangle there may face away from
-// its label), the map on the surface itself when it
+// searched again with the shape kept where the mesh is far: first no triangle there more than
+// 75.5 degrees from its label, then none facing away from it), the map on the surface itself when it
 // was built on the optimiser's proxy (second when that map failed or when the map on the
 // surface is expected to take at most half the budget left, else last) -- within a time budget,
 // and keeps the best result. The attempts and their order depend only on the outcomes before
