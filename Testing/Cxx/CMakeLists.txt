@@ -116,16 +116,16 @@ endif()
 
 # rocker-arm with seed 4: the first mesh is 1.43 % from the surface, and triangles near its far
 # hexes face away from their labels; the second attempt searches the labeling again with the
-# shape kept strictly there (n . d >= 0.25) and finds no valid labeling, the third with only
-# facing away forbidden, and passes.
+# shape kept there and passes (with no strict round first: few of the labels there are nearly
+# perpendicular to their triangles). A budget that cuts no attempt short on a loaded machine.
 add_test(NAME CLI.RunRockerArmSeed4KeepsTheShape
-  COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/rocker-arm.obj" -o "${out}/run_rocker_seed4" --seed 4)
+  COMMAND ${cli} run "${POLYCUBE_DATA_DIR}/rocker-arm.obj" -o "${out}/run_rocker_seed4" --seed 4 --time-budget 600)
 set_tests_properties(CLI.RunRockerArmSeed4KeepsTheShape PROPERTIES LABELS cli TIMEOUT 900
-  PASS_REGULAR_EXPRESSION "attempt 3 \\(the shape kept where the mesh is far\\).*passes the quality gates"
+  PASS_REGULAR_EXPRESSION "attempt 2 \\(the shape kept where the mesh is far\\).*passes the quality gates"
   FIXTURES_SETUP rocker_seed4_run)
 if(SYSTEM_PYTHON3)
   add_test(NAME CLI.HexTargetsRockerArmSeed4 COMMAND ${SYSTEM_PYTHON3} -c
-    "import json,sys; r=json.load(open(sys.argv[1])); a=r['search']['attempts']; print(a); assert len(a) == 3 and a[1]['change'] == 'the shape kept strictly where the mesh is far' and not a[1]['passed'] and a[2]['change'] == 'the shape kept where the mesh is far' and a[2]['passed'], a; h=r['hexes']; assert h['inverted'] == 0 and h['relative_hausdorff'] < 0.01, h"
+    "import json,sys; r=json.load(open(sys.argv[1])); a=r['search']['attempts']; print(a); assert len(a) == 2 and a[1]['change'] == 'the shape kept where the mesh is far' and a[1]['passed'], a; h=r['hexes']; assert h['inverted'] == 0 and h['relative_hausdorff'] < 0.01, h"
     "${out}/run_rocker_seed4/rocker-arm_report.json")
   set_tests_properties(CLI.HexTargetsRockerArmSeed4 PROPERTIES LABELS cli FIXTURES_REQUIRED rocker_seed4_run)
 endif()

@@ -124,12 +124,17 @@ void FindFarRegion(const PipelineResult& run, SearchAttempt& attempt)
   }
 }
 
+// The shape-keeping retry's strict bound: n . d >= 0.25 near the far hexes (see NextMove).
+constexpr double StrictShapeAlignment = 0.25;
+
 // The start of a shape-keeping retry: the attempt's optimised labels with the initial
 // labeling's restored near the far points (from the labels the optimiser flattened the far part
 // with, the search seldom finds its way back: cheburashka's hand stalls at validity energy 8).
 void ShapeStart(const PipelineResult& run, SearchAttempt& attempt)
 {
   attempt.shapeStart.clear();
+  attempt.perpendicularShapeTriangles = 0;
+  attempt.departedShapeTriangles = 0;
   const std::vector<int>& optimised = run.optimization.labels;
   const std::vector<int>& initial = run.labeling.labels;
   const TriangleMesh& surface = run.surface;
@@ -146,10 +151,13 @@ void ShapeStart(const PipelineResult& run, SearchAttempt& attempt)
     if (region.Contains(surface.TriangleCentroid(t)))
     {
       const int l = optimised[t];
-      restored += LabelAlignment(surface.TriangleNormal(t), l) < 0.0 || initial[t] != l;
+      const double alignment = LabelAlignment(surface.TriangleNormal(t), l);
+      restored += alignment < 0.0 || initial[t] != l;
+      attempt.perpendicularShapeTriangles += alignment >= 0.0 && alignment < StrictShapeAlignment;
       attempt.shapeStart[t] = initial[t];
     }
   }
+  attempt.departedShapeTriangles = restored;
   if (restored == 0)
   {
     // The optimiser changed nothing there and nothing faces away: the retry would search from
@@ -195,9 +203,6 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
     attempt.message += (attempt.message.empty() ? "" : "; ") + failure;
   }
 }
-
-// The shape-keeping retry's strict bound: n . d >= 0.25 near the far hexes (see NextMove).
-constexpr double StrictShapeAlignment = 0.25;
 
 // What to try next, given the best attempt so far: the first move of the list that applies and
 // has not been tried. Each move changes the best attempt's options in one respect.
@@ -251,9 +256,11 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
   // only the optimiser's seconds. First strictly: no triangle there more than 75.5 degrees from
   // its label (StrictShapeAlignment), which also catches a chart wrapped over an edge onto faces
   // perpendicular to it (n . d = 0): encrusted_cube's inset block, 1.06 % from the surface with
-  // the plain bound, passes with the strict one (0.98 %); rocker-arm seed 4 finds no valid
-  // labeling with it (10 s) and passes with the plain bound next. The other order leaves
-  // encrusted_cube at 1.06 % (the strict round from that result is not valid).
+  // the plain bound, passes with the strict one (0.98 %); the other order leaves it at 1.06 %
+  // (the strict round from that result is not valid). Only where such labels are at least half
+  // of what the retry corrects (encrusted_cube 649 of 733 triangles): where they are fewer
+  // (rocker-arm seed 4: 27 of 89, spot seeds 4 and 5: 6 of 92, cheburashka 69 of 597, rocker-arm
+  // split 4x 99 of 584) the strict round found no valid labeling, at up to 47 s (4x).
   const std::string shapeKept = "the shape kept where the mesh is far";
   const bool shapeApplies = hausdorffMissed && !best.shapeStart.empty();
   auto keepShape = [&best](double alignment) {
@@ -265,11 +272,12 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
     };
   };
   const std::string shapeKeptStrictly = "the shape kept strictly where the mesh is far";
+  const bool strictShapeApplies = shapeApplies && 2 * best.perpendicularShapeTriangles >= best.departedShapeTriangles;
   const int hexCount = best.options.hex.targetHexCount;
   const Move moves[] = {
     { "remeshed", cadExport && !best.options.remesh, [](PipelineOptions& o) { o.remesh = true; } },
     { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapAffordable), onTheSurface },
-    { shapeKeptStrictly, shapeApplies, keepShape(StrictShapeAlignment) },
+    { shapeKeptStrictly, strictShapeApplies, keepShape(StrictShapeAlignment) },
     { shapeKept, shapeApplies, keepShape(0.0) },
     { "seed " + std::to_string(seed + 1), true, useSeed(seed + 1) },
     { collapsed, hausdorffMissed && best.thinLayers > 0 && !best.options.hex.collapseThinLayers,

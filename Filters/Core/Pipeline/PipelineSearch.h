@@ -3,8 +3,9 @@
 // what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, the
 // grid without the quantisation's thin layers (HexLayerCollapse) and then a finer grid for a
 // mesh that is too far from the surface (and, before them and the next seed, the labeling
-// searched again with the shape kept where the mesh is far: first no triangle there more than
-// 75.5 degrees from its label, then none facing away from it), the map on the surface itself when it
+// searched again with the shape kept where the mesh is far: no triangle there may face away from
+// its label, and first none more than 75.5 degrees from it where the labels there are mostly
+// nearly perpendicular to their triangles), the map on the surface itself when it
 // was built on the optimiser's proxy (second when that map failed or when the map on the
 // surface is expected to take at most half the budget left, else last) -- within a time budget,
 // and keeps the best result. The attempts and their order depend only on the outcomes before
@@ -60,6 +61,12 @@ struct SearchAttempt
   /// points; empty when the optimiser changed no label there and none faces away from its
   /// triangle (the retry would search from the same labeling under a bound it meets).
   std::vector<int> shapeStart;
+  /// Triangles within farRadius of the far points whose optimised label is nearly perpendicular
+  /// to them (0 <= n . d < the strict round's bound): what the strict shape-keeping round forbids
+  /// beyond the plain one, which only forbids facing away.
+  int perpendicularShapeTriangles = 0;
+  /// Triangles within farRadius whose label the retry restores or that face away from it.
+  int departedShapeTriangles = 0;
 };
 
 struct SearchResult
