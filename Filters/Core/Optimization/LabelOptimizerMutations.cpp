@@ -457,76 +457,69 @@ void Engine::CutDissolveChart(Workspace& ws, std::vector<int>& labels, double sc
   this->CutBand(ws, labels, 0u, 1u << own, scale);
 }
 
-bool Engine::MergeCorners(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels) const
+namespace
 {
-  const int k = random.Int(parent.NumberOfMergeableEdges());
-  const int* path = parent.mergePaths.data() + parent.mergeStart[k];
-  const int last = parent.mergeStart[k + 1] - parent.mergeStart[k] - 1;
-  auto touches = [&](int t, int v) {
-    const Triangle& tri = this->mesh.Tri(t);
-    return tri[0] == v || tri[1] == v || tri[2] == v;
-  };
-  // The two triangles of the mesh edge (a, b).
-  auto edgeTriangles = [&](int a, int b, int out[2]) {
-    int count = 0;
-    for (const int* it = this->mesh.VertexTrianglesBegin(a); it != this->mesh.VertexTrianglesEnd(a) && count < 2; ++it)
+// Index (0..2) of vertex v in triangle t, or -1.
+int CornerIndex(const TriangleMesh& mesh, int t, int v)
+{
+  const Triangle& tri = mesh.Tri(t);
+  return tri[0] == v ? 0 : (tri[1] == v ? 1 : (tri[2] == v ? 2 : -1));
+}
+
+// The two triangles of the mesh edge (a, b); false when it has fewer.
+bool EdgeTriangles(const TriangleMesh& mesh, int a, int b, int out[2])
+{
+  int count = 0;
+  for (const int* it = mesh.VertexTrianglesBegin(a); it != mesh.VertexTrianglesEnd(a) && count < 2; ++it)
+  {
+    if (CornerIndex(mesh, *it, b) >= 0)
     {
-      if (touches(*it, b))
-      {
-        out[count++] = *it;
-      }
+      out[count++] = *it;
     }
-    return count == 2;
-  };
-  int first[2];
-  if (last < 2 || !edgeTriangles(path[0], path[1], first))
-  {
-    return false;
   }
-  const int labelA = labels[first[0]];
-  const int labelB = labels[first[1]];
-  if (labelA == labelB || !IsValidLabel(labelA) || !IsValidLabel(labelB) || labelA == OppositeLabel(labelB))
-  {
-    return false;
-  }
-  // Every mesh edge of the path between A and B (an earlier mutation of the child may have
-  // moved the boundary).
-  for (int i = 1; i < last; ++i)
+  return count == 2;
+}
+
+// Whether every mesh edge of path[0..last] has label a on one side and b on the other.
+bool PathSeparates(const TriangleMesh& mesh, const int* path, int last, const std::vector<int>& labels, int a, int b)
+{
+  for (int i = 0; i < last; ++i)
   {
     int pair[2];
-    if (!edgeTriangles(path[i], path[i + 1], pair) || std::min(labels[pair[0]], labels[pair[1]]) != std::min(labelA, labelB) ||
-      std::max(labels[pair[0]], labels[pair[1]]) != std::max(labelA, labelB))
+    if (!EdgeTriangles(mesh, path[i], path[i + 1], pair) ||
+      std::min(labels[pair[0]], labels[pair[1]]) != std::min(a, b) ||
+      std::max(labels[pair[0]], labels[pair[1]]) != std::max(a, b))
     {
       return false;
     }
   }
-  // The label of the third chart at a corner (-1 when there are several).
-  auto thirdLabel = [&](int v) {
-    int found = -1;
-    for (const int* it = this->mesh.VertexTrianglesBegin(v); it != this->mesh.VertexTrianglesEnd(v); ++it)
-    {
-      const int l = labels[*it];
-      if (l != labelA && l != labelB)
-      {
-        if (found >= 0 && found != l)
-        {
-          return -1;
-        }
-        found = l;
-      }
-    }
-    return found;
-  };
-  const int labelC = thirdLabel(path[0]);
-  const int labelD = thirdLabel(path[last]);
-  if (!IsValidLabel(labelC) || !IsValidLabel(labelD) || labelC != OppositeLabel(labelD))
+  return true;
+}
+
+// The one label other than a and b around v (-1 when there is none or there are several).
+int ThirdLabel(const TriangleMesh& mesh, int v, const std::vector<int>& labels, int a, int b)
+{
+  int found = -1;
+  for (const int* it = mesh.VertexTrianglesBegin(v); it != mesh.VertexTrianglesEnd(v); ++it)
   {
-    return false;
+    const int l = labels[*it];
+    if (l != a && l != b)
+    {
+      if (found >= 0 && found != l)
+      {
+        return -1;
+      }
+      found = l;
+    }
   }
-  // The meeting vertex: the one nearest the middle whose fan has only A and B, at least two
-  // triangles of each, so that A and B keep one each after C and D took theirs.
-  int m = -1;
-  for (int offset = 0; offset < last && m < 0; ++offset)
+  return found;
+}
+
+// The index of the path's vertex nearest its middle whose fan has only labels a and b, at least
+// two triangles of each (so that each keeps one after the merge takes one of each); -1 if none.
+int MeetingVertex(const TriangleMesh& mesh, const int* path, int last, const std::vector<int>& labels, int a, int b)
+{
+  for (int offset = 0; offset < last; ++offset)
   {
     const int c = last / 2 + ((offset % 2) ? -(offset + 1) / 2 : offset / 2);
     if (c < 1 || c > last - 1)
@@ -534,18 +527,90 @@ bool Engine::MergeCorners(Workspace& ws, Random& random, const Individual& paren
       continue;
     }
     int sideA = 0, sideB = 0, others = 0;
-    for (const int* it = this->mesh.VertexTrianglesBegin(path[c]); it != this->mesh.VertexTrianglesEnd(path[c]); ++it)
+    for (const int* it = mesh.VertexTrianglesBegin(path[c]); it != mesh.VertexTrianglesEnd(path[c]); ++it)
     {
-      sideA += labels[*it] == labelA;
-      sideB += labels[*it] == labelB;
-      others += labels[*it] != labelA && labels[*it] != labelB;
+      sideA += labels[*it] == a;
+      sideB += labels[*it] == b;
+      others += labels[*it] != a && labels[*it] != b;
     }
-    m = sideA >= 2 && sideB >= 2 && others == 0 ? c : -1;
+    if (sideA >= 2 && sideB >= 2 && others == 0)
+    {
+      return c;
+    }
   }
-  if (m < 0)
+  return -1;
+}
+
+// At the meeting vertex v, C takes the triangle of `before` (edge to the path's previous vertex)
+// on one side and D the triangle of `after` on the other: the side (label a or b) under C that
+// leaves a and b the larger sectors, since the classification makes the two sectors nearest a
+// half turn the T2 of the V6 (a's and b's, for their loops to keep their count). -1 when
+// neither way does.
+int SideUnderThirdLabel(const TriangleMesh& mesh, int v, const int before[2], const int after[2],
+  const std::vector<int>& labels, int a, int b)
+{
+  auto angle = [&](int t) { return mesh.CornerAngle(t, CornerIndex(mesh, t, v)); };
+  double sectorA = 0.0, sectorB = 0.0;
+  for (const int* it = mesh.VertexTrianglesBegin(v); it != mesh.VertexTrianglesEnd(v); ++it)
+  {
+    (labels[*it] == a ? sectorA : sectorB) += angle(*it);
+  }
+  auto sideAngle = [&](const int pair[2], int label) {
+    return labels[pair[0]] == label ? angle(pair[0]) : angle(pair[1]);
+  };
+  // Margin of the smaller of a and b over the larger of C and D, either way round.
+  auto margin = [&](int underC) {
+    const double c = sideAngle(before, underC);
+    const double d = sideAngle(after, underC == a ? b : a);
+    const double keptA = sectorA - (underC == a ? c : d);
+    const double keptB = sectorB - (underC == a ? d : c);
+    return std::min(keptA, keptB) - std::max(c, d);
+  };
+  const double marginA = margin(a), marginB = margin(b);
+  if (std::max(marginA, marginB) <= 0.0)
+  {
+    return -1;
+  }
+  return marginA >= marginB ? a : b;
+}
+} // namespace
+
+bool Engine::MergeCorners(Workspace& ws, Random& random, const Individual& parent, std::vector<int>& labels) const
+{
+  const int k = random.Int(parent.NumberOfMergeableEdges());
+  const int* path = parent.mergePaths.data() + parent.mergeStart[k];
+  const int last = parent.mergeStart[k + 1] - parent.mergeStart[k] - 1;
+  int first[2];
+  if (last < 2 || !EdgeTriangles(this->mesh, path[0], path[1], first))
   {
     return false;
   }
+  const int labelA = labels[first[0]];
+  const int labelB = labels[first[1]];
+  if (labelA == labelB || !IsValidLabel(labelA) || !IsValidLabel(labelB) || labelA == OppositeLabel(labelB) ||
+    !PathSeparates(this->mesh, path, last, labels, labelA, labelB)) // an earlier mutation may have moved it
+  {
+    return false;
+  }
+  const int labelC = ThirdLabel(this->mesh, path[0], labels, labelA, labelB);
+  const int labelD = ThirdLabel(this->mesh, path[last], labels, labelA, labelB);
+  if (!IsValidLabel(labelC) || !IsValidLabel(labelD) || labelC != OppositeLabel(labelD))
+  {
+    return false;
+  }
+  const int m = MeetingVertex(this->mesh, path, last, labels, labelA, labelB);
+  int before[2], after[2];
+  if (m < 0 || !EdgeTriangles(this->mesh, path[m - 1], path[m], before) ||
+    !EdgeTriangles(this->mesh, path[m], path[m + 1], after))
+  {
+    return false;
+  }
+  const int sideOfC = SideUnderThirdLabel(this->mesh, path[m], before, after, labels, labelA, labelB);
+  if (sideOfC < 0)
+  {
+    return false;
+  }
+  const int sideOfD = sideOfC == labelA ? labelB : labelA;
   auto relabel = [&](int t, int label) {
     if (labels[t] != label)
     {
@@ -553,54 +618,12 @@ bool Engine::MergeCorners(Workspace& ws, Random& random, const Individual& paren
       ws.changed.push_back(t);
     }
   };
-  int before[2], after[2];
-  if (!edgeTriangles(path[m - 1], path[m], before) || !edgeTriangles(path[m], path[m + 1], after))
-  {
-    return false;
-  }
-  // C and D each take one triangle at m, on opposite sides of the edge: the way round that
-  // leaves A and B the larger sectors, since the classification makes the two sectors nearest
-  // a half turn the T2 of the V6 (A's and B's, for their loops to keep their count).
-  auto angleAt = [&](int t, int v) {
-    const Triangle& tri = this->mesh.Tri(t);
-    const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
-    const Vec3 a = this->mesh.Point(tri[(k + 1) % 3]) - this->mesh.Point(v);
-    const Vec3 b = this->mesh.Point(tri[(k + 2) % 3]) - this->mesh.Point(v);
-    return std::atan2(a.cross(b).norm(), a.dot(b));
-  };
-  double sectorA = 0.0, sectorB = 0.0;
-  for (const int* it = this->mesh.VertexTrianglesBegin(path[m]); it != this->mesh.VertexTrianglesEnd(path[m]); ++it)
-  {
-    (labels[*it] == labelA ? sectorA : sectorB) += angleAt(*it, path[m]);
-  }
-  auto sideAngle = [&](const int pair[2], int label) {
-    return labels[pair[0]] == label ? angleAt(pair[0], path[m]) : angleAt(pair[1], path[m]);
-  };
-  // Margin of the smaller of A and B over the larger of C and D, either way round.
-  auto margin = [&](int labelUnderC) {
-    const double c = sideAngle(before, labelUnderC);
-    const double d = sideAngle(after, labelUnderC == labelA ? labelB : labelA);
-    const double a = sectorA - (labelUnderC == labelA ? c : d);
-    const double b = sectorB - (labelUnderC == labelA ? d : c);
-    return std::min(a, b) - std::max(c, d);
-  };
-  const double marginA = margin(labelA), marginB = margin(labelB);
-  if (std::max(marginA, marginB) <= 0.0)
-  {
-    return false;
-  }
-  const int sideOfC = marginA >= marginB ? labelA : labelB;
-  const int sideOfD = sideOfC == labelA ? labelB : labelA;
   for (int i = 0; i <= last; ++i)
   {
-    if (i == m)
-    {
-      continue;
-    }
     const int label = i < m ? labelC : labelD;
-    for (const int* it = this->mesh.VertexTrianglesBegin(path[i]); it != this->mesh.VertexTrianglesEnd(path[i]); ++it)
+    for (const int* it = this->mesh.VertexTrianglesBegin(path[i]); i != m && it != this->mesh.VertexTrianglesEnd(path[i]); ++it)
     {
-      if ((labels[*it] == labelA || labels[*it] == labelB) && !touches(*it, path[m]))
+      if ((labels[*it] == labelA || labels[*it] == labelB) && CornerIndex(this->mesh, *it, path[m]) < 0)
       {
         relabel(*it, label);
       }
