@@ -23,7 +23,7 @@ const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "-
   "--proxy-triangles", "--distortion-weight", "--search-distortion", "--require-realisable", "--corner-merge" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
-  "--padding", "--padding-thickness", "--fitting-tolerance", "--fitting-iterations",
+  "--padding", "--padding-thickness", "--smooth-edge-angle", "--fitting-tolerance", "--fitting-iterations",
   "--optimization-threshold", "--inversion-repair-iterations", "--max-inverted", "--max-hausdorff",
   "--collapse-thin-layers" };
 const std::vector<std::string> ExtractFlags = { "--no-smoothing", "--no-final-fitting" };
@@ -151,6 +151,7 @@ bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extrac
   number("--hexes", [&](double v) { extraction->SetTargetHexCount(static_cast<int>(v)); });
   number("--scale", [&](double v) { extraction->SetScale(v); });
   number("--padding-thickness", [&](double v) { extraction->SetPaddingThickness(v); });
+  number("--smooth-edge-angle", [&](double v) { extraction->SetSmoothEdgeAngle(v); });
   number("--smoothing-iterations", [&](double v) { extraction->SetSmoothingIterations(static_cast<int>(v)); });
   number("--optimization-iterations", [&](double v) { extraction->SetOptimizationIterations(static_cast<int>(v)); });
   number(
@@ -163,13 +164,13 @@ bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extrac
   if (args.Has("--padding"))
   {
     const std::string padding = args.Get("--padding");
-    if (padding == "auto" || padding == "on" || padding == "off")
+    if (padding == "auto" || padding == "on" || padding == "off" || padding == "selective")
     {
-      extraction->SetPaddingMode(padding == "off" ? 0 : (padding == "on" ? 1 : 2));
+      extraction->SetPaddingMode(padding == "off" ? 0 : (padding == "on" ? 1 : (padding == "auto" ? 2 : 3)));
     }
     else
     {
-      std::cerr << "polycube: error: --padding must be auto, on or off, not '" << padding << "'\n";
+      std::cerr << "polycube: error: --padding must be auto, on, off or selective, not '" << padding << "'\n";
       ok = false;
     }
   }
@@ -194,7 +195,7 @@ std::string UsageText()
   const polycube::DeformationOptions deformation;
   const polycube::HexStageOptions hexes;
   const polycube::RemeshOptions remesh;
-  const char* padding[] = { "off", "on", "auto" };
+  const char* padding[] = { "off", "on", "auto", "selective" };
   std::ostringstream u;
   u << "usage: polycube <command> [options]\n"
        "\n"
@@ -243,10 +244,16 @@ std::string UsageText()
        "                                  remove the sheets of hexes between chart planes closer than half a\n"
        "                                  cell, and grow the scale to keep the hex count (default "
     << (hexes.collapseThinLayers ? "on" : "off") << ")\n"
-       "      --padding auto|on|off       padding layer; auto keeps it when it is better (default "
+       "      --padding auto|on|off|selective\n"
+       "                                  padding layer: on pads every chart, selective the charts with a\n"
+       "                                  polycube edge on a smooth part of the surface, auto builds all three\n"
+       "                                  and keeps the best (default "
     << padding[static_cast<int>(hexes.paddingMode)] << ")\n"
        "      --padding-thickness T       padding layer thickness in hex edge lengths (default "
     << hexes.paddingThickness << ")\n"
+       "      --smooth-edge-angle A       selective padding pads the charts with a polycube edge whose two\n"
+       "                                  boundary quads are less than A degrees apart (default "
+    << hexes.smoothEdgeAngle << ")\n"
        "      --no-smoothing              smoothing off\n"
        "      --smoothing-iterations K    smoothing sweeps (default "
     << hexes.smoothingIterations << ")\n"

@@ -3,7 +3,7 @@
 //   polycube label INPUT -o OUTPUT.vtp [--method graphcut|closest] [--fidelity F] [--compactness C]
 //   polycube optimize LABELED -o OUT.vtp [--seed N] [--generations T] [--mode enhanced|traditional]
 //   polycube deform LABELED -o OUT.vtu [--edge-length-factor F] [--polycube SURFACE.vtp]
-//   polycube extract TETS.vtu|TETS.vtk -o HEX.vtu [--hexes N] [--scale S] [--padding auto|on|off] [--no-smoothing]
+//   polycube extract TETS.vtu|TETS.vtk -o HEX.vtu [--hexes N] [--scale S] [--padding auto|on|off|selective] [--no-smoothing]
 //   polycube run INPUT -o OUTDIR [--remesh] [stage options]   (exit 3: mesh fails a quality gate)
 //   polycube validate LABELED.vtp [--json] [--general-valence] [--labels NAME]
 //   polycube remesh INPUT -o OUTPUT.vtp [--edge-length L] [--feature-angle DEG] [--iterations N]
@@ -361,7 +361,9 @@ int Extract(int argc, char** argv)
             << FieldValue(hexes, polycube::names::MinScaledJacobian) << " mean " << FieldValue(hexes, polycube::names::MeanScaledJacobian) << ", "
             << FieldValue(hexes, polycube::names::InvertedHexes) << " inverted, Hausdorff "
             << 100 * FieldValue(hexes, polycube::names::RelativeHausdorffDistance) << "% of the diagonal" << HausdorffUncertainty(hexes)
-            << (FieldValue(hexes, polycube::names::Padded) > 0 ? ", padded" : "");
+            << (FieldValue(hexes, polycube::names::Padded) > 0
+                 ? (FieldValue(hexes, polycube::names::PaddedSelectively) > 0 ? ", padded selectively" : ", padded")
+                 : "");
   if (const double collapsed = FieldValue(hexes, polycube::names::CollapsedLayers); collapsed > 0)
   {
     std::cout << ", " << collapsed << (collapsed == 1 ? " thin layer" : " thin layers") << " collapsed";

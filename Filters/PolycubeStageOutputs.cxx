@@ -495,6 +495,13 @@ void AddStageArrays(const polycube::HexStageResult& stage, vtkUnstructuredGrid* 
   A::SetField(fields, names::CollapsedLayers, built.extraction.layers.collapsed);
   A::SetField(fields, names::Padded, built.padded ? 1 : 0);
   A::SetField(fields, names::PaddingHexes, built.extraction.paddingHexes);
+  A::SetField(fields, names::PaddedSelectively, built.paddedSelectively ? 1 : 0);
+  vtkNew<vtkIntArray> paddedCharts;
+  paddedCharts->SetName(names::PaddedCharts);
+  paddedCharts->InsertNextValue(
+    built.paddedSelectively ? built.selection.selectedCharts : (built.padded ? built.selection.charts : 0));
+  paddedCharts->InsertNextValue(built.selection.charts);
+  fields->AddArray(paddedCharts);
   // What the smoothing did (0 when it is off), to see where the hex stage's time went.
   A::SetField(fields, names::SmoothingSweeps, built.smoothing.sweeps);
   A::SetField(fields, names::FittingSweeps, built.smoothing.fittingSweeps);

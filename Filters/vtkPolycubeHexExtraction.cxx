@@ -182,6 +182,16 @@ bool vtkPolycubeHexExtraction::GetKeepExtents()
   return this->Options.keepExtents;
 }
 
+void vtkPolycubeHexExtraction::SetSmoothEdgeAngle(double degrees)
+{
+  A::SetOption(this, this->Options.smoothEdgeAngle, A::Clamp<double>(degrees, 0.0, 90.0));
+}
+
+double vtkPolycubeHexExtraction::GetSmoothEdgeAngle()
+{
+  return this->Options.smoothEdgeAngle;
+}
+
 double vtkPolycubeHexExtraction::GetPaddingThickness()
 {
   return this->Options.paddingThickness;
@@ -249,7 +259,7 @@ double vtkPolycubeHexExtraction::GetMaximumRelativeHausdorff()
 
 void vtkPolycubeHexExtraction::SetPaddingMode(int mode)
 {
-  A::SetOption(this, this->Options.paddingMode, static_cast<polycube::PaddingMode>(A::Clamp(mode, 0, 2)));
+  A::SetOption(this, this->Options.paddingMode, static_cast<polycube::PaddingMode>(A::Clamp(mode, 0, 3)));
 }
 
 int vtkPolycubeHexExtraction::GetPaddingMode()
@@ -265,9 +275,10 @@ void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetHexSize: " << this->GetTargetHexSize() << "\n";
   os << indent << "KeepExtents: " << (this->GetKeepExtents() ? "On" : "Off") << "\n";
   os << indent << "CollapseThinLayers: " << (this->GetCollapseThinLayers() ? "On" : "Off") << "\n";
-  static const char* const paddingModes[] = { "Off", "On", "Automatic" };
+  static const char* const paddingModes[] = { "Off", "On", "Automatic", "Selective" };
   os << indent << "PaddingMode: " << paddingModes[this->GetPaddingMode()] << "\n";
   os << indent << "PaddingThickness: " << this->GetPaddingThickness() << "\n";
+  os << indent << "SmoothEdgeAngle: " << this->GetSmoothEdgeAngle() << "\n";
   os << indent << "Smoothing: " << (this->GetSmoothing() ? "On" : "Off") << "\n";
   os << indent << "SmoothingIterations: " << this->GetSmoothingIterations() << "\n";
   os << indent << "OptimizationIterations: " << this->GetOptimizationIterations() << "\n";

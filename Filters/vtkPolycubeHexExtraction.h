@@ -29,7 +29,9 @@
  * exhausts the certification's budget), `HausdorffPoint` (where it is attained: on the hex boundary or on the input surface),
  * `HausdorffCertified` (1 when the certification reached its tolerance), `HexScale` (hexes per
  * model unit), `GridExtents` (cells per axis, collapsed layers removed), `CollapsedLayers`
- * (see CollapseThinLayers), `Padded` (1 when the mesh has the padding layer), `PaddingHexes`,
+ * (see CollapseThinLayers), `Padded` (1 when the mesh has a padding layer), `PaddedSelectively`
+ * (1 when that layer is the selective one), `PaddedCharts` (charts under the layer, charts of the
+ * boundary; 0 charts when no selection was made), `PaddingHexes`,
  * and what the smoothing did: `SmoothingSweeps`, `FittingSweeps`, `FittedMoves`,
  * `FinalFittedMoves`, `OptimizationSweeps`, `OptimizedMoves`, `InversionRepairSweeps`,
  * `ExtractionSeconds`; and the verdict of the quality gates: `QualityGatesPassed`,
@@ -93,17 +95,21 @@ public:
   ///@}
 
   ///@{
-  /// Padding (pillow) layer at the boundary, inserted into the smoothed mesh: 0 Off, 1 On,
-  /// 2 Automatic (default): build the mesh with and without the layer and keep the better one
-  /// (fewer inverted hexes, then the higher minimum scaled Jacobian). The layer helps where a
-  /// polycube edge lies on a smooth part of the surface (hexes with two faces there are flat) and
-  /// costs quality where polycube edges follow sharp features. Field data `Padded` says which
-  /// was kept.
+  /// Padding (pillow) layer at the boundary, inserted into the smoothed mesh: 0 Off, 1 On (under
+  /// every boundary quad), 2 Automatic (default), 3 Selective (under the charts that have a
+  /// polycube edge on a smooth part of the surface, boundary quads less than 40 degrees apart
+  /// across it, closed over concave polycube edges). The layer helps where a polycube edge lies on
+  /// a smooth part of the surface (hexes with two faces there are flat) and costs quality where
+  /// polycube edges follow sharp features. Automatic builds the mesh without a layer, with the
+  /// full one and, when it differs, with the selective one, and keeps the best (fewer inverted
+  /// hexes, then within the distance gate, then the higher minimum scaled Jacobian). Field data
+  /// `Padded` and `PaddedSelectively` say which was kept.
   void SetPaddingMode(int mode);
   int GetPaddingMode();
   void SetPaddingModeToOff() { this->SetPaddingMode(0); }
   void SetPaddingModeToOn() { this->SetPaddingMode(1); }
   void SetPaddingModeToAutomatic() { this->SetPaddingMode(2); }
+  void SetPaddingModeToSelective() { this->SetPaddingMode(3); }
   ///@}
 
   ///@{
@@ -111,6 +117,14 @@ public:
   /// goes inward by it along the normal of each polycube label of its quads). Default 0.3.
   void SetPaddingThickness(double value);
   double GetPaddingThickness();
+  ///@}
+
+  ///@{
+  /// Selective padding (PaddingMode Selective, and the selective candidate of Automatic) pads the
+  /// charts that have a polycube edge whose two boundary quads' normals are less than this many
+  /// degrees apart, where a hex with a face on each is nearly flat. Default 40 (0-90).
+  void SetSmoothEdgeAngle(double degrees);
+  double GetSmoothEdgeAngle();
   ///@}
 
   ///@{

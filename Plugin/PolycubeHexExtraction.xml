@@ -51,12 +51,18 @@
           <Entry value="0" text="Off"/>
           <Entry value="1" text="On"/>
           <Entry value="2" text="Automatic"/>
+          <Entry value="3" text="Selective"/>
         </EnumerationDomain>
-        <Documentation>Padding (pillow) layer at the boundary, inserted into the smoothed mesh, which is then smoothed again. Automatic (default): build the mesh with and without it and keep the better (fewer inverted hexes, then the higher minimum scaled Jacobian); field data Padded says which. The layer helps where a polycube edge lies on a smooth part of the surface.</Documentation>
+        <Documentation>Padding (pillow) layer at the boundary, inserted into the smoothed mesh, which is then smoothed again. The layer helps where a polycube edge lies on a smooth part of the surface. On: under every boundary quad. Selective: under the charts that have a polycube edge on a smooth part of the surface (boundary quads less than 40 degrees apart across it), closed over concave polycube edges; sharp features keep their hexes. Automatic (default): build the mesh without a layer, with the full one and, when it differs, with the selective one, and keep the best (fewer inverted hexes, then within the distance gate, then the higher minimum scaled Jacobian); field data Padded and PaddedSelectively say which.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="PaddingThickness" command="SetPaddingThickness" number_of_elements="1" default_values="0.3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.05" max="0.45"/>
         <Documentation>Padding layer thickness in mean hex edge lengths at each boundary vertex. Default 0.3.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PaddingMode" value="0" inverse="1"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SmoothEdgeAngle" command="SetSmoothEdgeAngle" number_of_elements="1" default_values="40" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="90"/>
+        <Documentation>Selective padding (Selective, and the selective candidate of Automatic) pads the charts that have a polycube edge whose two boundary quads' normals are less than this many degrees apart, where a hex with a face on each is nearly flat. Default 40.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PaddingMode" value="0" inverse="1"/></Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="Smoothing" command="SetSmoothing" number_of_elements="1" default_values="1">

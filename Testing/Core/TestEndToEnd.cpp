@@ -294,11 +294,17 @@ TEST(EndToEnd, PipelineMeshesMamboWithinTargets)
   EXPECT_LT(run.hexes.distance.relativeHausdorff, 0.01);
   EXPECT_TRUE(run.verdict.passed);
   EXPECT_TRUE(run.verdict.failures.empty());
-  // The polycube edges follow mambo's sharp edges: the padding layer would only cost quality
-  // (measured: minimum 0.50 with it, 0.89 without), so the automatic mode leaves it out.
-  EXPECT_FALSE(built.padded);
+  // Most polycube edges follow mambo's sharp edges: the full padding layer only costs quality
+  // there (measured: minimum 0.50 with it, 0.89 without); the selective layer pads only the
+  // charts with an edge on a smooth part of the surface and beats both (0.94).
   EXPECT_TRUE(built.paddedBuilt);
   EXPECT_LT(built.paddedQuality.minimum, built.unpaddedQuality.minimum);
+  ASSERT_TRUE(built.selectiveBuilt);
+  EXPECT_GT(built.selection.selectedCharts, 0);
+  EXPECT_LT(built.selection.selectedCharts, built.selection.charts);
+  EXPECT_GT(built.selectiveQuality.minimum, built.unpaddedQuality.minimum);
+  EXPECT_TRUE(built.padded && built.paddedSelectively);
+  EXPECT_LT(built.extraction.paddingHexes, 1000);
 }
 
 // A surface the pipeline cannot mesh: the run stops at the stage that rejects it, saying why.

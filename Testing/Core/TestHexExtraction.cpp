@@ -6,6 +6,7 @@
 #include "HexExtraction.h"
 #include "HexMeshBuilder.h"
 #include "HexMesh.h"
+#include "HexBoundaryStructure.h"
 #include "HexPadding.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
@@ -738,7 +739,13 @@ TEST(HexPipeline, DisplacedLShape)
   HexMeshBuilderResult automatic;
   ASSERT_TRUE(builder.Build(map.mesh, map.points, q, shape.mesh, shape.labels, automatic)) << automatic.message;
   EXPECT_TRUE(automatic.unpaddedBuilt && automatic.paddedBuilt) << automatic.message;
-  EXPECT_EQ(automatic.padded, HexMeshBuilder::IsBetter(automatic.paddedQuality, automatic.unpaddedQuality));
+  const bool globalBest = HexMeshBuilder::IsBetter(automatic.paddedQuality, automatic.unpaddedQuality) &&
+    !(automatic.selectiveBuilt && HexMeshBuilder::IsBetter(automatic.selectiveQuality, automatic.paddedQuality));
+  const bool selectiveBest = automatic.selectiveBuilt &&
+    HexMeshBuilder::IsBetter(automatic.selectiveQuality, automatic.unpaddedQuality) &&
+    HexMeshBuilder::IsBetter(automatic.selectiveQuality, automatic.paddedQuality);
+  EXPECT_EQ(automatic.padded, globalBest || selectiveBest);
+  EXPECT_EQ(automatic.paddedSelectively, selectiveBest);
   EXPECT_GT(automatic.smoothing.sweeps, 0);
   ASSERT_FALSE(fractions.empty());
   EXPECT_FALSE(otherThread);
@@ -1154,6 +1161,96 @@ TEST(HexMeshBuilder, PaddingOpensTheHexesOfAPolycubeEdgeOnAFillet)
   EXPECT_GT(on.paddedQuality.minimum, off.unpaddedQuality.minimum);
   EXPECT_TRUE(automatic.padded) << automatic.message;
   EXPECT_LT(automatic.distance.relativeHausdorff, 0.01);
+
+  // Selective padding pads the two charts of the fillet (+X and +Z) and leaves the sharp edges'
+  // hexes as they were: the fillet's hexes open up as with the full layer, with fewer hexes.
+  HexMeshBuilderResult selective;
+  builder.SetPaddingMode(PaddingMode::Selective);
+  ASSERT_TRUE(builder.Build(map.mesh, map.points, q, shape.mesh, shape.labels, selective)) << selective.message;
+  EXPECT_TRUE(selective.padded && selective.paddedSelectively) << selective.message;
+  EXPECT_EQ(selective.selection.charts, 6);
+  EXPECT_EQ(selective.selection.smoothCharts, 2);
+  EXPECT_EQ(selective.selection.selectedCharts, 2);
+  const double selectivePadding = edgeMinimum(selective.extraction.mesh);
+  std::cout << "  selectively padded " << selective.extraction.mesh.NumberOfHexes() << " hexes, edge minimum "
+            << selectivePadding << " (mesh " << selective.selectiveQuality.minimum << " / " << selective.selectiveQuality.mean
+            << "; full layer mean " << on.paddedQuality.mean << ")" << std::endl;
+  EXPECT_GT(selectivePadding, 0.3);
+  EXPECT_EQ(selective.selectiveQuality.inverted, 0);
+  EXPECT_GT(selective.selectiveQuality.minimum, off.unpaddedQuality.minimum);
+  EXPECT_LT(selective.extraction.paddingHexes, on.extraction.paddingHexes);
+  EXPECT_GT(selective.selectiveQuality.mean, on.paddedQuality.mean);
+  // Automatic mode builds all three and keeps the best by minimum.
+  EXPECT_TRUE(automatic.selectiveBuilt);
+  const double kept = ComputeHexQuality(automatic.extraction.mesh).minimum;
+  EXPECT_GE(kept, std::max({ automatic.unpaddedQuality.minimum, automatic.paddedQuality.minimum,
+                    automatic.selectiveQuality.minimum }) - 1e-12);
+}
+
+// The selection of selective padding on an exact L (scale 2, one voxel thick) whose convex
+// vertical edge between the +X face and the inner +Y face is chamfered by half a cell, so that the
+// two quads across it are coplanar: those two charts have a smooth polycube edge, and the inner
+// +X face joins them across the concave edge (a layer cannot end there). The layer ends at the
+// convex edges around the three charts: 12 padding hexes and 16 side faces on the boundary, and
+// the copy of a vertex on the border lies on the unpadded chart.
+TEST(HexPostProcessing, SelectivePaddingEndsAtConvexEdgesOnly)
+{
+  IdentityRun run;
+  RunIdentity(polycube::testing::shapes::LShape(), 2.0, run);
+  HexMesh mesh = run.hexes.mesh;
+  const int boundaryQuads = CheckConforming(mesh);
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    const Eigen::Vector3d& g = mesh.polycubePoints[v];
+    if (std::abs(g.x() - 4.0) < 1e-9 && std::abs(g.y() - 2.0) < 1e-9) mesh.points[v] -= Eigen::Vector3d(0.25, 0.25, 0.0);
+  }
+  const HexPaddingSelection selection = SelectPaddedQuads(mesh, 40.0);
+  EXPECT_EQ(selection.charts, 8);
+  EXPECT_EQ(selection.smoothCharts, 2);
+  EXPECT_EQ(selection.selectedCharts, 3);
+  EXPECT_EQ(selection.smoothEdgeSegments, 2); // the chamfered edge, two cells high
+  const std::vector<Quad> quads = mesh.BoundaryQuads();
+  ASSERT_EQ(selection.selected.size(), quads.size());
+  const std::vector<int> labels = BoundaryQuadLabels(mesh, quads);
+  int selectedQuads = 0;
+  for (size_t i = 0; i < quads.size(); ++i)
+  {
+    if (!selection.selected[i]) continue;
+    ++selectedQuads;
+    EXPECT_TRUE(labels[i] == 0 || labels[i] == 2) << "quad " << i << " label " << labels[i];
+  }
+  EXPECT_EQ(selectedQuads, 12);
+
+  HexMesh padded = mesh;
+  HexPaddingResult layer;
+  ASSERT_TRUE(HexPadding().Pad(padded, layer, selection.selected)) << layer.message;
+  EXPECT_EQ(layer.paddingHexes, 12);
+  EXPECT_EQ(padded.NumberOfHexes(), mesh.NumberOfHexes() + 12);
+  EXPECT_EQ(CheckConforming(padded), boundaryQuads + 16);
+  // The vertex at grid (4, 0, 1), on the border between the padded +X face and the unpadded -Y
+  // face: its copy goes 0.3 cells along -X only, onto the -Y plane.
+  bool found = false;
+  for (int v = mesh.NumberOfPoints(); v < padded.NumberOfPoints(); ++v)
+  {
+    const Eigen::Vector3d& g = padded.polycubePoints[v];
+    if (std::abs(g.y()) < 1e-12 && std::abs(g.z() - 1.0) < 1e-12 && std::abs(g.x() - 3.7) < 1e-12) found = true;
+  }
+  EXPECT_TRUE(found);
+  // Every chart selected: the same as the full layer.
+  std::vector<char> all(quads.size(), 1);
+  HexMesh full = run.hexes.mesh, everyChart = run.hexes.mesh;
+  HexPaddingResult fullLayer, everyLayer;
+  ASSERT_TRUE(HexPadding().Pad(full, fullLayer));
+  ASSERT_TRUE(HexPadding().Pad(everyChart, everyLayer, all));
+  EXPECT_EQ(full.hexes, everyChart.hexes);
+  // Nothing selected (or a selection of the wrong size): no layer, the mesh unchanged.
+  HexMesh unchanged = mesh;
+  EXPECT_FALSE(HexPadding().Pad(unchanged, layer, std::vector<char>(quads.size(), 0)));
+  EXPECT_FALSE(HexPadding().Pad(unchanged, layer, std::vector<char>(3, 1)));
+  EXPECT_EQ(unchanged.hexes, mesh.hexes);
+  EXPECT_EQ(unchanged.NumberOfPoints(), mesh.NumberOfPoints());
+  // An exact L has no smooth polycube edge.
+  EXPECT_TRUE(SelectPaddedQuads(run.hexes.mesh, 40.0).None());
 }
 
 // Automatic padding keeps the better mesh: on an exact L (perfect cubes) that is the unpadded

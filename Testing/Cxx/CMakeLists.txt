@@ -155,7 +155,7 @@ set_tests_properties(CLI.CollapseThinLayersNeedsOnOrOff PROPERTIES LABELS cli)
 add_test(NAME CLI.RunFailsQualityGate
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli}
     "-DARGS=run;${POLYCUBE_DATA_DIR}/mambo_B0.obj;-o;${out}/run_gate;--max-hausdorff;0.001;--no-retries" -DEXPECT_STATUS=3
-    "-DEXPECT=FAILS the quality gates: Hausdorff distance to the surface 0.289 % of the diagonal \\(at most 0.1 % allowed\\)"
+    "-DEXPECT=FAILS the quality gates: Hausdorff distance to the surface 0.262 % of the diagonal \\(at most 0.1 % allowed\\)"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 set_tests_properties(CLI.RunFailsQualityGate PROPERTIES LABELS cli TIMEOUT 300)
 

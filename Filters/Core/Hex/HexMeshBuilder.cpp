@@ -2,6 +2,7 @@
 
 #include "HexPadding.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace polycube
@@ -59,11 +60,15 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   // automatic mode builds none.
   const HexQualityStatistics raw = ComputeHexQuality(unpadded.mesh);
   const bool perfect = raw.inverted == 0 && raw.minimum >= 1.0 - 1e-9;
-  const bool skipPadding = this->paddingMode == PaddingMode::Automatic && perfect;
-  const bool pad = this->paddingMode == PaddingMode::On || (this->paddingMode == PaddingMode::Automatic && !perfect);
-  // The padded mesh is the smoothed one plus a layer, smoothed again: about 1.6 times the hexes,
-  // so its smoothing reports the last 60 % of the progress.
-  const double unpaddedShare = pad && this->smoothing ? 0.4 : 1.0;
+  const bool automatic = this->paddingMode == PaddingMode::Automatic;
+  const bool skipPadding = automatic && perfect;
+  const bool padGlobally = this->paddingMode == PaddingMode::On || (automatic && !perfect);
+  const bool padSelectively = this->paddingMode == PaddingMode::Selective || (automatic && !perfect);
+  // The padded meshes are the smoothed one plus a layer, smoothed again: about 1.6 times the
+  // hexes each, so the unpadded mesh's smoothing reports the first 40 % of the progress (25 %
+  // when two padded meshes may follow).
+  const double unpaddedShare = !this->smoothing ? 1.0 : (padGlobally && padSelectively ? 0.25 : (padGlobally || padSelectively ? 0.4 : 1.0));
+  const double globalShare = padGlobally && padSelectively ? 0.625 : 1.0;
   bool stopped = false;
   auto smooth = [&](HexMesh& mesh, HexSmoothingResult& result, double from, double to) {
     if (!this->smoothing) return;
@@ -74,27 +79,51 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     });
     smoother.Smooth(mesh, surface, labels, &result);
   };
-  HexSmoothingResult unpaddedSmoothing, paddedSmoothing;
+  HexSmoothingResult unpaddedSmoothing, paddedSmoothing, selectiveSmoothing;
   smooth(unpadded.mesh, unpaddedSmoothing, 0.0, unpaddedShare);
   out.unpaddedQuality = ComputeHexQuality(unpadded.mesh);
   out.unpaddedBuilt = !stopped;
-  HexExtractionResult padded;
-  std::string paddedMessage;
-  if (pad && !stopped)
-  {
-    padded = unpadded;
-    HexPadding padding;
-    padding.SetThickness(this->paddingThickness);
+
+  HexPadding padding;
+  padding.SetThickness(this->paddingThickness);
+  auto padAndSmooth = [&](HexExtractionResult& candidate, const std::vector<char>* selected, HexSmoothingResult& smoothing,
+                        double from, double to, std::string& message) {
+    candidate = unpadded;
     HexPaddingResult layer;
-    if (padding.Pad(padded.mesh, layer))
+    const bool done = selected ? padding.Pad(candidate.mesh, layer, *selected) : padding.Pad(candidate.mesh, layer);
+    message = layer.message;
+    if (!done) return false;
+    candidate.paddingHexes = layer.paddingHexes;
+    candidate.message += (selected ? "; selective padding layer: " : "; padding layer: ") + std::to_string(layer.paddingHexes) + " hexes";
+    smooth(candidate.mesh, smoothing, from, to);
+    return !stopped;
+  };
+  HexExtractionResult padded, selective;
+  std::string paddedMessage, selectiveMessage;
+  if (padGlobally && !stopped && padAndSmooth(padded, nullptr, paddedSmoothing, unpaddedShare, globalShare, paddedMessage))
+  {
+    out.paddedQuality = ComputeHexQuality(padded.mesh);
+    out.paddedBuilt = true;
+  }
+  if (padSelectively && !stopped)
+  {
+    out.selection = SelectPaddedQuads(unpadded.mesh, this->smoothEdgeAngle);
+    // A selection of every chart is the global layer, built already in automatic mode.
+    const bool same = out.selection.All() && out.paddedBuilt;
+    if (out.selection.None())
     {
-      padded.paddingHexes = layer.paddingHexes;
-      padded.message += "; padding layer: " + std::to_string(layer.paddingHexes) + " hexes";
-      smooth(padded.mesh, paddedSmoothing, unpaddedShare, 1.0);
-      out.paddedQuality = ComputeHexQuality(padded.mesh);
-      out.paddedBuilt = !stopped;
+      selectiveMessage = "no polycube edge on a smooth part of the surface";
     }
-    paddedMessage = layer.message;
+    else if (same)
+    {
+      selectiveMessage = "every chart selected: the same as the full layer";
+    }
+    else if (padAndSmooth(selective, &out.selection.selected, selectiveSmoothing, padGlobally ? globalShare : unpaddedShare,
+               1.0, selectiveMessage))
+    {
+      out.selectiveQuality = ComputeHexQuality(selective.mesh);
+      out.selectiveBuilt = true;
+    }
   }
   if (stopped)
   {
@@ -107,30 +136,76 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     out.message = paddedMessage;
     return false;
   }
-  // The distance of the better candidate by quality; the other's only when that one misses the
-  // distance gate (a second certified distance costs about a quarter of the stage).
-  out.padded = out.paddedBuilt &&
-    (this->paddingMode == PaddingMode::On || IsBetter(out.paddedQuality, out.unpaddedQuality));
-  HexSurfaceDistanceResult& chosenDistance = out.padded ? out.paddedDistance : out.unpaddedDistance;
-  chosenDistance = ComputeHexSurfaceDistance((out.padded ? padded : unpadded).mesh, surface);
-  if (this->paddingMode == PaddingMode::Automatic && out.paddedBuilt && this->maximumRelativeHausdorff > 0.0 &&
-    HausdorffBound(chosenDistance) > this->maximumRelativeHausdorff &&
-    out.paddedQuality.inverted == out.unpaddedQuality.inverted)
+
+  // The candidates, best by quality first; the distance of the best, and the others' only when
+  // it misses the distance gate (a certified distance costs about a quarter of the stage).
+  enum Kind { Unpadded = 0, Global = 1, Selective = 2 };
+  const HexExtractionResult* meshes[3] = { &unpadded, &padded, &selective };
+  const HexQualityStatistics* qualities[3] = { &out.unpaddedQuality, &out.paddedQuality, &out.selectiveQuality };
+  HexSurfaceDistanceResult* distances[3] = { &out.unpaddedDistance, &out.paddedDistance, &out.selectiveDistance };
+  std::vector<int> candidates;
+  if (this->paddingMode == PaddingMode::On)
   {
-    HexSurfaceDistanceResult& otherDistance = out.padded ? out.unpaddedDistance : out.paddedDistance;
-    otherDistance = ComputeHexSurfaceDistance((out.padded ? unpadded : padded).mesh, surface);
-    out.padded = IsBetter(out.paddedQuality, out.paddedDistance, out.unpaddedQuality, out.unpaddedDistance,
-      this->maximumRelativeHausdorff);
+    candidates = { Global };
   }
-  out.extraction = std::move(out.padded ? padded : unpadded);
-  out.smoothing = out.padded ? paddedSmoothing : unpaddedSmoothing;
-  out.distance = out.padded ? out.paddedDistance : out.unpaddedDistance;
+  else if (this->paddingMode == PaddingMode::Selective && out.selectiveBuilt)
+  {
+    candidates = { Selective };
+  }
+  else
+  {
+    candidates = { Unpadded };
+    if (this->paddingMode == PaddingMode::Automatic && out.paddedBuilt) candidates.push_back(Global);
+    if (this->paddingMode == PaddingMode::Automatic && out.selectiveBuilt) candidates.push_back(Selective);
+  }
+  // Stable: on equal quality the earlier candidate (fewer hexes added) stays first.
+  std::stable_sort(candidates.begin(), candidates.end(),
+    [&](int a, int b) { return IsBetter(*qualities[a], *qualities[b]); });
+  int chosen = candidates.front();
+  *distances[chosen] = ComputeHexSurfaceDistance(meshes[chosen]->mesh, surface);
+  if (candidates.size() > 1 && this->maximumRelativeHausdorff > 0.0 &&
+    HausdorffBound(*distances[chosen]) > this->maximumRelativeHausdorff)
+  {
+    for (size_t i = 1; i < candidates.size(); ++i)
+    {
+      const int other = candidates[i];
+      if (qualities[other]->inverted != qualities[chosen]->inverted) continue;
+      *distances[other] = ComputeHexSurfaceDistance(meshes[other]->mesh, surface);
+      if (IsBetter(*qualities[other], *distances[other], *qualities[chosen], *distances[chosen], this->maximumRelativeHausdorff))
+      {
+        chosen = other;
+      }
+    }
+  }
+  out.padded = chosen != Unpadded;
+  out.paddedSelectively = chosen == Selective;
+  out.extraction = std::move(chosen == Global ? padded : (chosen == Selective ? selective : unpadded));
+  out.smoothing = chosen == Global ? paddedSmoothing : (chosen == Selective ? selectiveSmoothing : unpaddedSmoothing);
+  out.distance = *distances[chosen];
   out.message = out.extraction.message;
   if (this->paddingMode == PaddingMode::Automatic)
   {
-    out.message += out.padded ? "; padded (better than without)"
-      : (out.paddedBuilt ? "; not padded (padding was not better)"
-                         : (skipPadding ? "; not padded (every hex already perfect)" : "; not padded (" + paddedMessage + ")"));
+    if (chosen == Global)
+    {
+      out.message += "; padded (better than without)";
+    }
+    else if (chosen == Selective)
+    {
+      out.message += "; padded selectively (" + std::to_string(out.selection.selectedCharts) + " of " +
+        std::to_string(out.selection.charts) + " charts; better than without and than the full layer)";
+    }
+    else
+    {
+      out.message += out.paddedBuilt || out.selectiveBuilt
+        ? "; not padded (padding was not better)"
+        : (skipPadding ? "; not padded (every hex already perfect)" : "; not padded (" + paddedMessage + ")");
+    }
+  }
+  else if (this->paddingMode == PaddingMode::Selective)
+  {
+    out.message += out.padded ? "; padded selectively (" + std::to_string(out.selection.selectedCharts) + " of " +
+        std::to_string(out.selection.charts) + " charts)"
+                              : "; not padded (" + selectiveMessage + ")";
   }
   else if (out.padded)
   {

@@ -8,9 +8,14 @@
 // hexes first, then (with a distance gate set) the one within the gate, then the higher minimum
 // scaled Jacobian; it builds no padded mesh when every hex of the unpadded grid is already
 // perfect (scaled Jacobian 1 to 1e-9, an exact polycube), which no padded mesh can beat.
+// Automatic mode also builds the selectively padded mesh (the layer under the charts that have a
+// polycube edge on a smooth part of the surface, SelectPaddedQuads) when that selection is
+// neither empty nor every chart: on a model with both sharp features and fillets it opens the
+// fillet hexes and leaves the feature hexes as they were.
 #pragma once
 
 #include "HexExtraction.h"
+#include "HexPadding.h"
 #include "HexQuality.h"
 #include "HexSmoothing.h"
 #include "HexSurfaceDistance.h"
@@ -28,6 +33,7 @@ enum class PaddingMode
   Off = 0,
   On = 1,
   Automatic = 2,
+  Selective = 3,
 };
 
 struct HexMeshBuilderResult
@@ -36,16 +42,19 @@ struct HexMeshBuilderResult
   std::string message;
   /// The chosen mesh and its extraction record (counts, located corners).
   HexExtractionResult extraction;
-  /// Whether the chosen mesh has the padding layer.
+  /// Whether the chosen mesh has a padding layer, and whether that layer is the selective one.
   bool padded = false;
+  bool paddedSelectively = false;
   /// Quality of the candidates built (`unpaddedBuilt`/`paddedBuilt` say which exist: the unpadded
   /// one always, since the padded one is made from it). A padded candidate that failed (opposite
   /// labels at a boundary vertex) is not built.
-  HexQualityStatistics unpaddedQuality, paddedQuality;
-  bool unpaddedBuilt = false, paddedBuilt = false;
+  HexQualityStatistics unpaddedQuality, paddedQuality, selectiveQuality;
+  bool unpaddedBuilt = false, paddedBuilt = false, selectiveBuilt = false;
+  /// The charts selective padding chose (automatic and selective modes; empty otherwise).
+  HexPaddingSelection selection;
   /// The chosen mesh's certified distance to the surface, and the candidates' (the other
   /// candidate's only when the better one by quality missed the distance gate; zero otherwise).
-  HexSurfaceDistanceResult distance, unpaddedDistance, paddedDistance;
+  HexSurfaceDistanceResult distance, unpaddedDistance, paddedDistance, selectiveDistance;
   /// What the smoothing did to the chosen mesh (all zero when smoothing is off).
   HexSmoothingResult smoothing;
   /// The progress callback asked to stop (ok is then false).
@@ -56,12 +65,17 @@ struct HexMeshBuilderResult
 class HexMeshBuilder
 {
 public:
-  /// Off, On or Automatic (default Automatic).
+  /// Off, On (the full layer), Automatic or Selective (default Automatic).
   void SetPaddingMode(PaddingMode mode) { this->paddingMode = mode; }
   PaddingMode GetPaddingMode() const { return this->paddingMode; }
   /// Padding thickness in mean hex edge lengths (default 0.3; HexPadding).
   void SetPaddingThickness(double thickness) { this->paddingThickness = thickness; }
   double GetPaddingThickness() const { return this->paddingThickness; }
+  /// Selective padding pads the charts with a polycube edge whose two boundary quads' normals are
+  /// less than this many degrees apart (default 40: a hex with a face on each has a scaled
+  /// Jacobian of about sin 40 = 0.64 there).
+  void SetSmoothEdgeAngle(double degrees) { this->smoothEdgeAngle = degrees; }
+  double GetSmoothEdgeAngle() const { return this->smoothEdgeAngle; }
   /// The distance gate of automatic padding: a candidate whose certain Hausdorff bound (of the
   /// diagonal) is within it beats one that is not, when they have as many inverted hexes
   /// (default 0: off, the choice by quality alone).
@@ -101,6 +115,7 @@ public:
 private:
   PaddingMode paddingMode = PaddingMode::Automatic;
   double paddingThickness = 0.3;
+  double smoothEdgeAngle = 40.0;
   double maximumRelativeHausdorff = 0.0;
   bool collapseThinLayers = false;
   bool smoothing = true;

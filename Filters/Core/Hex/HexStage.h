@@ -42,12 +42,17 @@ struct HexStageOptions
   bool collapseThinLayers = false;
 
   // Padding layer.
-  /// Off, On, or Automatic: build the mesh with and without the layer and keep the better one
-  /// (fewer inverted hexes, then the higher minimum scaled Jacobian).
+  /// Off, On (every chart), Selective (the charts with a polycube edge on a smooth part of the
+  /// surface), or Automatic: build the mesh without a layer, with the full one and with the
+  /// selective one, and keep the best (fewer inverted hexes, then the higher minimum scaled
+  /// Jacobian).
   PaddingMode paddingMode = PaddingMode::Automatic;
   /// Thickness in grid cells (the integer polycube's boundary is offset inward by it); above 1/3
   /// the cell at a concave polycube corner flattens.
   double paddingThickness = 0.3;
+  /// Selective padding pads the charts with a polycube edge whose two boundary quads' normals are
+  /// less than this many degrees apart (0-90; HexMeshBuilder::SetSmoothEdgeAngle).
+  double smoothEdgeAngle = 40.0;
 
   // Smoothing.
   /// Smooth vertices (boundary kept on the input surface; moves that lower the local quality are

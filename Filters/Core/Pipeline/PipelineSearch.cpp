@@ -87,7 +87,9 @@ bool Better(const SearchAttempt& a, const PipelineResult& runA, const SearchAtte
 
 // The corners of the hexes farther from the surface than the distance gate allows, and the
 // surface's farthest point when it is that far from the hexes; the radius is 1.5 mean hex
-// edges, so the region spans the far hexes and the surface under and beside them.
+// edges, so the region spans the far hexes and the surface under and beside them. The mean is
+// over the grid's hexes (a padding layer's thin hexes, the last ones, left out), so that the
+// region does not depend on which padding the mesh kept.
 void FindFarRegion(const PipelineResult& run, SearchAttempt& attempt)
 {
   attempt.farPoints.clear();
@@ -101,18 +103,22 @@ void FindFarRegion(const PipelineResult& run, SearchAttempt& attempt)
   }
   const double diagonal = distance.hausdorff / distance.relativeHausdorff;
   const double gate = run.options.hex.maximumRelativeHausdorff * diagonal;
+  const int gridHexes = std::max(1, mesh.NumberOfHexes() - run.hexes.built.extraction.paddingHexes);
   double edges = 0.0;
-  for (const Hex& hex : mesh.hexes)
+  for (int h = 0; h < gridHexes; ++h)
   {
+    const Hex& hex = mesh.hexes[h];
     edges += (mesh.points[hex[1]] - mesh.points[hex[0]]).norm() + (mesh.points[hex[3]] - mesh.points[hex[0]]).norm() +
       (mesh.points[hex[4]] - mesh.points[hex[0]]).norm();
   }
-  attempt.farRadius = 1.5 * edges / (3.0 * mesh.NumberOfHexes());
-  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+  attempt.farRadius = 1.5 * edges / (3.0 * gridHexes);
+  std::vector<int> owner;
+  const std::vector<Quad> quads = mesh.BoundaryQuads(&owner);
+  for (size_t i = 0; i < quads.size(); ++i)
   {
-    if (distance.hexDeviation[h] > gate)
+    if (distance.hexDeviation[owner[i]] > gate)
     {
-      for (int v : mesh.hexes[h])
+      for (int v : quads[i])
       {
         attempt.farPoints.push_back(mesh.points[v]);
       }
