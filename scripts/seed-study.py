@@ -48,7 +48,7 @@ def run(polycube, model_path, out_dir, seed):
         "mean": hexes.get("mean_scaled_jacobian"),
         "inverted": hexes.get("inverted"),
         "hausdorff": hexes.get("relative_hausdorff"),
-        "padded": hexes.get("padded"),
+        "padded": ("selective" if hexes.get("padded_selectively") else "yes") if hexes.get("padded") else "no",
     }
 
 
@@ -93,7 +93,7 @@ def main():
             if r["ok"]:
                 line = "| %s | %d | %d | %d (%s) | %s | %d | %.3f / %.3f | %d | %.2f %% | %s | %.1f | %.1f | %.1f |" % (
                     model, seed, r["exit"], r["attempts"], r["change"], "injective" if r["map_valid"] else "not injective",
-                    r["hexes"], r["min"], r["mean"], r["inverted"], 100 * r["hausdorff"], "yes" if r["padded"] else "no",
+                    r["hexes"], r["min"], r["mean"], r["inverted"], 100 * r["hausdorff"], r["padded"],
                     r["deform"], r["extract"], r["total"])
             else:
                 line = "| %s | %d | | | failed: %s | | | | | | | | |" % (model, seed, " ".join(r.get("error", [])))

@@ -151,7 +151,7 @@ add_test(NAME CLI.CollapseThinLayersNeedsOnOrOff
 set_tests_properties(CLI.CollapseThinLayersNeedsOnOrOff PROPERTIES LABELS cli)
 
 # The quality gates: a mesh that is written but misses one makes `polycube run` exit 3, saying
-# which gate and by how much (mambo_B0's 0.29 % against a gate of 0.1 %).
+# which gate and by how much (mambo_B0's 0.26 % against a gate of 0.1 %).
 add_test(NAME CLI.RunFailsQualityGate
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli}
     "-DARGS=run;${POLYCUBE_DATA_DIR}/mambo_B0.obj;-o;${out}/run_gate;--max-hausdorff;0.001;--no-retries" -DEXPECT_STATUS=3
