@@ -264,6 +264,8 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
         << ", \"start_distortion\": " << field(o, names::OptimizerStartDistortion)
         << ", \"distortion\": " << field(o, names::OptimizerDistortion)
         << ", \"optimizer_seconds\": " << field(o, names::OptimizerSeconds)
+        << ", \"overlap_steps\": " << field(o, names::OptimizerOverlapSteps)
+        << ", \"overlapping_charts\": " << field(o, names::OptimizerOverlappingCharts)
         << ", \"operators\": " << OperatorsJson(o) << "}";
   }
   if (this->tets->GetNumberOfCells() > 0)

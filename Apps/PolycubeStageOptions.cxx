@@ -20,7 +20,8 @@ namespace polycube_cli
 
 const std::vector<std::string> LabelOptions = { "--method", "--fidelity", "--compactness" };
 const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table",
-  "--proxy-triangles", "--distortion-weight", "--search-distortion", "--require-realisable", "--corner-merge" };
+  "--proxy-triangles", "--distortion-weight", "--search-distortion", "--require-realisable", "--corner-merge",
+  "--step-overlaps" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
   "--padding", "--padding-thickness", "--smooth-edge-angle", "--fitting-tolerance", "--fitting-iterations",
@@ -108,6 +109,7 @@ bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimi
   auto onOff = [&](const char* name, const std::function<void(bool)>& set) { ParseOnOff(args, name, set, ok); };
   onOff("--search-distortion", [&](bool on) { optimizer->SetDistortionInSearch(on); });
   onOff("--require-realisable", [&](bool on) { optimizer->SetRequireRealisable(on); });
+  onOff("--step-overlaps", [&](bool on) { optimizer->SetRepairChartOverlaps(on); });
   const std::string mode = args.Get("--mode", "enhanced");
   if (mode == "enhanced")
   {
@@ -228,6 +230,10 @@ std::string UsageText()
        "      --require-realisable on|off also require what the volumetric map needs beyond the theorem (no\n"
        "                                  opposite labels side by side, ...; default "
     << (optimizer.requireRealisable ? "on" : "off") << ")\n"
+       "      --step-overlaps on|off      cut steps into the charts that overlap themselves along their axis\n"
+       "                                  (a helical ramp's top), keeping the labeling valid (default "
+    << (optimizer.repairChartOverlaps ? "on" : "off") << "; run's\n"
+       "                                  retries turn it on where a labeling with such charts failed)\n"
        "      --table RUN.csv             also write the run table (one row per generation)\n"
        "  deform LABELED -o OUT.vtu     tetrahedral polycube map (PolycubeCoordinates); valid labelings only\n"
        "      --edge-length-factor F      interior tet size / mean surface edge (default "

@@ -263,6 +263,10 @@ void WriteOptimization(vtkPolyData* input, const char* inputLabelArray, const po
   A::SetField(fields, names::OptimizerTurningBoundaries, result.turningBoundariesAfter);
   A::SetField(fields, names::OptimizerRepairedTriangles, result.repairedTriangles);
   A::SetField(fields, names::OptimizerFacingAwayRepairs, result.facingAwayClustersRepaired);
+  A::SetField(fields, names::OptimizerOverlapSteps, result.chartOverlapRepair.steps);
+  const double gap = polycube::LabelOptimizer::Options().chartOverlapGapFraction * mesh.BoundingBoxDiagonal();
+  A::SetField(fields, names::OptimizerOverlappingCharts,
+    static_cast<int>(polycube::FindChartOverlaps(mesh, result.labels, gap).size()));
   A::SetField(fields, names::OptimizerSeconds, result.seconds);
   A::SetField(fields, names::OptimizerValid, static_cast<int>(result.valid));
   A::SetField(fields, names::OptimizerProxyTriangles, result.proxyTriangles);

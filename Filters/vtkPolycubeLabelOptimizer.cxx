@@ -218,6 +218,11 @@ void vtkPolycubeLabelOptimizer::SetRepairFacingAway(bool value)
   A::SetOption(this, this->Options.repairFacingAway, value);
 }
 
+void vtkPolycubeLabelOptimizer::SetRepairChartOverlaps(bool value)
+{
+  A::SetOption(this, this->Options.repairChartOverlaps, value);
+}
+
 void vtkPolycubeLabelOptimizer::SetProxyTriangles(int value)
 {
   A::SetOption(this, this->Options.proxyTriangles, std::max(0, value));
@@ -333,6 +338,11 @@ bool vtkPolycubeLabelOptimizer::GetRepairFacingAway()
   return this->Options.repairFacingAway;
 }
 
+bool vtkPolycubeLabelOptimizer::GetRepairChartOverlaps()
+{
+  return this->Options.repairChartOverlaps;
+}
+
 void vtkPolycubeLabelOptimizer::SetValidityMode(int mode)
 {
   A::SetOption(this, this->Options.validityMode,
@@ -383,6 +393,7 @@ void vtkPolycubeLabelOptimizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GeneralValence: " << (this->GetGeneralValence() ? "On" : "Off") << "\n";
   os << indent << "RepairTurningBoundaries: " << (this->GetRepairTurningBoundaries() ? "On" : "Off") << "\n";
   os << indent << "RepairFacingAway: " << (this->GetRepairFacingAway() ? "On" : "Off") << "\n";
+  os << indent << "RepairChartOverlaps: " << (this->GetRepairChartOverlaps() ? "On" : "Off") << "\n";
   os << indent << "ProxyTriangles: " << this->GetProxyTriangles() << "\n";
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
 }

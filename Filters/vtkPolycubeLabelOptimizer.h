@@ -11,7 +11,9 @@
  * (it counts as 0 there): it picks the winner among the archived valid labelings at the end.
  * After the search two repairs run on the winner, each kept only when the labeling stays valid:
  * polycube edges that turn back along their axis are straightened (RepairTurningBoundaries) and
- * clusters of triangles labeled against their normal are relabeled (RepairFacingAway).
+ * clusters of triangles labeled against their normal are relabeled (RepairFacingAway); a third,
+ * off by default, cuts steps into charts that overlap themselves along their axis
+ * (RepairChartOverlaps).
  * A surface of more than 1.5 x ProxyTriangles triangles is searched on a proxy of about
  * ProxyTriangles triangles (the surface remeshed, features kept) and the result carried back
  * and checked on the surface, so the search's cost follows the shape, not the tessellation.
@@ -23,7 +25,8 @@
  * labeling), `OptimizerFidelity`, `OptimizerCompactness`, `OptimizerGenerations`,
  * `OptimizerRestarts`, `OptimizerEvaluations`, `OptimizerChangedTriangles`, `OptimizerSeconds`,
  * `OptimizerValid`, `OptimizerTurningBoundaries`, `OptimizerRepairedTriangles`,
- * `OptimizerFacingAwayRepairs`, `OptimizerProxyTriangles`, `OptimizerProxyGenerations`, and
+ * `OptimizerFacingAwayRepairs`, `OptimizerOverlapSteps`, `OptimizerOverlappingCharts`,
+ * `OptimizerProxyTriangles`, `OptimizerProxyGenerations`, and
  * `OptimizerOperators` (one 4-component tuple per I-GA operator, named in
  * `OptimizerOperatorNames`: children, kept, validity drops, best validity drops).
  * Output 1 (vtkTable): one row per generation with columns
@@ -182,6 +185,20 @@ public:
   bool GetRepairFacingAway();
   void RepairFacingAwayOn() { this->SetRepairFacingAway(true); }
   void RepairFacingAwayOff() { this->SetRepairFacingAway(false); }
+  ///@}
+
+  ///@{
+  /// Then cut steps into the charts that overlap themselves along their axis by at least 2 % of
+  /// the diagonal (the top of a helical ramp, which the map would flatten onto itself): the
+  /// triangles where a chart's height crosses the middle of its two layers take the label of
+  /// the direction the surface descends in, where that keeps the labeling valid and realisable.
+  /// Default off (the pipeline's retries turn it on where such a labeling failed). Field data
+  /// `OptimizerOverlapSteps`; `OptimizerOverlappingCharts` counts the charts of the output
+  /// that still overlap themselves, whether or not this is on.
+  void SetRepairChartOverlaps(bool value);
+  bool GetRepairChartOverlaps();
+  void RepairChartOverlapsOn() { this->SetRepairChartOverlaps(true); }
+  void RepairChartOverlapsOff() { this->SetRepairChartOverlaps(false); }
   ///@}
 
   ///@{

@@ -118,6 +118,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Then relabel clusters of at least 5 triangles whose label faces away from their normal to the closest direction, where that keeps the labeling valid and realisable. Default on.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RepairChartOverlaps" command="SetRepairChartOverlaps" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Then cut steps into the charts that overlap themselves along their axis by at least 2 % of the diagonal (the top of a helical ramp, which the map would flatten onto itself): the triangles where such a chart's height crosses the middle of its two layers take the label of the direction the surface descends in, where that keeps the labeling valid and realisable. Default off; polycube run's retries turn it on where a labeling with such charts failed. Field data OptimizerOverlapSteps and OptimizerOverlappingCharts.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ProxyTriangles" command="SetProxyTriangles" number_of_elements="1" default_values="20000" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Triangles of the proxy a large surface is searched on: a surface of more than 1.5 times this many is remeshed to about this many (features kept), the search runs there and its labeling is carried back and checked on the surface. 0 searches on the surface itself. Default 20000.</Documentation>

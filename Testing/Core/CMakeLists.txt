@@ -7,6 +7,7 @@ foreach(test_source IN LISTS POLYCUBE_CORE_TESTS)
   target_link_libraries(Core${test_name} PRIVATE PolycubeCore PolycubeTestGenerator GTest::gtest GTest::gtest_main)
   target_compile_definitions(Core${test_name} PRIVATE
     POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"
-    POLYCUBE_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+    POLYCUBE_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data"
+    POLYCUBE_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/corpus")
   gtest_discover_tests(Core${test_name} TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 endforeach()

@@ -170,9 +170,9 @@ if(EXISTS "${polycube_corpus}/M1.obj")
   add_test(NAME Corpus.SmallModels
     COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/scripts/corpus-study.py"
       --polycube "$<TARGET_FILE:polycube>" --corpus "${polycube_corpus}"
-      --models M1.obj,7-connected.stl,conjoined_twins.stl,in-volume_knot.stl
+      --models M1.obj,7-connected.stl,conjoined_twins.stl,in-volume_knot.stl,cuboid_screw_thread.stl
       --time-budget 90 --timeout 240 --out "${CMAKE_CURRENT_BINARY_DIR}/corpus"
-      --expect-pass M1.obj,7-connected.stl,conjoined_twins.stl
+      --expect-pass M1.obj,7-connected.stl,conjoined_twins.stl,cuboid_screw_thread.stl
       --json "${CMAKE_CURRENT_BINARY_DIR}/corpus.json")
   set_tests_properties(Corpus.SmallModels PROPERTIES LABELS corpus TIMEOUT 900 PROCESSORS 2
     FAIL_REGULAR_EXPRESSION "FAILED")

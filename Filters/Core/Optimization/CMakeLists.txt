@@ -2,6 +2,7 @@
 # surface polycube map behind the distortion term, the proxy search of large surfaces.
 polycube_core_stage(PolycubeOptimization
   SOURCES
+    ChartOverlapRepair.cpp ChartOverlapRepair.h
     FacingAwayRepair.cpp FacingAwayRepair.h
     LabelOptimizer.cpp LabelOptimizer.h
     LabelOptimizerFitness.cpp

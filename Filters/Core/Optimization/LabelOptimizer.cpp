@@ -385,6 +385,14 @@ void RepairChosenLabeling(const LabelOptimizer& optimizer, const TriangleMesh& m
     facingAway = repair.Repair(mesh, labels);
     repairs += facingAway;
   }
+  ChartOverlapRepairResult overlap;
+  if (options.repairChartOverlaps && enhanced)
+  {
+    ChartOverlapRepair repair;
+    repair.SetMinimumGapFraction(options.chartOverlapGapFraction);
+    repairs += repair.Repair(mesh, labels, &overlap) > 0 ? 1 : 0;
+  }
+  result.chartOverlapRepair = overlap;
   if (repairs == 0)
   {
     return;
@@ -393,6 +401,8 @@ void RepairChosenLabeling(const LabelOptimizer& optimizer, const TriangleMesh& m
   if (!fitness.valid)
   {
     result.turningBoundariesAfter = result.turningBoundariesBefore;
+    result.chartOverlapRepair.rounds = result.chartOverlapRepair.steps = result.chartOverlapRepair.changedTriangles = 0;
+    result.chartOverlapRepair.remainingCharts = result.chartOverlapRepair.overlappingCharts;
     return;
   }
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
@@ -592,7 +602,8 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
   result.valid = result.fitness.valid;
   if (result.valid)
   {
-    if (this->options.requireRealisable && (this->options.repairTurningBoundaries || this->options.repairFacingAway))
+    if (this->options.requireRealisable && (this->options.repairTurningBoundaries || this->options.repairFacingAway ||
+        this->options.repairChartOverlaps))
     {
       RepairChosenLabeling(onSurface, mesh, result);
     }
@@ -759,7 +770,8 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
   result.evaluations = evaluations;
   // The repairs may relabel any triangle: not when the search is bound to some.
   if (this->options.requireRealisable && result.valid && this->options.changeableTriangles.empty() &&
-    (this->options.repairTurningBoundaries || this->options.repairFacingAway))
+    (this->options.repairTurningBoundaries || this->options.repairFacingAway ||
+        this->options.repairChartOverlaps))
   {
     RepairChosenLabeling(*this, mesh, result);
   }

@@ -26,6 +26,7 @@
 // children are evaluated independently, so results are identical for any thread count.
 #pragma once
 
+#include "ChartOverlapRepair.h"
 #include "TriangleMesh.h"
 
 #include <cstdint>
@@ -130,6 +131,13 @@ public:
     /// With requireRealisable: then relabel clusters of triangles whose label faces away from
     /// their normal (FacingAwayRepair), keeping the labeling valid and realisable.
     bool repairFacingAway = true;
+    /// With requireRealisable: then give steps to the charts that overlap themselves along their
+    /// axis by at least chartOverlapGapFraction of the bounding-box diagonal (ChartOverlapRepair:
+    /// the top of a helical ramp, which the map would flatten onto itself), keeping the labeling
+    /// valid and realisable. Off by default; the pipeline's retries turn it on where a labeling
+    /// with such charts failed.
+    bool repairChartOverlaps = false;
+    double chartOverlapGapFraction = 0.02;
     /// Probability that a move aimed at a corner or vertex of a loop with a nonzero residual
     /// re-solves a band around it by a local graph cut offered every label but the opposite of
     /// the loop's chart's (Operator::EveryLabelCut), the only move that can add charts of labels
@@ -280,6 +288,8 @@ public:
     int repairedTriangles = 0;
     /// FacingAwayRepair: clusters relabeled.
     int facingAwayClustersRepaired = 0;
+    /// ChartOverlapRepair (Options::repairChartOverlaps): what it found and did.
+    ChartOverlapRepairResult chartOverlapRepair;
     /// The proxy's triangles when the search ran on one (0: on the surface itself), whether
     /// proxyLabels is valid on the proxy, the generations on the proxy (the rest of
     /// `generations` ran on the surface), and the seconds the proxy took to build. When

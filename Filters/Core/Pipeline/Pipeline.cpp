@@ -173,6 +173,8 @@ void Pipeline::RunStages(const TriangleMesh& input, PipelineResult& result, Stag
   ValidityChecker::Options checkerOptions;
   checkerOptions.generalValence = this->options.optimization.generalValence;
   result.validity = ValidityChecker(checkerOptions).Evaluate(result.surface, result.optimization.labels);
+  result.chartOverlaps = FindChartOverlaps(result.surface, result.optimization.labels,
+    this->options.optimization.chartOverlapGapFraction * result.surface.BoundingBoxDiagonal());
   clock.Finish(true);
 
   clock.Start("deform");
@@ -183,7 +185,14 @@ void Pipeline::RunStages(const TriangleMesh& input, PipelineResult& result, Stag
     ? RunDeformation(result.optimization.proxy, result.optimization.proxyLabels, this->options.deformation, report)
     : RunDeformation(result.surface, result.optimization.labels, this->options.deformation, report);
   clock.Warn(result.deformation.warnings);
-  if (!clock.Finish(result.deformation.ok, result.deformation.message))
+  std::string deformationMessage = result.deformation.message;
+  if (!result.deformation.ok && !result.chartOverlaps.empty())
+  {
+    deformationMessage += "; the labeling has charts that overlap themselves along their axis, which the map "
+                          "flattens onto themselves: " +
+      DescribeChartOverlaps(result.chartOverlaps, result.surface.BoundingBoxDiagonal());
+  }
+  if (!clock.Finish(result.deformation.ok, deformationMessage))
   {
     return;
   }

@@ -74,6 +74,10 @@ struct PipelineResult
   LabelingResult labeling;
   LabelOptimizer::Result optimization;
   ValidityReport validity;
+  /// The charts of the optimised labeling that overlap themselves along their axis by at least
+  /// options.optimization.chartOverlapGapFraction of the diagonal (FindChartOverlaps): the map
+  /// flattens each onto itself.
+  std::vector<ChartOverlap> chartOverlaps;
   /// The map was built on the optimiser's proxy (result.optimization.proxy) and the hexes fitted
   /// to `surface`.
   bool mapOnProxy = false;

@@ -1,5 +1,6 @@
 #include "PipelineSearch.h"
 
+#include "ChartOverlapRepair.h"
 #include "HexLayerCollapse.h"
 #include "Labels.h"
 #include "PointNeighborhood.h"
@@ -187,6 +188,18 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
   attempt.passed = run.ok && run.verdict.passed;
   attempt.failedStage = run.failedStage;
   attempt.seconds = run.seconds;
+  attempt.overlappingCharts = static_cast<int>(run.chartOverlaps.size());
+  const bool hausdorffMissed = run.ok && std::any_of(run.verdict.failures.begin(), run.verdict.failures.end(),
+    [](const std::string& f) { return f.find("Hausdorff") != std::string::npos; });
+  if (!run.chartOverlaps.empty() && !run.mapOnProxy && !run.options.optimization.repairChartOverlaps &&
+    run.optimization.valid && (!run.ok || hausdorffMissed))
+  {
+    // What the optimiser would do with repairChartOverlaps on this run's labeling.
+    std::vector<int> labels = run.optimization.labels;
+    ChartOverlapRepair repair;
+    repair.SetMinimumGapFraction(run.options.optimization.chartOverlapGapFraction);
+    attempt.steppable = repair.Repair(run.surface, labels) > 0;
+  }
   if (!run.ok)
   {
     attempt.message = run.message;
@@ -226,7 +239,8 @@ double ExpectedSurfaceMapSeconds(const SearchAttempt& best, int triangles)
   return best.mapSeconds * std::pow(static_cast<double>(triangles) / best.mapTriangles, 3.3);
 }
 
-bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadExport, int triangles,
+bool NextMove(const PipelineOptions& given, const std::vector<SearchAttempt>& attempts, const SearchAttempt& best,
+  bool cadExport, int triangles,
   double secondsLeft, std::vector<std::string>& tried, SearchAttempt& next)
 {
   const std::uint64_t seed = given.optimization.seed;
@@ -280,8 +294,25 @@ bool NextMove(const PipelineOptions& given, const SearchAttempt& best, bool cadE
   const std::string shapeKeptStrictly = "the shape kept strictly where the mesh is far";
   const bool strictShapeApplies = shapeApplies && 2 * best.perpendicularShapeTriangles >= best.departedShapeTriangles;
   const int hexCount = best.options.hex.targetHexCount;
+  // A labeling with charts that overlap themselves along their axis (the top of a helical ramp)
+  // whose map failed or whose mesh is far: the same attempt with steps cut into those charts
+  // after the search, from the latest attempt where the steps keep the labeling valid (checked
+  // when it ended, so that no attempt repeats one before it). On cuboid_screw_thread that is the
+  // remeshed attempt: on its own 108 triangles a band across the chart is two triangles wide
+  // and the labeling with it is not valid; on the remeshing it is, and the map is injective.
+  const std::string stepped = "steps in the charts that overlap themselves";
+  const SearchAttempt* stepSource = nullptr;
+  for (const SearchAttempt& attempt : attempts)
+  {
+    stepSource = attempt.steppable ? &attempt : stepSource;
+  }
+  auto stepCharts = [stepSource](PipelineOptions& o) {
+    o = stepSource->options;
+    o.optimization.repairChartOverlaps = true;
+  };
   const Move moves[] = {
     { "remeshed", cadExport && !best.options.remesh, [](PipelineOptions& o) { o.remesh = true; } },
+    { stepped, stepSource != nullptr, stepCharts },
     { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapAffordable), onTheSurface },
     { shapeKeptStrictly, strictShapeApplies, keepShape(StrictShapeAlignment) },
     { shapeKept, shapeApplies, keepShape(0.0) },
@@ -380,7 +411,7 @@ SearchResult PipelineSearch::Run(const TriangleMesh& surface) const
     }
     SearchAttempt next;
     if (static_cast<int>(result.attempts.size()) >= this->search.maximumAttempts ||
-      !NextMove(this->pipeline, bestAttempt, cadExport, surface.NumberOfTriangles(), result.budgetSeconds - elapsed(),
+      !NextMove(this->pipeline, result.attempts, bestAttempt, cadExport, surface.NumberOfTriangles(), result.budgetSeconds - elapsed(),
         tried, next))
     {
       result.stopReason = "no more attempts";

@@ -1,6 +1,7 @@
 // The pipeline that searches before it gives up: runs Pipeline with the user's options, and when
 // the run fails (no valid labeling, no injective map) or its mesh misses a quality gate, tries
-// what an expert would -- remeshing a coarse CAD triangulation, other seeds of the optimiser, the
+// what an expert would -- remeshing a coarse CAD triangulation, steps cut into the charts that
+// overlap themselves along their axis (ChartOverlapRepair), other seeds of the optimiser, the
 // grid without the quantisation's thin layers (HexLayerCollapse) and then a finer grid for a
 // mesh that is too far from the surface (and, before them and the next seed, the labeling
 // searched again with the shape kept where the mesh is far: no triangle there may face away from
@@ -50,6 +51,10 @@ struct SearchAttempt
   double minimumScaledJacobian = 0.0, meanScaledJacobian = 0.0;
   double relativeHausdorff = 0.0;
   int thinLayers = 0;          ///< layers of its quantisation thin enough to collapse (HexLayerCollapse)
+  int overlappingCharts = 0;   ///< charts of its labeling that overlap themselves (PipelineResult::chartOverlaps)
+  /// Its map failed or its mesh is far, and steps in those charts keep its labeling valid
+  /// (ChartOverlapRepair): the retry "steps in the charts that overlap themselves" can start from it.
+  bool steppable = false;
   /// Where its mesh is farther from the surface than the distance gate allows: the corners of
   /// those hexes (and the surface point farthest from the mesh, when it is that far), with the
   /// radius around them within which the retry "the shape kept where the mesh is far" bounds
