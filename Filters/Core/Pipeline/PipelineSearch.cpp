@@ -300,25 +300,33 @@ bool NextMove(const PipelineOptions& given, const std::vector<SearchAttempt>& at
   // when it ended, so that no attempt repeats one before it). On cuboid_screw_thread that is the
   // remeshed attempt: on its own 108 triangles a band across the chart is two triangles wide
   // and the labeling with it is not valid; on the remeshing it is, and the map is injective.
+  // Early where a map failed; where a mesh is only far, after the shape-keeping rounds, the next
+  // seed and the collapsed thin layers: spot seeds 4 and 5 (1.02 %, 1.03 %) pass with it first
+  // at 0.039 / 0.886, where the next seed and the collapsed layers give 0.232 and 0.083.
   const std::string stepped = "steps in the charts that overlap themselves";
   const SearchAttempt* stepSource = nullptr;
+  const SearchAttempt* failedMapStepSource = nullptr;
   for (const SearchAttempt& attempt : attempts)
   {
     stepSource = attempt.steppable ? &attempt : stepSource;
+    failedMapStepSource = attempt.steppable && !attempt.meshed ? &attempt : failedMapStepSource;
   }
-  auto stepCharts = [stepSource](PipelineOptions& o) {
-    o = stepSource->options;
-    o.optimization.repairChartOverlaps = true;
+  auto stepCharts = [](const SearchAttempt* source) {
+    return [source](PipelineOptions& o) {
+      o = source->options;
+      o.optimization.repairChartOverlaps = true;
+    };
   };
   const Move moves[] = {
     { "remeshed", cadExport && !best.options.remesh, [](PipelineOptions& o) { o.remesh = true; } },
-    { stepped, stepSource != nullptr, stepCharts },
+    { stepped, failedMapStepSource != nullptr, stepCharts(failedMapStepSource) },
     { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapAffordable), onTheSurface },
     { shapeKeptStrictly, strictShapeApplies, keepShape(StrictShapeAlignment) },
     { shapeKept, shapeApplies, keepShape(0.0) },
     { "seed " + std::to_string(seed + 1), true, useSeed(seed + 1) },
     { collapsed, hausdorffMissed && best.thinLayers > 0 && !best.options.hex.collapseThinLayers,
       [](PipelineOptions& o) { o.hex.collapseThinLayers = true; } },
+    { stepped, stepSource != nullptr, stepCharts(stepSource) },
     { "twice the hexes", hausdorffMissed && countDriven,
       [hexCount](PipelineOptions& o) { o.hex.targetHexCount = 2 * hexCount; } },
     { "seed " + std::to_string(seed + 2), true, useSeed(seed + 2) },
