@@ -285,6 +285,7 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
         << ", \"min_scaled_jacobian\": " << field(h, names::MinScaledJacobian)
         << ", \"mean_scaled_jacobian\": " << field(h, names::MeanScaledJacobian)
         << ", \"inverted\": " << field(h, names::InvertedHexes)
+        << ", \"degenerate\": " << run.quality.degenerate
         << ", \"max_edge_ratio\": " << field(h, names::MaxEdgeRatio)
         << ", \"needle_hexes\": " << field(h, names::NeedleHexes)
         << ", \"relative_hausdorff\": " << field(h, names::RelativeHausdorffDistance)

@@ -66,6 +66,7 @@ HexQualityStatistics ComputeHexQuality(const HexMesh& mesh, std::vector<double>*
     s.minimum = std::min(s.minimum, q);
     sum += q;
     s.inverted += q <= 0.0 ? 1 : 0;
+    s.degenerate += q > 0.0 && q < DegenerateScaledJacobian ? 1 : 0;
   }
   s.mean = sum / mesh.NumberOfHexes();
   return s;

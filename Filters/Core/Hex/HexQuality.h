@@ -28,11 +28,16 @@ double HexScaledJacobian(const std::array<Eigen::Vector3d, 8>& corners);
 /// Scaled Jacobian of hex h of a mesh.
 double HexScaledJacobian(const HexMesh& mesh, int h);
 
+/// Below this scaled Jacobian a hex that is not inverted is degenerate: a corner's three edges
+/// are coplanar to rounding (two of them collinear), so its Jacobian there is zero.
+constexpr double DegenerateScaledJacobian = 1e-6;
+
 struct HexQualityStatistics
 {
   double minimum = 0.0; ///< smallest scaled Jacobian (0 for an empty mesh)
   double mean = 0.0;    ///< mean scaled Jacobian
   int inverted = 0;     ///< hexes with scaled Jacobian <= 0
+  int degenerate = 0;   ///< hexes with 0 < scaled Jacobian < DegenerateScaledJacobian
 };
 
 /// Scaled Jacobian of every hex (into `perHex` when given) and their statistics.

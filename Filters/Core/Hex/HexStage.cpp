@@ -146,6 +146,14 @@ HexStageResult RunHexStage(
     result.message = "hex extraction failed: " + result.built.message;
     return result;
   }
+  const HexQualityStatistics quality = ComputeHexQuality(result.built.extraction.mesh);
+  if (quality.degenerate > 0)
+  {
+    // Not inverted, so the gate passes them; a solver that checks corner Jacobians may not.
+    result.warnings.push_back(std::to_string(quality.degenerate) +
+      " hexes are degenerate (scaled Jacobian between 0 and 1e-6: two edges at a corner are collinear, as where "
+      "a polycube corner lies on a straight crease of the surface)");
+  }
   result.distance = result.built.distance;
   result.hausdorffBoundIsMeasured = result.distance.certified;
   result.hausdorffBound = HexMeshBuilder::HausdorffBound(result.distance);
