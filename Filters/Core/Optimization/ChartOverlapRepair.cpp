@@ -179,6 +179,17 @@ std::vector<double> CutLevels(std::vector<double> middles)
   return levels;
 }
 
+// The triangles of every chart.
+std::vector<std::vector<int>> ChartMembers(const TriangleMesh& mesh, const ChartSet& charts)
+{
+  std::vector<std::vector<int>> members(charts.NumberOfCharts());
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    members[charts.triangleChart[t]].push_back(t);
+  }
+  return members;
+}
+
 // The triangles of `members` that face their chart's label enough to be tested.
 std::vector<int> FacingTriangles(const TriangleMesh& mesh, const std::vector<int>& members, int label)
 {
@@ -350,11 +361,7 @@ int Step(const TriangleMesh& mesh, const std::vector<int>& members, int label, d
 std::vector<ChartOverlap> FindChartOverlaps(const TriangleMesh& mesh, const std::vector<int>& labels, double minimumGap)
 {
   const ChartSet charts = ComputeCharts(mesh, labels);
-  std::vector<std::vector<int>> members(charts.NumberOfCharts());
-  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
-  {
-    members[charts.triangleChart[t]].push_back(t);
-  }
+  const std::vector<std::vector<int>> members = ChartMembers(mesh, charts);
   std::vector<ChartOverlap> overlaps;
   for (int c = 0; c < charts.NumberOfCharts(); ++c)
   {
@@ -415,11 +422,7 @@ int ChartOverlapRepair::Repair(const TriangleMesh& mesh, std::vector<int>& label
   for (int round = 0; round < this->maximumRounds && !overlaps.empty(); ++round)
   {
     const ChartSet charts = ComputeCharts(mesh, labels);
-    std::vector<std::vector<int>> members(charts.NumberOfCharts());
-    for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
-    {
-      members[charts.triangleChart[t]].push_back(t);
-    }
+    const std::vector<std::vector<int>> members = ChartMembers(mesh, charts);
     // One chart at a time, at the first of its levels that keeps the labeling valid; a step
     // relabels only its own chart's triangles, so the other charts' members stay as they are.
     int roundSteps = 0;
