@@ -42,6 +42,91 @@ bool HexMeshBuilder::IsBetter(const HexQualityStatistics& a, const HexSurfaceDis
   return a.minimum > b.minimum;
 }
 
+namespace
+{
+
+enum Candidate
+{
+  Unpadded = 0,
+  Global = 1,
+  Selective = 2
+};
+
+// The candidate kept: those the mode allows, best by quality first; the distance of the best,
+// and the others' only when it misses the distance gate (a certified distance costs about a
+// quarter of the stage). Fills the distances it computes into `out`.
+int ChooseCandidate(PaddingMode mode, double maximumRelativeHausdorff, const HexExtractionResult* const meshes[3],
+  const TriangleMesh& surface, HexMeshBuilderResult& out)
+{
+  const HexQualityStatistics* qualities[3] = { &out.unpaddedQuality, &out.paddedQuality, &out.selectiveQuality };
+  HexSurfaceDistanceResult* distances[3] = { &out.unpaddedDistance, &out.paddedDistance, &out.selectiveDistance };
+  std::vector<int> candidates;
+  if (mode == PaddingMode::On)
+  {
+    candidates = { Global };
+  }
+  else if (mode == PaddingMode::Selective && out.selectiveBuilt)
+  {
+    candidates = { Selective };
+  }
+  else
+  {
+    candidates = { Unpadded };
+    if (mode == PaddingMode::Automatic && out.paddedBuilt) candidates.push_back(Global);
+    if (mode == PaddingMode::Automatic && out.selectiveBuilt) candidates.push_back(Selective);
+  }
+  // Stable: on equal quality the earlier candidate (fewer hexes added) stays first.
+  std::stable_sort(candidates.begin(), candidates.end(),
+    [&](int a, int b) { return HexMeshBuilder::IsBetter(*qualities[a], *qualities[b]); });
+  int chosen = candidates.front();
+  *distances[chosen] = ComputeHexSurfaceDistance(meshes[chosen]->mesh, surface);
+  if (candidates.size() > 1 && maximumRelativeHausdorff > 0.0 &&
+    HexMeshBuilder::HausdorffBound(*distances[chosen]) > maximumRelativeHausdorff)
+  {
+    for (size_t i = 1; i < candidates.size(); ++i)
+    {
+      const int other = candidates[i];
+      if (qualities[other]->inverted != qualities[chosen]->inverted) continue;
+      *distances[other] = ComputeHexSurfaceDistance(meshes[other]->mesh, surface);
+      if (HexMeshBuilder::IsBetter(
+            *qualities[other], *distances[other], *qualities[chosen], *distances[chosen], maximumRelativeHausdorff))
+      {
+        chosen = other;
+      }
+    }
+  }
+  return chosen;
+}
+
+// What the message adds about the padding kept: which candidate and why.
+std::string DescribeChoice(PaddingMode mode, int chosen, const HexMeshBuilderResult& out, bool skipPadding,
+  const std::string& paddedMessage, const std::string& selectiveMessage)
+{
+  const std::string charts =
+    std::to_string(out.selection.selectedCharts) + " of " + std::to_string(out.selection.charts) + " charts";
+  if (mode == PaddingMode::Automatic)
+  {
+    if (chosen == Global)
+    {
+      return "; padded (better than without)";
+    }
+    if (chosen == Selective)
+    {
+      return "; padded selectively (" + charts + "; better than without and than the full layer)";
+    }
+    return out.paddedBuilt || out.selectiveBuilt
+      ? "; not padded (padding was not better)"
+      : (skipPadding ? "; not padded (every hex already perfect)" : "; not padded (" + paddedMessage + ")");
+  }
+  if (mode == PaddingMode::Selective)
+  {
+    return out.padded ? "; padded selectively (" + charts + ")" : "; not padded (" + selectiveMessage + ")";
+  }
+  return out.padded ? "; padded" : "";
+}
+
+} // namespace
+
 bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3d>& polycubePoints,
   const QuantizedPolycube& quantized, const TriangleMesh& surface, const std::vector<int>& labels,
   HexMeshBuilderResult& out) const
@@ -137,80 +222,15 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     return false;
   }
 
-  // The candidates, best by quality first; the distance of the best, and the others' only when
-  // it misses the distance gate (a certified distance costs about a quarter of the stage).
-  enum Kind { Unpadded = 0, Global = 1, Selective = 2 };
-  const HexExtractionResult* meshes[3] = { &unpadded, &padded, &selective };
-  const HexQualityStatistics* qualities[3] = { &out.unpaddedQuality, &out.paddedQuality, &out.selectiveQuality };
-  HexSurfaceDistanceResult* distances[3] = { &out.unpaddedDistance, &out.paddedDistance, &out.selectiveDistance };
-  std::vector<int> candidates;
-  if (this->paddingMode == PaddingMode::On)
-  {
-    candidates = { Global };
-  }
-  else if (this->paddingMode == PaddingMode::Selective && out.selectiveBuilt)
-  {
-    candidates = { Selective };
-  }
-  else
-  {
-    candidates = { Unpadded };
-    if (this->paddingMode == PaddingMode::Automatic && out.paddedBuilt) candidates.push_back(Global);
-    if (this->paddingMode == PaddingMode::Automatic && out.selectiveBuilt) candidates.push_back(Selective);
-  }
-  // Stable: on equal quality the earlier candidate (fewer hexes added) stays first.
-  std::stable_sort(candidates.begin(), candidates.end(),
-    [&](int a, int b) { return IsBetter(*qualities[a], *qualities[b]); });
-  int chosen = candidates.front();
-  *distances[chosen] = ComputeHexSurfaceDistance(meshes[chosen]->mesh, surface);
-  if (candidates.size() > 1 && this->maximumRelativeHausdorff > 0.0 &&
-    HausdorffBound(*distances[chosen]) > this->maximumRelativeHausdorff)
-  {
-    for (size_t i = 1; i < candidates.size(); ++i)
-    {
-      const int other = candidates[i];
-      if (qualities[other]->inverted != qualities[chosen]->inverted) continue;
-      *distances[other] = ComputeHexSurfaceDistance(meshes[other]->mesh, surface);
-      if (IsBetter(*qualities[other], *distances[other], *qualities[chosen], *distances[chosen], this->maximumRelativeHausdorff))
-      {
-        chosen = other;
-      }
-    }
-  }
+  const HexExtractionResult* const meshes[3] = { &unpadded, &padded, &selective };
+  const int chosen = ChooseCandidate(this->paddingMode, this->maximumRelativeHausdorff, meshes, surface, out);
   out.padded = chosen != Unpadded;
   out.paddedSelectively = chosen == Selective;
   out.extraction = std::move(chosen == Global ? padded : (chosen == Selective ? selective : unpadded));
   out.smoothing = chosen == Global ? paddedSmoothing : (chosen == Selective ? selectiveSmoothing : unpaddedSmoothing);
-  out.distance = *distances[chosen];
-  out.message = out.extraction.message;
-  if (this->paddingMode == PaddingMode::Automatic)
-  {
-    if (chosen == Global)
-    {
-      out.message += "; padded (better than without)";
-    }
-    else if (chosen == Selective)
-    {
-      out.message += "; padded selectively (" + std::to_string(out.selection.selectedCharts) + " of " +
-        std::to_string(out.selection.charts) + " charts; better than without and than the full layer)";
-    }
-    else
-    {
-      out.message += out.paddedBuilt || out.selectiveBuilt
-        ? "; not padded (padding was not better)"
-        : (skipPadding ? "; not padded (every hex already perfect)" : "; not padded (" + paddedMessage + ")");
-    }
-  }
-  else if (this->paddingMode == PaddingMode::Selective)
-  {
-    out.message += out.padded ? "; padded selectively (" + std::to_string(out.selection.selectedCharts) + " of " +
-        std::to_string(out.selection.charts) + " charts)"
-                              : "; not padded (" + selectiveMessage + ")";
-  }
-  else if (out.padded)
-  {
-    out.message += "; padded";
-  }
+  out.distance = chosen == Global ? out.paddedDistance : (chosen == Selective ? out.selectiveDistance : out.unpaddedDistance);
+  out.message = out.extraction.message +
+    DescribeChoice(this->paddingMode, chosen, out, skipPadding, paddedMessage, selectiveMessage);
   out.ok = true;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;

@@ -356,12 +356,10 @@ int Step(const TriangleMesh& mesh, const std::vector<int>& members, int label, d
   return steps;
 }
 
-} // namespace
-
-std::vector<ChartOverlap> FindChartOverlaps(const TriangleMesh& mesh, const std::vector<int>& labels, double minimumGap)
+// FindChartOverlaps on charts computed already.
+std::vector<ChartOverlap> OverlapsOf(const TriangleMesh& mesh, const ChartSet& charts,
+  const std::vector<std::vector<int>>& members, double minimumGap)
 {
-  const ChartSet charts = ComputeCharts(mesh, labels);
-  const std::vector<std::vector<int>> members = ChartMembers(mesh, charts);
   std::vector<ChartOverlap> overlaps;
   for (int c = 0; c < charts.NumberOfCharts(); ++c)
   {
@@ -384,6 +382,14 @@ std::vector<ChartOverlap> FindChartOverlaps(const TriangleMesh& mesh, const std:
   std::stable_sort(overlaps.begin(), overlaps.end(),
     [](const ChartOverlap& a, const ChartOverlap& b) { return a.largestGap > b.largestGap; });
   return overlaps;
+}
+
+} // namespace
+
+std::vector<ChartOverlap> FindChartOverlaps(const TriangleMesh& mesh, const std::vector<int>& labels, double minimumGap)
+{
+  const ChartSet charts = ComputeCharts(mesh, labels);
+  return OverlapsOf(mesh, charts, ChartMembers(mesh, charts), minimumGap);
 }
 
 std::string DescribeChartOverlaps(const std::vector<ChartOverlap>& overlaps, double diagonal)
@@ -417,12 +423,12 @@ int ChartOverlapRepair::Repair(const TriangleMesh& mesh, std::vector<int>& label
   const std::vector<int> original = labels;
   ValidityChecker validity;
   RealisabilityChecker realisability;
-  std::vector<ChartOverlap> overlaps = FindChartOverlaps(mesh, labels, minimumGap);
+  ChartSet charts = ComputeCharts(mesh, labels);
+  std::vector<std::vector<int>> members = ChartMembers(mesh, charts);
+  std::vector<ChartOverlap> overlaps = OverlapsOf(mesh, charts, members, minimumGap);
   info.overlappingCharts = static_cast<int>(overlaps.size());
   for (int round = 0; round < this->maximumRounds && !overlaps.empty(); ++round)
   {
-    const ChartSet charts = ComputeCharts(mesh, labels);
-    const std::vector<std::vector<int>> members = ChartMembers(mesh, charts);
     // One chart at a time, at the first of its levels that keeps the labeling valid; a step
     // relabels only its own chart's triangles, so the other charts' members stay as they are.
     int roundSteps = 0;
@@ -460,7 +466,9 @@ int ChartOverlapRepair::Repair(const TriangleMesh& mesh, std::vector<int>& label
     }
     ++info.rounds;
     info.steps += roundSteps;
-    overlaps = FindChartOverlaps(mesh, labels, minimumGap);
+    charts = ComputeCharts(mesh, labels);
+    members = ChartMembers(mesh, charts);
+    overlaps = OverlapsOf(mesh, charts, members, minimumGap);
   }
   info.remainingCharts = static_cast<int>(overlaps.size());
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
