@@ -366,7 +366,7 @@ TEST(LabelOptimizer, SameSeedGivesSameLabelsForAnyThreadCount)
 
 // The paper's fitness counts Ew while the population evolves: every valid best individual of the
 // history carries its distortion, and the search ends on a lower Ew than one that ignores it
-// until the final choice (spot, seed 1: 0.80 against 1.07 when measured).
+// until the final choice (spot, seed 1: 0.90 against 1.08 when measured).
 TEST(LabelOptimizer, DistortionCountsDuringTheSearch)
 {
   const Model& model = LoadModel("spot.obj");
@@ -401,6 +401,38 @@ TEST(LabelOptimizer, DistortionCountsDuringTheSearch)
   EXPECT_EQ(with.startDistortion, LabelOptimizer::Distortion(model.mesh, model.start));
   std::printf("spot: Ew %.3f -> %.3f with Ew in the search, %.3f without (%d / %d generations)\n",
     with.startDistortion, with.fitness.distortion, without.fitness.distortion, with.generations, without.generations);
+}
+
+// On a surface of more than twice distortionProxyTriangles, Ew during the search is that of the
+// coarse remeshing; the labeling returned carries the exact Ew of its own triangles, and the
+// search still ends on a lower Ew than one that ignores it (fandisk, seed 1: 0.291 against 0.344
+// when measured).
+TEST(LabelOptimizer, CoarseDistortionSteersTheSearchAndTheResultGetsTheExactOne)
+{
+  const Model& model = LoadModel("fandisk.obj");
+  LabelOptimizer::Options options;
+  options.numberOfThreads = 2;
+  options.distortionInSearch = true;
+  ASSERT_GT(model.mesh.NumberOfTriangles(), 2 * options.distortionProxyTriangles);
+  const LabelOptimizer::Result coarse = Optimize(model, options);
+  options.distortionInSearch = false;
+  const LabelOptimizer::Result without = Optimize(model, options);
+  ASSERT_TRUE(coarse.valid);
+  ASSERT_TRUE(without.valid);
+  int coarseGenerations = 0;
+  for (const LabelOptimizer::GenerationRecord& record : coarse.history)
+  {
+    coarseGenerations += record.best.valid && record.best.hasDistortion && record.best.coarseDistortion;
+  }
+  EXPECT_GT(coarseGenerations, 0);
+  EXPECT_TRUE(coarse.fitness.hasDistortion);
+  EXPECT_FALSE(coarse.fitness.coarseDistortion);
+  EXPECT_EQ(coarse.fitness.distortion, LabelOptimizer::Distortion(model.mesh, coarse.labels));
+  EXPECT_LT(coarse.fitness.distortion, 0.95 * without.fitness.distortion);
+  // The stop rule reads the fitness without Ew: not many more generations than without it.
+  EXPECT_LE(coarse.generations, 2 * without.generations);
+  std::printf("fandisk: Ew %.3f with the coarse Ew in the search (%d generations), %.3f without (%d)\n",
+    coarse.fitness.distortion, coarse.generations, without.fitness.distortion, without.generations);
 }
 
 // Every child is counted for each kind of variation it came from; on spot (its graph cut has

@@ -108,7 +108,7 @@ class StallControl
 {
 public:
   StallControl(const LabelOptimizer::Options& options, const LabelOptimizer::Fitness& start)
-    : options(options), bestTotal(start.total), bestTerm(start.validityTerm), foundValid(start.valid),
+    : options(options), bestTotal(Measured(start)), bestTerm(start.validityTerm), foundValid(start.valid),
       stallLimit(options.invalidStallGenerations)
   {
   }
@@ -132,11 +132,11 @@ public:
         : 0;
     }
     else if (!this->foundValid ||
-      best.total < this->bestTotal - this->options.improvementTolerance * std::abs(this->bestTotal))
+      Measured(best) < this->bestTotal - this->options.improvementTolerance * std::abs(this->bestTotal))
     {
       this->level = 0;
       this->foundValid = true;
-      this->bestTotal = best.total;
+      this->bestTotal = Measured(best);
       this->stall = 0;
     }
     else if (++this->stall >= this->options.stallGenerations)
@@ -173,6 +173,13 @@ public:
   }
 
 private:
+  // The fitness the stop rule reads: without Ew, which keeps falling by small amounts long after
+  // the other terms have settled (with Ew in it, the runs took 2-3 times the generations).
+  double Measured(const LabelOptimizer::Fitness& f) const
+  {
+    return f.hasDistortion ? f.total - this->options.distortionWeight * f.distortion : f.total;
+  }
+
   const LabelOptimizer::Options& options;
   double bestTotal;
   int bestTerm;
@@ -423,7 +430,8 @@ LabelOptimizer::Fitness LabelOptimizer::Evaluate(const TriangleMesh& mesh, const
   engine.ConfigureChecker(ws);
   Individual ind;
   ind.labels = labels;
-  engine.Evaluate(ws, ind, true);
+  engine.Evaluate(ws, ind, false);
+  engine.AddDistortion(ws, ind, true);
   return ind.fitness;
 }
 
@@ -759,10 +767,12 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
   // Ew for the archived valid labelings (and the start), then the best full fitness wins.
   Individual startIndividual;
   startIndividual.labels = start;
-  engine.Evaluate(workers.First(), startIndividual, true);
+  engine.Evaluate(workers.First(), startIndividual, false);
+  engine.AddDistortion(workers.First(), startIndividual, true);
   result.startFitness = startIndividual.fitness;
   std::vector<Individual>& archived = archive.Entries();
-  workers.For(static_cast<int>(archived.size()), [&](int i, Workspace& ws) { engine.AddDistortion(ws, archived[i]); });
+  workers.For(
+    static_cast<int>(archived.size()), [&](int i, Workspace& ws) { engine.AddDistortion(ws, archived[i], true); });
   const Individual& chosen = ChooseBest(population[0], archived);
   result.labels = chosen.labels;
   result.fitness = chosen.fitness;

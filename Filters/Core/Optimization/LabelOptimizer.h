@@ -55,7 +55,9 @@ public:
     /// t: upper bound on generations.
     int maximumGenerations = 300;
     /// Once a valid labeling is found: stop when the best fitness has not improved by more
-    /// than `improvementTolerance` (relative) for this many generations.
+    /// than `improvementTolerance` (relative) for this many generations. The fitness read here
+    /// leaves Ew out (with distortionInSearch, Ew keeps falling by small steps long after the
+    /// other terms have settled).
     int stallGenerations = 15;
     double improvementTolerance = 1e-3;
     /// Before: stop when the smallest validity term has not decreased for this many generations.
@@ -82,6 +84,12 @@ public:
     /// models it lowers Ew but costs 2.5-8x the search time and no better minimum hex quality
     /// (Documentation/results.md).
     bool distortionInSearch = false;
+    /// With distortionInSearch: while the population evolves, Ew is that of a coarse remeshing
+    /// of the surface of about this many triangles, each taking the label of the surface
+    /// triangle closest to its centroid (a tenth of the cost on 20k triangles); the archived
+    /// labelings get the exact Ew before the final choice. Used when the surface has more than
+    /// twice as many triangles; 0: exact throughout.
+    int distortionProxyTriangles = 5000;
     /// Each mutant gets 1..maximumMutations mutations.
     int maximumMutations = 2;
     /// Largest region radius of a mutation, in triangle rings.
@@ -197,8 +205,10 @@ public:
     int validityEnergy = 0;
     int invalidityScore = 0;
     double distortion = 0.0;
-    /// Whether `distortion` was computed (else it counts as 0, see the comment on Ew above).
+    /// Whether `distortion` was computed (else it counts as 0, see the comment on Ew above),
+    /// and whether on the coarse remeshing (Options::distortionProxyTriangles).
     bool hasDistortion = false;
+    bool coarseDistortion = false;
     double fidelity = 0.0;
     double compactness = 0.0;
     int charts = 0;

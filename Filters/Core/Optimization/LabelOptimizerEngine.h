@@ -119,6 +119,9 @@ struct Workspace
   ValidityChecker checker;
   RealisabilityChecker realisability;
   SurfacePolycubeMap map;
+  // Ew on the coarse remeshing (its own map: the map keeps an elimination order per mesh).
+  SurfacePolycubeMap coarseMap;
+  std::vector<int> coarseLabels;
   ChartSet charts;
   std::vector<int> stampOf; // per triangle: last stamp that touched it
   int stamp = 0;
@@ -158,8 +161,9 @@ public:
 
   // Fitness and defects of `ind.labels`; Ew only when asked for and the labeling is valid.
   void Evaluate(Workspace& ws, Individual& ind, bool withDistortion) const;
-  // Adds w2 Ew to a valid individual's fitness (invalid ones keep Ew = 0).
-  void AddDistortion(Workspace& ws, Individual& ind) const;
+  // Adds w2 Ew to a valid individual's fitness (invalid ones keep Ew = 0): on the coarse
+  // remeshing when there is one, unless `exact` (which replaces a coarse Ew).
+  void AddDistortion(Workspace& ws, Individual& ind, bool exact = false) const;
 
   // Children (LabelOptimizerMutations.cpp).
 
@@ -268,6 +272,12 @@ private:
   const LocalGraphCut cut;
   const std::vector<int>* start;
   Geometry geometry;
+  // The coarse remeshing for Ew during the search, and per coarse triangle the surface
+  // triangle whose label it takes (both empty when Ew is exact).
+  TriangleMesh coarse;
+  std::vector<int> coarseSource;
+  // Builds them (Options::distortionProxyTriangles).
+  void BuildCoarseSurface();
 };
 
 // The best distinct valid individuals found, by fitness without Ew, best first; Ew decides among

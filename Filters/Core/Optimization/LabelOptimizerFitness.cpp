@@ -2,6 +2,8 @@
 
 #include "Labels.h"
 #include "PointNeighborhood.h"
+#include "SurfaceRemesher.h"
+#include "TriangleClosestPoint.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,6 +54,33 @@ Engine::Engine(const TriangleMesh& mesh, const LabelOptimizer::Options& options,
     }
   }
   this->MarkShapeRegion();
+  this->BuildCoarseSurface();
+}
+
+void Engine::BuildCoarseSurface()
+{
+  const int target = this->options.distortionProxyTriangles;
+  if (!this->options.distortionInSearch || !(this->options.distortionWeight > 0) || target <= 0 ||
+    this->nt <= 2 * target)
+  {
+    return;
+  }
+  // The edge length of equilateral triangles that tile the area `target` times.
+  RemeshOptions remeshing;
+  remeshing.targetEdgeLength = std::sqrt(4.0 * this->geometry.totalArea / (std::sqrt(3.0) * target));
+  if (!RemeshSurface(this->mesh, remeshing, this->coarse).ok)
+  {
+    this->coarse = TriangleMesh();
+    return;
+  }
+  TriangleClosestPoint tree;
+  tree.Build(this->mesh.Points(), this->mesh.Triangles());
+  this->coarseSource.resize(this->coarse.NumberOfTriangles());
+  for (int t = 0; t < this->coarse.NumberOfTriangles(); ++t)
+  {
+    Vec3 closest;
+    tree.Closest(this->coarse.TriangleCentroid(t), closest, this->coarseSource[t]);
+  }
 }
 
 double Engine::NormalAlignment(int t, int label) const
@@ -160,15 +189,31 @@ void Engine::Evaluate(Workspace& ws, Individual& ind, bool withDistortion) const
   ind.hash = HashLabels(labels);
 }
 
-void Engine::AddDistortion(Workspace& ws, Individual& ind) const
+void Engine::AddDistortion(Workspace& ws, Individual& ind, bool exact) const
 {
   Fitness& f = ind.fitness;
-  if (!f.valid || f.hasDistortion || this->options.distortionWeight <= 0)
+  const bool coarse = !exact && !this->coarseSource.empty();
+  if (!f.valid || this->options.distortionWeight <= 0 || (f.hasDistortion && (coarse || !f.coarseDistortion)))
   {
     return;
   }
-  f.distortion = ws.map.Compute(this->mesh, ind.labels) ? ws.map.GetDistortion() : ws.map.distortionCap;
+  if (f.hasDistortion)
+  {
+    f.total -= this->options.distortionWeight * f.distortion;
+  }
+  if (coarse)
+  {
+    ws.coarseLabels.resize(this->coarseSource.size());
+    for (size_t t = 0; t < this->coarseSource.size(); ++t) ws.coarseLabels[t] = ind.labels[this->coarseSource[t]];
+    f.distortion = ws.coarseMap.Compute(this->coarse, ws.coarseLabels) ? ws.coarseMap.GetDistortion()
+                                                                       : ws.coarseMap.distortionCap;
+  }
+  else
+  {
+    f.distortion = ws.map.Compute(this->mesh, ind.labels) ? ws.map.GetDistortion() : ws.map.distortionCap;
+  }
   f.hasDistortion = true;
+  f.coarseDistortion = coarse;
   f.total += this->options.distortionWeight * f.distortion;
 }
 
