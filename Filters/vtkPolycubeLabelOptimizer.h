@@ -107,10 +107,11 @@ public:
 
   ///@{
   /// Whether Ew counts while the population evolves, as in the paper's fitness (every valid
-  /// child that can enter the population gets its surface polycube map); off, Ew only chooses
-  /// among the archived valid labelings at the end. Default off: on the bundled models it lowers
-  /// Ew (8 of 9 runs that can change) at 2.5 to 8 times the optimiser's time, without a better
-  /// minimum scaled Jacobian.
+  /// child that can enter the population gets the surface polycube map of a coarse remeshing of
+  /// about 5,000 triangles; the labeling returned, its exact Ew); off, Ew only chooses among the
+  /// archived valid labelings at the end. Default off: on the bundled models it lowers Ew at 0.9
+  /// to 1.5 times the optimiser's time, but the hex meshes of seeds 1-5 come out better in as
+  /// many runs as worse.
   void SetDistortionInSearch(bool value);
   bool GetDistortionInSearch();
   void DistortionInSearchOn() { this->SetDistortionInSearch(true); }

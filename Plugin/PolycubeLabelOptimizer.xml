@@ -72,7 +72,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="DistortionInSearch" command="SetDistortionInSearch" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Count the distortion Ew in the fitness while the population evolves (the paper's fitness); off, Ew only chooses among the archived valid labelings at the end (faster). Default off.</Documentation>
+        <Documentation>Count the distortion Ew in the fitness while the population evolves (the paper's fitness; on a coarse remeshing of about 5,000 triangles, the labeling returned gets its exact Ew); off, Ew only chooses among the archived valid labelings at the end. Default off.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FidelityWeight" command="SetFidelityWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>

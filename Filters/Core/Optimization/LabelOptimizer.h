@@ -7,10 +7,11 @@
 //   Ew: distortion of the fast surface polycube (SurfacePolycubeMap). It costs a least-squares
 //       solve per labeling (3-20 ms, against 0.2-1.5 ms for the rest) and cannot change the
 //       order between labelings of different Ev (w1 dominates). With `distortionInSearch`, the
-//       valid children that can enter the population get it (the paper's fitness); by default
-//       the search ranks by the other three terms (Ew counts as 0 there and in the history),
-//       an archive keeps the `archiveSize` best distinct valid labelings, and Ew is computed
-//       for those at the end. Either way the archived labeling of best full fitness is returned;
+//       valid children that can enter the population get it (the paper's fitness), computed on
+//       a coarse remeshing of the surface (`distortionProxyTriangles`); by default the search
+//       ranks by the other three terms (Ew counts as 0 there and in the history). Either way an
+//       archive keeps the `archiveSize` best distinct valid labelings, they get their exact Ew at
+//       the end, and the archived labeling of best full fitness is returned;
 //   Ef: fidelity, area-weighted mean of 1 - n_t . d_l;
 //   Ec: compactness, total chart boundary length / sqrt(surface area).
 //
@@ -81,14 +82,15 @@ public:
     /// Whether Ew counts while the population evolves (the paper's fitness): every valid
     /// child that can enter the population gets its surface polycube map. Off: Ew only
     /// chooses among the archived valid labelings at the end. Off by default: on the bundled
-    /// models it lowers Ew but costs 2.5-8x the search time and no better minimum hex quality
-    /// (Documentation/results.md).
+    /// models it lowers Ew at 0.9-1.5x the search time, but the hex meshes come out better in
+    /// as many runs as worse (Documentation/results.md, "Distortion during the search").
     bool distortionInSearch = false;
     /// With distortionInSearch: while the population evolves, Ew is that of a coarse remeshing
     /// of the surface of about this many triangles, each taking the label of the surface
-    /// triangle closest to its centroid (a tenth of the cost on 20k triangles); the archived
-    /// labelings get the exact Ew before the final choice. Used when the surface has more than
-    /// twice as many triangles; 0: exact throughout.
+    /// triangle closest to its centroid; the archived labelings get the exact Ew before the
+    /// final choice. Used when the surface has more than twice as many triangles; 0: exact
+    /// throughout. At 2,000 triangles spot's search went astray (its Ew rose); at 5,000 the Ew
+    /// returned on fandisk and rocker-arm is within 6 % of that of a search with the exact Ew.
     int distortionProxyTriangles = 5000;
     /// Each mutant gets 1..maximumMutations mutations.
     int maximumMutations = 2;
