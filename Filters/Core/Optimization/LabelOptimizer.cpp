@@ -693,7 +693,7 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
     result.labels = start;
     return result;
   }
-  const Engine engine(mesh, this->options, &start);
+  const Engine engine(mesh, this->options, &start, true);
   WorkerPool workers(engine, this->options);
   const int keep = std::max(1, this->options.populationSize);
   const int childCount = std::max(1, this->options.offspringCount);

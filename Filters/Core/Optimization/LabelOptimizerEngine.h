@@ -152,8 +152,10 @@ class Engine
 {
 public:
   /// `start` (the starting labeling) is needed by the mutations that revert toward it; an
-  /// Engine without it only evaluates.
-  Engine(const TriangleMesh& mesh, const LabelOptimizer::Options& options, const std::vector<int>* start = nullptr);
+  /// Engine without it only evaluates. `coarseDistortion`: build the coarse remeshing that Ew
+  /// uses while a search evolves (Options::distortionProxyTriangles; a search's Engine only).
+  Engine(const TriangleMesh& mesh, const LabelOptimizer::Options& options, const std::vector<int>* start = nullptr,
+    bool coarseDistortion = false);
 
   void ConfigureChecker(Workspace& ws) const;
 

@@ -36,7 +36,8 @@ void CloseGroup(Individual& ind)
 
 } // namespace
 
-Engine::Engine(const TriangleMesh& mesh, const LabelOptimizer::Options& options, const std::vector<int>* start)
+Engine::Engine(
+  const TriangleMesh& mesh, const LabelOptimizer::Options& options, const std::vector<int>* start, bool coarseDistortion)
   : mesh(mesh), options(options), nt(mesh.NumberOfTriangles()), cut(mesh, CutOptions(options)), start(start)
 {
   this->geometry.normals.resize(this->nt);
@@ -54,7 +55,10 @@ Engine::Engine(const TriangleMesh& mesh, const LabelOptimizer::Options& options,
     }
   }
   this->MarkShapeRegion();
-  this->BuildCoarseSurface();
+  if (coarseDistortion)
+  {
+    this->BuildCoarseSurface();
+  }
 }
 
 void Engine::BuildCoarseSurface()
