@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
 
 using namespace polycube;
 
@@ -69,6 +70,21 @@ LabelOptimizer::Result Optimize(const Model& model, LabelOptimizer::Options opti
     options.numberOfThreads = 2;
   }
   return LabelOptimizer(options).Run(model.mesh, model.start);
+}
+
+// The same search with Ew in the search and without it; both must find a valid labeling.
+std::pair<LabelOptimizer::Result, LabelOptimizer::Result> OptimizeWithAndWithoutDistortion(const Model& model)
+{
+  LabelOptimizer::Options options;
+  options.numberOfThreads = 2;
+  options.distortionInSearch = true;
+  std::pair<LabelOptimizer::Result, LabelOptimizer::Result> runs;
+  runs.first = Optimize(model, options);
+  options.distortionInSearch = false;
+  runs.second = Optimize(model, options);
+  EXPECT_TRUE(runs.first.valid);
+  EXPECT_TRUE(runs.second.valid);
+  return runs;
 }
 
 // The checker's own verdict on a result (independent of the optimiser's bookkeeping).
@@ -370,14 +386,8 @@ TEST(LabelOptimizer, SameSeedGivesSameLabelsForAnyThreadCount)
 TEST(LabelOptimizer, DistortionCountsDuringTheSearch)
 {
   const Model& model = LoadModel("spot.obj");
-  LabelOptimizer::Options options;
-  options.numberOfThreads = 2;
-  options.distortionInSearch = true;
-  const LabelOptimizer::Result with = Optimize(model, options);
-  options.distortionInSearch = false;
-  const LabelOptimizer::Result without = Optimize(model, options);
-  ASSERT_TRUE(with.valid);
-  ASSERT_TRUE(without.valid);
+  const auto [with, without] = OptimizeWithAndWithoutDistortion(model);
+  ASSERT_TRUE(with.valid && without.valid);
   int validGenerations = 0;
   for (const LabelOptimizer::GenerationRecord& record : with.history)
   {
@@ -410,15 +420,9 @@ TEST(LabelOptimizer, DistortionCountsDuringTheSearch)
 TEST(LabelOptimizer, CoarseDistortionSteersTheSearchAndTheResultGetsTheExactOne)
 {
   const Model& model = LoadModel("fandisk.obj");
-  LabelOptimizer::Options options;
-  options.numberOfThreads = 2;
-  options.distortionInSearch = true;
-  ASSERT_GT(model.mesh.NumberOfTriangles(), 2 * options.distortionProxyTriangles);
-  const LabelOptimizer::Result coarse = Optimize(model, options);
-  options.distortionInSearch = false;
-  const LabelOptimizer::Result without = Optimize(model, options);
-  ASSERT_TRUE(coarse.valid);
-  ASSERT_TRUE(without.valid);
+  ASSERT_GT(model.mesh.NumberOfTriangles(), 2 * LabelOptimizer::Options().distortionProxyTriangles);
+  const auto [coarse, without] = OptimizeWithAndWithoutDistortion(model);
+  ASSERT_TRUE(coarse.valid && without.valid);
   int coarseGenerations = 0;
   for (const LabelOptimizer::GenerationRecord& record : coarse.history)
   {

@@ -574,7 +574,7 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
     area += mesh.TriangleArea(t);
   }
   RemeshOptions remeshing;
-  remeshing.targetEdgeLength = std::sqrt(4.0 * area / (std::sqrt(3.0) * this->options.proxyTriangles));
+  remeshing.targetEdgeLength = EdgeLengthForTriangles(area, this->options.proxyTriangles);
   TriangleMesh proxy;
   const RemeshResult remeshed = RemeshSurface(mesh, remeshing, proxy);
   const double proxySeconds = elapsed();

@@ -2,11 +2,12 @@
 
 #include "Labels.h"
 #include "PointNeighborhood.h"
+#include "LabelTransfer.h"
 #include "SurfaceRemesher.h"
-#include "TriangleClosestPoint.h"
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace polycube
 {
@@ -69,22 +70,16 @@ void Engine::BuildCoarseSurface()
   {
     return;
   }
-  // The edge length of equilateral triangles that tile the area `target` times.
   RemeshOptions remeshing;
-  remeshing.targetEdgeLength = std::sqrt(4.0 * this->geometry.totalArea / (std::sqrt(3.0) * target));
+  remeshing.targetEdgeLength = EdgeLengthForTriangles(this->geometry.totalArea, target);
   if (!RemeshSurface(this->mesh, remeshing, this->coarse).ok)
   {
     this->coarse = TriangleMesh();
     return;
   }
-  TriangleClosestPoint tree;
-  tree.Build(this->mesh.Points(), this->mesh.Triangles());
-  this->coarseSource.resize(this->coarse.NumberOfTriangles());
-  for (int t = 0; t < this->coarse.NumberOfTriangles(); ++t)
-  {
-    Vec3 closest;
-    tree.Closest(this->coarse.TriangleCentroid(t), closest, this->coarseSource[t]);
-  }
+  std::vector<int> ids(this->nt);
+  std::iota(ids.begin(), ids.end(), 0);
+  this->coarseSource = TransferByClosestTriangle(this->mesh, ids, this->coarse);
 }
 
 double Engine::NormalAlignment(int t, int label) const
@@ -197,7 +192,9 @@ void Engine::AddDistortion(Workspace& ws, Individual& ind, bool exact) const
 {
   Fitness& f = ind.fitness;
   const bool coarse = !exact && !this->coarseSource.empty();
-  if (!f.valid || this->options.distortionWeight <= 0 || (f.hasDistortion && (coarse || !f.coarseDistortion)))
+  // An exact Ew serves every caller, a coarse one only those that take a coarse one.
+  const bool upToDate = f.hasDistortion && (coarse || !f.coarseDistortion);
+  if (!f.valid || this->options.distortionWeight <= 0 || upToDate)
   {
     return;
   }

@@ -140,6 +140,11 @@ std::string CheckOutput(const TriangleMesh& input, const TriangleMesh& output, d
 
 } // namespace
 
+double EdgeLengthForTriangles(double area, int triangles)
+{
+  return std::sqrt(4.0 * area / (std::sqrt(3.0) * triangles));
+}
+
 RemeshResult RemeshSurface(const TriangleMesh& input, const RemeshOptions& options, TriangleMesh& output)
 {
   RemeshResult result;

@@ -62,6 +62,10 @@ struct RemeshResult
   double maxDistanceToInput = 0.0;
 };
 
+/// The edge length of equilateral triangles that tile `area` about `triangles` times (the target
+/// edge length of a remeshing to that many triangles).
+double EdgeLengthForTriangles(double area, int triangles);
+
 /// Remeshes `input` (closed, 2-manifold, consistently oriented, adjacency built) into `output`
 /// (closed, 2-manifold, same genus and orientation, adjacency built, no degenerate triangle).
 RemeshResult RemeshSurface(const TriangleMesh& input, const RemeshOptions& options, TriangleMesh& output);
