@@ -20,7 +20,7 @@ namespace polycube_cli
 
 const std::vector<std::string> LabelOptions = { "--method", "--fidelity", "--compactness" };
 const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "--mode", "--threads", "--table",
-  "--proxy-triangles", "--distortion-weight", "--search-distortion", "--require-realisable", "--corner-merge",
+  "--proxy-triangles", "--fidelity-weight", "--compactness-weight", "--distortion-weight", "--search-distortion", "--require-realisable", "--corner-merge",
   "--step-overlaps" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
@@ -97,6 +97,14 @@ bool ConfigureOptimizer(const Arguments& args, vtkPolycubeLabelOptimizer* optimi
   if (args.Has("--proxy-triangles"))
   {
     optimizer->SetProxyTriangles(static_cast<int>(args.GetNumber("--proxy-triangles", 0, ok)));
+  }
+  if (args.Has("--fidelity-weight"))
+  {
+    optimizer->SetFidelityWeight(args.GetNumber("--fidelity-weight", 0.0, ok));
+  }
+  if (args.Has("--compactness-weight"))
+  {
+    optimizer->SetCompactnessWeight(args.GetNumber("--compactness-weight", 0.0, ok));
   }
   if (args.Has("--distortion-weight"))
   {
@@ -219,6 +227,10 @@ std::string UsageText()
        "                                  about P triangles, then check the result on the surface; 0: never\n"
        "                                  (default "
     << optimizer.proxyTriangles << ")\n"
+       "      --fidelity-weight W         w3, weight of the normal fidelity Ef (default "
+    << optimizer.fidelityWeight << ")\n"
+       "      --compactness-weight W      w4, weight of the chart boundary length Ec (default "
+    << optimizer.compactnessWeight << ")\n"
        "      --distortion-weight W       w2, weight of the surface polycube distortion Ew (default "
     << optimizer.distortionWeight << ")\n"
        "      --search-distortion on|off  Ew in the fitness while the population evolves; off: only to choose\n"
