@@ -22,6 +22,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace polycube_vtk
@@ -144,6 +145,14 @@ void WritePolycubeSurface(const polycube::DeformationResult& stage, vtkPolyData*
     planes->InsertNextValue(v);
   }
   output->GetFieldData()->AddArray(planes);
+}
+
+// One operator's record as the components of OptimizerOperators and of the run table's columns:
+// children, kept, validity drops, best validity drops.
+std::array<double, 4> OperatorCounts(const polycube::LabelOptimizer::OperatorRecord& r)
+{
+  return { static_cast<double>(r.children), static_cast<double>(r.survived), static_cast<double>(r.validityDrops),
+    static_cast<double>(r.bestValidityDrops) };
 }
 } // namespace
 
@@ -284,10 +293,7 @@ void WriteOptimization(vtkPolyData* input, const char* inputLabelArray, const po
   operatorNames->SetName(names::OptimizerOperatorNames);
   for (size_t op = 0; op < result.operators.size(); ++op)
   {
-    const polycube::LabelOptimizer::OperatorRecord& r = result.operators[op];
-    const double tuple[] = { static_cast<double>(r.children), static_cast<double>(r.survived),
-      static_cast<double>(r.validityDrops), static_cast<double>(r.bestValidityDrops) };
-    operators->InsertNextTuple(tuple);
+    operators->InsertNextTuple(OperatorCounts(result.operators[op]).data());
     operatorNames->InsertNextValue(
       polycube::LabelOptimizer::OperatorName(static_cast<polycube::LabelOptimizer::Operator>(op)));
   }
@@ -309,15 +315,39 @@ void WriteOptimization(vtkPolyData* input, const char* inputLabelArray, const po
     columns.push_back(column);
     table->AddColumn(column);
   }
+  // Then, per kind of variation, what this generation's children did: "Children: crossover",
+  // "Kept: crossover", ... (the components of OptimizerOperators, per generation).
+  const size_t fixedColumns = columns.size();
+  for (size_t op = 0; op < result.operators.size(); ++op)
+  {
+    const std::string name = polycube::LabelOptimizer::OperatorName(static_cast<polycube::LabelOptimizer::Operator>(op));
+    for (const char* component : components)
+    {
+      auto column = vtkSmartPointer<vtkDoubleArray>::New();
+      column->SetName((std::string(component) + ": " + name).c_str());
+      column->SetNumberOfTuples(static_cast<vtkIdType>(result.history.size()));
+      column->Fill(0.0);
+      columns.push_back(column);
+      table->AddColumn(column);
+    }
+  }
   for (size_t i = 0; i < result.history.size(); ++i)
   {
     const auto& record = result.history[i];
     const double values[] = { static_cast<double>(record.generation), record.best.total,
       static_cast<double>(record.best.validityEnergy), record.best.distortion, record.best.fidelity,
       record.best.compactness, static_cast<double>(record.best.charts), record.seconds };
-    for (size_t c = 0; c < columns.size(); ++c)
+    for (size_t c = 0; c < fixedColumns; ++c)
     {
       columns[c]->SetValue(static_cast<vtkIdType>(i), values[c]);
+    }
+    for (size_t op = 0; op < record.operators.size() && op < result.operators.size(); ++op)
+    {
+      const std::array<double, 4> counts = OperatorCounts(record.operators[op]);
+      for (size_t c = 0; c < counts.size(); ++c)
+      {
+        columns[fixedColumns + 4 * op + c]->SetValue(static_cast<vtkIdType>(i), counts[c]);
+      }
     }
   }
 }

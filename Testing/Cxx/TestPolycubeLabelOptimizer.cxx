@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkStaticCleanPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 
 using polycube_test::MessageCapture;
@@ -53,6 +56,32 @@ TEST(vtkPolycubeLabelOptimizer, SpotBecomesValidAndTheRunTableShowsIt)
   const vtkIdType last = table->GetNumberOfRows() - 1;
   EXPECT_EQ(table->GetValueByName(last, "ValidityEnergy").ToDouble(), 0.0);
   EXPECT_GT(table->GetValueByName(0, "ValidityEnergy").ToDouble(), 0.0);
+
+  // Per generation, what each kind of variation did; over the rows, the run's totals.
+  vtkDataArray* operators = vtkDataArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("OptimizerOperators"));
+  vtkStringArray* operatorNames =
+    vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("OptimizerOperatorNames"));
+  ASSERT_NE(operators, nullptr);
+  ASSERT_NE(operatorNames, nullptr);
+  double children = 0.0;
+  for (vtkIdType op = 0; op < operators->GetNumberOfTuples(); ++op)
+  {
+    const char* components[] = { "Children", "Kept", "ValidityDrops", "BestValidityDrops" };
+    for (int c = 0; c < 4; ++c)
+    {
+      const std::string name = std::string(components[c]) + ": " + operatorNames->GetValue(op);
+      vtkAbstractArray* column = table->GetColumnByName(name.c_str());
+      ASSERT_NE(column, nullptr) << name;
+      double sum = 0.0;
+      for (vtkIdType row = 0; row <= last; ++row)
+      {
+        sum += table->GetValueByName(row, name.c_str()).ToDouble();
+      }
+      EXPECT_EQ(sum, operators->GetComponent(op, c)) << name;
+      children += c == 0 ? sum : 0.0;
+    }
+  }
+  EXPECT_GT(children, 0.0);
 }
 
 TEST(vtkPolycubeLabelOptimizer, RejectsMissingLabels)

@@ -714,10 +714,12 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
       engine.MakeChild(ws, static_cast<std::uint64_t>(generation), i, population, children[i], level);
     });
     evaluations += childCount;
+    // What this generation's children did, kept in its record and added to the run's.
+    std::vector<OperatorRecord> generationOperators(static_cast<int>(Operator::Count));
     const int bestTerm = population[0].fitness.validityTerm;
     for (const Individual& child : children)
     {
-      CountOperators(child, bestTerm, result.operators);
+      CountOperators(child, bestTerm, generationOperators);
     }
     if (this->options.distortionInSearch && this->options.distortionWeight > 0)
     {
@@ -731,7 +733,7 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
     engine.ImmuneSort(population, keep);
     for (Individual& kept : population)
     {
-      ForEachOperator(kept.operators, [&](int op) { ++result.operators[op].survived; });
+      ForEachOperator(kept.operators, [&](int op) { ++generationOperators[op].survived; });
       kept.operators = 0;
     }
     children.assign(childCount, Individual());
@@ -741,6 +743,8 @@ LabelOptimizer::Result LabelOptimizer::Search(const TriangleMesh& mesh, const st
     record.best = population[0].fitness;
     record.evaluations = evaluations;
     record.seconds = elapsed();
+    AddOperators(result.operators, generationOperators);
+    record.operators = std::move(generationOperators);
     result.history.push_back(record);
     result.generations = generation;
     if (!control.Continue(population[0].fitness))

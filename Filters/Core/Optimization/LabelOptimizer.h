@@ -268,6 +268,9 @@ public:
     /// Evaluations so far, and wall-clock seconds since Run() began.
     long long evaluations = 0;
     double seconds = 0.0;
+    /// Per Operator: what the children of this generation did (Result::operators sums these
+    /// over the run's generations).
+    std::vector<OperatorRecord> operators;
   };
 
   struct Result
