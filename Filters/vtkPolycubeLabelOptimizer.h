@@ -30,7 +30,10 @@
  * `OptimizerOperators` (one 4-component tuple per I-GA operator, named in
  * `OptimizerOperatorNames`: children, kept, validity drops, best validity drops).
  * Output 1 (vtkTable): one row per generation with columns
- * Generation, BestFitness, ValidityEnergy, Distortion, Fidelity, Compactness, Charts, Seconds.
+ * Generation, BestFitness, ValidityEnergy, Distortion, Fidelity, Compactness, Charts, Seconds,
+ * then per operator "Children: NAME", "Kept: NAME", "ValidityDrops: NAME" and
+ * "BestValidityDrops: NAME" for that generation's children (summed over the rows:
+ * OptimizerOperators).
  */
 #ifndef vtkPolycubeLabelOptimizer_h
 #define vtkPolycubeLabelOptimizer_h
@@ -94,7 +97,9 @@ public:
 
   ///@{
   /// Fitness weights w1 (validity, default 1000), w2 (distortion, 1), w3 (fidelity, 10),
-  /// w4 (compactness, 0.05).
+  /// w4 (compactness, 0.05). Measured (Documentation/results.md, "The fitness weights"):
+  /// fidelity 30 holds the labels so close to the normals that rocker-arm gets no valid
+  /// labeling for two seeds of three; a third or three times w3 or w4 moves the meshes either way.
   void SetValidityWeight(double value);
   double GetValidityWeight();
   void SetDistortionWeight(double value);

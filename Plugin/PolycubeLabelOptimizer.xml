@@ -76,11 +76,11 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="FidelityWeight" command="SetFidelityWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>w3, weight of the fidelity term. Default 10.</Documentation>
+        <Documentation>w3, weight of the fidelity term (area-weighted mean of 1 - n.d). Default 10; 30 left rocker-arm without a valid labeling for two seeds of three.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CompactnessWeight" command="SetCompactnessWeight" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>w4, weight of the compactness term. Default 0.05.</Documentation>
+        <Documentation>w4, weight of the compactness term (chart boundary length over the square root of the area). Default 0.05.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumMutations" command="SetMaximumMutations" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="1000"/>
