@@ -210,8 +210,9 @@ public:
   ///@{
   /// Triangles of the proxy a large surface is searched on (default 20000): a surface of more
   /// than 1.5 times this many is remeshed to about this many, the search runs there and its
-  /// labeling is carried back and checked on the surface (a search on the surface follows only
-  /// when it is not valid there). 0 searches on the surface itself. Field data
+  /// labeling is carried back and checked on the surface (when it is not valid there, a short
+  /// search near its defects that keeps the proxy's charts, and only when that fails one over
+  /// the whole surface). 0 searches on the surface itself. Field data
   /// `OptimizerProxyTriangles` (0 when no proxy was used) and `OptimizerProxyGenerations`.
   void SetProxyTriangles(int value);
   int GetProxyTriangles();

@@ -124,7 +124,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="ProxyTriangles" command="SetProxyTriangles" number_of_elements="1" default_values="20000" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
-        <Documentation>Triangles of the proxy a large surface is searched on: a surface of more than 1.5 times this many is remeshed to about this many (features kept), the search runs there and its labeling is carried back and checked on the surface. 0 searches on the surface itself. Default 20000.</Documentation>
+        <Documentation>Triangles of the proxy a large surface is searched on: a surface of more than 1.5 times this many is remeshed to about this many (features kept), the search runs there and its labeling is carried back and checked on the surface (when it is not valid there, repaired near its defects, keeping the proxy's charts). 0 searches on the surface itself. Default 20000.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="LabelArrayName" command="SetLabelArrayName" number_of_elements="1" default_values="PolycubeLabel" panel_visibility="advanced">
         <Documentation>Cell array holding the start labels (default PolycubeLabel).</Documentation>

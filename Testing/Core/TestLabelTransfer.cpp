@@ -247,15 +247,20 @@ TEST(LabelOptimizer, RockerArmSubdividedIsValidThroughItsProxy)
   EXPECT_GT(result.proxyTriangles, 0);
   EXPECT_TRUE(result.valid);
   EXPECT_EQ(result.fitness.validityEnergy, 0);
+  // The labeling carried back is repaired near its defects first, which keeps the proxy's
+  // charts (a search over the whole surface dissolved two of them here).
+  const int proxyCharts = ComputeCharts(result.proxy, result.proxyLabels).NumberOfCharts();
+  EXPECT_TRUE(result.proxyValid);
+  EXPECT_EQ(result.fitness.charts, proxyCharts);
 
-  // For a map built on the proxy (the pipeline's default): the labeling carried back is
-  // repaired only near its defects, so it is valid on the surface and keeps the proxy's charts.
+  // For a map built on the proxy (the pipeline's default) nothing but that repair runs: the
+  // same labeling, valid on the surface with the proxy's charts.
   options.searchSurfaceAfterProxy = false;
   const LabelOptimizer::Result onProxy = LabelOptimizer(options).Run(fine, start);
-  const int proxyCharts = ComputeCharts(onProxy.proxy, onProxy.proxyLabels).NumberOfCharts();
   std::printf("map on the proxy: %s, Ev %d, %d charts (proxy %d), %.2f s\n", onProxy.valid ? "valid" : "NOT valid",
     onProxy.fitness.validityEnergy, onProxy.fitness.charts, proxyCharts, onProxy.seconds);
   EXPECT_TRUE(onProxy.proxyValid);
   EXPECT_TRUE(onProxy.valid);
   EXPECT_EQ(onProxy.fitness.charts, proxyCharts);
+  EXPECT_TRUE(onProxy.labels == result.labels);
 }

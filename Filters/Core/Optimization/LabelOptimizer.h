@@ -176,10 +176,11 @@ public:
     /// Seeds tried on the proxy (seed, seed + 1, ...) until one gives a valid labeling there.
     int proxySeeds = 3;
     /// When the labeling carried back from a valid proxy labeling is not valid on the surface,
-    /// search on the surface from it. Off (for a caller that builds the map on the proxy, whose
-    /// charts the surface's labeling must keep): repair it only within `proxyRepairRings`
-    /// vertex rings of its defects (changeableTriangles; then twice and four times as many),
-    /// and return it as it is when that finds no valid labeling.
+    /// it is first repaired within `proxyRepairRings` vertex rings of its defects
+    /// (changeableTriangles; then twice and four times as many), which keeps the proxy's
+    /// charts. When that finds no valid labeling: on, a short search over the whole surface
+    /// from it; off (for a caller that builds the map on the proxy, whose charts the surface's
+    /// labeling must keep), it is returned as it is.
     bool searchSurfaceAfterProxy = true;
     int proxyRepairRings = 3;
     /// Per triangle: 1 where the search may change the label; empty: everywhere. Elsewhere
