@@ -24,7 +24,9 @@ FIGURES = [("min SJ", "min_scaled_jacobian", True), ("mean SJ", "mean_scaled_jac
            ("needle hexes", "needle_hexes", False), ("Hausdorff", "relative_hausdorff", False)]
 
 
-def run(polycube, model_path, out_dir, seed, extra):
+def run(polycube, model_path, out_dir, seed, extra, labeling_keys=()):
+    """`polycube run` of one model and seed: exit status, seconds and the mesh's FIGURES from its
+    report, and the report's labeling entries named in labeling_keys (hexes None: no mesh)."""
     os.makedirs(out_dir, exist_ok=True)
     proc = subprocess.run([polycube, "run", model_path, "-o", out_dir, "--seed", str(seed)] + extra,
                           capture_output=True, text=True)
@@ -38,7 +40,17 @@ def run(polycube, model_path, out_dir, seed, extra):
     row = {"exit": proc.returncode, "seconds": data.get("total_seconds"), "hexes": hexes.get("count")}
     for _, key, _ in FIGURES:
         row[key] = hexes.get(key)
+    labeling = data.get("labeling") or {}
+    for key in labeling_keys:
+        row[key] = labeling.get(key)
     return row
+
+
+def better_worse(values, larger):
+    """Of (a, b) pairs of one figure, how many have b better and how many b worse than a."""
+    changed = [(a, b) for a, b in values if abs(b - a) > 1e-9]
+    better = sum(1 for a, b in changed if (b > a) == larger)
+    return better, len(changed) - better
 
 
 def cell(r):
@@ -81,8 +93,7 @@ def main():
     lines += ["", "| figure | B better | B worse | same |", "|---|---|---|---|"]
     for name, key, larger in FIGURES:
         both = [(a[key], b[key]) for a, b in pairs if a["hexes"] is not None and b["hexes"] is not None]
-        better = sum(1 for x, y in both if (y > x if larger else y < x) and abs(y - x) > 1e-9)
-        worse = sum(1 for x, y in both if (y < x if larger else y > x) and abs(y - x) > 1e-9)
+        better, worse = better_worse(both, larger)
         lines.append("| %s | %d | %d | %d |" % (name, better, worse, len(both) - better - worse))
     print("\n".join(lines[-(len(FIGURES) + 2):]))
     os.makedirs(args.output, exist_ok=True)

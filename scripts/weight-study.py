@@ -15,37 +15,25 @@ Standard library only; run with Debian's Python:
         [--corpus-seeds 1] [--build build] [--output bench-out/weights] [--markdown FILE]
 """
 import argparse
+import importlib.util
 import json
 import os
 import shlex
 import statistics
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-MODELS = ["fandisk", "spot", "rocker-arm", "mambo_B0"]
+# One `polycube run` read off its report, and the paired count: option-study's.
+_spec = importlib.util.spec_from_file_location("option_study", os.path.join(HERE, "scripts", "option-study.py"))
+option_study = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(option_study)
+MODELS = option_study.MODELS
+LABELING = ("validity_energy", "charts", "corners", "fidelity", "distortion")
 
 
 def run(polycube, model_path, out_dir, seed, extra):
-    os.makedirs(out_dir, exist_ok=True)
-    proc = subprocess.run([polycube, "run", model_path, "-o", out_dir, "--seed", str(seed)] + extra,
-                          capture_output=True, text=True)
-    name = os.path.splitext(os.path.basename(model_path))[0]
-    row = {"exit": proc.returncode, "hexes": None, "valid": False}
-    report = os.path.join(out_dir, name + "_report.json")
-    if not os.path.exists(report):
-        return row
-    with open(report) as f:
-        data = json.load(f)
-    row["seconds"] = data.get("total_seconds")
-    labeling = data.get("labeling") or {}
-    for key in ("validity_energy", "charts", "corners", "fidelity", "distortion"):
-        row[key] = labeling.get(key)
-    row["valid"] = labeling.get("validity_energy") == 0
-    hexes = data.get("hexes") or {}
-    row["hexes"] = hexes.get("count")
-    for key in ("min_scaled_jacobian", "mean_scaled_jacobian", "relative_hausdorff"):
-        row[key] = hexes.get(key)
+    row = option_study.run(polycube, model_path, out_dir, seed, extra, LABELING)
+    row["valid"] = row.get("validity_energy") == 0
     return row
 
 
@@ -69,15 +57,8 @@ def median(values, pattern):
 
 
 def paired(reference, rows, key, larger):
-    better = worse = 0
-    for a, b in zip(reference, rows):
-        if a.get(key) is None or b.get(key) is None or abs(a[key] - b[key]) <= 1e-9:
-            continue
-        if (b[key] > a[key]) == larger:
-            better += 1
-        else:
-            worse += 1
-    return "%d / %d" % (better, worse)
+    values = [(a[key], b[key]) for a, b in zip(reference, rows) if a.get(key) is not None and b.get(key) is not None]
+    return "%d / %d" % option_study.better_worse(values, larger)
 
 
 def main():

@@ -621,19 +621,21 @@ LabelOptimizer::Result LabelOptimizer::SearchOnProxy(const TriangleMesh& mesh, c
     // What is left are local defects of the carried boundaries (a few triangles the map would
     // flatten, next to corners). First the repair near them, which keeps the proxy's charts (a
     // search over the whole surface dissolves some: rocker-arm 4x, seed 1, 26 charts to 24).
+    // `fine` replaces the carried labeling when one of the two searches on the surface ran to
+    // its end: the repair only when it found a valid labeling.
     Result fine;
-    bool repaired = proxyResult.valid && this->options.proxyRepairRings > 0 &&
+    bool searched = proxyResult.valid && this->options.proxyRepairRings > 0 &&
       this->RepairNearDefects(mesh, result.labels, fine, aborted);
-    if (!repaired && !aborted && (this->options.searchSurfaceAfterProxy || !proxyResult.valid))
+    if (!searched && !aborted && (this->options.searchSurfaceAfterProxy || !proxyResult.valid))
     {
       // Then a short search from the carried labeling that stops soon after validity, since
       // the proxy's search has already weighed fidelity and compactness.
       LabelOptimizer nearby(ShortSearchOptions(direct));
       nearby.SetProgressCallback([this](double done) { return !this->progress || this->progress(0.9 + 0.1 * done); });
       fine = nearby.Search(mesh, result.labels);
-      repaired = true;
+      searched = true;
     }
-    if (repaired)
+    if (searched)
     {
       ShiftHistory(fine, proxyResult, elapsed() - fine.seconds);
       result = std::move(fine);
