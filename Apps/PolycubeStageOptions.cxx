@@ -26,7 +26,7 @@ const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
   "--padding", "--padding-thickness", "--smooth-edge-angle", "--fitting-tolerance", "--fitting-iterations",
   "--optimization-threshold", "--inversion-repair-iterations", "--max-inverted", "--max-hausdorff",
-  "--collapse-thin-layers" };
+  "--collapse-thin-layers", "--corner-optimization" };
 const std::vector<std::string> ExtractFlags = { "--no-smoothing", "--no-final-fitting" };
 
 
@@ -193,6 +193,7 @@ bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extrac
     extraction->SetFinalFitting(false);
   }
   ParseOnOff(args, "--collapse-thin-layers", [&](bool on) { extraction->SetCollapseThinLayers(on); }, ok);
+  ParseOnOff(args, "--corner-optimization", [&](bool on) { extraction->SetCornerOptimization(on); }, ok);
   return ok;
 }
 
@@ -287,6 +288,10 @@ std::string UsageText()
        "      --fitting-iterations K      surface fitting sweeps (default "
     << hexes.fittingIterations << ")\n"
        "      --no-final-fitting          no fitting pass after the worst-hex optimisation\n"
+       "      --corner-optimization on|off\n"
+       "                                  last, the hexes below 0.3 at polycube corners optimised once more\n"
+       "                                  with the corner free to slide on the surface (default "
+    << (hexes.cornerOptimization ? "on" : "off") << ")\n"
        "      --max-inverted N            quality gate: inverted hexes allowed (default "
     << hexes.maximumInvertedHexes << ")\n"
        "      --max-hausdorff F           quality gate: largest Hausdorff distance / diagonal (default "

@@ -162,6 +162,8 @@ constexpr const char* FinalFittedMoves = "FinalFittedMoves";
 constexpr const char* OptimizationSweeps = "OptimizationSweeps";
 constexpr const char* OptimizedMoves = "OptimizedMoves";
 constexpr const char* InversionRepairSweeps = "InversionRepairSweeps";
+constexpr const char* CornerPassMoves = "CornerPassMoves";
+constexpr const char* MovedCorners = "MovedCorners";
 constexpr const char* ExtractionSeconds = "ExtractionSeconds";
 /// 1 when the mesh meets the quality gates (MaximumInvertedHexes, MaximumRelativeHausdorff).
 constexpr const char* QualityGatesPassed = "QualityGatesPassed";

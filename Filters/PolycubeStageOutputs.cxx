@@ -544,6 +544,8 @@ void AddStageArrays(const polycube::HexStageResult& stage, vtkUnstructuredGrid* 
   A::SetField(fields, names::OptimizationSweeps, built.smoothing.optimizationSweeps);
   A::SetField(fields, names::OptimizedMoves, built.smoothing.optimizedMoves);
   A::SetField(fields, names::InversionRepairSweeps, built.smoothing.inversionRepairSweeps);
+  A::SetField(fields, names::CornerPassMoves, built.smoothing.cornerPassMoves);
+  A::SetField(fields, names::MovedCorners, built.smoothing.movedCorners);
   A::SetField(fields, names::ExtractionSeconds, built.seconds);
 }
 } // namespace

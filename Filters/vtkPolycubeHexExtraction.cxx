@@ -157,6 +157,11 @@ void vtkPolycubeHexExtraction::SetFinalFitting(bool value)
   A::SetOption(this, this->Options.finalFitting, value);
 }
 
+void vtkPolycubeHexExtraction::SetCornerOptimization(bool value)
+{
+  A::SetOption(this, this->Options.cornerOptimization, value);
+}
+
 int vtkPolycubeHexExtraction::GetTargetHexCount()
 {
   return this->Options.targetHexCount;
@@ -237,6 +242,11 @@ bool vtkPolycubeHexExtraction::GetFinalFitting()
   return this->Options.finalFitting;
 }
 
+bool vtkPolycubeHexExtraction::GetCornerOptimization()
+{
+  return this->Options.cornerOptimization;
+}
+
 void vtkPolycubeHexExtraction::SetMaximumInvertedHexes(int value)
 {
   A::SetOption(this, this->Options.maximumInvertedHexes, A::Clamp(value, 0, VTK_INT_MAX));
@@ -287,6 +297,7 @@ void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FittingTolerance: " << this->GetFittingTolerance() << "\n";
   os << indent << "FittingIterations: " << this->GetFittingIterations() << "\n";
   os << indent << "FinalFitting: " << (this->GetFinalFitting() ? "on" : "off") << "\n";
+  os << indent << "CornerOptimization: " << (this->GetCornerOptimization() ? "on" : "off") << "\n";
   os << indent << "MaximumInvertedHexes: " << this->GetMaximumInvertedHexes() << "\n";
   os << indent << "MaximumRelativeHausdorff: " << this->GetMaximumRelativeHausdorff() << "\n";
 }

@@ -34,6 +34,8 @@
  * boundary; 0 charts when no selection was made), `PaddingHexes`,
  * and what the smoothing did: `SmoothingSweeps`, `FittingSweeps`, `FittedMoves`,
  * `FinalFittedMoves`, `OptimizationSweeps`, `OptimizedMoves`, `InversionRepairSweeps`,
+ * `CornerPassMoves` (moves of the corner pass, see CornerOptimization), `MovedCorners` (of
+ * which moves of polycube corners),
  * `ExtractionSeconds`; and the verdict of the quality gates: `QualityGatesPassed`,
  * `QualityGateFailures` (see MaximumInvertedHexes).
  */
@@ -192,6 +194,17 @@ public:
   bool GetFinalFitting();
   void FinalFittingOn() { this->SetFinalFitting(true); }
   void FinalFittingOff() { this->SetFinalFitting(false); }
+  ///@}
+
+  ///@{
+  /// Last, the vertices of the hexes below a scaled Jacobian of 0.3 at a polycube corner try the
+  /// worst-hex moves once more with the corner itself free to slide on the surface, within the
+  /// fitting tolerance: opens the hexes at a corner that lies on a straight crease of the surface
+  /// (two collinear edges). It cannot lower the minimum. Default on.
+  void SetCornerOptimization(bool value);
+  bool GetCornerOptimization();
+  void CornerOptimizationOn() { this->SetCornerOptimization(true); }
+  void CornerOptimizationOff() { this->SetCornerOptimization(false); }
   ///@}
 
   ///@{

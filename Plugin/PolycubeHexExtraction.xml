@@ -104,6 +104,11 @@
         <Documentation>After the worst-hex optimisation, fit once more while keeping every incident hex at or above the worst of them before the move (the minimum scaled Jacobian cannot drop): brings back quads the repair of inverted hexes pushed off the surface. Default on.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="CornerOptimization" command="SetCornerOptimization" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Last, the vertices of the hexes below a scaled Jacobian of 0.3 at a polycube corner try the worst-hex moves once more with the corner itself free to slide on the surface, within the fitting tolerance: opens the hexes at a corner that lies on a straight crease of the surface (two collinear edges). It cannot lower the minimum. Default on.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Smoothing" value="1"/></Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumInvertedHexes" command="SetMaximumInvertedHexes" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Quality gate: a mesh with more inverted hexes than this fails (field data QualityGatesPassed = 0, QualityGateFailures, a warning); it is still the output. Default 0.</Documentation>

@@ -999,6 +999,55 @@ TEST(HexSmoothing, UntanglingLiftsASheetPushedThroughTheBoundary)
   EXPECT_EQ(plain.untangleSweeps, 0);
 }
 
+// A polycube corner that lies on a straight line with its two crease neighbours (as where the
+// surface's boundary runs straight on through a corner that the polycube turns) leaves its hex
+// with two collinear edges; no vertex but the corner can open it. The corner pass slides the
+// corner on the surface and opens it without lowering any other hex; turned off it changes
+// nothing.
+TEST(HexSmoothing, CornerPassOpensACornerOnAStraightLine)
+{
+  IdentityRun run;
+  RunIdentity(polycube::testing::shapes::Cube(2), 4.0, run); // 8 x 8 x 8 unit hexes
+  HexMesh flat = run.hexes.mesh;
+  const std::map<std::array<long, 3>, int> index = GridIndex(flat);
+  const int corner = index.at({ 0, 0, 0 });
+  const Eigen::Vector3d alongY = flat.points[index.at({ 0, 1, 0 })], alongZ = flat.points[index.at({ 0, 0, 1 })];
+  flat.points[corner] = 0.5 * (alongY + alongZ); // on the face x = 0, in line with both neighbours
+  std::vector<double> before;
+  const HexQualityStatistics start = ComputeHexQuality(flat, &before);
+  ASSERT_LT(start.minimum, 1e-6);
+
+  HexSmoothing smoothing;
+  smoothing.SetFittingTolerance(0.05); // the corner starts this far from the cube's corner
+  HexSmoothingResult result;
+  HexMesh opened = flat;
+  smoothing.SmoothCorners(opened, run.shape.mesh, run.shape.labels, &result);
+  std::vector<double> after;
+  const HexQualityStatistics end = ComputeHexQuality(opened, &after);
+  std::cout << "  corner pass: " << result.cornerPassMoves << " moves (" << result.movedCorners << " of corners) in "
+            << result.cornerPassSweeps << " sweeps; minimum " << start.minimum << " -> " << end.minimum << std::endl;
+  EXPECT_GT(result.movedCorners, 0);
+  EXPECT_EQ(end.inverted, 0);
+  EXPECT_GT(end.minimum, 0.3);
+  for (size_t h = 0; h < after.size(); ++h) EXPECT_GE(after[h], std::min(before[h], end.minimum) - 1e-12) << h;
+  // Every point stays in the cube.
+  Eigen::Vector3d low = run.hexes.mesh.points[0], high = low;
+  for (const Eigen::Vector3d& p : run.hexes.mesh.points)
+  {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  for (const Eigen::Vector3d& p : opened.points)
+  {
+    EXPECT_TRUE((p.array() >= low.array() - 1e-9).all() && (p.array() <= high.array() + 1e-9).all()) << p.transpose();
+  }
+
+  smoothing.SetCornerOptimization(false);
+  HexMesh unchanged = flat;
+  smoothing.SmoothCorners(unchanged, run.shape.mesh, run.shape.labels, &result);
+  EXPECT_EQ(unchanged.points, flat.points);
+}
+
 TEST(HexPostProcessing, ExactShapesStayPerfect)
 {
   IdentityRun run;

@@ -172,7 +172,7 @@ if(EXISTS "${polycube_corpus}/M1.obj")
       --polycube "$<TARGET_FILE:polycube>" --corpus "${polycube_corpus}"
       --models M1.obj,7-connected.stl,conjoined_twins.stl,in-volume_knot.stl,cuboid_screw_thread.stl
       --time-budget 90 --timeout 240 --out "${CMAKE_CURRENT_BINARY_DIR}/corpus"
-      --expect-pass M1.obj,7-connected.stl,conjoined_twins.stl,cuboid_screw_thread.stl
+      --expect-pass M1.obj,7-connected.stl,conjoined_twins.stl,cuboid_screw_thread.stl,in-volume_knot.stl
       --json "${CMAKE_CURRENT_BINARY_DIR}/corpus.json")
   set_tests_properties(Corpus.SmallModels PROPERTIES LABELS corpus TIMEOUT 900 PROCESSORS 2
     FAIL_REGULAR_EXPRESSION "FAILED")

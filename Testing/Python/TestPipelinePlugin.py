@@ -64,4 +64,6 @@ check(all(bounds[2 * k] - reach <= where.GetComponent(0, k) <= bounds[2 * k + 1]
 check(field(mesh, "HausdorffCertified") == 1 and field(mesh, "RelativeHausdorffUncertainty") <= 1e-4 + 1e-12,
       "Hausdorff distance certified to 1e-4 of the diagonal (%g)" % field(mesh, "RelativeHausdorffUncertainty"))
 check(field(mesh, "InversionRepairSweeps") is not None and field(mesh, "InversionRepairSweeps") >= 0, "field InversionRepairSweeps present")
+check(field(mesh, "CornerPassMoves") is not None and 0 <= field(mesh, "MovedCorners") <= field(mesh, "CornerPassMoves"),
+      "fields CornerPassMoves, MovedCorners present and consistent")
 print("all checks passed")

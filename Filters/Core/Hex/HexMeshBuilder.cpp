@@ -155,9 +155,10 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   const double unpaddedShare = !this->smoothing ? 1.0 : (padGlobally && padSelectively ? 0.25 : (padGlobally || padSelectively ? 0.4 : 1.0));
   const double globalShare = padGlobally && padSelectively ? 0.625 : 1.0;
   bool stopped = false;
-  auto smooth = [&](HexMesh& mesh, HexSmoothingResult& result, double from, double to) {
+  auto smooth = [&](HexMesh& mesh, HexSmoothingResult& result, double from, double to, bool corners = true) {
     if (!this->smoothing) return;
     HexSmoothing smoother = this->smoother;
+    smoother.SetCornerOptimization(corners && this->smoother.GetCornerOptimization());
     smoother.SetProgressCallback([&, from, to](double fraction) {
       if (this->progress && !stopped && !this->progress(from + (to - from) * fraction)) stopped = true;
       return !stopped;
@@ -165,7 +166,20 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     smoother.Smooth(mesh, surface, labels, &result);
   };
   HexSmoothingResult unpaddedSmoothing, paddedSmoothing, selectiveSmoothing;
-  smooth(unpadded.mesh, unpaddedSmoothing, 0.0, unpaddedShare);
+  // The padded candidates start from the unpadded mesh before its corner pass: each candidate's
+  // pass then starts from the mesh it would have without one and can only raise its minimum.
+  smooth(unpadded.mesh, unpaddedSmoothing, 0.0, unpaddedShare, false);
+  const HexExtractionResult basis = unpadded;
+  if (this->smoothing && !stopped && this->smoother.GetCornerOptimization())
+  {
+    HexSmoothingResult corners;
+    this->smoother.SmoothCorners(unpadded.mesh, surface, labels, &corners);
+    unpaddedSmoothing.cornerPassSweeps = corners.cornerPassSweeps;
+    unpaddedSmoothing.cornerPassMoves = corners.cornerPassMoves;
+    unpaddedSmoothing.movedCorners = corners.movedCorners;
+    unpaddedSmoothing.minimumAfter = corners.minimumAfter;
+    unpaddedSmoothing.meanAfter = corners.meanAfter;
+  }
   out.unpaddedQuality = ComputeHexQuality(unpadded.mesh);
   out.unpaddedBuilt = !stopped;
 
@@ -173,7 +187,7 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   padding.SetThickness(this->paddingThickness);
   auto padAndSmooth = [&](HexExtractionResult& candidate, const std::vector<char>* selected, HexSmoothingResult& smoothing,
                         double from, double to, std::string& message) {
-    candidate = unpadded;
+    candidate = basis;
     HexPaddingResult layer;
     const bool done = selected ? padding.Pad(candidate.mesh, layer, *selected) : padding.Pad(candidate.mesh, layer);
     message = layer.message;
@@ -192,7 +206,7 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   }
   if (padSelectively && !stopped)
   {
-    out.selection = SelectPaddedQuads(unpadded.mesh, this->smoothEdgeAngle);
+    out.selection = SelectPaddedQuads(basis.mesh, this->smoothEdgeAngle);
     // A selection of every chart is the global layer, built already in automatic mode.
     const bool same = out.selection.All() && out.paddedBuilt;
     if (out.selection.None())

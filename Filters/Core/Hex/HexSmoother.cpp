@@ -129,7 +129,22 @@ HexSmoothingResult HexSmoother::Run()
     if (this->guard) this->fidelity.Refresh();
     this->Fit(true);
   }
+  // Last, so that it starts from the finished mesh and can only raise its minimum.
+  if (!this->info.aborted && this->options.GetCornerOptimization() && this->guard) this->OptimizeCorners();
   this->KeepGoing(1.0);
+  const HexQualityStatistics after = ComputeHexQuality(this->mesh);
+  this->info.minimumAfter = after.minimum;
+  this->info.meanAfter = after.mean;
+  return this->info;
+}
+
+HexSmoothingResult HexSmoother::RunCornerPass()
+{
+  if (this->guard && this->options.GetCornerOptimization())
+  {
+    this->fidelity.Refresh();
+    this->OptimizeCorners();
+  }
   const HexQualityStatistics after = ComputeHexQuality(this->mesh);
   this->info.minimumAfter = after.minimum;
   this->info.meanAfter = after.mean;
@@ -347,7 +362,7 @@ void HexSmoother::OptimizeWorstHexes()
     int improved = 0;
     for (int v = 0; v < n; ++v)
     {
-      if (!bad[v] || !this->IsMovable(v) || !this->IsActive(v, this->movedBefore)) continue;
+      if (!bad[v] || !this->IsOptimizable(v) || !this->IsActive(v, this->movedBefore)) continue;
       if (this->OptimizeVertex(v))
       {
         this->movedNow[v] = 1;
@@ -364,6 +379,54 @@ void HexSmoother::OptimizeWorstHexes()
     if (!this->KeepGoing(0.3 + 0.7 * (sweep + 1) / regularSweeps)) break;
     if (improved == 0) break;
   }
+}
+
+void HexSmoother::OptimizeCorners()
+{
+  // The passes before keep the polycube's corners where the map and the snapping put them. Where
+  // one lies on a straight crease of the surface (its chart's boundary runs straight on through
+  // it while the polycube turns there), its hex has two collinear edges at that corner and no
+  // other vertex can open it. Here the vertices of the poor hexes, corners included, try the
+  // optimisation's moves once more, the corners projected onto the whole surface (the fidelity
+  // guard keeps them at sharp features). A move never lowers its incident minimum, so this pass
+  // cannot lower the mesh minimum, whatever the passes before left.
+  const int n = this->mesh.NumberOfPoints();
+  this->cornersMovable = true;
+  std::fill(this->movedBefore.begin(), this->movedBefore.end(), 1);
+  for (int sweep = 0; sweep < cornerSweeps; ++sweep)
+  {
+    ComputeHexQuality(this->mesh, &this->quality);
+    std::vector<char> poor(n, 0);
+    const VertexAdjacency& incident = this->structure.incidentHexes;
+    for (int c = 0; c < n; ++c)
+    {
+      if (this->structure.kind[c] != HexVertexKind::Corner) continue;
+      for (int i = incident.offsets[c]; i < incident.offsets[c + 1]; ++i)
+      {
+        if (this->quality[incident.ids[i]] >= cornerThreshold) continue;
+        for (int v : this->mesh.hexes[incident.ids[i]]) poor[v] = 1;
+      }
+    }
+    std::fill(this->movedNow.begin(), this->movedNow.end(), 0);
+    int improved = 0;
+    for (int v = 0; v < n; ++v)
+    {
+      if (!poor[v] || !this->IsOptimizable(v) || !this->IsActive(v, this->movedBefore)) continue;
+      if (this->OptimizeVertex(v))
+      {
+        this->movedNow[v] = 1;
+        ++improved;
+        ++this->info.cornerPassMoves;
+        this->info.movedCorners += this->structure.kind[v] == HexVertexKind::Corner;
+      }
+    }
+    ++this->info.cornerPassSweeps;
+    if (sweep % 5 == 4) this->fidelity.Refresh();
+    std::swap(this->movedBefore, this->movedNow);
+    if (improved == 0) break;
+  }
+  this->cornersMovable = false;
+  this->fidelity.Refresh();
 }
 
 void HexSmoother::Untangle()
@@ -384,7 +447,7 @@ void HexSmoother::Untangle()
     int moved = 0;
     for (int v = 0; v < n; ++v)
     {
-      if (!region[v] || !this->IsMovable(v)) continue;
+      if (!region[v] || !this->IsOptimizable(v)) continue;
       const Eigen::Vector3d old = points[v];
       double bestEnergy = this->CornerEnergy(v, old);
       if (bestEnergy == 0.0) continue;
@@ -463,6 +526,9 @@ bool HexSmoother::OptimizeVertex(int v)
   const bool guarded = boundary && oldMin > 0.0;
   const double oldDeviation = guarded ? this->fidelity.DeviationBefore(v) : 0.0;
   const double allowedDeviation = std::max(oldDeviation, this->tolerance);
+  // The corner pass leaves the boundary where it is already farther than the tolerance: the
+  // guard's measure is a sampling, and there the passes before have used the allowance up.
+  if (this->cornersMovable && guarded && oldDeviation > this->tolerance) return false;
   // Score: the incident minimum, then (weighted 0.2) the incident mean, so that raising the worst
   // hex does not flatten its neighbours more than needed; the minimum may not drop.
   double bestScore = oldMin + 0.2 * oldMean;
@@ -475,7 +541,8 @@ bool HexSmoother::OptimizeVertex(int v)
     double mean = 0.0;
     const double q = this->TrialQuality(points[v], mean, oldMin, bestScore + 1e-9);
     if (q >= oldMin && q + 0.2 * mean > bestScore + 1e-9 &&
-      (!guarded || this->fidelity.WithinDeviation(v, old, oldDeviation, allowedDeviation)))
+      (!guarded || this->fidelity.WithinDeviation(v, old, oldDeviation, allowedDeviation)) &&
+      (!this->cornersMovable || !boundary || this->fidelity.SamplesWithin(v, allowedDeviation)))
     {
       bestScore = q + 0.2 * mean;
       best = points[v];
@@ -540,6 +607,12 @@ bool HexSmoother::IsMovable(int v) const
   return k == HexVertexKind::Interior ? this->options.GetSmoothInterior() : this->options.GetSmoothBoundary();
 }
 
+bool HexSmoother::IsOptimizable(int v) const
+{
+  if (this->structure.kind[v] == HexVertexKind::Corner) return this->cornersMovable;
+  return this->IsMovable(v);
+}
+
 bool HexSmoother::NeighbourAverage(int v, Eigen::Vector3d& average) const
 {
   const VertexAdjacency& neighbours = this->structure.SmoothingNeighbours(v);
@@ -575,6 +648,13 @@ Eigen::Vector3d HexSmoother::Project(int v, const Eigen::Vector3d& target) const
     Eigen::Vector3d closest;
     int triangle = 0;
     this->surfaceTree.Closest(onLine, closest, triangle);
+    return closest;
+  }
+  if (k == HexVertexKind::Corner)
+  {
+    Eigen::Vector3d closest;
+    int triangle = 0;
+    this->surfaceTree.Closest(target, closest, triangle);
     return closest;
   }
   return target;

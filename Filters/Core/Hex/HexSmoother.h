@@ -39,11 +39,16 @@ public:
   /// Runs the passes in order (corner snapping, Laplacian sweeps, fitting, worst-hex
   /// optimisation with the inversion repair, final fitting) and returns their figures.
   HexSmoothingResult Run();
+  /// The corner pass alone (HexSmoothing::SmoothCorners).
+  HexSmoothingResult RunCornerPass();
 
 private:
   // The untangling's sweeps at most and the corner value it aims for.
   static constexpr int untangleSweeps = 60;
   static constexpr double untangleTarget = 0.3;
+  // The corner pass: its sweeps at most, and the hexes whose vertices it moves.
+  static constexpr int cornerSweeps = 30;
+  static constexpr double cornerThreshold = 0.3;
   // No early stop for a trial evaluation.
   static constexpr double noBound = -std::numeric_limits<double>::infinity();
 
@@ -53,6 +58,7 @@ private:
   void Fit(bool final);
   void OptimizeWorstHexes();
   void Untangle();
+  void OptimizeCorners();
 
   // One vertex of a pass; true when it moved.
   bool LaplacianMove(int v, double threshold);
@@ -70,6 +76,8 @@ private:
   // Whether the Laplacian and worst-hex passes may move v: never a corner, interior and other
   // boundary vertices as the settings say.
   bool IsMovable(int v) const;
+  // Whether the worst-hex moves may move v: as IsMovable, and corners during the corner pass.
+  bool IsOptimizable(int v) const;
   // The average of v's smoothing neighbours; false when it has none.
   bool NeighbourAverage(int v, Eigen::Vector3d& average) const;
   // `target` moved back onto the surface for boundary vertex v (face vertices onto the triangles
@@ -112,6 +120,7 @@ private:
   std::vector<Eigen::Vector3d> candidates;
   std::vector<std::pair<double, int>> ranked;
   HexSmoothingResult info;
+  bool cornersMovable = false;
 };
 
 } // namespace polycube

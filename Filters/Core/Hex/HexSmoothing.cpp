@@ -13,4 +13,17 @@ void HexSmoothing::Smooth(HexMesh& mesh, const TriangleMesh& surface, const std:
   if (result) *result = info;
 }
 
+void HexSmoothing::SmoothCorners(HexMesh& mesh, const TriangleMesh& surface, const std::vector<int>& labels,
+  HexSmoothingResult* result) const
+{
+  HexSmoother smoother(*this, this->progress, inversionRepairRings, mesh, surface, labels);
+  const HexSmoothingResult info = smoother.RunCornerPass();
+  if (!result) return;
+  result->cornerPassSweeps = info.cornerPassSweeps;
+  result->cornerPassMoves = info.cornerPassMoves;
+  result->movedCorners = info.movedCorners;
+  result->minimumAfter = info.minimumAfter;
+  result->meanAfter = info.meanAfter;
+}
+
 } // namespace polycube

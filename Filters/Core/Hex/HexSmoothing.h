@@ -4,7 +4,7 @@
 // The boundary structure comes from HexMesh::polycubePoints (HexBoundaryStructure.h): each
 // boundary quad gets the label of its polycube normal; a boundary vertex with one label is a face
 // vertex, with two a crease vertex, with three or more (or a crease vertex without exactly two
-// crease neighbours) a corner, which the Laplacian and worst-hex passes do not move. Face
+// crease neighbours) a corner, which only the snapping, the fitting and the corner pass move. Face
 // vertices are projected to the closest point of the input triangles (of their own label when
 // labels are given); crease vertices to the closest point of their initial crease polyline (the
 // two initial segments at the vertex). The passes, in order (HexSmoother.h runs them):
@@ -46,6 +46,13 @@
 // moves) keeps every incident hex at or above the worst of them before the move, so the minimum
 // cannot drop, and brings back the quads that the repair of inverted hexes pushed off the
 // surface.
+//
+// Corner pass (SetCornerOptimization), last. Where a corner lies on a straight crease of the
+// surface, its hex has two collinear edges there and nothing above can open it. The vertices of
+// the hexes below 0.3 at a corner try the worst-hex moves once more, the corner itself projected
+// onto the whole surface. No boundary vertex whose quads are beyond the tolerance moves, and a
+// boundary move must keep every surface sample of the vertex's quads (near ones too) within the
+// allowance, so a corner cannot leave a sharp tip behind. The minimum cannot drop.
 #pragma once
 
 #include "HexMesh.h"
@@ -75,6 +82,9 @@ struct HexSmoothingResult
   int finalFittedMoves = 0;   ///< accepted moves of the final fitting (after the optimisation)
   int finalFittingSweeps = 0; ///< its sweeps
   int snappedCorners = 0;     ///< corner vertices moved onto the surface
+  int cornerPassSweeps = 0;   ///< sweeps of the corner pass
+  int cornerPassMoves = 0;    ///< its accepted moves
+  int movedCorners = 0;       ///< of which moves of corners
   bool aborted = false;       ///< the progress callback asked to stop
 };
 
@@ -122,6 +132,12 @@ public:
   /// off the surface; this brings them back.
   void SetFinalFitting(bool on) { this->finalFitting = on; }
   bool GetFinalFitting() const { return this->finalFitting; }
+  /// After the optimisation and the untangling, the vertices of the hexes below 0.3 try the
+  /// worst-hex moves once more with the polycube's corners free to slide on the surface (within
+  /// the fidelity guard): this opens the hexes at a corner that lies on a straight crease. It
+  /// cannot lower the minimum (default on; needs the fitting tolerance > 0).
+  void SetCornerOptimization(bool on) { this->cornerOptimization = on; }
+  bool GetCornerOptimization() const { return this->cornerOptimization; }
   /// A fitting move may lower an incident hex's scaled Jacobian down to this floor, never below
   /// it (nor below the hex's value before, when that is lower) (default 0.2).
   void SetFittingQualityFloor(double q) { this->fittingQualityFloor = q; }
@@ -137,6 +153,10 @@ public:
   /// empty) restricts each face vertex's projection to the triangles of its label.
   void Smooth(HexMesh& mesh, const TriangleMesh& surface, const std::vector<int>& labels,
     HexSmoothingResult* result = nullptr) const;
+  /// Only the corner pass (SetCornerOptimization) on a mesh smoothed without it; sets the corner
+  /// pass's figures and the quality after in `result`.
+  void SmoothCorners(HexMesh& mesh, const TriangleMesh& surface, const std::vector<int>& labels,
+    HexSmoothingResult* result = nullptr) const;
 
 private:
   int iterations = 10;
@@ -151,6 +171,7 @@ private:
   int fittingIterations = 20;
   double fittingQualityFloor = 0.2;
   bool finalFitting = true;
+  bool cornerOptimization = true;
   std::function<bool(double)> progress;
 };
 

@@ -126,6 +126,7 @@ HexStageResult RunHexStage(
   builder.Smoother().SetFittingTolerance(options.fittingTolerance);
   builder.Smoother().SetFittingIterations(options.fittingIterations);
   builder.Smoother().SetFinalFitting(options.finalFitting);
+  builder.Smoother().SetCornerOptimization(options.cornerOptimization);
   if (progress)
   {
     builder.SetProgressCallback([&progress](double p) { return progress(0.1 + 0.8 * p); });

@@ -73,6 +73,9 @@ struct HexStageOptions
   int fittingIterations = 20;
   /// After the worst-hex optimisation, fit once more without letting the minimum drop.
   bool finalFitting = true;
+  /// Last, the vertices of the hexes below 0.3 at a polycube corner move once more with the
+  /// corner itself free to slide on the surface (HexSmoothing::SetCornerOptimization).
+  bool cornerOptimization = true;
 
   // Acceptance.
   /// The map may have at most this fraction of its tets inverted or flat in the polycube domain

@@ -73,6 +73,14 @@ void HexSurfaceFidelity::AssignSamples()
     }
   }
   for (size_t i = 0; i < quads.size(); ++i) this->farOffsets[i + 1] += this->farOffsets[i];
+  this->ownedOffsets.assign(quads.size() + 1, 0);
+  for (size_t s = 0; s < this->samples.size(); ++s)
+    if (this->sampleHint[s] >= 0) ++this->ownedOffsets[this->sampleHint[s] / 4 + 1];
+  for (size_t i = 0; i < quads.size(); ++i) this->ownedOffsets[i + 1] += this->ownedOffsets[i];
+  this->ownedSamples.resize(this->ownedOffsets[quads.size()]);
+  std::vector<int> next(this->ownedOffsets.begin(), this->ownedOffsets.end() - 1);
+  for (size_t s = 0; s < this->samples.size(); ++s)
+    if (this->sampleHint[s] >= 0) this->ownedSamples[next[this->sampleHint[s] / 4]++] = static_cast<int>(s);
   this->farSamples.resize(this->farOffsets[quads.size()]);
   std::vector<int> fill(this->farOffsets.begin(), this->farOffsets.end() - 1);
   for (size_t s = 0; s < this->samples.size(); ++s)
@@ -228,6 +236,33 @@ bool HexSurfaceFidelity::WithinDeviation(int v, const Eigen::Vector3d& old, doub
   // A corner moving by d moves every point of its quads by at most d.
   if (before + (this->mesh.points[v] - old).norm() <= allowed) return true;
   return this->DeviationWithin(v, allowed);
+}
+
+bool HexSurfaceFidelity::SamplesWithin(int v, double allowed) const
+{
+  const VertexAdjacency& around = this->boundary.vertexQuads;
+  const std::vector<Eigen::Vector3d>& points = this->mesh.points;
+  const double allowedSquared = allowed * allowed;
+  auto near = [&](const Eigen::Vector3d& s) {
+    for (int k = around.offsets[v]; k < around.offsets[v + 1]; ++k)
+    {
+      const Quad& q = this->boundary.quads[around.ids[k]];
+      const Eigen::Vector3d centre = 0.25 * (points[q[0]] + points[q[1]] + points[q[2]] + points[q[3]]);
+      for (int e = 0; e < 4; ++e)
+      {
+        const Eigen::Vector3d onFan = TriangleClosestPoint::ClosestOnTriangle(s, points[q[e]], points[q[(e + 1) % 4]], centre);
+        if ((onFan - s).squaredNorm() <= allowedSquared) return true;
+      }
+    }
+    return false;
+  };
+  for (int k = around.offsets[v]; k < around.offsets[v + 1]; ++k)
+  {
+    const int quad = around.ids[k];
+    for (int j = this->ownedOffsets[quad]; j < this->ownedOffsets[quad + 1]; ++j)
+      if (!near(this->samples[this->ownedSamples[j]])) return false;
+  }
+  return true;
 }
 
 void HexSurfaceFidelity::RecordMove(int v, const Eigen::Vector3d& old)

@@ -65,6 +65,10 @@ public:
   /// quads within `allowed`, given their deviation `before` the move; short moves need no
   /// distance queries.
   bool WithinDeviation(int v, const Eigen::Vector3d& old, double before, double allowed);
+  /// Whether every surface sample whose closest quad was one of v's at the last assignment, far
+  /// or not, is within `allowed` of v's quads: the guard for a vertex that may leave a sharp
+  /// part of the surface behind, which the near samples alone would show.
+  bool SamplesWithin(int v, double allowed) const;
   /// Records the move of boundary vertex v from `old` in the bounds of its quads.
   void RecordMove(int v, const Eigen::Vector3d& old);
 
@@ -106,6 +110,8 @@ private:
   std::vector<int> farOffsets, farSamples;
   // Each sample's closest fan triangle at the last assignment (fan k of quad i is 4 i + k).
   std::vector<int> sampleHint;
+  // Every sample per closest quad at the last assignment (CSR over the quads).
+  std::vector<int> ownedOffsets, ownedSamples;
   // The patch points (u, v) that the deviation measures, and per quad and point the closest
   // surface triangle at the last query.
   std::vector<std::pair<double, double>> facePoints;
