@@ -172,13 +172,7 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   const HexExtractionResult basis = unpadded;
   if (this->smoothing && !stopped && this->smoother.GetCornerOptimization())
   {
-    HexSmoothingResult corners;
-    this->smoother.SmoothCorners(unpadded.mesh, surface, labels, &corners);
-    unpaddedSmoothing.cornerPassSweeps = corners.cornerPassSweeps;
-    unpaddedSmoothing.cornerPassMoves = corners.cornerPassMoves;
-    unpaddedSmoothing.movedCorners = corners.movedCorners;
-    unpaddedSmoothing.minimumAfter = corners.minimumAfter;
-    unpaddedSmoothing.meanAfter = corners.meanAfter;
+    this->smoother.SmoothCorners(unpadded.mesh, surface, labels, &unpaddedSmoothing);
   }
   out.unpaddedQuality = ComputeHexQuality(unpadded.mesh);
   out.unpaddedBuilt = !stopped;

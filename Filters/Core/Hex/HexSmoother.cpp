@@ -291,19 +291,10 @@ bool HexSmoother::FitVertex(int v, bool final)
   // it lowers the score and does not raise the largest deviation.
   double bestScore = oldDeviation + 0.25 * oldMeanDeviation;
   Eigen::Vector3d best = old;
-  const bool corner = this->structure.kind[v] == HexVertexKind::Corner;
   auto tryPosition = [&](const Eigen::Vector3d& p) {
-    // Corners may slide on the whole surface here: where the map put them is no better than
+    // Corners slide on the whole surface (Project): where the map put them is no better than
     // their neighbourhood, and the deviation keeps them at sharp corners.
-    if (corner)
-    {
-      int triangle = 0;
-      this->surfaceTree.Closest(p, points[v], triangle);
-    }
-    else
-    {
-      points[v] = this->Project(v, p);
-    }
+    points[v] = this->Project(v, p);
     double mean = 0.0;
     const double q = this->TrialQuality(points[v], mean, below);
     if (!(q > 0.0 && q >= floor)) return;

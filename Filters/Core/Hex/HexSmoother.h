@@ -81,7 +81,8 @@ private:
   // The average of v's smoothing neighbours; false when it has none.
   bool NeighbourAverage(int v, Eigen::Vector3d& average) const;
   // `target` moved back onto the surface for boundary vertex v (face vertices onto the triangles
-  // of their label, crease vertices onto their initial crease polyline); interior: `target`.
+  // of their label, crease vertices onto their initial crease polyline, corners onto the whole
+  // surface); interior: `target`.
   Eigen::Vector3d Project(int v, const Eigen::Vector3d& target) const;
   // Minimum and mean scaled Jacobian of the hexes around v; a collapsed edge (exactly 0) counts
   // as worse than any inverted hex, so that no move merges two vertices.

@@ -19,6 +19,7 @@ void HexSmoothing::SmoothCorners(HexMesh& mesh, const TriangleMesh& surface, con
   HexSmoother smoother(*this, this->progress, inversionRepairRings, mesh, surface, labels);
   const HexSmoothingResult info = smoother.RunCornerPass();
   if (!result) return;
+  // Only the corner pass's figures: the rest of `result` stays that of the smoothing before.
   result->cornerPassSweeps = info.cornerPassSweeps;
   result->cornerPassMoves = info.cornerPassMoves;
   result->movedCorners = info.movedCorners;

@@ -154,7 +154,8 @@ public:
   void Smooth(HexMesh& mesh, const TriangleMesh& surface, const std::vector<int>& labels,
     HexSmoothingResult* result = nullptr) const;
   /// Only the corner pass (SetCornerOptimization) on a mesh smoothed without it; sets the corner
-  /// pass's figures and the quality after in `result`.
+  /// pass's figures and the quality after in `result`, leaving its other figures (those of the
+  /// smoothing before) as they are.
   void SmoothCorners(HexMesh& mesh, const TriangleMesh& surface, const std::vector<int>& labels,
     HexSmoothingResult* result = nullptr) const;
 

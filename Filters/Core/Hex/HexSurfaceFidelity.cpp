@@ -8,6 +8,27 @@
 namespace polycube
 {
 
+namespace
+{
+// The closest point to s of quad q as a fan of four triangles around `centre`.
+Eigen::Vector3d ClosestOnFan(
+  const Eigen::Vector3d& s, const std::vector<Eigen::Vector3d>& points, const Quad& q, const Eigen::Vector3d& centre)
+{
+  Eigen::Vector3d p = centre;
+  double squared = 1e300;
+  for (int e = 0; e < 4; ++e)
+  {
+    const Eigen::Vector3d onFan = TriangleClosestPoint::ClosestOnTriangle(s, points[q[e]], points[q[(e + 1) % 4]], centre);
+    if ((onFan - s).squaredNorm() < squared)
+    {
+      squared = (onFan - s).squaredNorm();
+      p = onFan;
+    }
+  }
+  return p;
+}
+} // namespace
+
 HexSurfaceFidelity::HexSurfaceFidelity(const HexMesh& mesh, const HexBoundaryStructure& boundary,
   const TriangleMesh& surface, const TriangleClosestPoint& surfaceTree, double tolerance)
   : mesh(mesh)
@@ -174,18 +195,8 @@ double HexSurfaceFidelity::SampleDeviation(
   for (int k = this->farOffsets[i]; k < this->farOffsets[i + 1]; ++k)
   {
     const Eigen::Vector3d& s = this->samples[this->farSamples[k]];
-    Eigen::Vector3d p = centre;
-    double squared = 1e300;
-    for (int e = 0; e < 4; ++e)
-    {
-      const Eigen::Vector3d onFan = TriangleClosestPoint::ClosestOnTriangle(s, points[q[e]], points[q[(e + 1) % 4]], centre);
-      if ((onFan - s).squaredNorm() < squared)
-      {
-        squared = (onFan - s).squaredNorm();
-        p = onFan;
-      }
-    }
-    const double distance = std::sqrt(squared);
+    const Eigen::Vector3d p = ClosestOnFan(s, points, q, centre);
+    const double distance = std::sqrt((p - s).squaredNorm());
     if (distance > worst)
     {
       worst = distance;
@@ -248,11 +259,7 @@ bool HexSurfaceFidelity::SamplesWithin(int v, double allowed) const
     {
       const Quad& q = this->boundary.quads[around.ids[k]];
       const Eigen::Vector3d centre = 0.25 * (points[q[0]] + points[q[1]] + points[q[2]] + points[q[3]]);
-      for (int e = 0; e < 4; ++e)
-      {
-        const Eigen::Vector3d onFan = TriangleClosestPoint::ClosestOnTriangle(s, points[q[e]], points[q[(e + 1) % 4]], centre);
-        if ((onFan - s).squaredNorm() <= allowedSquared) return true;
-      }
+      if ((ClosestOnFan(s, points, q, centre) - s).squaredNorm() <= allowedSquared) return true;
     }
     return false;
   };
