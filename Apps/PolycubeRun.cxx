@@ -294,6 +294,7 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
         << ", \"scale\": " << field(h, names::HexScale) << ", \"padded\": " << flag(h, names::Padded)
         << ", \"padded_selectively\": " << flag(h, names::PaddedSelectively)
         << ", \"padding_hexes\": " << field(h, names::PaddingHexes)
+        << ", \"padding_thickness\": " << field(h, names::PaddingThickness)
         << ", \"collapsed_layers\": " << field(h, names::CollapsedLayers) << "}";
     out << ",\n  \"quality_gates\": {\"passed\": " << flag(h, names::QualityGatesPassed)
         << ", \"max_inverted_hexes\": " << this->options.hex.maximumInvertedHexes
@@ -408,7 +409,7 @@ int RunCommand::Execute()
   std::cout << "hexes " << value(names::NumberOfHexes) << ", scaled Jacobian min " << value(names::MinScaledJacobian)
             << " mean " << value(names::MeanScaledJacobian) << ", inverted " << value(names::InvertedHexes)
             << ", Hausdorff " << 100 * value(names::RelativeHausdorffDistance) << "% of the diagonal"
-            << HausdorffUncertainty(this->hexes) << (value(names::Padded) > 0 ? (value(names::PaddedSelectively) > 0 ? ", padded selectively" : ", padded") : "") << "; attempt "
+            << HausdorffUncertainty(this->hexes) << PaddingText(this->hexes) << "; attempt "
             << result.bestAttempt << " of " << result.attempts.size() << " (" << result.attempts[result.bestAttempt - 1].change
             << "); total " << result.seconds << " s; report " << this->Path("report.json") << "\n"
             << "the hex mesh " << QualityVerdictText(this->hexes) << std::endl;

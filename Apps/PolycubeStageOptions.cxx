@@ -24,7 +24,7 @@ const std::vector<std::string> OptimizeOptions = { "--seed", "--generations", "-
   "--step-overlaps" };
 const std::vector<std::string> DeformOptions = { "--edge-length-factor", "--min-edge-fraction", "--polycube" };
 const std::vector<std::string> ExtractOptions = { "--hexes", "--scale", "--smoothing-iterations", "--optimization-iterations",
-  "--padding", "--padding-thickness", "--smooth-edge-angle", "--fitting-tolerance", "--fitting-iterations",
+  "--padding", "--padding-thickness", "--second-padding-thickness", "--smooth-edge-angle", "--fitting-tolerance", "--fitting-iterations",
   "--optimization-threshold", "--inversion-repair-iterations", "--max-inverted", "--max-hausdorff",
   "--collapse-thin-layers", "--corner-optimization" };
 const std::vector<std::string> ExtractFlags = { "--no-smoothing", "--no-final-fitting" };
@@ -161,6 +161,7 @@ bool ConfigureExtraction(const Arguments& args, vtkPolycubeHexExtraction* extrac
   number("--hexes", [&](double v) { extraction->SetTargetHexCount(static_cast<int>(v)); });
   number("--scale", [&](double v) { extraction->SetScale(v); });
   number("--padding-thickness", [&](double v) { extraction->SetPaddingThickness(v); });
+  number("--second-padding-thickness", [&](double v) { extraction->SetSecondPaddingThickness(v); });
   number("--smooth-edge-angle", [&](double v) { extraction->SetSmoothEdgeAngle(v); });
   number("--smoothing-iterations", [&](double v) { extraction->SetSmoothingIterations(static_cast<int>(v)); });
   number("--optimization-iterations", [&](double v) { extraction->SetOptimizationIterations(static_cast<int>(v)); });
@@ -266,10 +267,13 @@ std::string UsageText()
        "      --padding auto|on|off|selective\n"
        "                                  padding layer: on pads every chart, selective the charts with a\n"
        "                                  polycube edge on a smooth part of the surface, auto builds all three\n"
-       "                                  and keeps the best (default "
+       "                                  (both layers at both thicknesses) and keeps the best (default "
     << padding[static_cast<int>(hexes.paddingMode)] << ")\n"
        "      --padding-thickness T       padding layer thickness in hex edge lengths (default "
     << hexes.paddingThickness << ")\n"
+       "      --second-padding-thickness T\n"
+       "                                  auto padding also builds both layers at T (default "
+    << hexes.secondPaddingThickness << "; 0: not)\n"
        "      --smooth-edge-angle A       selective padding pads the charts with a polycube edge whose two\n"
        "                                  boundary quads are less than A degrees apart (default "
     << hexes.smoothEdgeAngle << ")\n"
@@ -337,6 +341,17 @@ std::string HausdorffUncertainty(vtkDataObject* hexes)
   return text.str();
 }
 
+std::string PaddingText(vtkDataObject* hexes)
+{
+  if (!(FieldValue(hexes, polycube::names::Padded) > 0))
+  {
+    return "";
+  }
+  std::ostringstream text;
+  text << (FieldValue(hexes, polycube::names::PaddedSelectively) > 0 ? ", padded selectively (" : ", padded (")
+       << FieldValue(hexes, polycube::names::PaddingThickness) << " hex edges thick)";
+  return text.str();
+}
 
 bool PassesQualityGates(vtkDataObject* hexes)
 {

@@ -38,6 +38,10 @@ std::string UsageText();
 /// of budget, else nothing.
 std::string HausdorffUncertainty(vtkDataObject* hexes);
 
+/// ", padded (0.3 hex edges thick)" or ", padded selectively (...)" when the hex mesh has a padding
+/// layer, else nothing.
+std::string PaddingText(vtkDataObject* hexes);
+
 /// The hex mesh's quality-gate verdict as one line: "passes the quality gates" or "FAILS the
 /// quality gates: ...".
 std::string QualityVerdictText(vtkDataObject* hexes);

@@ -361,9 +361,7 @@ int Extract(int argc, char** argv)
             << FieldValue(hexes, polycube::names::MinScaledJacobian) << " mean " << FieldValue(hexes, polycube::names::MeanScaledJacobian) << ", "
             << FieldValue(hexes, polycube::names::InvertedHexes) << " inverted, Hausdorff "
             << 100 * FieldValue(hexes, polycube::names::RelativeHausdorffDistance) << "% of the diagonal" << HausdorffUncertainty(hexes)
-            << (FieldValue(hexes, polycube::names::Padded) > 0
-                 ? (FieldValue(hexes, polycube::names::PaddedSelectively) > 0 ? ", padded selectively" : ", padded")
-                 : "");
+            << PaddingText(hexes);
   if (const double collapsed = FieldValue(hexes, polycube::names::CollapsedLayers); collapsed > 0)
   {
     std::cout << ", " << collapsed << (collapsed == 1 ? " thin layer" : " thin layers") << " collapsed";

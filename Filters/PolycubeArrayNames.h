@@ -153,6 +153,7 @@ constexpr const char* GridExtents = "GridExtents"; ///< field, 3 values
 constexpr const char* Padded = "Padded";
 constexpr const char* PaddingHexes = "PaddingHexes";
 constexpr const char* PaddedSelectively = "PaddedSelectively";
+constexpr const char* PaddingThickness = "PaddingThickness"; ///< field: the kept layer's, 0 when not padded
 constexpr const char* PaddedCharts = "PaddedCharts"; ///< field, 2 values: charts padded, charts
 constexpr const char* CollapsedLayers = "CollapsedLayers";
 constexpr const char* SmoothingSweeps = "SmoothingSweeps";

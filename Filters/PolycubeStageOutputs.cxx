@@ -530,6 +530,7 @@ void AddStageArrays(const polycube::HexStageResult& stage, vtkUnstructuredGrid* 
   A::SetField(fields, names::Padded, built.padded ? 1 : 0);
   A::SetField(fields, names::PaddingHexes, built.extraction.paddingHexes);
   A::SetField(fields, names::PaddedSelectively, built.paddedSelectively ? 1 : 0);
+  A::SetField(fields, names::PaddingThickness, built.paddingThickness);
   vtkNew<vtkIntArray> paddedCharts;
   paddedCharts->SetName(names::PaddedCharts);
   paddedCharts->InsertNextValue(

@@ -107,6 +107,11 @@ void vtkPolycubeHexExtraction::SetPaddingThickness(double value)
   A::SetOption(this, this->Options.paddingThickness, A::Clamp<double>(value, 0.05, 0.45));
 }
 
+void vtkPolycubeHexExtraction::SetSecondPaddingThickness(double value)
+{
+  A::SetOption(this, this->Options.secondPaddingThickness, value <= 0.0 ? 0.0 : A::Clamp<double>(value, 0.05, 0.45));
+}
+
 void vtkPolycubeHexExtraction::SetSmoothingIterations(int value)
 {
   A::SetOption(this, this->Options.smoothingIterations, A::Clamp<int>(value, 0, 1000));
@@ -202,6 +207,11 @@ double vtkPolycubeHexExtraction::GetPaddingThickness()
   return this->Options.paddingThickness;
 }
 
+double vtkPolycubeHexExtraction::GetSecondPaddingThickness()
+{
+  return this->Options.secondPaddingThickness;
+}
+
 bool vtkPolycubeHexExtraction::GetSmoothing()
 {
   return this->Options.smoothing;
@@ -288,6 +298,7 @@ void vtkPolycubeHexExtraction::PrintSelf(ostream& os, vtkIndent indent)
   static const char* const paddingModes[] = { "Off", "On", "Automatic", "Selective" };
   os << indent << "PaddingMode: " << paddingModes[this->GetPaddingMode()] << "\n";
   os << indent << "PaddingThickness: " << this->GetPaddingThickness() << "\n";
+  os << indent << "SecondPaddingThickness: " << this->GetSecondPaddingThickness() << "\n";
   os << indent << "SmoothEdgeAngle: " << this->GetSmoothEdgeAngle() << "\n";
   os << indent << "Smoothing: " << (this->GetSmoothing() ? "On" : "Off") << "\n";
   os << indent << "SmoothingIterations: " << this->GetSmoothingIterations() << "\n";

@@ -122,6 +122,14 @@ public:
   ///@}
 
   ///@{
+  /// Automatic padding builds the full and the selective layer at PaddingThickness and at this
+  /// thickness, and keeps the best of all (field data PaddingThickness says which thickness).
+  /// Default 0.4; 0: at PaddingThickness only. Otherwise clamped to 0.05-0.45.
+  void SetSecondPaddingThickness(double value);
+  double GetSecondPaddingThickness();
+  ///@}
+
+  ///@{
   /// Selective padding (PaddingMode Selective, and the selective candidate of Automatic) pads the
   /// charts that have a polycube edge whose two boundary quads' normals are less than this many
   /// degrees apart, where a hex with a face on each is nearly flat. Default 40 (0-90).

@@ -53,12 +53,17 @@
           <Entry value="2" text="Automatic"/>
           <Entry value="3" text="Selective"/>
         </EnumerationDomain>
-        <Documentation>Padding (pillow) layer at the boundary, inserted into the smoothed mesh, which is then smoothed again. The layer helps where a polycube edge lies on a smooth part of the surface. On: under every boundary quad. Selective: under the charts that have a polycube edge on a smooth part of the surface (boundary quads less than 40 degrees apart across it), closed over concave polycube edges; sharp features keep their hexes. Automatic (default): build the mesh without a layer, with the full one and, when it differs, with the selective one, and keep the best (fewer inverted hexes, then within the distance gate, then the higher minimum scaled Jacobian); field data Padded and PaddedSelectively say which.</Documentation>
+        <Documentation>Padding (pillow) layer at the boundary, inserted into the smoothed mesh, which is then smoothed again. The layer helps where a polycube edge lies on a smooth part of the surface. On: under every boundary quad. Selective: under the charts that have a polycube edge on a smooth part of the surface (boundary quads less than 40 degrees apart across it), closed over concave polycube edges; sharp features keep their hexes. Automatic (default): build the mesh without a layer, with the full one and, when it differs, with the selective one, each at PaddingThickness and SecondPaddingThickness, and keep the best (fewer inverted hexes, then within the distance gate, then the higher minimum scaled Jacobian); field data Padded and PaddedSelectively say which.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="PaddingThickness" command="SetPaddingThickness" number_of_elements="1" default_values="0.3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.05" max="0.45"/>
         <Documentation>Padding layer thickness in mean hex edge lengths at each boundary vertex. Default 0.3.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PaddingMode" value="0" inverse="1"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SecondPaddingThickness" command="SetSecondPaddingThickness" number_of_elements="1" default_values="0.4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.45"/>
+        <Documentation>Automatic padding builds the full and the selective layer at PaddingThickness and at this thickness, and keeps the best of all; field data PaddingThickness says which thickness the kept layer has. Default 0.4; 0: at PaddingThickness only.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="PaddingMode" value="2"/></Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SmoothEdgeAngle" command="SetSmoothEdgeAngle" number_of_elements="1" default_values="40" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="90"/>

@@ -1229,11 +1229,36 @@ TEST(HexMeshBuilder, PaddingOpensTheHexesOfAPolycubeEdgeOnAFillet)
   EXPECT_GT(selective.selectiveQuality.minimum, off.unpaddedQuality.minimum);
   EXPECT_LT(selective.extraction.paddingHexes, on.extraction.paddingHexes);
   EXPECT_GT(selective.selectiveQuality.mean, on.paddedQuality.mean);
-  // Automatic mode builds all three and keeps the best by minimum.
+  // Automatic mode builds both layers at both thicknesses and keeps the best by minimum.
   EXPECT_TRUE(automatic.selectiveBuilt);
+  ASSERT_EQ(automatic.paddingCandidates.size(), 4u);
+  double best = automatic.unpaddedQuality.minimum;
+  int thick = 0;
+  for (const HexPaddingCandidate& candidate : automatic.paddingCandidates)
+  {
+    EXPECT_TRUE(candidate.built) << candidate.message;
+    best = std::max(best, candidate.quality.minimum);
+    thick += candidate.thickness == builder.GetSecondPaddingThickness();
+    std::cout << "  automatic candidate: " << (candidate.selective ? "selective" : "full") << " layer "
+              << candidate.thickness << " thick, min " << candidate.quality.minimum << std::endl;
+  }
+  EXPECT_EQ(thick, 2);
   const double kept = ComputeHexQuality(automatic.extraction.mesh).minimum;
-  EXPECT_GE(kept, std::max({ automatic.unpaddedQuality.minimum, automatic.paddedQuality.minimum,
-                    automatic.selectiveQuality.minimum }) - 1e-12);
+  EXPECT_NEAR(kept, best, 1e-12);
+  EXPECT_GT(automatic.paddingThickness, 0.0);
+
+  // The candidates are built in parallel; on one thread the result is the same, point for point.
+  HexMeshBuilderResult serial;
+  builder.SetPaddingMode(PaddingMode::Automatic);
+  builder.SetNumberOfThreads(1);
+  ASSERT_TRUE(builder.Build(map.mesh, map.points, q, shape.mesh, shape.labels, serial)) << serial.message;
+  ASSERT_EQ(serial.extraction.mesh.points.size(), automatic.extraction.mesh.points.size());
+  EXPECT_EQ(serial.paddingThickness, automatic.paddingThickness);
+  EXPECT_EQ(serial.paddedSelectively, automatic.paddedSelectively);
+  for (size_t v = 0; v < serial.extraction.mesh.points.size(); ++v)
+  {
+    ASSERT_EQ(serial.extraction.mesh.points[v], automatic.extraction.mesh.points[v]) << "vertex " << v;
+  }
 }
 
 // The selection of selective padding on an exact L (scale 2, one voxel thick) whose convex

@@ -2,8 +2,13 @@
 
 #include "HexPadding.h"
 
+#include "ParallelTasks.h"
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <mutex>
+#include <thread>
 
 namespace polycube
 {
@@ -45,41 +50,39 @@ bool HexMeshBuilder::IsBetter(const HexQualityStatistics& a, const HexSurfaceDis
 namespace
 {
 
-enum Candidate
-{
-  Unpadded = 0,
-  Global = 1,
-  Selective = 2
-};
-
-// The candidate kept: those the mode allows, best by quality first; the distance of the best,
+// The candidate kept: the unpadded mesh (index 0) and the padded ones (index 1 + their place in
+// out.paddingCandidates) that the mode allows, best by quality first; the distance of the best,
 // and the others' only when it misses the distance gate (a certified distance costs about a
 // quarter of the stage). Fills the distances it computes into `out`.
-int ChooseCandidate(PaddingMode mode, double maximumRelativeHausdorff, const HexExtractionResult* const meshes[3],
+int ChooseCandidate(PaddingMode mode, double maximumRelativeHausdorff, const std::vector<const HexMesh*>& meshes,
   const TriangleMesh& surface, HexMeshBuilderResult& out)
 {
-  const HexQualityStatistics* qualities[3] = { &out.unpaddedQuality, &out.paddedQuality, &out.selectiveQuality };
-  HexSurfaceDistanceResult* distances[3] = { &out.unpaddedDistance, &out.paddedDistance, &out.selectiveDistance };
+  std::vector<const HexQualityStatistics*> qualities = { &out.unpaddedQuality };
+  std::vector<HexSurfaceDistanceResult*> distances = { &out.unpaddedDistance };
+  for (HexPaddingCandidate& candidate : out.paddingCandidates)
+  {
+    qualities.push_back(&candidate.quality);
+    distances.push_back(&candidate.distance);
+  }
   std::vector<int> candidates;
-  if (mode == PaddingMode::On)
+  if (mode != PaddingMode::On)
   {
-    candidates = { Global };
+    candidates.push_back(0);
   }
-  else if (mode == PaddingMode::Selective && out.selectiveBuilt)
+  if (mode != PaddingMode::Off)
   {
-    candidates = { Selective };
-  }
-  else
-  {
-    candidates = { Unpadded };
-    if (mode == PaddingMode::Automatic && out.paddedBuilt) candidates.push_back(Global);
-    if (mode == PaddingMode::Automatic && out.selectiveBuilt) candidates.push_back(Selective);
+    for (size_t i = 0; i < out.paddingCandidates.size(); ++i)
+    {
+      if (out.paddingCandidates[i].built) candidates.push_back(static_cast<int>(i) + 1);
+    }
+    // Selective mode keeps the unpadded mesh only when its layer could not be built.
+    if (mode == PaddingMode::Selective && candidates.size() > 1) candidates.erase(candidates.begin());
   }
   // Stable: on equal quality the earlier candidate (fewer hexes added) stays first.
   std::stable_sort(candidates.begin(), candidates.end(),
     [&](int a, int b) { return HexMeshBuilder::IsBetter(*qualities[a], *qualities[b]); });
   int chosen = candidates.front();
-  *distances[chosen] = ComputeHexSurfaceDistance(meshes[chosen]->mesh, surface);
+  *distances[chosen] = ComputeHexSurfaceDistance(*meshes[chosen], surface);
   if (candidates.size() > 1 && maximumRelativeHausdorff > 0.0 &&
     HexMeshBuilder::HausdorffBound(*distances[chosen]) > maximumRelativeHausdorff)
   {
@@ -87,7 +90,7 @@ int ChooseCandidate(PaddingMode mode, double maximumRelativeHausdorff, const Hex
     {
       const int other = candidates[i];
       if (qualities[other]->inverted != qualities[chosen]->inverted) continue;
-      *distances[other] = ComputeHexSurfaceDistance(meshes[other]->mesh, surface);
+      *distances[other] = ComputeHexSurfaceDistance(*meshes[other], surface);
       if (HexMeshBuilder::IsBetter(
             *qualities[other], *distances[other], *qualities[chosen], *distances[chosen], maximumRelativeHausdorff))
       {
@@ -98,21 +101,30 @@ int ChooseCandidate(PaddingMode mode, double maximumRelativeHausdorff, const Hex
   return chosen;
 }
 
+std::string FormatThickness(double thickness)
+{
+  std::string text = std::to_string(thickness);
+  text.erase(text.find_last_not_of('0') + 1);
+  if (!text.empty() && text.back() == '.') text.pop_back();
+  return text;
+}
+
 // What the message adds about the padding kept: which candidate and why.
-std::string DescribeChoice(PaddingMode mode, int chosen, const HexMeshBuilderResult& out, bool skipPadding,
-  const std::string& paddedMessage, const std::string& selectiveMessage)
+std::string DescribeChoice(PaddingMode mode, const HexPaddingCandidate* kept, const HexMeshBuilderResult& out,
+  bool skipPadding, const std::string& paddedMessage, const std::string& selectiveMessage)
 {
   const std::string charts =
     std::to_string(out.selection.selectedCharts) + " of " + std::to_string(out.selection.charts) + " charts";
+  const std::string thickness = kept ? FormatThickness(kept->thickness) + " hex edges thick" : "";
   if (mode == PaddingMode::Automatic)
   {
-    if (chosen == Global)
+    if (kept && !kept->selective)
     {
-      return "; padded (better than without)";
+      return "; padded (" + thickness + "; better than without)";
     }
-    if (chosen == Selective)
+    if (kept)
     {
-      return "; padded selectively (" + charts + "; better than without and than the full layer)";
+      return "; padded selectively (" + charts + ", " + thickness + "; better than without and than the full layer)";
     }
     return out.paddedBuilt || out.selectiveBuilt
       ? "; not padded (padding was not better)"
@@ -149,74 +161,131 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   const bool skipPadding = automatic && perfect;
   const bool padGlobally = this->paddingMode == PaddingMode::On || (automatic && !perfect);
   const bool padSelectively = this->paddingMode == PaddingMode::Selective || (automatic && !perfect);
-  // The padded meshes are the smoothed one plus a layer, smoothed again: about 1.6 times the
-  // hexes each, so the unpadded mesh's smoothing reports the first 40 % of the progress (25 %
-  // when two padded meshes may follow).
-  const double unpaddedShare = !this->smoothing ? 1.0 : (padGlobally && padSelectively ? 0.25 : (padGlobally || padSelectively ? 0.4 : 1.0));
-  const double globalShare = padGlobally && padSelectively ? 0.625 : 1.0;
-  bool stopped = false;
-  auto smooth = [&](HexMesh& mesh, HexSmoothingResult& result, double from, double to, bool corners = true) {
+  // The padded meshes are the smoothed one plus a layer, smoothed again, about 1.6 times the
+  // hexes each, built two at a time on two cores: the unpadded mesh's smoothing reports the first
+  // 40 % of the progress.
+  const double unpaddedShare = !this->smoothing ? 1.0 : (padGlobally || padSelectively ? 0.4 : 1.0);
+
+  // Progress from the smoothings, reported on the calling thread only (a GUI's progress handler
+  // is not thread-safe): the unpadded smoothing's sweeps report directly, the parallel tasks'
+  // fractions are gathered and reported by the waiting thread.
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<bool> stopped(false);
+  std::mutex progressMutex;
+  std::vector<double> taskFractions;
+  auto report = [&](double fraction) {
+    if (this->progress && !stopped && !this->progress(fraction)) stopped = true;
+  };
+  auto reportTasks = [&]() {
+    double sum = 0.0;
+    {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      for (double f : taskFractions) sum += f;
+    }
+    const double done = taskFractions.empty() ? 1.0 : sum / static_cast<double>(taskFractions.size());
+    report(unpaddedShare + (1.0 - unpaddedShare) * done);
+  };
+  auto smooth = [&](HexMesh& mesh, HexSmoothingResult& result, int task, bool corners) {
     if (!this->smoothing) return;
     HexSmoothing smoother = this->smoother;
     smoother.SetCornerOptimization(corners && this->smoother.GetCornerOptimization());
-    smoother.SetProgressCallback([&, from, to](double fraction) {
-      if (this->progress && !stopped && !this->progress(from + (to - from) * fraction)) stopped = true;
+    smoother.SetProgressCallback([&, task](double fraction) {
+      if (task < 0)
+      {
+        report(unpaddedShare * fraction);
+      }
+      else
+      {
+        {
+          std::lock_guard<std::mutex> lock(progressMutex);
+          taskFractions[task] = fraction;
+        }
+        if (std::this_thread::get_id() == caller) reportTasks();
+      }
       return !stopped;
     });
     smoother.Smooth(mesh, surface, labels, &result);
   };
-  HexSmoothingResult unpaddedSmoothing, paddedSmoothing, selectiveSmoothing;
+  HexSmoothingResult unpaddedSmoothing;
   // The padded candidates start from the unpadded mesh before its corner pass: each candidate's
   // pass then starts from the mesh it would have without one and can only raise its minimum.
-  smooth(unpadded.mesh, unpaddedSmoothing, 0.0, unpaddedShare, false);
+  smooth(unpadded.mesh, unpaddedSmoothing, -1, false);
   const HexExtractionResult basis = unpadded;
-  if (this->smoothing && !stopped && this->smoother.GetCornerOptimization())
-  {
-    this->smoother.SmoothCorners(unpadded.mesh, surface, labels, &unpaddedSmoothing);
-  }
-  out.unpaddedQuality = ComputeHexQuality(unpadded.mesh);
-  out.unpaddedBuilt = !stopped;
 
-  HexPadding padding;
-  padding.SetThickness(this->paddingThickness);
-  auto padAndSmooth = [&](HexExtractionResult& candidate, const std::vector<char>* selected, HexSmoothingResult& smoothing,
-                        double from, double to, std::string& message) {
-    candidate = basis;
-    HexPaddingResult layer;
-    const bool done = selected ? padding.Pad(candidate.mesh, layer, *selected) : padding.Pad(candidate.mesh, layer);
-    message = layer.message;
-    if (!done) return false;
-    candidate.paddingHexes = layer.paddingHexes;
-    candidate.message += (selected ? "; selective padding layer: " : "; padding layer: ") + std::to_string(layer.paddingHexes) + " hexes";
-    smooth(candidate.mesh, smoothing, from, to);
-    return !stopped;
-  };
-  HexExtractionResult padded, selective;
+  // The padded candidates: the full layer and the selective one at each thickness.
   std::string paddedMessage, selectiveMessage;
-  if (padGlobally && !stopped && padAndSmooth(padded, nullptr, paddedSmoothing, unpaddedShare, globalShare, paddedMessage))
-  {
-    out.paddedQuality = ComputeHexQuality(padded.mesh);
-    out.paddedBuilt = true;
-  }
   if (padSelectively && !stopped)
   {
     out.selection = SelectPaddedQuads(basis.mesh, this->smoothEdgeAngle);
+    if (out.selection.None()) selectiveMessage = "no polycube edge on a smooth part of the surface";
+  }
+  std::vector<double> thicknesses = { this->paddingThickness };
+  if (automatic && this->secondPaddingThickness > 0.0 && this->secondPaddingThickness != this->paddingThickness)
+  {
+    thicknesses.push_back(this->secondPaddingThickness);
+  }
+  auto addCandidate = [&](bool selective, double thickness) {
+    out.paddingCandidates.emplace_back();
+    out.paddingCandidates.back().selective = selective;
+    out.paddingCandidates.back().thickness = thickness;
+  };
+  for (double thickness : thicknesses)
+  {
+    if (padGlobally)
+    {
+      addCandidate(false, thickness);
+    }
     // A selection of every chart is the global layer, built already in automatic mode.
-    const bool same = out.selection.All() && out.paddedBuilt;
-    if (out.selection.None())
+    if (padSelectively && !out.selection.None() && !(out.selection.All() && padGlobally))
     {
-      selectiveMessage = "no polycube edge on a smooth part of the surface";
+      addCandidate(true, thickness);
     }
-    else if (same)
+  }
+  if (padSelectively && padGlobally && out.selection.All())
+  {
+    selectiveMessage = "every chart selected: the same as the full layer";
+  }
+
+  // Task 0: the unpadded mesh's corner pass; then one task per padded candidate, each writing
+  // only its own mesh and figures.
+  const int padTasks = static_cast<int>(out.paddingCandidates.size());
+  std::vector<HexExtractionResult> paddedMeshes(padTasks);
+  std::vector<HexSmoothingResult> paddedSmoothings(padTasks);
+  taskFractions.assign(padTasks, 0.0);
+  auto buildCandidate = [&](int i) {
+    HexPaddingCandidate& candidate = out.paddingCandidates[i];
+    HexExtractionResult& mesh = paddedMeshes[i];
+    mesh = basis;
+    HexPadding padding;
+    padding.SetThickness(candidate.thickness);
+    HexPaddingResult layer;
+    const bool done = candidate.selective ? padding.Pad(mesh.mesh, layer, out.selection.selected) : padding.Pad(mesh.mesh, layer);
+    candidate.message = layer.message;
+    if (!done) return;
+    mesh.paddingHexes = layer.paddingHexes;
+    mesh.message += (candidate.selective ? "; selective padding layer: " : "; padding layer: ") +
+      std::to_string(layer.paddingHexes) + " hexes";
+    smooth(mesh.mesh, paddedSmoothings[i], i, true);
+    if (stopped) return;
+    candidate.paddingHexes = layer.paddingHexes;
+    candidate.quality = ComputeHexQuality(mesh.mesh);
+    candidate.built = true;
+  };
+  auto task = [&](int i, int) {
+    if (stopped) return;
+    if (i > 0)
     {
-      selectiveMessage = "every chart selected: the same as the full layer";
+      buildCandidate(i - 1);
     }
-    else if (padAndSmooth(selective, &out.selection.selected, selectiveSmoothing, padGlobally ? globalShare : unpaddedShare,
-               1.0, selectiveMessage))
+    else if (this->smoothing && this->smoother.GetCornerOptimization())
     {
-      out.selectiveQuality = ComputeHexQuality(selective.mesh);
-      out.selectiveBuilt = true;
+      this->smoother.SmoothCorners(unpadded.mesh, surface, labels, &unpaddedSmoothing);
     }
+  };
+  if (!stopped)
+  {
+    const int tasks = 1 + padTasks;
+    RunParallelTasks(tasks, ParallelTaskThreads(this->numberOfThreads, tasks), task, reportTasks);
   }
   if (stopped)
   {
@@ -224,21 +293,47 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     out.message = "HexMeshBuilder: aborted";
     return false;
   }
+  out.unpaddedQuality = ComputeHexQuality(unpadded.mesh);
+  out.unpaddedBuilt = true;
+  // The candidates at the padding thickness fill the per-kind figures.
+  for (const HexPaddingCandidate& candidate : out.paddingCandidates)
+  {
+    if (candidate.thickness != this->paddingThickness) continue;
+    if (candidate.selective)
+    {
+      out.selectiveBuilt = candidate.built;
+      out.selectiveQuality = candidate.quality;
+      if (!candidate.built) selectiveMessage = candidate.message;
+    }
+    else
+    {
+      out.paddedBuilt = candidate.built;
+      out.paddedQuality = candidate.quality;
+      if (!candidate.built) paddedMessage = candidate.message;
+    }
+  }
   if (this->paddingMode == PaddingMode::On && !out.paddedBuilt)
   {
     out.message = paddedMessage;
     return false;
   }
 
-  const HexExtractionResult* const meshes[3] = { &unpadded, &padded, &selective };
+  std::vector<const HexMesh*> meshes = { &unpadded.mesh };
+  for (const HexExtractionResult& mesh : paddedMeshes) meshes.push_back(&mesh.mesh);
   const int chosen = ChooseCandidate(this->paddingMode, this->maximumRelativeHausdorff, meshes, surface, out);
-  out.padded = chosen != Unpadded;
-  out.paddedSelectively = chosen == Selective;
-  out.extraction = std::move(chosen == Global ? padded : (chosen == Selective ? selective : unpadded));
-  out.smoothing = chosen == Global ? paddedSmoothing : (chosen == Selective ? selectiveSmoothing : unpaddedSmoothing);
-  out.distance = chosen == Global ? out.paddedDistance : (chosen == Selective ? out.selectiveDistance : out.unpaddedDistance);
-  out.message = out.extraction.message +
-    DescribeChoice(this->paddingMode, chosen, out, skipPadding, paddedMessage, selectiveMessage);
+  for (const HexPaddingCandidate& candidate : out.paddingCandidates)
+  {
+    if (candidate.thickness != this->paddingThickness) continue;
+    (candidate.selective ? out.selectiveDistance : out.paddedDistance) = candidate.distance;
+  }
+  const HexPaddingCandidate* kept = chosen > 0 ? &out.paddingCandidates[chosen - 1] : nullptr;
+  out.padded = kept != nullptr;
+  out.paddedSelectively = kept && kept->selective;
+  out.paddingThickness = kept ? kept->thickness : 0.0;
+  out.extraction = std::move(kept ? paddedMeshes[chosen - 1] : unpadded);
+  out.smoothing = kept ? paddedSmoothings[chosen - 1] : unpaddedSmoothing;
+  out.distance = kept ? kept->distance : out.unpaddedDistance;
+  out.message = out.extraction.message + DescribeChoice(this->paddingMode, kept, out, skipPadding, paddedMessage, selectiveMessage);
   out.ok = true;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;

@@ -11,7 +11,11 @@
 // Automatic mode also builds the selectively padded mesh (the layer under the charts that have a
 // polycube edge on a smooth part of the surface, SelectPaddedQuads) when that selection is
 // neither empty nor every chart: on a model with both sharp features and fillets it opens the
-// fillet hexes and leaves the feature hexes as they were.
+// fillet hexes and leaves the feature hexes as they were. It builds both layers at two
+// thicknesses (the padding thickness and a second one): which thickness gives the higher minimum
+// differs from model to model and from map to map, and a thicker layer that opens the hexes at
+// one corner squeezes those at another. The padded candidates are independent of each other and
+// are built in parallel, so the choice costs little more time than one layer on two cores.
 #pragma once
 
 #include "HexExtraction.h"
@@ -36,6 +40,19 @@ enum class PaddingMode
   Selective = 3,
 };
 
+/// One padded mesh that the builder made or tried.
+struct HexPaddingCandidate
+{
+  bool selective = false;  ///< the selective layer, else the full one
+  double thickness = 0.0;  ///< in mean hex edge lengths
+  bool built = false;      ///< false when the layer failed (message says why) or was not needed
+  std::string message;
+  int paddingHexes = 0;
+  HexQualityStatistics quality;
+  /// Computed only when needed for the choice (see HexMeshBuilderResult::distance).
+  HexSurfaceDistanceResult distance;
+};
+
 struct HexMeshBuilderResult
 {
   bool ok = false;
@@ -45,9 +62,12 @@ struct HexMeshBuilderResult
   /// Whether the chosen mesh has a padding layer, and whether that layer is the selective one.
   bool padded = false;
   bool paddedSelectively = false;
-  /// Quality of the candidates built (`unpaddedBuilt`/`paddedBuilt` say which exist: the unpadded
-  /// one always, since the padded one is made from it). A padded candidate that failed (opposite
-  /// labels at a boundary vertex) is not built.
+  /// The kept layer's thickness (zero when not padded).
+  double paddingThickness = 0.0;
+  /// Quality of the candidates built at the padding thickness (`unpaddedBuilt`/`paddedBuilt` say
+  /// which exist: the unpadded one always, since the padded one is made from it). A padded
+  /// candidate that failed (opposite labels at a boundary vertex) is not built.
+  /// `paddingCandidates` lists every padded candidate, at both thicknesses.
   HexQualityStatistics unpaddedQuality, paddedQuality, selectiveQuality;
   bool unpaddedBuilt = false, paddedBuilt = false, selectiveBuilt = false;
   /// The charts selective padding chose (automatic and selective modes; empty otherwise).
@@ -55,6 +75,9 @@ struct HexMeshBuilderResult
   /// The chosen mesh's certified distance to the surface, and the candidates' (the other
   /// candidate's only when the better one by quality missed the distance gate; zero otherwise).
   HexSurfaceDistanceResult distance, unpaddedDistance, paddedDistance, selectiveDistance;
+  /// Every padded candidate tried, in the order of preference on equal quality: the full layer
+  /// and the selective one at the padding thickness, then at the second thickness.
+  std::vector<HexPaddingCandidate> paddingCandidates;
   /// What the smoothing did to the chosen mesh (all zero when smoothing is off).
   HexSmoothingResult smoothing;
   /// The progress callback asked to stop (ok is then false).
@@ -71,6 +94,13 @@ public:
   /// Padding thickness in mean hex edge lengths (default 0.3; HexPadding).
   void SetPaddingThickness(double thickness) { this->paddingThickness = thickness; }
   double GetPaddingThickness() const { return this->paddingThickness; }
+  /// Automatic mode also builds both layers at this thickness (default 0.4; 0: only at the
+  /// padding thickness). The modes On and Selective use the padding thickness alone.
+  void SetSecondPaddingThickness(double thickness) { this->secondPaddingThickness = thickness; }
+  double GetSecondPaddingThickness() const { return this->secondPaddingThickness; }
+  /// Threads for the padded candidates (default 0: every core). The result does not depend on it.
+  void SetNumberOfThreads(int threads) { this->numberOfThreads = threads; }
+  int GetNumberOfThreads() const { return this->numberOfThreads; }
   /// Selective padding pads the charts with a polycube edge whose two boundary quads' normals are
   /// less than this many degrees apart (default 40: a hex with a face on each has a scaled
   /// Jacobian of about sin 40 = 0.64 there).
@@ -89,10 +119,10 @@ public:
   bool GetSmoothing() const { return this->smoothing; }
   HexSmoothing& Smoother() { return this->smoother; }
   const HexSmoothing& Smoother() const { return this->smoother; }
-  /// Called with the progress in [0,1] after every smoothing sweep (the unpadded mesh's smoothing
-  /// up to 0.4 when a padded mesh follows); returning false stops the smoothing after its current
-  /// sweep and Build returns false with result.aborted. Replaces the smoother's own callback
-  /// during Build.
+  /// Called on the calling thread with the progress in [0,1] after every smoothing sweep of the
+  /// unpadded mesh (up to 0.4 when padded meshes follow), then about ten times a second while the
+  /// padded ones are built; returning false stops every smoothing after its current sweep and
+  /// Build returns false with result.aborted. Replaces the smoother's own callback during Build.
   void SetProgressCallback(std::function<bool(double)> callback) { this->progress = std::move(callback); }
 
   /// Builds the hex mesh from the tets (original positions), their polycube positions and the
@@ -115,6 +145,8 @@ public:
 private:
   PaddingMode paddingMode = PaddingMode::Automatic;
   double paddingThickness = 0.3;
+  double secondPaddingThickness = 0.4;
+  int numberOfThreads = 0;
   double smoothEdgeAngle = 40.0;
   double maximumRelativeHausdorff = 0.0;
   bool collapseThinLayers = false;

@@ -13,7 +13,7 @@ namespace
 
 bool OptionsAreFinite(const HexStageOptions& o)
 {
-  for (double v : { o.scale, o.targetHexSize, o.paddingThickness, o.smoothEdgeAngle, o.optimizationThreshold, o.fittingTolerance,
+  for (double v : { o.scale, o.targetHexSize, o.paddingThickness, o.secondPaddingThickness, o.smoothEdgeAngle, o.optimizationThreshold, o.fittingTolerance,
          o.maximumInvertedTetFraction, o.maximumRelativeHausdorff })
   {
     if (!std::isfinite(v))
@@ -116,6 +116,7 @@ HexStageResult RunHexStage(
   builder.SetCollapseThinLayers(options.collapseThinLayers);
   builder.SetPaddingMode(options.paddingMode);
   builder.SetPaddingThickness(options.paddingThickness);
+  builder.SetSecondPaddingThickness(options.secondPaddingThickness);
   builder.SetSmoothEdgeAngle(options.smoothEdgeAngle);
   builder.SetMaximumRelativeHausdorff(options.maximumRelativeHausdorff);
   builder.SetSmoothing(options.smoothing && options.smoothingIterations > 0);

@@ -44,12 +44,14 @@ struct HexStageOptions
   // Padding layer.
   /// Off, On (every chart), Selective (the charts with a polycube edge on a smooth part of the
   /// surface), or Automatic: build the mesh without a layer, with the full one and with the
-  /// selective one, and keep the best (fewer inverted hexes, then the higher minimum scaled
-  /// Jacobian).
+  /// selective one, each at both thicknesses below, and keep the best (fewer inverted hexes, then
+  /// within the distance gate, then the higher minimum scaled Jacobian).
   PaddingMode paddingMode = PaddingMode::Automatic;
   /// Thickness in grid cells (the integer polycube's boundary is offset inward by it); above 1/3
   /// the cell at a concave polycube corner flattens.
   double paddingThickness = 0.3;
+  /// Automatic padding also builds both layers at this thickness (0: not; the same range).
+  double secondPaddingThickness = 0.4;
   /// Selective padding pads the charts with a polycube edge whose two boundary quads' normals are
   /// less than this many degrees apart (0-90; HexMeshBuilder::SetSmoothEdgeAngle).
   double smoothEdgeAngle = 40.0;

@@ -6,6 +6,7 @@ polycube_core_stage(PolycubeMesh
     Charts.cpp Charts.h
     Labels.h
     MeshValidator.cpp MeshValidator.h
+    ParallelTasks.h
     PointNeighborhood.h
     SurfaceSelfIntersection.cpp SurfaceSelfIntersection.h
     TetLocator.cpp TetLocator.h

@@ -7,19 +7,16 @@
 #include "FacingAwayRepair.h"
 #include "LabelOptimizerEngine.h"
 #include "LabelTransfer.h"
+#include "ParallelTasks.h"
 #include "SurfacePolycubeMap.h"
 #include "SurfaceRemesher.h"
 #include "TurningBoundaryRepair.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <exception>
 #include <limits>
-#include <mutex>
-#include <thread>
 
 namespace polycube
 {
@@ -37,9 +34,7 @@ class WorkerPool
 public:
   WorkerPool(const Engine& engine, const LabelOptimizer::Options& options)
   {
-    int threads = options.numberOfThreads > 0 ? options.numberOfThreads
-                                              : static_cast<int>(std::thread::hardware_concurrency());
-    this->threads = std::max(1, std::min(threads, std::max(1, options.offspringCount)));
+    this->threads = ParallelTaskThreads(options.numberOfThreads, std::max(1, options.offspringCount));
     for (int i = 0; i < this->threads; ++i)
     {
       this->workspaces.push_back(std::make_unique<Workspace>());
@@ -49,52 +44,11 @@ public:
 
   Workspace& First() { return *this->workspaces[0]; }
 
-  /// Runs task(i, workspace) for i = 0..count-1 on the worker threads. An exception of a task
-  /// (out of memory in a max-flow, say) stops the others and is rethrown here: an exception
-  /// leaving a thread would end the process.
+  /// Runs task(i, workspace) for i = 0..count-1 on the worker threads (RunParallelTasks: an
+  /// exception of a task is rethrown here).
   void For(int count, const std::function<void(int, Workspace&)>& task)
   {
-    std::atomic<int> next(0);
-    std::exception_ptr failure;
-    std::mutex failureMutex;
-    auto work = [&](int w) {
-      try
-      {
-        for (int i = next++; i < count; i = next++)
-        {
-          task(i, *this->workspaces[w]);
-        }
-      }
-      catch (...)
-      {
-        std::lock_guard<std::mutex> lock(failureMutex);
-        failure = failure ? failure : std::current_exception();
-        next = count;
-      }
-    };
-    const int used = std::min(this->threads, count);
-    if (used <= 1)
-    {
-      work(0);
-      if (failure)
-      {
-        std::rethrow_exception(failure);
-      }
-      return;
-    }
-    std::vector<std::thread> pool;
-    for (int w = 0; w < used; ++w)
-    {
-      pool.emplace_back(work, w);
-    }
-    for (std::thread& th : pool)
-    {
-      th.join();
-    }
-    if (failure)
-    {
-      std::rethrow_exception(failure);
-    }
+    RunParallelTasks(count, this->threads, [&](int i, int worker) { task(i, *this->workspaces[worker]); });
   }
 
 private:
