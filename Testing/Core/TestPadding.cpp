@@ -4,6 +4,7 @@
 // hexes have two or three faces on the surface, nearly coplanar; without a layer between them
 // and the surface the smoothing cannot open them up.
 #include "Pipeline.h"
+#include "PipelineSearch.h"
 
 #include <gtest/gtest.h>
 
@@ -105,6 +106,37 @@ TEST(Padding, RaisesTheFilletHexesOfARoundedBoxAbove0_3)
   std::cout << "  rounded box: min / mean scaled Jacobian " << built.unpaddedQuality.minimum << " / "
             << built.unpaddedQuality.mean << " unpadded, " << built.paddedQuality.minimum << " / "
             << built.paddedQuality.mean << " padded" << std::endl;
+}
+
+// The region a shape-keeping retry works on (SearchAttempt::farPoints) is read off the unpadded
+// mesh, so it is the same whichever layer the hex stage keeps: with a gate no mesh meets, the
+// automatic run (which keeps a padded mesh) and the unpadded run give the same points.
+TEST(Padding, TheFarRegionDoesNotDependOnTheLayerKept)
+{
+  const TriangleMesh box = RoundedBox(4.0, 12, Vec3(1.0, 0.8, 0.6));
+  PipelineOptions options;
+  options.optimization.numberOfThreads = 2;
+  options.hex.targetHexCount = 500;
+  options.hex.maximumRelativeHausdorff = -1.0; // nothing is that close: every boundary hex is far
+  SearchOptions search;
+  search.maximumAttempts = 1;
+  const SearchResult automatic = PipelineSearch(options, search).Run(box);
+  options.hex.paddingMode = PaddingMode::Off;
+  const SearchResult unpadded = PipelineSearch(options, search).Run(box);
+  ASSERT_EQ(automatic.attempts.size(), 1u);
+  ASSERT_EQ(unpadded.attempts.size(), 1u);
+  ASSERT_TRUE(automatic.attempts[0].meshed) << automatic.attempts[0].message;
+  EXPECT_TRUE(automatic.best.hexes.built.padded);
+  EXPECT_FALSE(unpadded.best.hexes.built.padded);
+  const std::vector<Vec3>& far = automatic.attempts[0].farPoints;
+  ASSERT_FALSE(far.empty());
+  ASSERT_EQ(far.size(), unpadded.attempts[0].farPoints.size());
+  for (size_t i = 0; i < far.size(); ++i)
+  {
+    ASSERT_EQ(far[i], unpadded.attempts[0].farPoints[i]) << "point " << i;
+  }
+  EXPECT_EQ(automatic.attempts[0].farRadius, unpadded.attempts[0].farRadius);
+  EXPECT_GT(automatic.attempts[0].farRadius, 0.0);
 }
 
 } // namespace polycube

@@ -41,9 +41,13 @@ check(polycube_surface.GetNumberOfCells() == optimized.GetNumberOfCells(), "poly
 
 hexes = PolycubeHexExtraction(Input=OutputPort(deformation, 0), TargetHexCount=1500)
 check(hexes.PaddingMode == "Automatic", "hex extraction default padding mode Automatic")
+check(abs(hexes.SecondPaddingThickness - 0.4) < 1e-12, "hex extraction default second padding thickness 0.4")
 hexes.UpdatePipeline()
 mesh = servermanager.Fetch(hexes)
 check(field(mesh, "Padded") in (0, 1), "field Padded present")
+# The kept layer's thickness: one of the two automatic padding builds, or 0 without a layer.
+check(field(mesh, "PaddingThickness") in ((0.3, 0.4) if field(mesh, "Padded") == 1 else (0.0,)),
+      "field PaddingThickness %s matches Padded %s" % (field(mesh, "PaddingThickness"), field(mesh, "Padded")))
 check(mesh.GetNumberOfCells() > 500, "%d hexes" % mesh.GetNumberOfCells())
 check(mesh.GetCellData().GetArray("ScaledJacobian") is not None, "ScaledJacobian cell array")
 check(field(mesh, "InvertedHexes") == 0 and field(mesh, "MinScaledJacobian") > 0,

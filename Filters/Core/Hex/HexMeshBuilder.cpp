@@ -330,6 +330,7 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   out.padded = kept != nullptr;
   out.paddedSelectively = kept && kept->selective;
   out.paddingThickness = kept ? kept->thickness : 0.0;
+  if (kept) out.unpaddedMesh = unpadded.mesh;
   out.extraction = std::move(kept ? paddedMeshes[chosen - 1] : unpadded);
   out.smoothing = kept ? paddedSmoothings[chosen - 1] : unpaddedSmoothing;
   out.distance = kept ? kept->distance : out.unpaddedDistance;

@@ -78,6 +78,9 @@ struct HexMeshBuilderResult
   /// Every padded candidate tried, in the order of preference on equal quality: the full layer
   /// and the selective one at the padding thickness, then at the second thickness.
   std::vector<HexPaddingCandidate> paddingCandidates;
+  /// The unpadded candidate's mesh when a padded one is kept (empty otherwise): what is read off
+  /// it (the pipeline's region far from the surface) does not depend on which layer was kept.
+  HexMesh unpaddedMesh;
   /// What the smoothing did to the chosen mesh (all zero when smoothing is off).
   HexSmoothingResult smoothing;
   /// The progress callback asked to stop (ok is then false).

@@ -86,33 +86,33 @@ bool Better(const SearchAttempt& a, const PipelineResult& runA, const SearchAtte
   return a.relativeHausdorff < b.relativeHausdorff;
 }
 
-// The corners of the hexes farther from the surface than the distance gate allows, and the
-// surface's farthest point when it is that far from the hexes; the radius is 1.5 mean hex
-// edges, so the region spans the far hexes and the surface under and beside them. The mean is
-// over the grid's hexes (a padding layer's thin hexes, the last ones, left out), so that the
-// region does not depend on which padding the mesh kept.
-void FindFarRegion(const PipelineResult& run, SearchAttempt& attempt)
+// The mean edge of the first `count` hexes (along their three edges at corner 0).
+double MeanHexEdge(const HexMesh& mesh, int count)
 {
-  attempt.farPoints.clear();
-  attempt.farRadius = 0.0;
-  const HexSurfaceDistanceResult& distance = run.hexes.distance;
-  const HexMesh& mesh = run.hexes.built.extraction.mesh;
-  if (!(distance.relativeHausdorff > 0) || mesh.NumberOfHexes() == 0 ||
-    static_cast<int>(distance.hexDeviation.size()) != mesh.NumberOfHexes())
-  {
-    return;
-  }
-  const double diagonal = distance.hausdorff / distance.relativeHausdorff;
-  const double gate = run.options.hex.maximumRelativeHausdorff * diagonal;
-  const int gridHexes = std::max(1, mesh.NumberOfHexes() - run.hexes.built.extraction.paddingHexes);
   double edges = 0.0;
-  for (int h = 0; h < gridHexes; ++h)
+  for (int h = 0; h < count; ++h)
   {
     const Hex& hex = mesh.hexes[h];
     edges += (mesh.points[hex[1]] - mesh.points[hex[0]]).norm() + (mesh.points[hex[3]] - mesh.points[hex[0]]).norm() +
       (mesh.points[hex[4]] - mesh.points[hex[0]]).norm();
   }
-  attempt.farRadius = 1.5 * edges / (3.0 * gridHexes);
+  return edges / (3.0 * std::max(1, count));
+}
+
+// The far region of one mesh (below); false when it has none.
+bool FindFarRegion(const HexMesh& mesh, const HexSurfaceDistanceResult& distance, double maximumRelativeHausdorff,
+  SearchAttempt& attempt)
+{
+  attempt.farPoints.clear();
+  attempt.farRadius = 0.0;
+  if (!(distance.relativeHausdorff > 0) || mesh.NumberOfHexes() == 0 ||
+    static_cast<int>(distance.hexDeviation.size()) != mesh.NumberOfHexes())
+  {
+    return false;
+  }
+  const double diagonal = distance.hausdorff / distance.relativeHausdorff;
+  const double gate = maximumRelativeHausdorff * diagonal;
+  attempt.farRadius = 1.5 * MeanHexEdge(mesh, mesh.NumberOfHexes());
   std::vector<int> owner;
   const std::vector<Quad> quads = mesh.BoundaryQuads(&owner);
   for (size_t i = 0; i < quads.size(); ++i)
@@ -128,6 +128,35 @@ void FindFarRegion(const PipelineResult& run, SearchAttempt& attempt)
   if (distance.surfaceToHexMax > gate)
   {
     attempt.farPoints.push_back(distance.surfaceToHexWorst);
+  }
+  return !attempt.farPoints.empty();
+}
+
+// The corners of the hexes farther from the surface than the distance gate allows, and the
+// surface's farthest point when it is that far from the hexes; the radius is 1.5 mean hex
+// edges, so the region spans the far hexes and the surface under and beside them. Both are read
+// off the unpadded mesh where it has far hexes (its distance computed here when a padded one was
+// kept), so that the region does not depend on which padding layer the hex stage kept: the far
+// hexes are where the labeling left the shape, which every candidate shows, but the quads just at
+// the gate differ from one layer to another, and with them the retry's search.
+void FindFarRegion(const PipelineResult& run, SearchAttempt& attempt)
+{
+  const HexMeshBuilderResult& built = run.hexes.built;
+  const double gate = run.options.hex.maximumRelativeHausdorff;
+  if (built.padded && built.unpaddedMesh.NumberOfHexes() > 0)
+  {
+    const bool known = static_cast<int>(built.unpaddedDistance.hexDeviation.size()) == built.unpaddedMesh.NumberOfHexes();
+    const HexSurfaceDistanceResult unpadded =
+      known ? built.unpaddedDistance : ComputeHexSurfaceDistance(built.unpaddedMesh, run.surface);
+    if (FindFarRegion(built.unpaddedMesh, unpadded, gate, attempt)) return;
+  }
+  // Unpadded, or the layer alone is too far: the kept mesh's region (the padding layer's thin
+  // hexes, the last ones, left out of the mean edge).
+  const HexMesh& mesh = built.extraction.mesh;
+  const int gridHexes = mesh.NumberOfHexes() - built.extraction.paddingHexes;
+  if (FindFarRegion(mesh, run.hexes.distance, gate, attempt) && gridHexes > 0)
+  {
+    attempt.farRadius = 1.5 * MeanHexEdge(mesh, gridHexes);
   }
 }
 
