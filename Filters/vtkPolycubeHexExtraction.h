@@ -103,9 +103,10 @@ public:
   /// across it, closed over concave polycube edges). The layer helps where a polycube edge lies on
   /// a smooth part of the surface (hexes with two faces there are flat) and costs quality where
   /// polycube edges follow sharp features. Automatic builds the mesh without a layer, with the
-  /// full one and, when it differs, with the selective one, and keeps the best (fewer inverted
-  /// hexes, then within the distance gate, then the higher minimum scaled Jacobian). Field data
-  /// `Padded` and `PaddedSelectively` say which was kept.
+  /// full one and, when it differs, with the selective one, each at PaddingThickness and
+  /// SecondPaddingThickness, and keeps the best (fewer inverted hexes, then within the distance
+  /// gate, then the higher minimum scaled Jacobian). Field data `Padded`, `PaddedSelectively` and
+  /// `PaddingThickness` say which was kept.
   void SetPaddingMode(int mode);
   int GetPaddingMode();
   void SetPaddingModeToOff() { this->SetPaddingMode(0); }
