@@ -151,11 +151,11 @@ add_test(NAME CLI.CollapseThinLayersNeedsOnOrOff
 set_tests_properties(CLI.CollapseThinLayersNeedsOnOrOff PROPERTIES LABELS cli)
 
 # The quality gates: a mesh that is written but misses one makes `polycube run` exit 3, saying
-# which gate and by how much (mambo_B0's 0.26 % against a gate of 0.1 %).
+# which gate and by how much (mambo_B0's 0.22 % against a gate of 0.1 %).
 add_test(NAME CLI.RunFailsQualityGate
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=${cli}
     "-DARGS=run;${POLYCUBE_DATA_DIR}/mambo_B0.obj;-o;${out}/run_gate;--max-hausdorff;0.001;--no-retries" -DEXPECT_STATUS=3
-    "-DEXPECT=FAILS the quality gates: Hausdorff distance to the surface 0.262 % of the diagonal \\(at most 0.1 % allowed\\)"
+    "-DEXPECT=FAILS the quality gates: Hausdorff distance to the surface 0.215 % of the diagonal \\(at most 0.1 % allowed\\)"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
 set_tests_properties(CLI.RunFailsQualityGate PROPERTIES LABELS cli TIMEOUT 300)
 

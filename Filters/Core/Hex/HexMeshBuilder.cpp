@@ -261,7 +261,12 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     HexPaddingResult layer;
     const bool done = candidate.selective ? padding.Pad(mesh.mesh, layer, out.selection.selected) : padding.Pad(mesh.mesh, layer);
     candidate.message = layer.message;
-    if (!done) return;
+    if (!done)
+    {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      taskFractions[i] = 1.0;
+      return;
+    }
     mesh.paddingHexes = layer.paddingHexes;
     mesh.message += (candidate.selective ? "; selective padding layer: " : "; padding layer: ") +
       std::to_string(layer.paddingHexes) + " hexes";
@@ -286,6 +291,8 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   {
     const int tasks = 1 + padTasks;
     RunParallelTasks(tasks, ParallelTaskThreads(this->numberOfThreads, tasks), task, reportTasks);
+    // The last sweeps may end between two polls: the end, from the calling thread.
+    if (!stopped) reportTasks();
   }
   if (stopped)
   {
