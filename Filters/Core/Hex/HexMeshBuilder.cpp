@@ -137,6 +137,98 @@ std::string DescribeChoice(PaddingMode mode, const HexPaddingCandidate* kept, co
   return out.padded ? "; padded" : "";
 }
 
+// The progress of a build, reported on the calling thread only (a GUI's progress handler is not
+// thread-safe): the unpadded smoothing's sweeps report directly, the parallel tasks' fractions
+// are gathered and reported by the waiting thread. The unpadded smoothing has the first
+// `unpaddedShare` of the progress, the padded candidates the rest.
+class BuildProgress
+{
+public:
+  BuildProgress(const std::function<bool(double)>& callback, double unpaddedShare)
+    : callback(callback)
+    , unpaddedShare(unpaddedShare)
+    , caller(std::this_thread::get_id())
+  {
+  }
+  void SetTasks(int count) { this->fractions.assign(count, 0.0); }
+  /// A sweep of the unpadded smoothing (task < 0) or of padded candidate `task`.
+  void Sweep(int task, double fraction)
+  {
+    if (task < 0)
+    {
+      this->Report(this->unpaddedShare * fraction);
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(this->mutex);
+      this->fractions[task] = fraction;
+    }
+    if (std::this_thread::get_id() == this->caller) this->ReportTasks();
+  }
+  /// The candidates' mean fraction, from the calling thread.
+  void ReportTasks()
+  {
+    double sum = 0.0;
+    {
+      std::lock_guard<std::mutex> lock(this->mutex);
+      for (double f : this->fractions) sum += f;
+    }
+    const double done = this->fractions.empty() ? 1.0 : sum / static_cast<double>(this->fractions.size());
+    this->Report(this->unpaddedShare + (1.0 - this->unpaddedShare) * done);
+  }
+  bool Stopped() const { return this->stopped; }
+
+private:
+  void Report(double fraction)
+  {
+    if (this->callback && !this->stopped && !this->callback(fraction)) this->stopped = true;
+  }
+
+  const std::function<bool(double)>& callback;
+  const double unpaddedShare;
+  const std::thread::id caller;
+  std::atomic<bool> stopped{ false };
+  std::mutex mutex;
+  std::vector<double> fractions;
+};
+
+// The padded candidates to build: the full layer and the selective one at each thickness (a
+// selection of every chart is the full layer, built already when both are). Says in
+// `selectiveMessage` why no selective layer is built, when none is.
+void PlanPaddingCandidates(const std::vector<double>& thicknesses, bool padGlobally, bool padSelectively,
+  HexMeshBuilderResult& out, std::string& selectiveMessage)
+{
+  if (padSelectively && out.selection.None()) selectiveMessage = "no polycube edge on a smooth part of the surface";
+  if (padSelectively && padGlobally && out.selection.All())
+  {
+    selectiveMessage = "every chart selected: the same as the full layer";
+  }
+  auto add = [&](bool selective, double thickness) {
+    out.paddingCandidates.emplace_back();
+    out.paddingCandidates.back().selective = selective;
+    out.paddingCandidates.back().thickness = thickness;
+  };
+  for (double thickness : thicknesses)
+  {
+    if (padGlobally) add(false, thickness);
+    if (padSelectively && !out.selection.None() && !(out.selection.All() && padGlobally)) add(true, thickness);
+  }
+}
+
+// The per-kind figures of the result (paddedBuilt, selectiveQuality, ...) from the candidates at
+// `thickness`; the messages of those that failed.
+void FillPerKindFigures(double thickness, HexMeshBuilderResult& out, std::string& paddedMessage, std::string& selectiveMessage)
+{
+  for (const HexPaddingCandidate& candidate : out.paddingCandidates)
+  {
+    if (candidate.thickness != thickness) continue;
+    (candidate.selective ? out.selectiveBuilt : out.paddedBuilt) = candidate.built;
+    (candidate.selective ? out.selectiveQuality : out.paddedQuality) = candidate.quality;
+    (candidate.selective ? out.selectiveDistance : out.paddedDistance) = candidate.distance;
+    if (!candidate.built) (candidate.selective ? selectiveMessage : paddedMessage) = candidate.message;
+  }
+}
+
 } // namespace
 
 bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3d>& polycubePoints,
@@ -166,43 +258,14 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   // 40 % of the progress.
   const double unpaddedShare = !this->smoothing ? 1.0 : (padGlobally || padSelectively ? 0.4 : 1.0);
 
-  // Progress from the smoothings, reported on the calling thread only (a GUI's progress handler
-  // is not thread-safe): the unpadded smoothing's sweeps report directly, the parallel tasks'
-  // fractions are gathered and reported by the waiting thread.
-  const std::thread::id caller = std::this_thread::get_id();
-  std::atomic<bool> stopped(false);
-  std::mutex progressMutex;
-  std::vector<double> taskFractions;
-  auto report = [&](double fraction) {
-    if (this->progress && !stopped && !this->progress(fraction)) stopped = true;
-  };
-  auto reportTasks = [&]() {
-    double sum = 0.0;
-    {
-      std::lock_guard<std::mutex> lock(progressMutex);
-      for (double f : taskFractions) sum += f;
-    }
-    const double done = taskFractions.empty() ? 1.0 : sum / static_cast<double>(taskFractions.size());
-    report(unpaddedShare + (1.0 - unpaddedShare) * done);
-  };
+  BuildProgress progress(this->progress, unpaddedShare);
   auto smooth = [&](HexMesh& mesh, HexSmoothingResult& result, int task, bool corners) {
     if (!this->smoothing) return;
     HexSmoothing smoother = this->smoother;
     smoother.SetCornerOptimization(corners && this->smoother.GetCornerOptimization());
-    smoother.SetProgressCallback([&, task](double fraction) {
-      if (task < 0)
-      {
-        report(unpaddedShare * fraction);
-      }
-      else
-      {
-        {
-          std::lock_guard<std::mutex> lock(progressMutex);
-          taskFractions[task] = fraction;
-        }
-        if (std::this_thread::get_id() == caller) reportTasks();
-      }
-      return !stopped;
+    smoother.SetProgressCallback([&progress, task](double fraction) {
+      progress.Sweep(task, fraction);
+      return !progress.Stopped();
     });
     smoother.Smooth(mesh, surface, labels, &result);
   };
@@ -212,46 +275,21 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   smooth(unpadded.mesh, unpaddedSmoothing, -1, false);
   const HexExtractionResult basis = unpadded;
 
-  // The padded candidates: the full layer and the selective one at each thickness.
   std::string paddedMessage, selectiveMessage;
-  if (padSelectively && !stopped)
-  {
-    out.selection = SelectPaddedQuads(basis.mesh, this->smoothEdgeAngle);
-    if (out.selection.None()) selectiveMessage = "no polycube edge on a smooth part of the surface";
-  }
+  if (padSelectively && !progress.Stopped()) out.selection = SelectPaddedQuads(basis.mesh, this->smoothEdgeAngle);
   std::vector<double> thicknesses = { this->paddingThickness };
   if (automatic && this->secondPaddingThickness > 0.0 && this->secondPaddingThickness != this->paddingThickness)
   {
     thicknesses.push_back(this->secondPaddingThickness);
   }
-  auto addCandidate = [&](bool selective, double thickness) {
-    out.paddingCandidates.emplace_back();
-    out.paddingCandidates.back().selective = selective;
-    out.paddingCandidates.back().thickness = thickness;
-  };
-  for (double thickness : thicknesses)
-  {
-    if (padGlobally)
-    {
-      addCandidate(false, thickness);
-    }
-    // A selection of every chart is the global layer, built already in automatic mode.
-    if (padSelectively && !out.selection.None() && !(out.selection.All() && padGlobally))
-    {
-      addCandidate(true, thickness);
-    }
-  }
-  if (padSelectively && padGlobally && out.selection.All())
-  {
-    selectiveMessage = "every chart selected: the same as the full layer";
-  }
+  PlanPaddingCandidates(thicknesses, padGlobally, padSelectively, out, selectiveMessage);
 
   // Task 0: the unpadded mesh's corner pass; then one task per padded candidate, each writing
   // only its own mesh and figures.
   const int padTasks = static_cast<int>(out.paddingCandidates.size());
   std::vector<HexExtractionResult> paddedMeshes(padTasks);
   std::vector<HexSmoothingResult> paddedSmoothings(padTasks);
-  taskFractions.assign(padTasks, 0.0);
+  progress.SetTasks(padTasks);
   auto buildCandidate = [&](int i) {
     HexPaddingCandidate& candidate = out.paddingCandidates[i];
     HexExtractionResult& mesh = paddedMeshes[i];
@@ -263,21 +301,20 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
     candidate.message = layer.message;
     if (!done)
     {
-      std::lock_guard<std::mutex> lock(progressMutex);
-      taskFractions[i] = 1.0;
+      progress.Sweep(i, 1.0);
       return;
     }
     mesh.paddingHexes = layer.paddingHexes;
     mesh.message += (candidate.selective ? "; selective padding layer: " : "; padding layer: ") +
       std::to_string(layer.paddingHexes) + " hexes";
     smooth(mesh.mesh, paddedSmoothings[i], i, true);
-    if (stopped) return;
+    if (progress.Stopped()) return;
     candidate.paddingHexes = layer.paddingHexes;
     candidate.quality = ComputeHexQuality(mesh.mesh);
     candidate.built = true;
   };
   auto task = [&](int i, int) {
-    if (stopped) return;
+    if (progress.Stopped()) return;
     if (i > 0)
     {
       buildCandidate(i - 1);
@@ -287,14 +324,14 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
       this->smoother.SmoothCorners(unpadded.mesh, surface, labels, &unpaddedSmoothing);
     }
   };
-  if (!stopped)
+  if (!progress.Stopped())
   {
     const int tasks = 1 + padTasks;
-    RunParallelTasks(tasks, ParallelTaskThreads(this->numberOfThreads, tasks), task, reportTasks);
+    RunParallelTasks(tasks, ParallelTaskThreads(this->numberOfThreads, tasks), task, [&progress]() { progress.ReportTasks(); });
     // The last sweeps may end between two polls: the end, from the calling thread.
-    if (!stopped) reportTasks();
+    if (!progress.Stopped()) progress.ReportTasks();
   }
-  if (stopped)
+  if (progress.Stopped())
   {
     out.aborted = true;
     out.message = "HexMeshBuilder: aborted";
@@ -302,23 +339,7 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   }
   out.unpaddedQuality = ComputeHexQuality(unpadded.mesh);
   out.unpaddedBuilt = true;
-  // The candidates at the padding thickness fill the per-kind figures.
-  for (const HexPaddingCandidate& candidate : out.paddingCandidates)
-  {
-    if (candidate.thickness != this->paddingThickness) continue;
-    if (candidate.selective)
-    {
-      out.selectiveBuilt = candidate.built;
-      out.selectiveQuality = candidate.quality;
-      if (!candidate.built) selectiveMessage = candidate.message;
-    }
-    else
-    {
-      out.paddedBuilt = candidate.built;
-      out.paddedQuality = candidate.quality;
-      if (!candidate.built) paddedMessage = candidate.message;
-    }
-  }
+  FillPerKindFigures(this->paddingThickness, out, paddedMessage, selectiveMessage);
   if (this->paddingMode == PaddingMode::On && !out.paddedBuilt)
   {
     out.message = paddedMessage;
@@ -328,16 +349,12 @@ bool HexMeshBuilder::Build(const TetMesh& tets, const std::vector<Eigen::Vector3
   std::vector<const HexMesh*> meshes = { &unpadded.mesh };
   for (const HexExtractionResult& mesh : paddedMeshes) meshes.push_back(&mesh.mesh);
   const int chosen = ChooseCandidate(this->paddingMode, this->maximumRelativeHausdorff, meshes, surface, out);
-  for (const HexPaddingCandidate& candidate : out.paddingCandidates)
-  {
-    if (candidate.thickness != this->paddingThickness) continue;
-    (candidate.selective ? out.selectiveDistance : out.paddedDistance) = candidate.distance;
-  }
+  FillPerKindFigures(this->paddingThickness, out, paddedMessage, selectiveMessage); // and their distances
   const HexPaddingCandidate* kept = chosen > 0 ? &out.paddingCandidates[chosen - 1] : nullptr;
   out.padded = kept != nullptr;
   out.paddedSelectively = kept && kept->selective;
   out.paddingThickness = kept ? kept->thickness : 0.0;
-  if (kept) out.unpaddedMesh = unpadded.mesh;
+  if (kept) out.unpaddedMesh = std::move(unpadded.mesh); // not needed here any more
   out.extraction = std::move(kept ? paddedMeshes[chosen - 1] : unpadded);
   out.smoothing = kept ? paddedSmoothings[chosen - 1] : unpaddedSmoothing;
   out.distance = kept ? kept->distance : out.unpaddedDistance;
