@@ -132,6 +132,35 @@ TEST(PipelineSearch, CollapsesThinLayersWhenTheDistanceGateIsMissed)
   // The L has no thin layer: no such attempt there (TriesTheMovesInOrderAndKeepsTheBest).
 }
 
+// A surface searched and mapped on the optimiser's proxy whose mesh misses a gate: the map on the
+// surface itself comes second when the surface has at most twice the proxy's triangles, and
+// after the seeds otherwise -- decided by the counts, never by the seconds the attempts took, so
+// the order is the same on a loaded machine.
+TEST(PipelineSearch, TheMapOnTheSurfaceComesEarlyOnlyOnASurfaceTwiceTheProxyAtMost)
+{
+  testing::ExactPolycube polycube;
+  std::string why;
+  ASSERT_TRUE(testing::MakeVoxelPolycube({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, 10, polycube, &why)) << why;
+  const TriangleMesh& surface = polycube.mesh; // 2,800 triangles: not a CAD export
+  for (const int proxy : { 1600, 800 })
+  {
+    PipelineOptions options = Quick();
+    options.hex.maximumRelativeHausdorff = -1.0; // nothing is that close
+    options.optimization.proxyTriangles = proxy;
+    SearchOptions search;
+    search.maximumAttempts = 2;
+    search.timeBudgetSeconds = 600;
+    const SearchResult result = PipelineSearch(options, search).Run(surface);
+    ASSERT_EQ(result.attempts.size(), 2u) << proxy;
+    ASSERT_TRUE(result.attempts[0].meshed) << result.attempts[0].message;
+    ASSERT_TRUE(result.attempts[0].mapOnProxy) << proxy;
+    const bool early = surface.NumberOfTriangles() <= 2 * result.attempts[0].mapTriangles;
+    EXPECT_EQ(early, proxy == 1600) << result.attempts[0].mapTriangles << " proxy triangles";
+    EXPECT_EQ(result.attempts[1].change, early ? "the map on the surface itself" : "seed 2") << proxy;
+    EXPECT_EQ(result.attempts[1].options.mapOnProxy, !early) << proxy;
+  }
+}
+
 // MaximumAttempts 1: the given options only.
 TEST(PipelineSearch, OneAttemptWhenAskedFor)
 {

@@ -210,7 +210,6 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
   {
     if (stage.name == "deform")
     {
-      attempt.mapSeconds = stage.seconds;
       attempt.mapTriangles = run.mapOnProxy ? run.optimization.proxyTriangles : run.surface.NumberOfTriangles();
     }
   }
@@ -254,23 +253,22 @@ void Summarise(const PipelineResult& run, SearchAttempt& attempt)
 
 // What to try next, given the best attempt so far: the first move of the list that applies and
 // has not been tried. Each move changes the best attempt's options in one respect.
-// The expected seconds of the map on a surface of `triangles` from a map of `best` on its
-// proxy: about the 3.3th power of the triangle ratio. Measured on rocker-arm split 4x (80,352
-// triangles): its proxy's map 4.6 s, the map on the surface 248 s once and more than 450 s in two
-// other runs (stopped by the budget), i.e. exponents 2.9 to above 3.3; the refinement's
-// iterations grow with the tets, and a remeshed proxy maps faster than a raw triangulation.
-double ExpectedSurfaceMapSeconds(const SearchAttempt& best, int triangles)
+// Whether the map on a surface of `triangles` is cheap enough to try before the other moves, given
+// the map `best` built on its proxy: when the surface has at most twice the proxy's triangles.
+// The map's time grows with about the 3.3th power of the triangle ratio (rocker-arm split 4x,
+// 80,352 triangles: its proxy's map 4.6 s, the map on the surface 248 s once and more than 450 s
+// in two other runs, exponents 2.9 to above 3.3), so twice the triangles is about ten proxy maps,
+// within half the automatic budget at those sizes (a proxy is used above 30,000 triangles, whose
+// budget is 180 s).
+// A count, not the seconds measured, so that the order of the attempts does not depend on the
+// machine's load.
+bool SurfaceMapComesEarly(const SearchAttempt& best, int triangles)
 {
-  if (best.mapTriangles <= 0 || best.mapSeconds <= 0.0)
-  {
-    return 0.0;
-  }
-  return best.mapSeconds * std::pow(static_cast<double>(triangles) / best.mapTriangles, 3.3);
+  return best.mapTriangles > 0 && triangles <= 2 * best.mapTriangles;
 }
 
 bool NextMove(const PipelineOptions& given, const std::vector<SearchAttempt>& attempts, const SearchAttempt& best,
-  bool cadExport, int triangles,
-  double secondsLeft, std::vector<std::string>& tried, SearchAttempt& next)
+  bool cadExport, int triangles, std::vector<std::string>& tried, SearchAttempt& next)
 {
   const std::uint64_t seed = given.optimization.seed;
   const bool hausdorffMissed = best.meshed && best.message.find("Hausdorff") != std::string::npos;
@@ -284,7 +282,7 @@ bool NextMove(const PipelineOptions& given, const std::vector<SearchAttempt>& at
   };
   auto useSeed = [](std::uint64_t s) { return [s](PipelineOptions& o) { o.optimization.seed = s; }; };
   // The map on the surface itself costs many times the proxy's on a large surface: early when
-  // the map on the proxy failed or when it is expected to take at most half the time left,
+  // the map on the proxy failed or when the surface is at most twice the proxy's size,
   // otherwise last (other labelings on the proxy often pass where it only missed a gate).
   const std::string onSurface = "the map on the surface itself";
   // A mesh too far from its surface that has thin layers: the same labeling on the grid without
@@ -292,7 +290,7 @@ bool NextMove(const PipelineOptions& given, const std::vector<SearchAttempt>& at
   // first attempts of the bundled models' seeds 1-5 that miss the distance gate, but rocker-arm
   // seed 4 with a minimum scaled Jacobian of 0.036 where the next seed gives 0.166.
   const std::string collapsed = "thin layers collapsed";
-  const bool surfaceMapAffordable = ExpectedSurfaceMapSeconds(best, triangles) <= 0.5 * secondsLeft;
+  const bool surfaceMapEarly = SurfaceMapComesEarly(best, triangles);
   auto onTheSurface = [](PipelineOptions& o) { o.mapOnProxy = false; };
   // A mesh too far from its surface, mostly where the labeling flattened a part of the shape
   // into a plane beside it (often facing away from it): the labeling searched again from the
@@ -349,7 +347,7 @@ bool NextMove(const PipelineOptions& given, const std::vector<SearchAttempt>& at
   const Move moves[] = {
     { "remeshed", cadExport && !best.options.remesh, [](PipelineOptions& o) { o.remesh = true; } },
     { stepped, failedMapStepSource != nullptr, stepCharts(failedMapStepSource) },
-    { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapAffordable), onTheSurface },
+    { onSurface, best.mapOnProxy && (!best.meshed || surfaceMapEarly), onTheSurface },
     { shapeKeptStrictly, strictShapeApplies, keepShape(StrictShapeAlignment) },
     { shapeKept, shapeApplies, keepShape(0.0) },
     { "seed " + std::to_string(seed + 1), true, useSeed(seed + 1) },
@@ -448,8 +446,7 @@ SearchResult PipelineSearch::Run(const TriangleMesh& surface) const
     }
     SearchAttempt next;
     if (static_cast<int>(result.attempts.size()) >= this->search.maximumAttempts ||
-      !NextMove(this->pipeline, result.attempts, bestAttempt, cadExport, surface.NumberOfTriangles(), result.budgetSeconds - elapsed(),
-        tried, next))
+      !NextMove(this->pipeline, result.attempts, bestAttempt, cadExport, surface.NumberOfTriangles(), tried, next))
     {
       result.stopReason = "no more attempts";
       break;

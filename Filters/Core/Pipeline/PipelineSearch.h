@@ -42,7 +42,6 @@ struct SearchAttempt
   bool passed = false;         ///< ... and it meets the quality gates
   bool mapOnProxy = false;     ///< the map was built on the optimiser's proxy
   int mapTriangles = 0;        ///< triangles of the surface the map was built on (0: none built)
-  double mapSeconds = 0.0;     ///< the deformation stage's seconds
   std::string failedStage;     ///< when no mesh was made
   std::string message;         ///< why it failed, or which gates the mesh misses
   double seconds = 0.0;
