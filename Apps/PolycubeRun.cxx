@@ -56,7 +56,7 @@ private:
     return (std::filesystem::path(this->outdir) / (this->name + "_" + file)).string();
   }
   void WatchProgress(polycube::PipelineSearch& search);
-  void WriteOutputs(vtkPolyData* input, const polycube::PipelineResult& run);
+  void WriteOutputs(vtkPolyData* input, const polycube::PipelineResult& run, const polycube::AxisFrameResult& frame);
   void WriteReport(const polycube::SearchResult& search) const;
   std::string StageSection(const polycube::PipelineResult& run) const;
   std::string AttemptSection(const polycube::SearchResult& search) const;
@@ -105,6 +105,16 @@ bool RunCommand::Configure()
   if (this->args.Has("--no-retries"))
   {
     this->searchOptions.maximumAttempts = 1;
+  }
+  const std::string axes = this->args.Get("--axes", "auto");
+  if (axes == "auto" || axes == "given")
+  {
+    this->searchOptions.axisFrame = axes == "auto";
+  }
+  else
+  {
+    std::cerr << "polycube: error: --axes must be auto or given, not '" << axes << "'\n";
+    ok = false;
   }
   return ok;
 }
@@ -155,7 +165,8 @@ void RunCommand::WatchProgress(polycube::PipelineSearch& search)
   });
 }
 
-void RunCommand::WriteOutputs(vtkPolyData* input, const polycube::PipelineResult& run)
+void RunCommand::WriteOutputs(
+  vtkPolyData* input, const polycube::PipelineResult& run, const polycube::AxisFrameResult& frame)
 {
   using polycube::PipelineStageRecord;
   auto reached = [&](const char* stage) {
@@ -191,6 +202,7 @@ void RunCommand::WriteOutputs(vtkPolyData* input, const polycube::PipelineResult
   // Each stage's surface is the one before it, already oriented (so not reoriented again).
   polycube_vtk::WriteOptimization(this->labeled, names::PolycubeLabel, run.surface, false, run.optimization,
     run.validity, this->optimized, this->runTable);
+  polycube_vtk::WriteAxisFrame(frame, this->optimized->GetFieldData());
   WriteData(this->optimized, this->Path("optimized.vtp"));
   WriteTable(this->runTable, this->Path("optimizer_run.csv"));
   polycube_vtk::WriteClassification(
@@ -210,6 +222,7 @@ void RunCommand::WriteOutputs(vtkPolyData* input, const polycube::PipelineResult
   }
   polycube::QualityVerdict verdict;
   polycube_vtk::WriteHexes(run.hexes, this->options.hex, this->hexes, verdict);
+  polycube_vtk::WriteAxisFrame(frame, this->hexes->GetFieldData());
   WriteData(this->hexes, this->Path("hexes.vtu"));
 }
 
@@ -358,7 +371,17 @@ void RunCommand::WriteReport(const polycube::SearchResult& search) const
     report << (i > 1 ? ",\n" : "") << "    {\"stage\": " << JsonString(stage.name) << ", \"seconds\": " << stage.seconds
            << ", \"ok\": " << (stage.ok ? "true" : "false") << "}";
   }
-  report << "\n  ]" << this->StageSection(run) << this->AttemptSection(search) << "\n}\n";
+  const polycube::AxisFrameResult& frame = search.frame;
+  report << "\n  ],\n  \"axes\": {\"turned\": " << (frame.turned ? "true" : "false")
+         << ", \"angle_degrees\": " << JsonNumber(frame.angleDegrees)
+         << ", \"given_l1_normals\": " << JsonNumber(frame.givenEnergy)
+         << ", \"best_l1_normals\": " << JsonNumber(frame.bestEnergy) << ", \"polycube_axes\": [";
+  for (int i = 0; i < 3; ++i)
+  {
+    report << (i ? ", " : "") << "[" << JsonNumber(frame.rotation(i, 0)) << ", " << JsonNumber(frame.rotation(i, 1))
+           << ", " << JsonNumber(frame.rotation(i, 2)) << "]";
+  }
+  report << "]}" << this->StageSection(run) << this->AttemptSection(search) << "\n}\n";
 }
 
 int RunCommand::Execute()
@@ -393,7 +416,15 @@ int RunCommand::Execute()
   {
     std::cerr << "polycube: warning: " << warning << "\n";
   }
-  this->WriteOutputs(input, run);
+  if (result.frame.turned)
+  {
+    std::cout << "axes: the model lies " << result.frame.angleDegrees
+              << " degrees from the frame a polycube fits best (mean L1 norm of the normals "
+              << result.frame.givenEnergy << " against " << result.frame.bestEnergy
+              << "): meshed in that frame, outputs in the input's; the labels name its axes (PolycubeAxes)"
+              << std::endl;
+  }
+  this->WriteOutputs(input, run, result.frame);
   this->WriteReport(result);
   if (!run.ok)
   {
@@ -422,7 +453,7 @@ int RunPipelineCommand(int argc, char** argv)
 {
   Arguments args;
   const std::vector<std::string> valueOptions = Concat({ { "-o", "--output", "--edge-length", "--time-budget",
-    "--attempts" }, LabelOptions, OptimizeOptions, DeformOptions, ExtractOptions });
+    "--attempts", "--axes" }, LabelOptions, OptimizeOptions, DeformOptions, ExtractOptions });
   if (!Parse(argc, argv, 2, valueOptions, Concat({ { "--remesh", "--no-retries" }, ExtractFlags }), args))
   {
     return 2;

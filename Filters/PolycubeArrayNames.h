@@ -169,5 +169,11 @@ constexpr const char* ExtractionSeconds = "ExtractionSeconds";
 /// 1 when the mesh meets the quality gates (MaximumInvertedHexes, MaximumRelativeHausdorff).
 constexpr const char* QualityGatesPassed = "QualityGatesPassed";
 constexpr const char* QualityGateFailures = "QualityGateFailures"; ///< string array, one sentence each
+/// Field data of the whole-pipeline outputs (vtkPolycubeMesher, `polycube run`): the frame the
+/// polycube's axes take. 9 values, row-major: row i is the polycube's axis i (label 2i is its +
+/// side) in the input's coordinates; the identity when the input's own axes were kept.
+constexpr const char* PolycubeAxes = "PolycubeAxes";
+/// The angle between the input's axes and PolycubeAxes, in degrees (0 when kept).
+constexpr const char* AxesTurnedDegrees = "AxesTurnedDegrees";
 } // namespace names
 } // namespace polycube

@@ -551,6 +551,19 @@ void AddStageArrays(const polycube::HexStageResult& stage, vtkUnstructuredGrid* 
 }
 } // namespace
 
+void WriteAxisFrame(const polycube::AxisFrameResult& frame, vtkFieldData* fields)
+{
+  vtkNew<vtkDoubleArray> axes;
+  axes->SetName(names::PolycubeAxes);
+  axes->SetNumberOfComponents(9);
+  double rows[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rows[3 * i + j] = frame.rotation(i, j);
+  axes->InsertNextTuple(rows);
+  fields->AddArray(axes);
+  A::SetField(fields, names::AxesTurnedDegrees, frame.turned ? frame.angleDegrees : 0.0);
+}
+
 bool WriteHexes(const polycube::HexStageResult& stage, const polycube::HexStageOptions& options,
   vtkUnstructuredGrid* output, polycube::QualityVerdict& verdict)
 {

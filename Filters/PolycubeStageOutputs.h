@@ -7,6 +7,7 @@
 
 #include "PolycubeFiltersModule.h" // for export macro
 
+#include "AxisFrame.h"
 #include "DeformationStage.h"
 #include "HexStage.h"
 #include "InitialLabeling.h"
@@ -17,6 +18,7 @@
 
 #include <string>
 
+class vtkFieldData;
 class vtkPolyData;
 class vtkTable;
 class vtkUnstructuredGrid;
@@ -61,6 +63,9 @@ POLYCUBEFILTERS_EXPORT void WriteDeformation(
 /// What the hex extraction reads from the deformation's tetrahedra. Returns an empty string, or
 /// the reason `input` is unusable.
 POLYCUBEFILTERS_EXPORT std::string ReadHexStageInput(vtkUnstructuredGrid* input, polycube::HexStageInput& stage);
+
+/// Field data PolycubeAxes and AxesTurnedDegrees: the frame the whole pipeline's polycube took.
+POLYCUBEFILTERS_EXPORT void WriteAxisFrame(const polycube::AxisFrameResult& frame, vtkFieldData* fields);
 
 /// The hexes with Verdict's scaled Jacobian (vtkMeshQuality), the surface deviation, the stage's
 /// figures and the quality gates' verdict (on the Verdict figures). Returns false when Verdict

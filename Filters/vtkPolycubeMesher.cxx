@@ -143,6 +143,7 @@ int vtkPolycubeMesher::RequestData(
     {
       return fail("vtkMeshQuality produced no Quality array");
     }
+    polycube_vtk::WriteAxisFrame(result.frame, hexOutput->GetFieldData());
     A::SetField(hexOutput->GetFieldData(), "BestAttempt", result.bestAttempt);
     A::SetField(hexOutput->GetFieldData(), "Attempts", static_cast<int>(result.attempts.size()));
     // The labeling as the stage filters write it (input's data, or the remeshed surface's).
@@ -161,6 +162,7 @@ int vtkPolycubeMesher::RequestData(
     vtkNew<vtkTable> runTable;
     polycube_vtk::WriteOptimization(
       labeled, names::PolycubeLabel, best.surface, false, best.optimization, best.validity, labelOutput, runTable);
+    polycube_vtk::WriteAxisFrame(result.frame, labelOutput->GetFieldData());
     if (!verdict.passed)
     {
       std::string summary;
@@ -231,6 +233,16 @@ int vtkPolycubeMesher::GetMaximumAttempts()
   return this->Search.maximumAttempts;
 }
 
+void vtkPolycubeMesher::SetAutomaticAxes(bool value)
+{
+  A::SetOption(this, this->Search.axisFrame, value);
+}
+
+bool vtkPolycubeMesher::GetAutomaticAxes()
+{
+  return this->Search.axisFrame;
+}
+
 void vtkPolycubeMesher::SetMaximumInvertedHexes(int value)
 {
   A::SetOption(this, this->Pipeline.hex.maximumInvertedHexes, A::Clamp(value, 0, VTK_INT_MAX));
@@ -259,6 +271,7 @@ void vtkPolycubeMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Seed: " << this->GetSeed() << "\n";
   os << indent << "TimeBudget: " << this->GetTimeBudget() << "\n";
   os << indent << "MaximumAttempts: " << this->GetMaximumAttempts() << "\n";
+  os << indent << "AutomaticAxes: " << (this->GetAutomaticAxes() ? "On" : "Off") << "\n";
   os << indent << "MaximumInvertedHexes: " << this->GetMaximumInvertedHexes() << "\n";
   os << indent << "MaximumRelativeHausdorff: " << this->GetMaximumRelativeHausdorff() << "\n";
 }

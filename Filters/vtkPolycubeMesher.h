@@ -12,8 +12,10 @@
  * exposes the ones that matter for a whole run.
  *
  * Output 0: the hex mesh, as vtkPolycubeHexExtraction writes it (ScaledJacobian, ...,
- * QualityGatesPassed, QualityGateFailures), plus field data `BestAttempt` and `Attempts`.
- * Output 1: the best attempt's optimised labeling, as vtkPolycubeLabelOptimizer writes it.
+ * QualityGatesPassed, QualityGateFailures), plus field data `BestAttempt`, `Attempts`,
+ * `PolycubeAxes` and `AxesTurnedDegrees` (AutomaticAxes).
+ * Output 1: the best attempt's optimised labeling, as vtkPolycubeLabelOptimizer writes it, with
+ * `PolycubeAxes` and `AxesTurnedDegrees`.
  * Output 2 (vtkTable): one row per attempt: Attempt, Change, Meshed, Passed, Seconds, Hexes,
  * InvertedHexes, MinScaledJacobian, RelativeHausdorffDistance, Message.
  * When no attempt makes a mesh, the filter fails with the best attempt's stage and reason.
@@ -70,6 +72,17 @@ public:
   /// Attempts at most (1: no retries). Default 6.
   void SetMaximumAttempts(int value);
   int GetMaximumAttempts();
+  ///@}
+
+  ///@{
+  /// Turn a model lying at an angle to its axes into the frame a polycube fits best before
+  /// meshing, and the outputs back (AxisFrame.h: the given frame is kept when within 2 % of the
+  /// best one's area-weighted L1 norm of the normals). Default on. The labels then name the axes
+  /// of that frame: field data PolycubeAxes gives them in the input's coordinates.
+  void SetAutomaticAxes(bool value);
+  bool GetAutomaticAxes();
+  void AutomaticAxesOn() { this->SetAutomaticAxes(true); }
+  void AutomaticAxesOff() { this->SetAutomaticAxes(false); }
   ///@}
 
   ///@{

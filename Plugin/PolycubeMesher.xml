@@ -45,6 +45,10 @@
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>Attempts at most (1: no retries). Default 6.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="AutomaticAxes" command="SetAutomaticAxes" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Turn a model lying at an angle to its axes into the frame a polycube fits best before meshing, and the outputs back (the given frame is kept when within 2 % of the best one's area-weighted L1 norm of the normals). The labels then name the axes of that frame; field data PolycubeAxes gives them in the input's coordinates. Default on.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumInvertedHexes" command="SetMaximumInvertedHexes" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Quality gate: inverted hexes allowed. Default 0.</Documentation>

@@ -1,10 +1,14 @@
 // The searching pipeline (PipelineSearch): which attempts it makes and in what order, that it
 // keeps the best, stops when one passes, and ends within its time budget -- on an exact L-shaped
 // polycube (three unit voxels, each subdivided), which meshes in about a second per attempt.
+#include "Labels.h"
 #include "PipelineSearch.h"
 #include "PolycubeGenerator.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <string>
 #include <vector>
@@ -159,6 +163,63 @@ TEST(PipelineSearch, TheMapOnTheSurfaceComesEarlyOnlyOnASurfaceTwiceTheProxyAtMo
     EXPECT_EQ(result.attempts[1].change, early ? "the map on the surface itself" : "seed 2") << proxy;
     EXPECT_EQ(result.attempts[1].options.mapOnProxy, !early) << proxy;
   }
+}
+
+// The L turned 30 degrees about a skew axis: meshed in the frame of its own faces (AxisFrame) it
+// passes at once, with every label facing its triangles; its mesh, surface and map come back in
+// the input's frame. (An exact polycube meshes in its turned axes too, the map turning it; what
+// the frame buys shows on shapes whose faces are not all a polycube's: results.md.)
+TEST(PipelineSearch, MeshesATurnedModelInItsOwnAxesAndReturnsItInTheInputsFrame)
+{
+  TriangleMesh turned = LShape();
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(30.0 * 3.14159265358979323846 / 180.0,
+    Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  TurnPoints(turn, turned.MutablePoints());
+  PipelineOptions options = Quick();
+  options.hex.targetHexCount = 3000;
+  SearchOptions search;
+  search.maximumAttempts = 1;
+  const SearchResult result = PipelineSearch(options, search).Run(turned);
+  ASSERT_TRUE(result.frame.turned);
+  EXPECT_NEAR(result.frame.angleDegrees, 30.0, 1e-3);
+  EXPECT_LT((result.frame.rotation * turn - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-5);
+  ASSERT_TRUE(result.best.ok) << result.best.message;
+  EXPECT_TRUE(result.best.verdict.passed) << result.attempts[0].message;
+  EXPECT_EQ(result.best.quality.inverted, 0);
+  // Back in the input's frame: the surface is the input (up to rounding), the hexes' and the
+  // tets' bounding boxes are the input's.
+  ASSERT_EQ(result.best.surface.NumberOfPoints(), turned.NumberOfPoints());
+  double surfaceOffset = 0.0;
+  for (int v = 0; v < turned.NumberOfPoints(); ++v)
+    surfaceOffset = std::max(surfaceOffset, (result.best.surface.Point(v) - turned.Point(v)).norm());
+  EXPECT_LT(surfaceOffset, 1e-12);
+  auto box = [](const std::vector<Vec3>& points) {
+    Eigen::AlignedBox3d b;
+    for (const Vec3& p : points) b.extend(p);
+    return b;
+  };
+  const Eigen::AlignedBox3d input = box(turned.Points());
+  const double diagonal = input.diagonal().norm();
+  for (const std::vector<Vec3>* points : { &result.best.hexes.built.extraction.mesh.points,
+         &result.best.deformation.map.mesh.points })
+  {
+    const Eigen::AlignedBox3d b = box(*points);
+    EXPECT_LT((b.min() - input.min()).cwiseAbs().maxCoeff(), 0.01 * diagonal);
+    EXPECT_LT((b.max() - input.max()).cwiseAbs().maxCoeff(), 0.01 * diagonal);
+  }
+  // The labels name the frame's axes: each face's normal, turned into the frame, is its label's
+  // direction. In the input's own axes no label is within 30 degrees' worth of any face.
+  double worst = 1.0;
+  for (int t = 0; t < turned.NumberOfTriangles(); ++t)
+    worst = std::min(worst, LabelAlignment(result.frame.rotation * turned.TriangleNormal(t), result.best.optimization.labels[t]));
+  EXPECT_GT(worst, 1.0 - 1e-6);
+  search.axisFrame = false;
+  const SearchResult given = PipelineSearch(options, search).Run(turned);
+  EXPECT_FALSE(given.frame.turned);
+  double best = -1.0;
+  for (int t = 0; t < turned.NumberOfTriangles(); ++t)
+    best = std::max(best, LabelAlignment(turned.TriangleNormal(t), given.best.optimization.labels[t]));
+  EXPECT_LT(best, 0.99);
 }
 
 // MaximumAttempts 1: the given options only.

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace
 {
 
@@ -56,6 +58,52 @@ TEST(Mesher, MeshesAnExactPolycubeInOneAttempt)
   ASSERT_EQ(attempts->GetNumberOfRows(), 1);
   EXPECT_EQ(attempts->GetValueByName(0, "Change").ToString(), "the given options");
   EXPECT_EQ(attempts->GetValueByName(0, "Passed").ToInt(), 1);
+}
+
+// A model turned 45 degrees about z is meshed in the frame of its faces (AutomaticAxes) and its
+// outputs come back in its own frame: the hexes fill its bounding box, field data names the
+// polycube's axes. The input is left as it was.
+TEST(Mesher, MeshesATurnedModelInItsOwnAxes)
+{
+  vtkSmartPointer<vtkPolyData> turned = LShape();
+  const double c = std::sqrt(0.5);
+  for (vtkIdType i = 0; i < turned->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    turned->GetPoint(i, p);
+    turned->GetPoints()->SetPoint(i, c * (p[0] - p[1]), c * (p[0] + p[1]), p[2]);
+  }
+  double given[6];
+  turned->GetBounds(given);
+  vtkNew<vtkPolycubeMesher> mesher;
+  EXPECT_TRUE(mesher->GetAutomaticAxes());
+  mesher->SetInputData(turned);
+  mesher->SetTargetHexCount(3000);
+  mesher->SetMaximumAttempts(1);
+  polycube_test::MessageCapture capture(mesher);
+  mesher->Update();
+  ASSERT_TRUE(capture.errors.empty()) << capture.errors;
+  vtkUnstructuredGrid* hexes = mesher->GetOutput();
+  EXPECT_EQ(Field(hexes, "QualityGatesPassed"), 1.0);
+  EXPECT_NEAR(Field(hexes, "AxesTurnedDegrees"), 45.0, 1e-3);
+  vtkDataArray* axes = hexes->GetFieldData()->GetArray("PolycubeAxes");
+  ASSERT_NE(axes, nullptr);
+  ASSERT_EQ(axes->GetNumberOfComponents(), 9);
+  // Row 0, the polycube's x axis, is one of the turned model's two horizontal axes (both lie 45
+  // degrees from its own x).
+  EXPECT_NEAR(axes->GetComponent(0, 0), c, 1e-6);
+  EXPECT_NEAR(std::abs(axes->GetComponent(0, 1)), c, 1e-6);
+  EXPECT_NEAR(axes->GetComponent(0, 8), 1.0, 1e-6);
+  EXPECT_NE(mesher->GetLabelingOutput()->GetFieldData()->GetArray("PolycubeAxes"), nullptr);
+  double meshed[6];
+  hexes->GetBounds(meshed);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(meshed[i], given[i], 0.02) << i;
+  double after[6];
+  turned->GetBounds(after);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(after[i], given[i]);
+  mesher->AutomaticAxesOff();
+  mesher->Update();
+  EXPECT_EQ(Field(mesher->GetOutput(), "AxesTurnedDegrees"), 0.0);
 }
 
 TEST(Mesher, RetriesAndReportsTheGateItMisses)

@@ -1,5 +1,7 @@
 #include "Pipeline.h"
 
+#include "AxisFrame.h"
+
 #include <algorithm>
 #include <exception>
 #include <new>
@@ -65,6 +67,13 @@ private:
   std::string name;
 };
 
+// The overlaps with their points in the frame messages use.
+std::vector<ChartOverlap> TurnedOverlaps(const Eigen::Matrix3d& rotation, std::vector<ChartOverlap> overlaps)
+{
+  for (ChartOverlap& overlap : overlaps) overlap.where = rotation * overlap.where;
+  return overlaps;
+}
+
 HexStageInput HandOff(const DeformationResult& deformation)
 {
   // As the VTK filters hand it on (PolycubeArrayNames.h): the boundary's vertices are the tet
@@ -88,6 +97,28 @@ HexStageInput HandOff(const DeformationResult& deformation)
   hex.surface.BuildAdjacency();
   hex.tets.numberOfSurfacePoints = maxIndex + 1;
   return hex;
+}
+
+void TurnResult(const Eigen::Matrix3d& rotation, PipelineResult& result)
+{
+  TurnPoints(rotation, result.surface.MutablePoints());
+  TurnPoints(rotation, result.optimization.proxy.MutablePoints());
+  TurnPoints(rotation, result.deformation.surface.MutablePoints());
+  TurnPoints(rotation, result.deformation.map.mesh.points);
+  TurnPoints(rotation, result.hexes.built.extraction.mesh.points);
+  TurnPoints(rotation, result.hexes.built.unpaddedMesh.points);
+  auto turn = [&rotation](HexSurfaceDistanceResult& distance) {
+    distance.hexToSurfaceWorst = rotation * distance.hexToSurfaceWorst;
+    distance.surfaceToHexWorst = rotation * distance.surfaceToHexWorst;
+    distance.hausdorffPoint = rotation * distance.hausdorffPoint;
+  };
+  HexMeshBuilderResult& built = result.hexes.built;
+  for (HexSurfaceDistanceResult* distance : { &result.hexes.distance, &built.distance, &built.unpaddedDistance,
+         &built.paddedDistance, &built.selectiveDistance })
+  {
+    turn(*distance);
+  }
+  for (HexPaddingCandidate& candidate : built.paddingCandidates) turn(candidate.distance);
 }
 
 PipelineResult Pipeline::Run(const TriangleMesh& input) const
@@ -190,7 +221,7 @@ void Pipeline::RunStages(const TriangleMesh& input, PipelineResult& result, Stag
   {
     deformationMessage += "; the labeling has charts that overlap themselves along their axis, which the map "
                           "flattens onto themselves: " +
-      DescribeChartOverlaps(result.chartOverlaps, result.surface.BoundingBoxDiagonal());
+      DescribeChartOverlaps(TurnedOverlaps(this->options.reportFrame, result.chartOverlaps), result.surface.BoundingBoxDiagonal());
   }
   if (!clock.Finish(result.deformation.ok, deformationMessage))
   {

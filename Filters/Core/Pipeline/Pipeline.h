@@ -41,6 +41,10 @@ struct PipelineOptions
   bool mapOnProxy = true;
   DeformationOptions deformation;
   HexStageOptions hex;
+  /// Turns the surface given to Run into the frame of the model the user gave (the inverse of
+  /// the search's AxisFrame rotation), for the points that messages name. The identity when the
+  /// surface is the user's own.
+  Eigen::Matrix3d reportFrame = Eigen::Matrix3d::Identity();
 };
 
 /// One stage as it ran.
@@ -88,6 +92,12 @@ struct PipelineResult
   /// Whether the mesh meets the quality gates of options.hex (on the core's figures).
   QualityVerdict verdict;
 };
+
+/// Turns every position of `result` that lies in the model's space -- the surfaces (the one the
+/// labeling ran on, the optimiser's proxy, the map's), the map's tets at their original
+/// positions, the hexes, the distance's worst points -- by `rotation`. Positions in the polycube
+/// stay, and so do the labels: they name the axes of the frame the run worked in.
+void TurnResult(const Eigen::Matrix3d& rotation, PipelineResult& result);
 
 /// The deformation's result as the hex stage reads it, exactly as it crosses from the
 /// deformation filter to the hex extraction filter.

@@ -382,21 +382,34 @@ double PipelineSearch::AutomaticBudget(int triangles)
   return std::max(120.0, 120.0 * triangles / 20000.0);
 }
 
-SearchResult PipelineSearch::Run(const TriangleMesh& surface) const
+SearchResult PipelineSearch::Run(const TriangleMesh& input) const
 {
   SearchResult result;
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   result.budgetSeconds =
-    this->search.timeBudgetSeconds > 0 ? this->search.timeBudgetSeconds : AutomaticBudget(surface.NumberOfTriangles());
-  const bool cadExport = LooksLikeCadExport(surface);
+    this->search.timeBudgetSeconds > 0 ? this->search.timeBudgetSeconds : AutomaticBudget(input.NumberOfTriangles());
+  const bool cadExport = LooksLikeCadExport(input);
   std::vector<std::string> tried;
   bool stopped = false;
   double longest = 0.0;
 
+  // The attempts work in the frame a polycube fits best; what they report is turned back.
+  AxisFrame::Options frameOptions;
+  frameOptions.keepTolerance = this->search.axisFrameTolerance;
+  result.frame = this->search.axisFrame ? AxisFrame(frameOptions).Find(input) : AxisFrameResult();
+  TriangleMesh turned;
+  if (result.frame.turned)
+  {
+    turned = input;
+    TurnPoints(result.frame.rotation, turned.MutablePoints());
+  }
+  const TriangleMesh& surface = result.frame.turned ? turned : input;
+
   SearchAttempt attempt;
   attempt.change = "the given options";
   attempt.options = this->pipeline;
+  attempt.options.reportFrame = result.frame.rotation.transpose();
   while (true)
   {
     attempt.index = static_cast<int>(result.attempts.size()) + 1;
@@ -457,6 +470,10 @@ SearchResult PipelineSearch::Run(const TriangleMesh& surface) const
       break;
     }
     attempt = next;
+  }
+  if (result.frame.turned)
+  {
+    TurnResult(result.frame.rotation.transpose(), result.best);
   }
   result.seconds = elapsed();
   return result;

@@ -7,13 +7,14 @@
 // searched again with the shape kept where the mesh is far: no triangle there may face away from
 // its label, and first none more than 75.5 degrees from it where the labels there are mostly
 // nearly perpendicular to their triangles), the map on the surface itself when it
-// was built on the optimiser's proxy (second when that map failed or when the map on the
-// surface is expected to take at most half the budget left, else last) -- within a time budget,
-// and keeps the best result. The attempts and their order depend only on the outcomes before
-// them, except where the map on the surface goes, which depends on measured seconds; the budget
-// decides how many of them there is time for.
+// was built on the optimiser's proxy (second when that map failed or when the surface has at
+// most twice the proxy's triangles, else last) -- within a time budget, and keeps the best
+// result. The attempts and their order depend only on the outcomes before them, never on
+// measured seconds; the budget decides how many of them there is time for. A model lying at an
+// angle to its axes is first turned into the frame a polycube fits best (AxisFrame).
 #pragma once
 
+#include "AxisFrame.h"
 #include "Pipeline.h"
 
 #include <functional>
@@ -30,6 +31,13 @@ struct SearchOptions
   double timeBudgetSeconds = 0.0;
   /// Attempts at most; 1 runs the user's options only.
   int maximumAttempts = 6;
+  /// Before the first attempt, turn the surface into the frame in which a polycube fits it best
+  /// (AxisFrame: a model lying at an angle to its axes), and the results back into the user's
+  /// frame. Off: the polycube's axes are the input's.
+  bool axisFrame = true;
+  /// The given frame is kept when it is within this fraction of the best frame's energy
+  /// (AxisFrame::Options::keepTolerance).
+  double axisFrameTolerance = 0.02;
 };
 
 /// One attempt: what it changed and how it ended.
@@ -83,6 +91,9 @@ struct SearchResult
   double seconds = 0.0;
   /// Why the search stopped: "passed", "no more attempts", "time budget".
   std::string stopReason;
+  /// The frame the attempts worked in. `best` is turned back into the user's frame; its labels
+  /// name the axes of this frame (frame.rotation.row(i) is axis i in the user's coordinates).
+  AxisFrameResult frame;
 };
 
 class PipelineSearch
