@@ -1,5 +1,6 @@
-// Median wall time of the initial labeling (graph cut and closest axis) on the bundled models,
-// single-threaded. Usage: BenchLabeling [runs]
+// Median wall time of the initial labeling (graph cut and closest axis) and of the search for
+// the polycube's axes (AxisFrame) on the bundled models, single-threaded. Usage: BenchLabeling [runs]
+#include "AxisFrame.h"
 #include "BenchTimer.h"
 #include "Charts.h"
 #include "InitialLabeling.h"
@@ -12,7 +13,8 @@
 int main(int argc, char** argv)
 {
   const int runs = argc > 1 ? std::atoi(argv[1]) : 7;
-  std::printf("%-16s %9s %12s %12s %8s %8s\n", "model", "triangles", "graphcut_ms", "closest_ms", "charts", "sweeps");
+  std::printf("%-16s %9s %12s %12s %8s %8s %9s %7s\n", "model", "triangles", "graphcut_ms", "closest_ms", "charts",
+    "sweeps", "axes_ms", "turned");
   for (const char* name : { "fandisk.obj", "rocker-arm.obj", "spot.obj", "mambo_B0.obj" })
   {
     polycube::TriangleMesh mesh;
@@ -29,8 +31,11 @@ int main(int argc, char** argv)
     closest.method = polycube::LabelingOptions::Method::ClosestAxis;
     const double baseline =
       polycube::testing::MedianSeconds(runs, [&] { polycube::InitialLabeling::Compute(mesh, closest); });
-    std::printf("%-16s %9d %12.1f %12.1f %8d %8d\n", name, mesh.NumberOfTriangles(), 1e3 * cut, 1e3 * baseline,
-      polycube::ComputeCharts(mesh, result.labels).NumberOfCharts(), result.sweeps);
+    polycube::AxisFrameResult frame;
+    const double axes = polycube::testing::MedianSeconds(runs, [&] { frame = polycube::AxisFrame().Find(mesh); });
+    std::printf("%-16s %9d %12.1f %12.1f %8d %8d %9.1f %7s\n", name, mesh.NumberOfTriangles(), 1e3 * cut,
+      1e3 * baseline, polycube::ComputeCharts(mesh, result.labels).NumberOfCharts(), result.sweeps, 1e3 * axes,
+      frame.turned ? "yes" : "no");
   }
   return 0;
 }
