@@ -60,8 +60,9 @@ int vtkPolycubeCornerClassifier::RequestData(
     polycube::ValidationReport validation;
     std::vector<int> labels;
     std::string error;
+    Eigen::Matrix3d axes;
     if (!vtkPolycubeSurfaceAdapter::PrepareLabeledSurface(
-          input, this->LabelArrayName.c_str(), mesh, validation, labels, error))
+          input, this->LabelArrayName.c_str(), mesh, validation, labels, error, &axes))
     {
       return fail(error);
     }
@@ -69,6 +70,7 @@ int vtkPolycubeCornerClassifier::RequestData(
     polycube::ValidityChecker checker(this->Options);
     const polycube::ValidityReport& report = checker.Evaluate(mesh, labels);
     this->UpdateProgress(0.7);
+    polycube::TurnPoints(axes.transpose(), mesh.MutablePoints()); // the corners in the input's frame
 
     polycube_vtk::WriteClassification(input, mesh, validation.flippedInward || validation.reorientedConsistently,
       report, surface, loopsOutput, cornersOutput);

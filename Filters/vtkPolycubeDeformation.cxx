@@ -68,13 +68,14 @@ int vtkPolycubeDeformation::RequestData(
     polycube::ValidationReport validation;
     std::vector<int> labels;
     std::string error;
-    if (!A::PrepareLabeledSurface(input, this->LabelArrayName.c_str(), mesh, validation, labels, error))
+    Eigen::Matrix3d axes;
+    if (!A::PrepareLabeledSurface(input, this->LabelArrayName.c_str(), mesh, validation, labels, error, &axes))
     {
       return fail(error);
     }
     A::EmitWarnings(this, validation);
     this->UpdateProgress(0.02);
-    const polycube::DeformationResult stage =
+    polycube::DeformationResult stage =
       polycube::RunDeformation(mesh, labels, this->Options, [this](double progress) {
         this->UpdateProgress(0.1 + 0.85 * progress);
         return !this->GetAbortExecute();
@@ -91,7 +92,15 @@ int vtkPolycubeDeformation::RequestData(
     {
       return fail(stage.message);
     }
+    // The tets and the surface at their positions in the input's frame.
+    polycube::TurnPoints(axes.transpose(), stage.map.mesh.points);
+    polycube::TurnPoints(axes.transpose(), stage.surface.MutablePoints());
     polycube_vtk::WriteDeformation(stage, tetOutput, surfaceOutput);
+    if (vtkDataArray* field = input->GetFieldData()->GetArray(polycube::names::PolycubeAxes))
+    {
+      tetOutput->GetFieldData()->AddArray(field);
+      surfaceOutput->GetFieldData()->AddArray(field);
+    }
     this->UpdateProgress(1.0);
     return 1;
   }

@@ -64,8 +64,9 @@ int vtkPolycubeLabelOptimizer::RequestData(
     polycube::ValidationReport validation;
     std::vector<int> start;
     std::string error;
+    Eigen::Matrix3d axes; // the labels' frame; the output keeps the input's points
     if (!vtkPolycubeSurfaceAdapter::PrepareLabeledSurface(
-          input, this->LabelArrayName.c_str(), mesh, validation, start, error))
+          input, this->LabelArrayName.c_str(), mesh, validation, start, error, &axes))
     {
       return fail(error);
     }

@@ -155,9 +155,35 @@ void vtkPolycubeSurfaceAdapter::EmitWarnings(vtkObject* filter, const polycube::
 }
 
 bool vtkPolycubeSurfaceAdapter::PrepareLabeledSurface(vtkPolyData* input, const char* arrayName,
-  polycube::TriangleMesh& mesh, polycube::ValidationReport& report, std::vector<int>& labels, std::string& error)
+  polycube::TriangleMesh& mesh, polycube::ValidationReport& report, std::vector<int>& labels, std::string& error,
+  Eigen::Matrix3d* axes)
 {
-  return PrepareSurface(input, mesh, report, error) && ReadLabels(input, arrayName, labels, error);
+  if (!PrepareSurface(input, mesh, report, error) || !ReadLabels(input, arrayName, labels, error))
+  {
+    return false;
+  }
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  if (vtkDataArray* field = input->GetFieldData()->GetArray(polycube::names::PolycubeAxes))
+  {
+    bool finite = field->GetNumberOfComponents() == 9 && field->GetNumberOfTuples() >= 1;
+    for (int k = 0; finite && k < 9; ++k)
+    {
+      rotation(k / 3, k % 3) = field->GetComponent(0, k);
+      finite = std::isfinite(rotation(k / 3, k % 3));
+    }
+    if (!finite || (rotation * rotation.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
+      std::abs(rotation.determinant() - 1.0) > 1e-6)
+    {
+      error = std::string("field data ") + polycube::names::PolycubeAxes + " is not a rotation (9 values, row-major)";
+      return false;
+    }
+    polycube::TurnPoints(rotation, mesh.MutablePoints());
+  }
+  if (axes)
+  {
+    *axes = rotation;
+  }
+  return true;
 }
 
 void vtkPolycubeSurfaceAdapter::CopySurface(vtkPolyData* input, const polycube::TriangleMesh& mesh, bool reoriented,

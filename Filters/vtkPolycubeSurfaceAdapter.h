@@ -4,6 +4,7 @@
 #ifndef vtkPolycubeSurfaceAdapter_h
 #define vtkPolycubeSurfaceAdapter_h
 
+#include "AxisFrame.h"
 #include "MeshValidator.h"
 #include "TriangleMesh.h"
 #include "ValidityReport.h"
@@ -43,9 +44,14 @@ public:
   /// `filter`, as every filter does after accepting its input.
   static void EmitWarnings(vtkObject* filter, const polycube::ValidationReport& report);
 
-  /// PrepareSurface followed by ReadLabels: the input of every stage after the labeling.
+  /// PrepareSurface followed by ReadLabels: the input of every stage after the labeling. When
+  /// the input carries field data PolycubeAxes (a labeling the whole pipeline made in a turned
+  /// frame, whose labels name that frame's axes), `mesh` is turned into that frame and `axes`
+  /// receives the rotation (else the identity): the filter turns what it writes from `mesh`'s
+  /// positions back by its transpose. A PolycubeAxes that is not a rotation is an error.
   static bool PrepareLabeledSurface(vtkPolyData* input, const char* arrayName, polycube::TriangleMesh& mesh,
-    polycube::ValidationReport& report, std::vector<int>& labels, std::string& error);
+    polycube::ValidationReport& report, std::vector<int>& labels, std::string& error,
+    Eigen::Matrix3d* axes = nullptr);
 
   /// Makes `output` a copy of `input` sharing its arrays; when the core reoriented triangles, the
   /// polygons are replaced by the mesh's (same cell order, so cell data stays aligned).

@@ -3,6 +3,8 @@
 #include "FilterTestUtilities.h"
 
 #include "PolycubeGenerator.h"
+#include "vtkPolycubeDeformation.h"
+#include "vtkPolycubeHexExtraction.h"
 #include "vtkPolycubeMesher.h"
 
 #include <vtkAbstractArray.h>
@@ -104,6 +106,59 @@ TEST(Mesher, MeshesATurnedModelInItsOwnAxes)
   mesher->AutomaticAxesOff();
   mesher->Update();
   EXPECT_EQ(Field(mesher->GetOutput(), "AxesTurnedDegrees"), 0.0);
+}
+
+// The mesher's labeling of a turned model names the turned frame's axes (PolycubeAxes); the
+// stage filters read it, so the labeling maps and meshes again stage by stage, in the input's
+// frame. A PolycubeAxes that is not a rotation is refused.
+TEST(Mesher, ItsLabelingOfATurnedModelMeshesAgainStageByStage)
+{
+  vtkSmartPointer<vtkPolyData> turned = LShape();
+  const double c = std::cos(0.5), s = std::sin(0.5);
+  for (vtkIdType i = 0; i < turned->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    turned->GetPoint(i, p);
+    turned->GetPoints()->SetPoint(i, c * p[0] - s * p[2], p[1], s * p[0] + c * p[2]);
+  }
+  vtkNew<vtkPolycubeMesher> mesher;
+  mesher->SetInputData(turned);
+  mesher->SetTargetHexCount(3000);
+  mesher->SetMaximumAttempts(1);
+  mesher->Update();
+  EXPECT_GT(Field(mesher->GetOutput(), "AxesTurnedDegrees"), 28.0);
+  vtkNew<vtkPolyData> labeling;
+  labeling->DeepCopy(mesher->GetLabelingOutput());
+  vtkNew<vtkPolycubeDeformation> deformation;
+  deformation->SetInputData(labeling);
+  vtkNew<vtkPolycubeHexExtraction> extraction;
+  extraction->SetInputConnection(deformation->GetOutputPort(0));
+  extraction->SetTargetHexCount(3000);
+  polycube_test::MessageCapture deformationMessages(deformation), extractionMessages(extraction);
+  extraction->Update();
+  ASSERT_TRUE(deformationMessages.errors.empty()) << deformationMessages.errors;
+  ASSERT_TRUE(extractionMessages.errors.empty()) << extractionMessages.errors;
+  vtkUnstructuredGrid* hexes = extraction->GetOutput();
+  EXPECT_EQ(Field(hexes, "QualityGatesPassed"), 1.0);
+  EXPECT_EQ(Field(hexes, "InvertedHexes"), 0.0);
+  double given[6], meshed[6], tets[6];
+  turned->GetBounds(given);
+  hexes->GetBounds(meshed);
+  deformation->GetOutput()->GetBounds(tets);
+  for (int i = 0; i < 6; ++i)
+  {
+    EXPECT_NEAR(meshed[i], given[i], 0.02) << i;
+    EXPECT_NEAR(tets[i], given[i], 1e-9) << i;
+  }
+  EXPECT_NE(deformation->GetOutput()->GetFieldData()->GetArray("PolycubeAxes"), nullptr);
+
+  vtkDataArray* axes = labeling->GetFieldData()->GetArray("PolycubeAxes");
+  ASSERT_NE(axes, nullptr);
+  axes->SetComponent(0, 0, 2.0);
+  labeling->Modified();
+  polycube_test::MessageCapture refused(deformation);
+  deformation->Update();
+  EXPECT_NE(refused.errors.find("PolycubeAxes is not a rotation"), std::string::npos) << refused.errors;
 }
 
 TEST(Mesher, RetriesAndReportsTheGateItMisses)
