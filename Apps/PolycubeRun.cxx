@@ -322,6 +322,23 @@ std::string RunCommand::StageSection(const polycube::PipelineResult& run) const
   return out.str();
 }
 
+// The frame the search meshed in (AxisFrame): whether it turned the model, and the axes.
+std::string AxesSection(const polycube::AxisFrameResult& frame)
+{
+  std::ostringstream out;
+  out << ",\n  \"axes\": {\"turned\": " << (frame.turned ? "true" : "false")
+      << ", \"angle_degrees\": " << JsonNumber(frame.angleDegrees)
+      << ", \"given_l1_normals\": " << JsonNumber(frame.givenEnergy)
+      << ", \"best_l1_normals\": " << JsonNumber(frame.bestEnergy) << ", \"polycube_axes\": [";
+  for (int i = 0; i < 3; ++i)
+  {
+    out << (i ? ", " : "") << "[" << JsonNumber(frame.rotation(i, 0)) << ", " << JsonNumber(frame.rotation(i, 1))
+        << ", " << JsonNumber(frame.rotation(i, 2)) << "]";
+  }
+  out << "]}";
+  return out.str();
+}
+
 std::string RunCommand::AttemptSection(const polycube::SearchResult& search) const
 {
   std::ostringstream out;
@@ -371,17 +388,7 @@ void RunCommand::WriteReport(const polycube::SearchResult& search) const
     report << (i > 1 ? ",\n" : "") << "    {\"stage\": " << JsonString(stage.name) << ", \"seconds\": " << stage.seconds
            << ", \"ok\": " << (stage.ok ? "true" : "false") << "}";
   }
-  const polycube::AxisFrameResult& frame = search.frame;
-  report << "\n  ],\n  \"axes\": {\"turned\": " << (frame.turned ? "true" : "false")
-         << ", \"angle_degrees\": " << JsonNumber(frame.angleDegrees)
-         << ", \"given_l1_normals\": " << JsonNumber(frame.givenEnergy)
-         << ", \"best_l1_normals\": " << JsonNumber(frame.bestEnergy) << ", \"polycube_axes\": [";
-  for (int i = 0; i < 3; ++i)
-  {
-    report << (i ? ", " : "") << "[" << JsonNumber(frame.rotation(i, 0)) << ", " << JsonNumber(frame.rotation(i, 1))
-           << ", " << JsonNumber(frame.rotation(i, 2)) << "]";
-  }
-  report << "]}" << this->StageSection(run) << this->AttemptSection(search) << "\n}\n";
+  report << "\n  ]" << AxesSection(search.frame) << this->StageSection(run) << this->AttemptSection(search) << "\n}\n";
 }
 
 int RunCommand::Execute()

@@ -55,6 +55,13 @@ std::vector<Vec3> BinnedAreaVectors(const std::vector<Vec3>& vectors)
   return bins;
 }
 
+double TotalArea(const std::vector<Vec3>& vectors)
+{
+  double area = 0.0;
+  for (const Vec3& a : vectors) area += a.norm();
+  return area;
+}
+
 double SumOfL1(const std::vector<Vec3>& vectors, const Eigen::Matrix3d& rotation)
 {
   double sum = 0.0;
@@ -149,8 +156,7 @@ void TurnPoints(const Eigen::Matrix3d& rotation, std::vector<Vec3>& points)
 double AxisFrame::Energy(const TriangleMesh& surface, const Eigen::Matrix3d& rotation)
 {
   const std::vector<Vec3> vectors = AreaVectors(surface);
-  double area = 0.0;
-  for (const Vec3& a : vectors) area += a.norm();
+  const double area = TotalArea(vectors);
   return area > 0.0 ? SumOfL1(vectors, rotation) / area : 0.0;
 }
 
@@ -158,8 +164,7 @@ AxisFrameResult AxisFrame::Find(const TriangleMesh& surface) const
 {
   AxisFrameResult result;
   const std::vector<Vec3> vectors = AreaVectors(surface);
-  double area = 0.0;
-  for (const Vec3& a : vectors) area += a.norm();
+  const double area = TotalArea(vectors);
   if (vectors.empty() || !(area > 0.0))
   {
     return result;
